@@ -42,3 +42,8 @@ if(TARGET strategies_tests)
   target_compile_definitions(strategies_tests PRIVATE
     PITCHLAB_SAMPLE_TEAM_SO="$<TARGET_FILE:simurosot_sample_team>")
 endif()
+
+# The replay viewer's browser test (headless chromium driven by playwright-core).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/CMakeLists.txt)
+  add_subdirectory(viewer)
+endif()

@@ -19,6 +19,9 @@ int RunCli(int argc, char** argv) {
   add(AddReplayCommand);
   add(AddTournamentCommand);
   add(AddTestCommand);
+  add(AddTuneCommand);
+  add(AddRunCommand);
+  add(AddViewCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -16,5 +16,8 @@ CommandRunner AddReplayCommand(CLI::App& app);
 CommandRunner AddStrategiesCommand(CLI::App& app);
 CommandRunner AddTournamentCommand(CLI::App& app);
 CommandRunner AddTestCommand(CLI::App& app);
+CommandRunner AddTuneCommand(CLI::App& app);
+CommandRunner AddRunCommand(CLI::App& app);
+CommandRunner AddViewCommand(CLI::App& app);
 
 }  // namespace pitchlab

@@ -8,8 +8,9 @@
  * Play: home[0] keeps goal (on a line just in front of its goal line, at the y where
  * the ball is heading, within the goal mouth); home[1..4] chase the ball: each drives to
  * a point behind the ball on the line from the opponents' goal and then through the
- * ball. It works out which goal it defends from where its goalkeeper stands when
- * Create has just been called (the first Strategy call), so it plays on either side.
+ * ball. It works out which goal it defends from where its goalkeeper stands at the
+ * first call and at every place kick (kick-offs put every robot in its own half), so it
+ * plays on either side, and follows a change of ends at half time.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -29,7 +30,7 @@ static const double kMaxSpeed = 110.0; /* wheel units */
 static const double kTurnGain = 1.2;   /* wheel units per degree */
 
 typedef struct {
-  int side_known;   /* set on the first Strategy call */
+  int side_known;   /* set on the first Strategy call, renewed at place kicks */
   int defends_left; /* 1: own goal at x = FLEFTX */
   long ticks;       /* Strategy calls since Create */
 } TeamData;
@@ -130,7 +131,7 @@ SIMUROSOT_EXTERN_C TEAM_API void Strategy(Environment* env) {
   TeamData* data = (TeamData*)env->userData;
   int i;
   if (data == NULL) return; /* Create was not called */
-  if (!data->side_known) {
+  if (!data->side_known || env->gameState == PLACE_KICK) {
     data->defends_left = env->home[0].pos.x < kFieldMiddleX;
     data->side_known = 1;
   }

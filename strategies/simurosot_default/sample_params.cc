@@ -143,7 +143,8 @@ const ParamTable& SampleParamTable() {
     t.Bool("attack_predicts", defaults.attack_predicts,
            "Attack2 aims at PredictBall's one-step prediction instead of the ball");
     t.Bool("restart_kicker", defaults.restart_kicker,
-           "robot 1 (placed at the ball) plays Attack2 at our restarts and free balls");
+           "robot 1 (placed at the ball) plays Attack2 at our restarts and free "
+           "balls, the goalkeeper at our goal kicks");
     t.Bool("avoid_own_goal_area", defaults.avoid_own_goal_area,
            "Attack2 never aims into the own goal area (pitchlab; the sample does)");
     return t;

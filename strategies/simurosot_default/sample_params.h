@@ -86,7 +86,8 @@ struct SampleParams {
                                    //   sample always turns to face -y)
   bool attack_predicts =
       false;                   // Attack2 aims at PredictBall's ball, not the current one
-  bool restart_kicker = true;  // robot 1 plays Attack2 at our restarts and free balls
+  bool restart_kicker = true;  // robot 1 plays Attack2 at our restarts and free balls,
+                               //   the goalkeeper at our goal kicks
   // pitchlab: the league rule the sample ignores (more than one defender in the own goal
   // area is a penalty): Attack2 never aims into the own goal area grown by
   // attack_area_clearance; it waits at its edge instead.

@@ -55,7 +55,8 @@ void Defend(Robot* robot, const Environment* env, double low, double high,
   NearBound2(robot, vl, vr, env, p);
 }
 
-void Attack2(Robot* robot, const Environment* env, const SampleParams& p) {
+void Attack2(Robot* robot, const Environment* env, const SampleParams& p,
+             bool may_enter_own_goal_area) {
   Vector3D t = p.attack_predicts ? env->predictedBall.pos : env->currentBall.pos;
   const Bounds& b = env->fieldBounds;
   t.y = std::clamp(t.y, b.bottom + p.attack_margin_y, b.top - p.attack_margin_y);
@@ -68,13 +69,18 @@ void Attack2(Robot* robot, const Environment* env, const SampleParams& p) {
   }
   // pitchlab: never into the own goal area (the right one), where a second defender
   // next to the goalkeeper is a penalty.
-  if (p.avoid_own_goal_area) {
+  if (p.avoid_own_goal_area && !may_enter_own_goal_area) {
     const double edge = SIMUROSOT_FRIGHTX - p.goal_area_depth - p.attack_area_clearance;
     const double mid_y = 0.5 * (SIMUROSOT_GTOPY + SIMUROSOT_GBOTY);
     const double half_width = 0.5 * p.goal_area_width + p.attack_area_clearance;
     if (aim_x > edge && std::abs(t.y - mid_y) < half_width) {
-      // Wait at the edge: Position() slows down on arrival, Attack2 would run on in.
-      Position(robot, edge, t.y, p);
+      // Wait at the edge: Position() slows down on the way (Attack2 would run on in)
+      // and, there, the robot turns to face the ball and stops.
+      if (std::hypot(robot->pos.x - edge, robot->pos.y - t.y) < p.goto_near_distance) {
+        Angle(robot, DirectionDegrees(robot->pos.x, robot->pos.y, t.x, t.y), p);
+      } else {
+        Position(robot, edge, t.y, p);
+      }
       return;
     }
   }
@@ -115,17 +121,19 @@ void HoldLine(Robot* robot, const Environment* env, double line_x, double low,
   }
 }
 
-bool TakesRestart(const Environment* env, long our_colour, const SampleParams& p) {
-  if (!p.restart_kicker) return false;
+int RestartTaker(const Environment* env, long our_colour, const SampleParams& p) {
+  if (!p.restart_kicker) return -1;
   switch (env->gameState) {
     case FREE_BALL:
-      return true;
+      return 1;
     case PLACE_KICK:
     case PENALTY_KICK:
     case FREE_KICK:
-      return env->whosBall == our_colour;
+      return env->whosBall == our_colour ? 1 : -1;
+    case GOAL_KICK:
+      return env->whosBall == our_colour ? 0 : -1;
     default:
-      return false;
+      return -1;
   }
 }
 
@@ -135,9 +143,15 @@ void PlayDefaultTeam(Environment* env, long our_colour, const SampleParams& p,
   int role[PLAYERS_PER_SIDE];
   for (int i = 0; i < PLAYERS_PER_SIDE; ++i) role[i] = kRoleOfRobot[i];
   const double goal_line = SIMUROSOT_FRIGHTX;  // the team defends the right goal
-  HoldLine(&env->home[0], env, goal_line - p.keeper_line, p.keeper_low, p.keeper_high,
-           p.keeper_return_distance, /*keeper=*/true, p);
-  if (TakesRestart(env, our_colour, p)) {
+  const int taker = RestartTaker(env, our_colour, p);
+  if (taker == 0) {
+    // Our goal kick: the goalkeeper clears the ball (the sample's GOAL_KICK case).
+    Attack2(&env->home[0], env, p, /*may_enter_own_goal_area=*/true);
+  } else {
+    HoldLine(&env->home[0], env, goal_line - p.keeper_line, p.keeper_low, p.keeper_high,
+             p.keeper_return_distance, /*keeper=*/true, p);
+  }
+  if (taker == 1) {
     Attack2(&env->home[1], env, p);
     role[1] = kRoleAttacker;
   } else {

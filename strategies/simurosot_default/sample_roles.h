@@ -19,8 +19,9 @@
 //     it with Position() when pushed off it; on the line but turned far from the shuttle
 //     direction they first turn with Angle(); the shuttle may face either end; and at a
 //     restart it takes (and at a free ball) robot 1, the robot pitchlab's referee puts
-//     at the ball, plays Attack2 instead of defending, as the sample's Strategy() sends
-//     one robot to the ball in its restart cases; Attack2 never aims into the own goal
+//     at the ball, plays Attack2 instead of defending, and at its goal kick the
+//     goalkeeper does, as the sample's Strategy() sends one robot to the ball in its
+//     restart cases; Attack2 never aims into the own goal
 //     area (avoid_own_goal_area: the sample's chasers follow the ball in, and pitchlab's
 //     referee gives a penalty for a second robot there).
 #pragma once
@@ -51,9 +52,11 @@ void Defend(Robot* robot, const Environment* env, double low, double high,
 // is level within attack_level_band and already behind it; drives at attack_speed,
 // steering by attack_steer, when facing the aim within attack_drive_angle, otherwise
 // pivots on one wheel (that wheel at one unit per degree of error); then NearBound2.
-// With avoid_own_goal_area an aim inside the own goal area (grown by
-// attack_area_clearance) is moved out to its edge.
-void Attack2(Robot* robot, const Environment* env, const SampleParams& p);
+// With avoid_own_goal_area (and not `may_enter_own_goal_area`, which the goalkeeper
+// uses), an aim inside the own goal area grown by attack_area_clearance is replaced by
+// its edge: Position() there, then Angle() to face the ball within goto_near_distance.
+void Attack2(Robot* robot, const Environment* env, const SampleParams& p,
+             bool may_enter_own_goal_area = false);
 
 // pitchlab: Goalie1 / Defend on the line x = `line_x`. Off it by more than
 // `return_distance`: Position() back to it, at the ball's y clamped to the band; on it
@@ -62,17 +65,18 @@ void Attack2(Robot* robot, const Environment* env, const SampleParams& p);
 void HoldLine(Robot* robot, const Environment* env, double line_x, double low,
               double high, double return_distance, bool keeper, const SampleParams& p);
 
-// True when robot 1 takes the restart: restart_kicker is on and the game state is a
-// free ball, or a place kick, penalty kick or free kick that is ours (whosBall ==
-// `our_colour`). Goal kicks are left to the goalkeeper (a second robot in the goal
-// area would be a foul).
-bool TakesRestart(const Environment* env, long our_colour, const SampleParams& p);
+// The robot that takes the current restart with Attack2, or -1: with restart_kicker,
+// robot 1 (which pitchlab's referee puts at the ball) at a free ball and at our place
+// kick, penalty kick or free kick (whosBall == `our_colour`); the goalkeeper (0) at our
+// goal kick, as the sample's Strategy() sends home[0] to the ball then.
+int RestartTaker(const Environment* env, long our_colour, const SampleParams& p);
 
 // The whole team, the sample's Strategy(): PredictBall; home[0] the goalkeeper on its
 // line; home[1] and home[2] defenders (bands defender1 and defender2) on the
-// defenders' line, except that home[1] plays Attack2 when it TakesRestart; home[3]
-// and home[4] Attack2. `our_colour` is BLUE_BALL or YELLOW_BALL. Writes each robot's
-// role (kRole*) into `roles` when it is not null.
+// defenders' line; home[3] and home[4] Attack2; the RestartTaker plays Attack2 instead
+// (robot 1 is then labelled attacker; the goalkeeper keeps its label). `our_colour`
+// is BLUE_BALL or YELLOW_BALL. Writes each robot's role (kRole*) into `roles` when it
+// is not null.
 void PlayDefaultTeam(Environment* env, long our_colour, const SampleParams& p,
                      int* roles = nullptr);
 

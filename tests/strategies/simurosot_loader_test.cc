@@ -1,6 +1,6 @@
 // `simurosot(lib=...)`: loading SimuroSot libraries, the Environment they are given,
-// the wheel mapping, Create/Destroy across resets, clear errors for broken libraries,
-// and whole matches of the sample SimuroSot team (strategies/plugins/sample_team.c).
+// the wheel mapping, Create/Destroy across resets, and clear errors for broken
+// libraries (whole matches: simurosot_match_test.cc).
 //
 // The test libraries are built with the system compiler into a scratch directory (the
 // tests skip when there is none); the sample team's library comes from
@@ -10,7 +10,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <thread>
 
 #include "engine/match.h"
 #include "strategies/registry.h"
@@ -328,96 +327,6 @@ TEST(SimuroSotLoaderErrorTest, BadSideOrColourIsAClearError) {
                std::invalid_argument);
   EXPECT_THROW(MakeStrategy("simurosot(lib=\"" + sample + "\",colour=red)"),
                std::invalid_argument);
-}
-
-// ---------------------------------------------------------------- whole matches
-
-// Passes a strategy's commands through, checking each is finite and within the limit.
-class CheckedTeam : public Team {
- public:
-  explicit CheckedTeam(std::unique_ptr<Strategy> inner) : inner_(std::move(inner)) {}
-  void Reset(std::uint64_t seed) override { inner_->Reset(seed); }
-  TeamCommand Decide(const TeamView& v) override {
-    const TeamCommand c = inner_->Decide(v);
-    for (const WheelCommand& w : c.wheels) {
-      if (!std::isfinite(w.left) || !std::isfinite(w.right) ||
-          std::abs(w.left) > v.max_wheel_speed || std::abs(w.right) > v.max_wheel_speed) {
-        ++bad_;
-      }
-      if (w.left != 0.0 || w.right != 0.0) ++moving_;
-    }
-    return c;
-  }
-  std::string Name() const override { return inner_->Name(); }
-  long bad() const { return bad_; }
-  long moving() const { return moving_; }
-
- private:
-  std::unique_ptr<Strategy> inner_;
-  long bad_ = 0;
-  long moving_ = 0;
-};
-
-MatchConfig ShortMatch() {
-  MatchConfig config;
-  config.half_duration = 15.0;
-  return config;
-}
-
-MatchResult PlayMatch(const std::string& home, const std::string& away,
-                      std::uint64_t seed, long* bad = nullptr, long* moving = nullptr) {
-  CheckedTeam h(MakeStrategy(home));
-  CheckedTeam a(MakeStrategy(away));
-  Match match(ShortMatch(), h, a, seed);
-  const MatchResult result = match.Run();
-  if (bad != nullptr) *bad = h.bad() + a.bad();
-  if (moving != nullptr) *moving = h.moving();
-  return result;
-}
-
-TEST(SimuroSotMatchTest, TheSampleTeamPlaysAWholeSeededMatch) {
-  const std::string sample = testing::SampleTeamLibrary();
-  if (sample.empty()) GTEST_SKIP() << testing::kNoSampleMessage;
-  const std::string spec = "simurosot(lib=\"" + sample + "\")";
-  long bad = -1, moving = 0;
-  const MatchResult r = PlayMatch(spec, "idle", 11, &bad, &moving);
-  EXPECT_EQ(bad, 0);
-  EXPECT_GT(moving, 0);
-  EXPECT_EQ(r.ticks, static_cast<std::int64_t>(2 * 15.0 * 60.0));
-  // Against a team that stands still, four chasers score.
-  EXPECT_GT(r.score[kHome], 0);
-  EXPECT_EQ(r.score[kAway], 0);
-  // Same seed, same match.
-  EXPECT_EQ(PlayMatch(spec, "idle", 11).hash, r.hash);
-}
-
-TEST(SimuroSotMatchTest, TwoTeamsFromOneLibraryOnSeveralThreadsStayReproducible) {
-  const std::string sample = testing::SampleTeamLibrary();
-  if (sample.empty()) GTEST_SKIP() << testing::kNoSampleMessage;
-  const std::string spec = "simurosot(lib=\"" + sample + "\")";
-  // The sample keeps its state in userData only, so it is reproducible even when two
-  // teams of one match and two matches at once use the same copy.
-  const std::uint64_t alone = PlayMatch(spec, spec, 5).hash;
-  std::uint64_t h1 = 0, h2 = 0;
-  long bad1 = -1, bad2 = -1;
-  std::thread t1([&] { h1 = PlayMatch(spec, spec, 5, &bad1).hash; });
-  std::thread t2([&] { h2 = PlayMatch(spec, spec, 5, &bad2).hash; });
-  t1.join();
-  t2.join();
-  EXPECT_EQ(h1, alone);
-  EXPECT_EQ(h2, alone);
-  EXPECT_EQ(bad1, 0);
-  EXPECT_EQ(bad2, 0);
-}
-
-TEST(SimuroSotMatchTest, TheSampleTeamAgainstTheDefaultTeam) {
-  const std::string sample = testing::SampleTeamLibrary();
-  if (sample.empty()) GTEST_SKIP() << testing::kNoSampleMessage;
-  long bad = -1;
-  const MatchResult r = PlayMatch("simurosot(lib=\"" + sample + "\",side=right)",
-                                  "simurosot_default", 3, &bad);
-  EXPECT_EQ(bad, 0);
-  EXPECT_EQ(r.ticks, static_cast<std::int64_t>(2 * 15.0 * 60.0));
 }
 
 }  // namespace
