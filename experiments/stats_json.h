@@ -12,6 +12,10 @@ namespace pitchlab {
 //  "role_share": {...}}
 nlohmann::ordered_json TeamStatsJson(const TeamStats& s);
 
+// The inverse of TeamStatsJson (e.g. for a game line read back from a JSONL stream).
+// Throws std::invalid_argument naming the first missing or mistyped key.
+TeamStats TeamStatsFromJson(const nlohmann::json& j);
+
 // Named numeric statistics of a team (for tables and summaries), in a fixed order:
 // goals, own_goals, disallowed_goals, fouls_total, one entry per foul kind
 // ("fouls.<kind>"), stalemates, possession_pct, passes, shots, and "mode.<name>_pct" for

@@ -9,6 +9,7 @@
 #include "engine/rng.h"
 #include "experiments/commands/commands.h"
 #include "experiments/match_series.h"
+#include "experiments/paper_tables.h"
 #include "experiments/progress.h"
 #include "experiments/series_summary.h"
 #include "experiments/stats_json.h"
@@ -28,7 +29,14 @@ struct MatchOptions {
   double camera_noise = 0.0;
   int latency = 0;
   bool quiet = false;
+  bool paper = false;
 };
+
+std::vector<GameStats> PaperGameStats(const std::vector<GameRecord>& records) {
+  std::vector<GameStats> games;
+  for (const GameRecord& r : records) games.push_back(r.result.stats.team);
+  return games;
+}
 
 int RunMatch(const MatchOptions& o) {
   MatchConfig config;
@@ -52,6 +60,8 @@ int RunMatch(const MatchOptions& o) {
     WriteReplay(*records.front().replay, o.replay);
   }
   const SeriesSummary summary = Summarize(records);
+  std::optional<std::vector<PaperRow>> paper;  // the paper's Tables 2-4 beside ours
+  if (o.paper || IsPaperPairing(o.home, o.away)) paper = ComparePaper(PaperGameStats(records));
   if (o.json) {
     nlohmann::ordered_json out;
     out["home"] = o.home;
@@ -69,11 +79,13 @@ int RunMatch(const MatchOptions& o) {
     }
     out["games"] = games;
     out["summary"] = SummaryJson(summary);
+    if (paper) out["paper_comparison"] = PaperComparisonJson(*paper);
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << fmt::format("{} (home) vs {} (away): {} game(s) of {} min, seed {}\n", o.home,
                              o.away, o.games, o.minutes, o.seed);
     std::cout << SeriesTable(summary, "home", "away");
+    if (paper) std::cout << "\n" << PaperComparisonTable(*paper, "home (ours)", "away (ours)");
     if (o.games == 1) {
       std::cout << fmt::format("match hash {:016x}\n", records.front().result.hash);
     }
@@ -111,6 +123,9 @@ CommandRunner AddMatchCommand(CLI::App& app) {
   cmd->add_option("--latency", o->latency, "Camera latency in decision ticks")
       ->check(CLI::Range(0, 60));
   cmd->add_flag("--quiet", o->quiet, "No progress on stderr");
+  cmd->add_flag("--paper", o->paper,
+                "Print the paper's Tables 2-4 beside ours (automatic for principle vs "
+                "simurosot_default)");
   return [o] { return RunMatch(*o); };
 }
 
