@@ -1,0 +1,109 @@
+// The conformance kit, part two: every registered strategy plays a whole seeded match
+// (a short one) against `chaser`, at home and away. Every command it returns in that
+// match must be finite and within the wheel-speed limit of the view it was given, with
+// valid labels; the same match played again with the same seed must end with the same
+// hash (a reset restores everything), and on the same seed it must not crash whatever
+// side it plays.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/match.h"
+#include "strategies/registry.h"
+#include "tests/strategies/simurosot_test_util.h"
+
+namespace pitchlab {
+namespace {
+
+// Wraps a strategy and checks each command it returns against the view it answered.
+class AuditedTeam : public Team {
+ public:
+  explicit AuditedTeam(std::unique_ptr<Strategy> inner) : inner_(std::move(inner)) {}
+  void Reset(std::uint64_t seed) override { inner_->Reset(seed); }
+  TeamCommand Decide(const TeamView& view) override {
+    const TeamCommand c = inner_->Decide(view);
+    ++ticks_;
+    const LabelSet labels = inner_->Labels();
+    for (int i = 0; i < kRobotsPerTeam; ++i) {
+      for (const double w : {c.wheels[i].left, c.wheels[i].right}) {
+        if (!std::isfinite(w) || std::abs(w) > view.max_wheel_speed) {
+          Record("robot " + std::to_string(i) + " wheel speed " + std::to_string(w));
+        }
+      }
+      if (c.roles[i] != kNoLabel && c.roles[i] >= labels.roles.size()) {
+        Record("robot " + std::to_string(i) + " role label " + std::to_string(c.roles[i]));
+      }
+    }
+    if (c.mode != kNoLabel && c.mode >= labels.modes.size()) {
+      Record("mode label " + std::to_string(c.mode));
+    }
+    return c;
+  }
+  LabelSet Labels() const override { return inner_->Labels(); }
+  std::string Name() const override { return inner_->Name(); }
+
+  std::int64_t ticks() const { return ticks_; }
+  int violations() const { return violations_; }
+  const std::string& first_violation() const { return first_; }
+
+ private:
+  void Record(const std::string& what) {
+    if (violations_++ == 0) first_ = "tick " + std::to_string(ticks_) + ": " + what;
+  }
+  std::unique_ptr<Strategy> inner_;
+  std::int64_t ticks_ = 0;
+  int violations_ = 0;
+  std::string first_;
+};
+
+std::string SpecFor(const std::string& name) {
+  if (name != "simurosot") return name;
+  const std::string lib = testing::SampleTeamLibrary();
+  return lib.empty() ? "" : "simurosot(lib=" + FormatSpecScalar(lib) + ")";
+}
+
+class ConformanceMatchTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ConformanceMatchTest, WholeSeededMatchIsWithinLimitsAndReproducible) {
+  const std::string spec = SpecFor(GetParam());
+  if (spec.empty()) GTEST_SKIP() << testing::kNoSampleMessage;
+  MatchConfig config;
+  config.half_duration = 20.0;  // a whole match: kick-off, half time, both halves
+  for (const bool home : {true, false}) {
+    std::uint64_t first_hash = 0;
+    for (int run = 0; run < 2; ++run) {
+      AuditedTeam audited(MakeStrategy(spec));
+      std::unique_ptr<Strategy> opponent = MakeStrategy("chaser");
+      Team& h = home ? static_cast<Team&>(audited) : *opponent;
+      Team& a = home ? static_cast<Team&>(*opponent) : audited;
+      Match match(config, h, a, 77);
+      const MatchResult r = match.Run();
+      EXPECT_EQ(audited.violations(), 0)
+          << spec << (home ? " at home" : " away") << ": " << audited.first_violation();
+      // 2 x 20 s at 60 Hz, every tick answered (restarts included).
+      EXPECT_EQ(audited.ticks(), r.stats.ticks) << spec;
+      EXPECT_EQ(r.stats.ticks, 2 * 20 * 60) << spec;
+      if (run == 0) {
+        first_hash = r.hash;
+      } else {
+        EXPECT_EQ(r.hash, first_hash) << spec << ": the same seed played a different match";
+      }
+    }
+  }
+}
+
+std::vector<std::string> AllStrategyNames() {
+  std::vector<std::string> names;
+  for (const StrategyInfo* info : RegisteredStrategies()) names.push_back(info->name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryRegisteredStrategy, ConformanceMatchTest,
+                         ::testing::ValuesIn(AllStrategyNames()),
+                         [](const auto& info) { return info.param; });
+
+}  // namespace
+}  // namespace pitchlab
