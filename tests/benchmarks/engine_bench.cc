@@ -8,6 +8,7 @@
 // Run: ./build/release/engine_bench  [--benchmark_min_time=...]
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <map>
 #include <string>
 
@@ -102,38 +103,67 @@ void BM_ParallelMatches(benchmark::State& state) {
 BENCHMARK(BM_ParallelMatches)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)
     ->MinTime(4.0);
 
-// Records every run's figures so the ratios can be printed after the table.
+// Records every run's figures so the ratios can be printed after the table. With
+// --benchmark_repetitions=N (and --benchmark_enable_random_interleaving=true, so the
+// 1- and 2-thread runs alternate in time on a shared machine) each figure is the median
+// over the repetitions, and the range is printed too.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs) {
-      const std::string name = r.benchmark_name();
-      seconds_[name] = r.GetAdjustedRealTime();
-      for (const auto& [k, c] : r.counters) counters_[name + ":" + k] = c.value;
+      if (r.run_type != Run::RT_Iteration) continue;  // skip mean/median/stddev rows
+      const std::string key = r.run_name.function_name +
+                              (r.run_name.args.empty() ? "" : "/" + r.run_name.args);
+      for (const auto& [k, c] : r.counters) counters_[key + ":" + k].push_back(c.value);
     }
   }
   void PrintRatios() const {
-    auto get = [&](const std::string& k) {
-      auto it = counters_.find(k);
-      return it == counters_.end() ? 0.0 : it->second;
-    };
-    const double match_us = get("BM_FullMatch/min_time:3.000:us_per_tick");
-    const double floor_us = get("BM_Box2dFloor/min_time:3.000:us_per_tick");
-    const double m1 = get("BM_ParallelMatches/1/min_time:4.000/real_time:matches_per_s");
-    const double m2 = get("BM_ParallelMatches/2/min_time:4.000/real_time:matches_per_s");
+    const double match_us = Median("BM_FullMatch:us_per_tick");
+    const double floor_us = Median("BM_Box2dFloor:us_per_tick");
+    const double m1 = Median("BM_ParallelMatches/1:matches_per_s");
+    const double m2 = Median("BM_ParallelMatches/2:matches_per_s");
     std::printf("\nfull match: %.2f us/tick, %.3f s per %.0f-minute match\n", match_us,
                 match_us * 1e-6 * kMinutes * 3600, kMinutes);
     std::printf("Box2D floor: %.2f us/tick, %.3f s per match\n", floor_us,
                 floor_us * 1e-6 * kMinutes * 3600);
     if (floor_us > 0) std::printf("ratio match / floor: %.2fx (target <= 1.0)\n", match_us / floor_us);
-    std::printf("matches/s: 1 thread %.2f, 2 threads %.2f", m1, m2);
+    std::printf("matches/s (median of %zu): 1 thread %.2f, 2 threads %.2f", Count("BM_ParallelMatches/1:matches_per_s"), m1, m2);
     if (m1 > 0) std::printf(", speed-up %.2fx (target >= 1.9)", m2 / m1);
     std::printf("\n");
+    const std::vector<double>* r1 = Find("BM_ParallelMatches/1:matches_per_s");
+    const std::vector<double>* r2 = Find("BM_ParallelMatches/2:matches_per_s");
+    if (r1 && r2 && r1->size() == r2->size() && r1->size() > 1) {
+      // Repetition i of both ran close together in time (interleaved): their ratio is
+      // the least disturbed by the other load on the machine.
+      std::vector<double> ratios;
+      for (std::size_t i = 0; i < r1->size(); ++i) ratios.push_back((*r2)[i] / (*r1)[i]);
+      std::sort(ratios.begin(), ratios.end());
+      std::printf("speed-up per repetition: median %.2fx, range %.2f-%.2fx\n", MedianOf(ratios),
+                  ratios.front(), ratios.back());
+    }
   }
 
  private:
-  std::map<std::string, double> seconds_, counters_;
+  static double MedianOf(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  }
+  const std::vector<double>* Find(const std::string& k) const {
+    auto it = counters_.find(k);
+    return it == counters_.end() ? nullptr : &it->second;
+  }
+  double Median(const std::string& k) const {
+    const auto* v = Find(k);
+    return v ? MedianOf(*v) : 0.0;
+  }
+  std::size_t Count(const std::string& k) const {
+    const auto* v = Find(k);
+    return v ? v->size() : 0;
+  }
+  std::map<std::string, std::vector<double>> counters_;
 };
 
 }  // namespace
