@@ -1,0 +1,112 @@
+// The tuning driver: searches a strategy's declared tunable parameters by playing
+// matches, and proves the result on fresh seeds.
+//
+//   search space (the strategy's ParamTable tunables, tune_space.h)
+//   -> optimizer Ask -> every candidate of the batch plays the SAME seeds against every
+//      opponent (common random numbers), side-swapped pairs, on the batch runner
+//   -> Tell; the incumbent (and the leader) re-evaluated on fresh seeds
+//   -> best = the optimizer's Recommendation (best pooled mean of re-evaluated
+//      candidates, never the luckiest sample)
+//   -> validation on seeds never used in the search: the best and the start point against
+//      each opponent (paired, 95% interval of the difference) and the best head to head
+//      against the strategy's own defaults (Elo with 95% interval, SPRT).
+//
+// Everything is a pure function of the definition and the game results: one JSONL game
+// stream (games.jsonl in out_dir, header = this definition) is the checkpoint, jobs are
+// numbered in the order the loop asks for them, and a rerun feeds games from the stream
+// until it runs out, then plays on. An interrupted run rerun with the same definition
+// therefore ends with byte-identical files.
+//
+// Output folder (out_dir):
+//   games.jsonl      every game in job order (the checkpoint)
+//   trace.jsonl/csv  one line per evaluation (search, reeval, validation)
+//   best.toml        the best parameters, loadable as `strategy(params=DIR/best.toml)`
+//   validation.json  the validation summary
+//   summary.json     definition, best parameters, value and interval, validation
+//   convergence.svg  best re-evaluated value and search values per generation
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/match_config.h"
+
+namespace pitchlab {
+
+// A parameter to tune, optionally with narrower bounds than its declared range (real
+// units; both or neither).
+struct TunedParam {
+  std::string name;
+  std::optional<double> lo, hi;
+};
+
+// An opponent and its weight in the objective (> 0; weights are normalized).
+struct TuneOpponent {
+  std::string spec;
+  double weight = 1.0;
+};
+
+struct TuneDef {
+  std::string strategy = "principle";  // registry name of the strategy to tune
+  // The parameters to tune, in this order; ignored when tune_all.
+  std::vector<TunedParam> tune;
+  bool tune_all = false;  // every tunable parameter of the table, in table order
+  // Fixed values (name -> spec text, e.g. "0.8") applied to every game of the tuned
+  // strategy; a fixed parameter cannot be tuned.
+  std::vector<std::pair<std::string, std::string>> fixed;
+  // Start point overrides of tuned parameters (name -> spec text, e.g. k1 -> "0.05");
+  // the others start at their defaults (clamped into overridden bounds).
+  std::vector<std::pair<std::string, std::string>> start;
+  std::vector<TuneOpponent> opponents;  // at least one
+  // "score" (points per game, [0, 1]), "goal_diff" (mean goal difference per game) or
+  // "elo" (logistic Elo of the score, with one draw added so it stays finite). All are
+  // maximized; the optimizer minimizes the negative.
+  std::string objective = "goal_diff";
+  std::string algorithm = "cmaes";                       // optimizer/optimizer.h names
+  std::map<std::string, std::string> algorithm_options;  // passed to the algorithm
+  int population = 0;  // candidates per Ask (0 = the algorithm's default)
+  double step = 0.3;   // initial step, normalized (CMA-ES sigma0)
+  // Games the search may play in total (search + re-evaluation); validation is extra.
+  std::int64_t budget_games = 400;
+  std::int64_t pairs_per_candidate = 4;  // side-swapped pairs per opponent per candidate
+  std::int64_t reeval_pairs = 0;  // pairs per opponent per re-evaluation (0 = same)
+  // Racing: play a batch's pairs in rounds of race_round_pairs and stop playing
+  // candidates clearly worse than the batch leader (one-sided z test, racing.h).
+  bool racing = false;
+  std::int64_t race_round_pairs = 2;
+  double race_z = 1.645;
+  std::uint64_t seed = 1;  // run seed: every game seed derives from it
+  MatchConfig match;
+  int threads = 0;      // 0 = all cores
+  std::string out_dir;  // "" = no files (and no resume)
+  bool progress = true;
+  std::int64_t validation_pairs = 40;  // pairs per validation encounter (0 = none)
+  // SPRT of the head-to-head best vs defaults (logistic Elo, pentanomial).
+  double sprt_elo0 = 0.0, sprt_elo1 = 10.0, sprt_alpha = 0.05, sprt_beta = 0.05;
+};
+
+struct TuneResult {
+  std::vector<std::pair<std::string, double>> best;  // tuned parameters, real units
+  std::string best_spec;    // the strategy with every fixed and tuned value
+  std::string start_spec;   // the start point as a spec
+  double best_value = 0.0;  // pooled re-evaluated objective value (maximized sense)
+  double best_lo = 0.0, best_hi = 0.0;  // its 95% interval
+  std::int64_t best_games = 0;          // games behind best_value
+  std::int64_t evaluations = 0;         // trace lines of kind search + reeval
+  std::int64_t games_played = 0;        // games played by this call
+  std::int64_t games_resumed = 0;       // games read back from the stream
+  nlohmann::ordered_json validation;    // as validation.json (null when none)
+  nlohmann::ordered_json summary;       // as summary.json
+};
+
+// Runs (or resumes) the tuning. Throws std::invalid_argument naming the field for a bad
+// definition (unknown strategy or parameter with "did you mean", bad bounds, no opponent,
+// bad weight, unknown objective or algorithm, budget too small for one candidate...)
+// before any game, and std::runtime_error for I/O errors or a stream of another run.
+TuneResult RunTune(const TuneDef& def);
+
+}  // namespace pitchlab

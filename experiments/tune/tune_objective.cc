@@ -1,0 +1,197 @@
+#include "experiments/tune/tune_objective.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "engine/rng.h"
+#include "experiments/runner/batch_runner.h"
+#include "experiments/runner/job.h"
+#include "experiments/stats/elo.h"
+#include "experiments/stats/intervals.h"
+
+namespace pitchlab {
+namespace {
+
+// Stream tags of the run seed (arbitrary distinct constants).
+constexpr std::uint64_t kSearchStream = 0x5EA4C4ull;
+constexpr std::uint64_t kReevalStream = 0x4EE7A1ull;
+constexpr std::uint64_t kValidationStream = 0x7A11DAull;
+
+double PointsOf(int own, int other) {
+  return own > other ? 1.0 : (own == other ? 0.5 : 0.0);
+}
+
+}  // namespace
+
+TuneObjective ParseTuneObjective(const std::string& text) {
+  if (text == "score") return TuneObjective::kScore;
+  if (text == "goal_diff") return TuneObjective::kGoalDiff;
+  if (text == "elo") return TuneObjective::kElo;
+  throw std::invalid_argument("objective: unknown objective '" + text +
+                              "'; allowed: score, goal_diff, elo");
+}
+
+const char* TuneObjectiveName(TuneObjective objective) {
+  switch (objective) {
+    case TuneObjective::kScore:
+      return "score";
+    case TuneObjective::kGoalDiff:
+      return "goal_diff";
+    case TuneObjective::kElo:
+      return "elo";
+  }
+  return "?";
+}
+
+std::uint64_t SearchSeedSet(std::uint64_t run_seed, std::int64_t generation) {
+  return SeedFor(SeedFor(run_seed, kSearchStream),
+                 static_cast<std::uint64_t>(generation));
+}
+std::uint64_t ReevalSeedSet(std::uint64_t run_seed, std::int64_t round) {
+  return SeedFor(SeedFor(run_seed, kReevalStream), static_cast<std::uint64_t>(round));
+}
+std::uint64_t ValidationSeedSet(std::uint64_t run_seed, int which) {
+  return SeedFor(SeedFor(run_seed, kValidationStream), static_cast<std::uint64_t>(which));
+}
+std::uint64_t PairSeed(std::uint64_t seed_set, std::int64_t pair, int opponent,
+                       int opponents) {
+  return SeedFor(
+      seed_set, static_cast<std::uint64_t>(pair) * static_cast<std::uint64_t>(opponents) +
+                    static_cast<std::uint64_t>(opponent));
+}
+
+ObjectiveEstimate EstimateObjective(TuneObjective objective, const PairTable& table,
+                                    const std::vector<double>& weights) {
+  if (table.empty() || table.size() != weights.size()) {
+    throw std::invalid_argument(
+        "objective: need one weight per opponent and at least one");
+  }
+  const std::size_t n = table[0].size();
+  double total_weight = 0.0;
+  for (std::size_t e = 0; e < table.size(); ++e) {
+    if (table[e].size() != n || n == 0) {
+      throw std::invalid_argument(
+          "objective: every opponent needs the same number (>= 1) of pairs");
+    }
+    if (!(weights[e] > 0.0) || !std::isfinite(weights[e])) {
+      throw std::invalid_argument("objective: weights must be positive and finite");
+    }
+    total_weight += weights[e];
+  }
+  std::vector<double> samples(n, 0.0);
+  for (std::size_t p = 0; p < n; ++p) {
+    for (std::size_t e = 0; e < table.size(); ++e) {
+      const PairOutcome& o = table[e][p];
+      const double x = objective == TuneObjective::kGoalDiff ? o.goal_diff : o.Points();
+      samples[p] += weights[e] / total_weight * x;
+    }
+  }
+  ObjectiveEstimate est;
+  est.pairs = static_cast<std::int64_t>(n);
+  est.games = 2 * est.pairs * static_cast<std::int64_t>(table.size());
+  const double inf = std::numeric_limits<double>::infinity();
+  stats::MeanSummary m;
+  if (n >= 2) {
+    m = stats::SummarizeMean(samples, TuneObjectiveName(objective));
+  } else {
+    m.n = 1;
+    m.mean = samples[0];
+    m.standard_error = inf;
+    m.ci95 = {-inf, inf};
+  }
+  const double se = std::isfinite(m.standard_error) ? m.standard_error : 0.0;
+  if (objective != TuneObjective::kElo) {
+    est.value = m.mean;
+    est.lo = m.ci95.lo;
+    est.hi = m.ci95.hi;
+    est.std_error = se;
+    return est;
+  }
+  const double g = 2.0 * static_cast<double>(n);
+  const auto shrink = [g](double s) {
+    return (std::clamp(s, 0.0, 1.0) * g + 0.5) / (g + 1.0);
+  };
+  const double s = shrink(m.mean);
+  est.value = stats::ScoreToElo(s);
+  est.lo = n >= 2 ? stats::ScoreToElo(shrink(m.ci95.lo)) : -inf;
+  est.hi = n >= 2 ? stats::ScoreToElo(shrink(m.ci95.hi)) : inf;
+  // d Elo / d s = 400 / (ln 10 * s (1 - s)); the shrink scales the score by G / (G + 1).
+  est.std_error = se * g / (g + 1.0) * 400.0 / (std::log(10.0) * s * (1.0 - s));
+  return est;
+}
+
+GamePlayer::GamePlayer(const MatchConfig& config, int threads, GameStream* stream,
+                       std::vector<nlohmann::ordered_json> existing, Progress* progress)
+    : config_(config),
+      threads_(threads),
+      stream_(stream),
+      existing_(std::move(existing)),
+      progress_(progress) {}
+
+PairTable GamePlayer::Play(const std::string& subject,
+                           const std::vector<std::string>& opponents,
+                           std::uint64_t seed_set, std::int64_t first_pair,
+                           std::int64_t pairs) {
+  const int m = static_cast<int>(opponents.size());
+  if (m < 1 || pairs < 1 || first_pair < 0) {
+    throw std::invalid_argument("tune: Play needs an opponent and pairs >= 1");
+  }
+  std::vector<std::string> entrants{subject};
+  entrants.insert(entrants.end(), opponents.begin(), opponents.end());
+  const Schedule schedule(entrants, Gauntlet(m + 1, 1), first_pair + pairs, seed_set);
+  const std::int64_t begin = 2 * m * first_pair;
+  const std::int64_t end = schedule.size();
+  PairTable table(m, std::vector<PairOutcome>(static_cast<std::size_t>(pairs)));
+
+  const auto record = [&](const Job& job, const nlohmann::ordered_json& game) {
+    const int home = game.at("score").at(0).get<int>();
+    const int away = game.at("score").at(1).get<int>();
+    const int own = job.side == 0 ? home : away;
+    const int other = job.side == 0 ? away : home;
+    PairOutcome& o =
+        table[job.encounter][static_cast<std::size_t>(job.pair - first_pair)];
+    (job.side == 0 ? o.first_points : o.second_points) = PointsOf(own, other);
+    o.goal_diff += 0.5 * (own - other);
+    seeds_.push_back(job.seed);
+  };
+
+  std::int64_t j = begin;
+  for (; j < end && next_job_ < static_cast<std::int64_t>(existing_.size()); ++j) {
+    const Job job = schedule.At(j);
+    const nlohmann::ordered_json& game = existing_[static_cast<std::size_t>(next_job_)];
+    if (game.value("seed", std::uint64_t{0}) != job.seed ||
+        game.value("home", "") != job.home || game.value("away", "") != job.away) {
+      throw std::runtime_error(fmt::format(
+          "game stream: game {} is not the game this run asks for (seed or teams "
+          "differ); the "
+          "file belongs to another run or is damaged: delete it to start over",
+          next_job_));
+    }
+    record(job, game);
+    ++next_job_;
+    ++resumed_;
+  }
+  if (j < end) {
+    BatchOptions options;
+    options.threads = threads_;
+    RunBatch(
+        config_, schedule, j, nullptr,
+        [&](const Job& job, const nlohmann::ordered_json& line) {
+          nlohmann::ordered_json game = line;
+          game["job"] = next_job_;
+          if (stream_ != nullptr) stream_->Append(game);
+          record(job, game);
+          ++next_job_;
+          ++played_;
+          return true;
+        },
+        options, progress_);
+  }
+  return table;
+}
+
+}  // namespace pitchlab

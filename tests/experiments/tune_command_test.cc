@@ -1,0 +1,99 @@
+// `pitchlab tune` end to end: every file, best.toml loadable as a spec, clear errors.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "strategies/registry.h"
+#include "tests/experiments/cli_runner.h"
+
+namespace pitchlab {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::RunPitchlab;
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(TuneCommandTest, WritesEveryFileAndBestLoadsAsASpec) {
+  const std::string out = (fs::temp_directory_path() / "pitchlab_tune_cmd").string();
+  fs::remove_all(out);
+  const std::string args =
+      "tune --strategy principle --tune k1,swap_margin=0.05:0.4 --fix shot_margin=0.06 "
+      "--against 'simurosot_default:2;chaser' --algorithm cmaes --population 3 "
+      "--budget-games 80 --pairs-per-candidate 2 --minutes 0.2 --seed 5 --threads 2 "
+      "--start k1=0.3 --validation-pairs 2 --quiet --out " +
+      out;
+  const auto r = RunPitchlab(args);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("k1 = "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("head to head vs principle"), std::string::npos) << r.out;
+  for (const char* f : {"games.jsonl", "trace.jsonl", "trace.csv", "best.toml",
+                        "validation.json", "summary.json", "convergence.svg"}) {
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  }
+  // best.toml holds the fixed and tuned values and loads as a spec.
+  const std::string toml = ReadFile(out + "/best.toml");
+  EXPECT_NE(toml.find("shot_margin = 0.06"), std::string::npos) << toml;
+  EXPECT_NE(toml.find("swap_margin = "), std::string::npos) << toml;
+  const ResolvedStrategy loaded =
+      ResolveStrategy("principle(params=" + out + "/best.toml)");
+  EXPECT_EQ(loaded.values.GetDouble("shot_margin"), 0.06);
+  const double swap = loaded.values.GetDouble("swap_margin");
+  EXPECT_GE(swap, 0.05);
+  EXPECT_LE(swap, 0.4);
+  // summary.json agrees with best.toml; validation.json has both opponents and the SPRT.
+  const auto summary = nlohmann::json::parse(ReadFile(out + "/summary.json"));
+  EXPECT_EQ(summary["best"]["params"]["swap_margin"].get<double>(), swap);
+  EXPECT_EQ(summary["best"]["params"]["k1"].get<double>(), loaded.values.GetDouble("k1"));
+  const auto validation = nlohmann::json::parse(ReadFile(out + "/validation.json"));
+  EXPECT_EQ(validation["against"].size(), 2u);
+  EXPECT_EQ(validation["against"][1]["opponent"], "chaser");
+  EXPECT_TRUE(validation["head_to_head"]["sprt"].contains("status"));
+  const std::string csv = ReadFile(out + "/trace.csv");
+  EXPECT_EQ(
+      csv.rfind("eval,kind,generation,candidate,subject,against,k1,swap_margin,", 0), 0u);
+  EXPECT_EQ(ReadFile(out + "/convergence.svg").rfind("<svg", 0), 0u);
+
+  // The same command again resumes everything and changes no byte.
+  const std::string summary_text = ReadFile(out + "/summary.json");
+  const auto again = RunPitchlab(args);
+  ASSERT_EQ(again.exit_code, 0) << again.out;
+  EXPECT_NE(again.out.find("resumed"), std::string::npos) << again.out;
+  EXPECT_EQ(ReadFile(out + "/summary.json"), summary_text);
+  fs::remove_all(out);
+}
+
+TEST(TuneCommandTest, BadInputNamesTheOption) {
+  auto r = RunPitchlab(
+      "tune --tune k1,posession_distance --against simurosot_default --budget-games 50 "
+      "--out /tmp/pitchlab_tune_never",
+      true);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.out.find("did you mean 'possession_distance'"), std::string::npos) << r.out;
+  r = RunPitchlab("tune --tune k1 --against 'simurosot_default:zero' --budget-games 50",
+                  true);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--against"), std::string::npos) << r.out;
+  r = RunPitchlab(
+      "tune --tune k1 --against simurosot_default --budget-games 50 --objective wins",
+      true);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--objective"), std::string::npos) << r.out;
+  r = RunPitchlab("tune --help", true);
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--budget-games"), std::string::npos);
+  EXPECT_NE(r.out.find("--validation-pairs"), std::string::npos);
+  EXPECT_FALSE(fs::exists("/tmp/pitchlab_tune_never/games.jsonl"));
+}
+
+}  // namespace
+}  // namespace pitchlab
