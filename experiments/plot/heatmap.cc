@@ -1,10 +1,10 @@
 #include "experiments/plot/heatmap.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "experiments/plot/svg_canvas.h"
 
@@ -17,10 +17,12 @@ std::string Diverging(double t) {
   const double b[3] = {33, 102, 172}, w[3] = {247, 247, 247}, r[3] = {178, 24, 43};
   double c[3];
   for (int k = 0; k < 3; ++k) {
-    c[k] = t < 0.5 ? b[k] + (w[k] - b[k]) * (t / 0.5) : w[k] + (r[k] - w[k]) * ((t - 0.5) / 0.5);
+    c[k] = t < 0.5 ? b[k] + (w[k] - b[k]) * (t / 0.5)
+                   : w[k] + (r[k] - w[k]) * ((t - 0.5) / 0.5);
   }
   return fmt::format("#{:02x}{:02x}{:02x}", static_cast<int>(std::lround(c[0])),
-                     static_cast<int>(std::lround(c[1])), static_cast<int>(std::lround(c[2])));
+                     static_cast<int>(std::lround(c[1])),
+                     static_cast<int>(std::lround(c[2])));
 }
 
 // Cell edges: midpoints between centres, extended by half a step at the ends.
@@ -41,13 +43,14 @@ std::vector<double> Edges(const std::vector<double>& c) {
 
 std::string HeatmapSvg(const Heatmap& map) {
   if (map.x.empty() || map.y.empty()) {
-    throw std::invalid_argument("heatmap '" + map.title + "': x and y grids must not be empty");
+    throw std::invalid_argument("heatmap '" + map.title +
+                                "': x and y grids must not be empty");
   }
   if (map.values.size() != map.x.size() * map.y.size()) {
     throw std::invalid_argument("heatmap '" + map.title + "': values has " +
-                                std::to_string(map.values.size()) + " entries; expected x (" +
-                                std::to_string(map.x.size()) + ") * y (" +
-                                std::to_string(map.y.size()) + ")");
+                                std::to_string(map.values.size()) +
+                                " entries; expected x (" + std::to_string(map.x.size()) +
+                                ") * y (" + std::to_string(map.y.size()) + ")");
   }
   for (double v : map.x) {
     if (!std::isfinite(v)) throw std::invalid_argument("heatmap: x grid must be finite");
@@ -94,11 +97,13 @@ std::string HeatmapSvg(const Heatmap& map) {
       const double y0 = f.Y(ye[iy + 1]), y1 = f.Y(ye[iy]);
       const std::string fill =
           std::isfinite(v) ? Diverging((v - vlo) / (vhi - vlo)) : std::string("#bdbdbd");
-      out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n",
-                         svg::Num(x0), svg::Num(y0), svg::Num(x1 - x0), svg::Num(y1 - y0), fill);
+      out += fmt::format(
+          "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n",
+          svg::Num(x0), svg::Num(y0), svg::Num(x1 - x0), svg::Num(y1 - y0), fill);
       if (labels) {
-        out += svg::Text(0.5 * (x0 + x1), 0.5 * (y0 + y1) + 4,
-                         std::isfinite(v) ? fmt::format("{:.3g}", v) : "n/a", "middle", 10);
+        out +=
+            svg::Text(0.5 * (x0 + x1), 0.5 * (y0 + y1) + 4,
+                      std::isfinite(v) ? fmt::format("{:.3g}", v) : "n/a", "middle", 10);
       }
     }
   }
@@ -115,14 +120,17 @@ std::string HeatmapSvg(const Heatmap& map) {
   bar.y.hi = vhi;
   constexpr int kSteps = 32;
   for (int k = 0; k < kSteps; ++k) {
-    const double a = vlo + (vhi - vlo) * k / kSteps, b = vlo + (vhi - vlo) * (k + 1) / kSteps;
-    out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n",
-                       svg::Num(bar.left), svg::Num(bar.Y(b)), svg::Num(bar.width),
-                       svg::Num(bar.Y(a) - bar.Y(b)), Diverging((k + 0.5) / kSteps));
+    const double a = vlo + (vhi - vlo) * k / kSteps,
+                 b = vlo + (vhi - vlo) * (k + 1) / kSteps;
+    out +=
+        fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n",
+                    svg::Num(bar.left), svg::Num(bar.Y(b)), svg::Num(bar.width),
+                    svg::Num(bar.Y(a) - bar.Y(b)), Diverging((k + 0.5) / kSteps));
   }
   for (double t : bar.y.ticks) {
     if (t < vlo - 1e-12 || t > vhi + 1e-12) continue;
-    out += svg::Text(bar.left + bar.width + 5, bar.Y(t) + 4, svg::TickLabel(t), "start", 10);
+    out +=
+        svg::Text(bar.left + bar.width + 5, bar.Y(t) + 4, svg::TickLabel(t), "start", 10);
   }
   out += svg::Text(bar.left + bar.width / 2, bar.top - 8, map.value_label, "middle", 11);
   out += svg::Close();

@@ -9,7 +9,7 @@ namespace pitchlab {
 
 struct Heatmap {
   std::string title, x_label, y_label, value_label;
-  std::vector<double> x, y;     // grid coordinates (column and row centres), ascending
+  std::vector<double> x, y;  // grid coordinates (column and row centres), ascending
   // values[iy * x.size() + ix]; NaN (or any non-finite value) = no data, drawn grey.
   std::vector<double> values;
 };

@@ -1,9 +1,9 @@
 #include "experiments/plot/interval_chart.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "experiments/plot/svg_canvas.h"
 
@@ -31,10 +31,10 @@ std::string IntervalChartSvg(const IntervalChart& chart) {
   std::string out = svg::Open(760, height, chart.title);
   out += svg::Axes(f, chart.value_label, "");
   if (std::isfinite(chart.reference)) {
-    out += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#666666\" "
-                       "stroke-dasharray=\"4 3\"/>\n",
-                       svg::Num(f.X(chart.reference)), svg::Num(f.top),
-                       svg::Num(f.top + f.height));
+    out += fmt::format(
+        "<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#666666\" "
+        "stroke-dasharray=\"4 3\"/>\n",
+        svg::Num(f.X(chart.reference)), svg::Num(f.top), svg::Num(f.top + f.height));
   }
   for (std::size_t i = 0; i < chart.items.size(); ++i) {
     const PointEstimate& p = chart.items[i];
@@ -47,13 +47,15 @@ std::string IntervalChartSvg(const IntervalChart& chart) {
       const double a = std::isfinite(p.lo) ? f.X(p.lo) : f.left;
       const double b = std::isfinite(p.hi) ? f.X(p.hi) : f.left + f.width;
       if (!std::isnan(p.lo) && !std::isnan(p.hi)) {
-        out += fmt::format("<line class=\"errorbar\" x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" "
-                           "stroke=\"{}\" stroke-width=\"2\"/>\n",
-                           svg::Num(a), svg::Num(cy), svg::Num(b), svg::Num(cy), svg::Colour(0));
+        out += fmt::format(
+            "<line class=\"errorbar\" x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" "
+            "stroke=\"{}\" stroke-width=\"2\"/>\n",
+            svg::Num(a), svg::Num(cy), svg::Num(b), svg::Num(cy), svg::Colour(0));
         for (double end : {a, b}) {
-          out += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"{3}\" "
-                             "stroke-width=\"2\"/>\n",
-                             svg::Num(end), svg::Num(cy - 5), svg::Num(cy + 5), svg::Colour(0));
+          out += fmt::format(
+              "<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"{3}\" "
+              "stroke-width=\"2\"/>\n",
+              svg::Num(end), svg::Num(cy - 5), svg::Num(cy + 5), svg::Colour(0));
         }
       }
       out += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"4\" fill=\"{}\"/>\n",

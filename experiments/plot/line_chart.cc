@@ -1,9 +1,9 @@
 #include "experiments/plot/line_chart.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "experiments/plot/svg_canvas.h"
 
@@ -14,13 +14,14 @@ constexpr double kWidth = 760, kHeight = 440;
 
 void Check(const Series& s) {
   if (s.y.size() != s.x.size()) {
-    throw std::invalid_argument("line chart: series '" + s.name + "' has " +
-                                std::to_string(s.x.size()) + " x values but " +
-                                std::to_string(s.y.size()) + " y values; they must match");
+    throw std::invalid_argument(
+        "line chart: series '" + s.name + "' has " + std::to_string(s.x.size()) +
+        " x values but " + std::to_string(s.y.size()) + " y values; they must match");
   }
   if (s.lo.size() != s.hi.size() || (!s.lo.empty() && s.lo.size() != s.x.size())) {
-    throw std::invalid_argument("line chart: series '" + s.name +
-                                "': lo and hi must both be empty or have one value per x");
+    throw std::invalid_argument(
+        "line chart: series '" + s.name +
+        "': lo and hi must both be empty or have one value per x");
   }
 }
 
@@ -48,9 +49,10 @@ std::string Band(const svg::Frame& f, const Series& s, const char* colour) {
       pts += fmt::format("{},{} ", svg::Num(f.X(s.x[k])), svg::Num(f.Y(s.lo[k])));
     }
     pts.pop_back();
-    out += fmt::format("<polygon class=\"band\" points=\"{}\" fill=\"{}\" fill-opacity=\"0.18\" "
-                       "stroke=\"none\"/>\n",
-                       pts, colour);
+    out += fmt::format(
+        "<polygon class=\"band\" points=\"{}\" fill=\"{}\" fill-opacity=\"0.18\" "
+        "stroke=\"none\"/>\n",
+        pts, colour);
     i = j;
   }
   return out;
@@ -94,9 +96,10 @@ std::string LineChartSvg(const LineChart& chart) {
     }
     if (!d.empty() && !chart.points_only) {
       d.pop_back();
-      out += fmt::format("<path class=\"line\" d=\"{}\" fill=\"none\" stroke=\"{}\" "
-                         "stroke-width=\"2\"/>\n",
-                         d, colour);
+      out += fmt::format(
+          "<path class=\"line\" d=\"{}\" fill=\"none\" stroke=\"{}\" "
+          "stroke-width=\"2\"/>\n",
+          d, colour);
     }
     for (std::size_t k = 0; k < s.x.size(); ++k) {
       if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) continue;
@@ -108,8 +111,9 @@ std::string LineChartSvg(const LineChart& chart) {
     // Legend entry, right of the frame.
     const double ly = f.top + 10 + 20 * static_cast<double>(si);
     const double lx = f.left + f.width + 16;
-    out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"14\" height=\"4\" fill=\"{}\"/>\n",
-                       svg::Num(lx), svg::Num(ly - 4), colour);
+    out +=
+        fmt::format("<rect x=\"{}\" y=\"{}\" width=\"14\" height=\"4\" fill=\"{}\"/>\n",
+                    svg::Num(lx), svg::Num(ly - 4), colour);
     out += svg::Text(lx + 20, ly, s.name.substr(0, 24), "start", 11);
   }
   out += svg::Close();

@@ -1,10 +1,10 @@
 #include "experiments/plot/svg_canvas.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 namespace pitchlab::svg {
 
@@ -26,12 +26,23 @@ std::string Escape(std::string_view text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -65,7 +76,9 @@ Axis NiceAxis(double lo, double hi, int target) {
 }
 
 double Frame::X(double v) const { return left + (v - x.lo) / (x.hi - x.lo) * width; }
-double Frame::Y(double v) const { return top + height - (v - y.lo) / (y.hi - y.lo) * height; }
+double Frame::Y(double v) const {
+  return top + height - (v - y.lo) / (y.hi - y.lo) * height;
+}
 
 std::string Open(double width, double height, std::string_view title) {
   std::string s = fmt::format(
@@ -80,29 +93,32 @@ std::string Open(double width, double height, std::string_view title) {
 
 std::string Close() { return "</svg>\n"; }
 
-std::string Text(double x, double y, std::string_view text, std::string_view anchor, int size,
-                 std::string_view extra) {
-  return fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"{}\" text-anchor=\"{}\"{}{}>{}</text>\n",
-                     Num(x), Num(y), size, anchor, extra.empty() ? "" : " ", extra,
-                     Escape(text));
+std::string Text(double x, double y, std::string_view text, std::string_view anchor,
+                 int size, std::string_view extra) {
+  return fmt::format(
+      "<text x=\"{}\" y=\"{}\" font-size=\"{}\" text-anchor=\"{}\"{}{}>{}</text>\n",
+      Num(x), Num(y), size, anchor, extra.empty() ? "" : " ", extra, Escape(text));
 }
 
 std::string Axes(const Frame& f, std::string_view x_label, std::string_view y_label) {
   std::string s = "<g class=\"axes\" stroke-width=\"1\">\n";
   for (double t : f.x.ticks) {
     const double px = f.X(t);
-    s += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#e0e0e0\"/>\n",
-                     Num(px), Num(f.top), Num(f.top + f.height));
+    s += fmt::format(
+        "<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#e0e0e0\"/>\n",
+        Num(px), Num(f.top), Num(f.top + f.height));
     s += Text(px, f.top + f.height + 16, TickLabel(t), "middle", 11);
   }
   for (double t : f.y.ticks) {
     const double py = f.Y(t);
-    s += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"#e0e0e0\"/>\n",
-                     Num(f.left), Num(py), Num(f.left + f.width));
+    s += fmt::format(
+        "<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"#e0e0e0\"/>\n",
+        Num(f.left), Num(py), Num(f.left + f.width));
     s += Text(f.left - 6, py + 4, TickLabel(t), "end", 11);
   }
   s += fmt::format(
-      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#333333\"/>\n",
+      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" "
+      "stroke=\"#333333\"/>\n",
       Num(f.left), Num(f.top), Num(f.width), Num(f.height));
   s += Text(f.left + f.width / 2, f.top + f.height + 38, x_label, "middle", 13);
   const double yl = f.top + f.height / 2;

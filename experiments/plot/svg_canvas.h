@@ -44,8 +44,9 @@ std::string Close();
 // Grid lines, tick marks and labels for both axes, the frame and the axis labels.
 std::string Axes(const Frame& f, std::string_view x_label, std::string_view y_label);
 // A text element.
-std::string Text(double x, double y, std::string_view text, std::string_view anchor = "start",
-                 int size = 12, std::string_view extra = "");
+std::string Text(double x, double y, std::string_view text,
+                 std::string_view anchor = "start", int size = 12,
+                 std::string_view extra = "");
 // The i-th colour of a fixed, colour-blind friendly palette (cycles).
 const char* Colour(std::size_t i);
 

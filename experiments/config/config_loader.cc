@@ -1,0 +1,401 @@
+// Reading and validating experiment configs (experiment_config.h).
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <climits>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/field_geometry.h"
+#include "experiments/config/experiment_config.h"
+#include "experiments/config/toml_section.h"
+#include "experiments/tune/tune_space.h"
+#include "optimizer/optimizer.h"
+#include "strategies/registry.h"
+#include "strategies/spec.h"
+#include "strategies/suggest.h"
+
+namespace pitchlab {
+namespace {
+
+constexpr std::int64_t kMaxPairs = 10'000'000;
+
+// A strategy spec read from `key`, checked against the registry now so that a typo
+// stops the run before any game.
+std::string CheckedSpec(const TomlSection& s, const std::string& key,
+                        const std::string& spec) {
+  try {
+    ResolveSpec(spec);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(s.At(key) + e.what());
+  }
+  return spec;
+}
+
+std::vector<std::string> CheckedSpecs(const TomlSection& s, const std::string& key,
+                                      std::size_t min_size) {
+  std::vector<std::string> specs = s.Strings(key, min_size);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    CheckedSpec(s, key, specs[i]);
+  }
+  return specs;
+}
+
+void ReadSeries(const TomlSection& s, ExperimentConfig& c) {
+  s.CheckNoUnknownKeys({"home", "away", "prefix_pairs", "compare_paper"});
+  c.series.home =
+      CheckedSpec(s, "home", s.RequiredString("home", "the home team's strategy spec"));
+  c.series.away =
+      CheckedSpec(s, "away", s.RequiredString("away", "the away team's strategy spec"));
+  c.series.prefix_pairs = s.Int("prefix_pairs", 0, 0, kMaxPairs);
+  c.series.compare_paper = s.Bool("compare_paper", false);
+}
+
+void ReadTournament(const TomlSection& s, ExperimentConfig& c) {
+  s.CheckNoUnknownKeys({"entrants", "gauntlet", "candidates", "anchor"});
+  TournamentSection& t = c.tournament;
+  t.entrants = CheckedSpecs(s, "entrants", 2);
+  t.gauntlet = s.Bool("gauntlet", false);
+  t.candidates = static_cast<int>(
+      s.Int("candidates", 1, 1, static_cast<std::int64_t>(t.entrants.size()) - 1));
+  t.anchor = s.String("anchor", "");
+  if (!t.anchor.empty() &&
+      std::find(t.entrants.begin(), t.entrants.end(), t.anchor) == t.entrants.end()) {
+    throw std::invalid_argument(s.At("anchor") + "must be one of the entrants (" +
+                                JoinNames(t.entrants) + "); got '" + t.anchor + "'" +
+                                SuggestionSuffix(t.anchor, t.entrants));
+  }
+}
+
+void ReadSweepParam(const TomlSection& s, const ParamTable& table,
+                    const std::string& owner, bool lhs, SweepParam& p) {
+  s.CheckNoUnknownKeys({"name", "min", "max", "step", "count", "values"});
+  p.name = s.RequiredString("name", "a numeric parameter of the swept strategy");
+  const ParamSpec* spec = table.Find(p.name);
+  if (spec == nullptr) {
+    throw std::invalid_argument(s.At("name") + UnknownParamMessage(owner, table, p.name));
+  }
+  if (!spec->IsNumber()) {
+    throw std::invalid_argument(s.At("name") + "parameter '" + p.name + "' of '" + owner +
+                                "' is " + DescribeAllowed(*spec) +
+                                "; only numbers can be swept");
+  }
+  p.integer = spec->type == ParamType::kInt;
+  p.values = s.Doubles("values");
+  for (double v : p.values) {
+    CheckParamValue(owner, *spec,
+                    p.integer ? ParamValue(static_cast<std::int64_t>(v)) : ParamValue(v));
+  }
+  if (!p.values.empty()) {
+    if (lhs)
+      throw std::invalid_argument(s.At("values") +
+                                  "a Latin hypercube takes min and max, not values");
+    if (s.Has("min") || s.Has("max") || s.Has("step") || s.Has("count")) {
+      throw std::invalid_argument(
+          s.At("values") + "give either values or min/max with step or count, not both");
+    }
+    p.min = p.values.front();
+    p.max = p.values.back();
+    return;
+  }
+  if (!s.Has("min") || !s.Has("max")) {
+    throw std::invalid_argument(s.Where("min") + ": key '" + s.Path("min") +
+                                "': missing required key (give min and max, or values)");
+  }
+  p.min = s.Double("min", spec->min, spec->min, spec->max);
+  p.max = s.Double("max", spec->max, spec->min, spec->max);
+  if (!(p.min < p.max)) {
+    throw std::invalid_argument(s.At("max") + "must be greater than min (" +
+                                FormatDouble(p.min) + "), got " + FormatDouble(p.max));
+  }
+  if (lhs) {
+    if (s.Has("step") || s.Has("count")) {
+      throw std::invalid_argument(
+          s.At(s.Has("step") ? "step" : "count") +
+          "a Latin hypercube takes min and max only (the number of points is "
+          "sweep.samples)");
+    }
+    return;
+  }
+  p.step = s.Double("step", 0.0, 0.0, p.max - p.min);
+  p.count = static_cast<int>(s.Int("count", 0, 2, 10000));
+  if ((p.step > 0) == (p.count > 0)) {
+    throw std::invalid_argument(
+        s.At("step") +
+        "a grid parameter needs exactly one of step (> 0) or count (>= 2)");
+  }
+}
+
+void ReadSweep(const TomlSection& s, ExperimentConfig& c) {
+  s.CheckNoUnknownKeys({"strategy", "opponents", "design", "samples", "params"});
+  SweepSection& w = c.sweep;
+  w.strategy = CheckedSpec(s, "strategy",
+                           s.RequiredString("strategy", "the swept strategy's spec"));
+  w.opponents = CheckedSpecs(s, "opponents", 1);
+  w.design = s.Choice("design", "grid", {"grid", "lhs"});
+  const bool lhs = w.design == "lhs";
+  w.samples = static_cast<int>(s.Int("samples", 10, 2, 100000));
+  if (!lhs && s.Has("samples")) {
+    throw std::invalid_argument(
+        s.At("samples") + "only a Latin hypercube (design = \"lhs\") takes samples");
+  }
+  const std::vector<const toml::table*> tables = s.Tables("params");
+  if (tables.empty()) {
+    throw std::invalid_argument(s.Where("params") + ": missing required key '" +
+                                s.Path("params") +
+                                "' (one [[sweep.params]] table per swept parameter)");
+  }
+  if (!lhs && tables.size() > 2) {
+    throw std::invalid_argument(
+        s.At("params") +
+        fmt::format(
+            "a grid sweeps 1 or 2 parameters, got {} (use design = \"lhs\" for more)",
+            tables.size()));
+  }
+  const Spec base = ParseSpec(w.strategy);
+  const StrategyInfo* info = FindStrategy(base.name);
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    SweepParam p;
+    ReadSweepParam(
+        TomlSection(s.file(), *tables[i], fmt::format("{}[{}]", s.Path("params"), i)),
+        *info->params, base.name, lhs, p);
+    for (const SweepParam& q : w.params) {
+      if (q.name == p.name) {
+        throw std::invalid_argument(TomlWhere(s.file(), tables[i]->source()) + ": key '" +
+                                    s.Path("params") + "': parameter '" + p.name +
+                                    "' is swept twice");
+      }
+    }
+    w.params.push_back(std::move(p));
+  }
+}
+
+// A TOML scalar as spec text (for tune.fixed / tune.start).
+std::string ScalarText(const TomlSection& s, const std::string& key,
+                       const toml::node& n) {
+  if (const auto* d = n.as_floating_point()) return FormatDouble(d->get());
+  if (const auto* i = n.as_integer()) return std::to_string(i->get());
+  if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
+  if (const auto* t = n.as_string()) return t->get();
+  throw std::invalid_argument(TomlWhere(s.file(), n.source()) + ": key '" + s.Path(key) +
+                              "': must be a number, boolean or string, got " +
+                              TomlTypeDescription(n));
+}
+
+std::vector<std::pair<std::string, std::string>> Assignments(const TomlSection& s,
+                                                             const std::string& key) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const toml::table* t = s.Table(key);
+  if (t == nullptr) return out;
+  std::vector<std::pair<const toml::key*, const toml::node*>> items;
+  for (const auto& [k, n] : *t) items.emplace_back(&k, &n);
+  std::sort(items.begin(), items.end(), [](const auto& a, const auto& b) {
+    const auto &pa = a.first->source().begin, &pb = b.first->source().begin;
+    return pa.line != pb.line ? pa.line < pb.line : pa.column < pb.column;
+  });
+  for (const auto& [k, n] : items) {
+    out.emplace_back(std::string(k->str()),
+                     ScalarText(s, key + "." + std::string(k->str()), *n));
+  }
+  return out;
+}
+
+void ReadTune(const TomlSection& s, ExperimentConfig& c) {
+  s.CheckNoUnknownKeys({"strategy",     "params",
+                        "bounds",       "fixed",
+                        "start",        "opponents",
+                        "weights",      "objective",
+                        "algorithm",    "algorithm_options",
+                        "population",   "step",
+                        "budget_games", "reeval_pairs",
+                        "racing",       "race_round_pairs",
+                        "race_z",       "validation_pairs",
+                        "sprt_elo0",    "sprt_elo1",
+                        "sprt_alpha",   "sprt_beta"});
+  TuneDef& d = c.tune;
+  d.strategy = s.String("strategy", "principle");
+  std::vector<std::string> params = s.Strings("params", 1);
+  d.tune_all = params.size() == 1 && params[0] == "all";
+  const toml::table* bounds = s.Table("bounds");
+  if (!d.tune_all) {
+    for (const std::string& name : params) {
+      TunedParam p;
+      p.name = name;
+      d.tune.push_back(p);
+    }
+  }
+  if (bounds != nullptr) {
+    const TomlSection b(s.file(), *bounds, s.Path("bounds"));
+    for (const auto& [k, n] : *bounds) {
+      const std::string name(k.str());
+      const std::vector<double> lohi = b.Doubles(name);
+      if (lohi.size() != 2) {
+        throw std::invalid_argument(b.At(name) + "must be [lo, hi] (two numbers)");
+      }
+      auto it = std::find_if(d.tune.begin(), d.tune.end(),
+                             [&](const TunedParam& p) { return p.name == name; });
+      if (it == d.tune.end()) {
+        throw std::invalid_argument(
+            b.At(name) + "bounds for a parameter not in tune.params (" +
+            JoinNames(params) + ")" + SuggestionSuffix(name, params));
+      }
+      it->lo = lohi[0];
+      it->hi = lohi[1];
+    }
+  }
+  d.fixed = Assignments(s, "fixed");
+  d.start = Assignments(s, "start");
+  const std::vector<std::string> opponents = CheckedSpecs(s, "opponents", 1);
+  const std::vector<double> weights = s.Doubles("weights");
+  if (!weights.empty() && weights.size() != opponents.size()) {
+    throw std::invalid_argument(s.At("weights") +
+                                fmt::format("needs one weight per opponent ({}), got {}",
+                                            opponents.size(), weights.size()));
+  }
+  d.opponents.clear();
+  for (std::size_t i = 0; i < opponents.size(); ++i) {
+    const double w = weights.empty() ? 1.0 : weights[i];
+    if (!(w > 0))
+      throw std::invalid_argument(s.At("weights") + "every weight must be > 0");
+    d.opponents.push_back({opponents[i], w});
+  }
+  d.objective = s.Choice("objective", "goal_diff", {"score", "goal_diff", "elo"});
+  d.algorithm = s.Choice("algorithm", "cmaes", OptimizerNames());
+  if (const toml::table* o = s.Table("algorithm_options")) {
+    const TomlSection os(s.file(), *o, s.Path("algorithm_options"));
+    for (const auto& [k, n] : *o) {
+      d.algorithm_options[std::string(k.str())] = ScalarText(os, std::string(k.str()), n);
+    }
+  }
+  d.population = static_cast<int>(s.Int("population", 0, 0, 10000));
+  d.step = s.Double("step", 0.3, 1e-6, 1.0);
+  d.budget_games = s.Int("budget_games", 400, 2, 100'000'000);
+  d.reeval_pairs = s.Int("reeval_pairs", 0, 0, kMaxPairs);
+  d.racing = s.Bool("racing", false);
+  d.race_round_pairs = s.Int("race_round_pairs", 2, 1, kMaxPairs);
+  d.race_z = s.Double("race_z", 1.645, 0.0, 10.0);
+  d.validation_pairs = s.Int("validation_pairs", 40, 0, kMaxPairs);
+  d.sprt_elo0 = s.Double("sprt_elo0", 0.0, -1000, 1000);
+  d.sprt_elo1 = s.Double("sprt_elo1", 10.0, -1000, 1000);
+  d.sprt_alpha = s.Double("sprt_alpha", 0.05, 1e-6, 0.5);
+  d.sprt_beta = s.Double("sprt_beta", 0.05, 1e-6, 0.5);
+  d.seed = c.seed;
+  d.pairs_per_candidate = c.pairs;
+  d.match = c.Match();
+  try {
+    BuildTuneSpace(d);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(s.Where("params") + ": [tune]: " + e.what());
+  }
+}
+
+}  // namespace
+
+const char* ExperimentKindName(ExperimentKind kind) {
+  switch (kind) {
+    case ExperimentKind::kSeries:
+      return "series";
+    case ExperimentKind::kTournament:
+      return "tournament";
+    case ExperimentKind::kSweep:
+      return "sweep";
+    case ExperimentKind::kTune:
+      return "tune";
+  }
+  return "?";
+}
+
+MatchConfig ExperimentConfig::Match() const {
+  MatchConfig m;
+  m.field = FieldPreset(field);
+  m.half_duration = minutes * 30.0;
+  m.camera.position_noise = camera_noise;
+  m.camera.heading_noise = heading_noise;
+  m.camera.latency_ticks = latency;
+  return m;
+}
+
+ExperimentConfig ParseExperimentConfig(const std::string& text, const std::string& path,
+                                       const ConfigOverrides& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    throw std::invalid_argument(TomlWhere(path, e.source()) +
+                                ": invalid TOML: " + std::string(e.description()));
+  }
+  ExperimentConfig c;
+  c.path = path;
+  c.name = std::filesystem::path(path).stem().string();
+  const TomlSection top(path, root, "");
+  const std::vector<std::string> kinds = {"series", "tournament", "sweep", "tune"};
+  top.CheckNoUnknownKeys({"kind", "title", "seed", "pairs", "minutes", "match", "series",
+                          "tournament", "sweep", "tune"});
+  const std::string kind = [&] {
+    if (!top.Has("kind")) {
+      throw std::invalid_argument(path + ":1:1: missing required key 'kind' (one of " +
+                                  JoinNames(kinds) + ")");
+    }
+    return top.Choice("kind", "", kinds);
+  }();
+  c.kind = kind == "series"       ? ExperimentKind::kSeries
+           : kind == "tournament" ? ExperimentKind::kTournament
+           : kind == "sweep"      ? ExperimentKind::kSweep
+                                  : ExperimentKind::kTune;
+  for (const std::string& k : kinds) {
+    if (k != kind && top.Has(k)) {
+      throw std::invalid_argument(top.At(k) + "section [" + k +
+                                  "] does not belong to kind '" + kind + "' (use [" +
+                                  kind + "])");
+    }
+  }
+  c.title = top.String("title", "");
+  c.seed = static_cast<std::uint64_t>(top.Int("seed", 1, 0, INT64_MAX));
+  c.pairs = overrides.pairs > 0 ? overrides.pairs : top.Int("pairs", 10, 1, kMaxPairs);
+  c.minutes = overrides.minutes > 0 ? overrides.minutes
+                                    : top.Double("minutes", 10.0, 0.01, 120.0);
+  if (const toml::table* m = top.Table("match")) {
+    const TomlSection s(path, *m, "match");
+    s.CheckNoUnknownKeys({"field", "camera_noise", "heading_noise", "latency"});
+    c.field = s.Choice("field", "mirosot", FieldPresetNames());
+    c.camera_noise = s.Double("camera_noise", 0.0, 0.0, 0.1);
+    c.heading_noise = s.Double("heading_noise", 0.0, 0.0, 1.0);
+    c.latency = static_cast<int>(s.Int("latency", 0, 0, 60));
+  }
+  ValidateMatchConfig(c.Match());
+  const toml::table* section = top.Table(kind);
+  toml::table empty;
+  const TomlSection s(path, section != nullptr ? *section : empty, kind);
+  switch (c.kind) {
+    case ExperimentKind::kSeries:
+      ReadSeries(s, c);
+      break;
+    case ExperimentKind::kTournament:
+      ReadTournament(s, c);
+      break;
+    case ExperimentKind::kSweep:
+      ReadSweep(s, c);
+      break;
+    case ExperimentKind::kTune:
+      ReadTune(s, c);
+      break;
+  }
+  if (c.kind == ExperimentKind::kSeries && c.series.prefix_pairs > c.pairs) {
+    c.series.prefix_pairs = c.pairs;  // a shrunk run (--pairs) keeps a valid prefix
+  }
+  return c;
+}
+
+ExperimentConfig LoadExperimentConfig(const std::string& path,
+                                      const ConfigOverrides& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read experiment config '" + path + "'");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return ParseExperimentConfig(buffer.str(), path, overrides);
+}
+
+}  // namespace pitchlab

@@ -1,0 +1,110 @@
+// Experiment configs: what `pitchlab run experiments/NAME.toml` runs, fully resolved.
+//
+// A config is a TOML file with top-level keys shared by every kind and one section per
+// kind (see experiments/README.md for examples):
+//   kind     = "series" | "tournament" | "sweep" | "tune"   (required)
+//   title    = ""       free text for the summary
+//   seed     = 1        run seed (every game seed derives from it)
+//   pairs    = 10       side-swapped pairs of games per encounter / sweep point /
+//                       tuning candidate (the size knob)
+//   minutes  = 10.0     match length in minutes, two equal halves (the other size knob)
+//   [match]  field = "mirosot" | "vsss", camera_noise = 0 (m), heading_noise = 0 (rad),
+//            latency = 0 (decision ticks)
+//   [series] [tournament] [sweep] [tune]: see the structs below.
+// Every key has a default except `kind` and each kind's teams. Loading validates
+// everything (types, ranges, unknown keys with "did you mean", strategy specs and sweep
+// parameters against the registry) before any game is played; errors are
+// std::invalid_argument of the form "FILE:LINE:COLUMN: key 'sweep.design': must be one
+// of grid, lhs; got 'grdi'; did you mean 'grid'?".
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/match_config.h"
+#include "experiments/tune/tune.h"
+
+namespace pitchlab {
+
+enum class ExperimentKind { kSeries, kTournament, kSweep, kTune };
+const char* ExperimentKindName(ExperimentKind kind);
+
+struct SeriesSection {
+  std::string home, away;  // strategy specs (required)
+  // Also summarize the first `prefix_pairs` pairs on their own (0 = no). The schedule
+  // is pair-major, so they are exactly the games of a run with pairs = prefix_pairs:
+  // one run gives e.g. the paper's 10 games and the several-hundred-pair version.
+  std::int64_t prefix_pairs = 0;
+  bool compare_paper = false;  // put the paper's Tables 2-4 beside ours in summary.md
+};
+
+struct TournamentSection {
+  std::vector<std::string> entrants;  // strategy specs (required, at least two)
+  bool gauntlet = false;
+  int candidates = 1;  // gauntlet: the first `candidates` entrants play the rest
+  std::string anchor;  // entrant rated 0 ("" = the last one)
+};
+
+// One swept parameter. Grid: the values `min, min + step, ..., <= max` (or `count`
+// evenly spaced values from min to max, or an explicit `values` list); Latin
+// hypercube: the range [min, max].
+struct SweepParam {
+  std::string name;
+  double min = 0.0, max = 0.0;
+  double step = 0.0;           // grid; 0 = use count
+  int count = 0;               // grid; 0 = use step
+  std::vector<double> values;  // grid; explicit values (then min/max/step unused)
+  bool integer = false;        // the parameter is declared as an integer
+};
+
+struct SweepSection {
+  std::string strategy;  // base spec of the swept strategy (required); may hold args
+  std::vector<std::string> opponents;  // at least one (required)
+  std::string design = "grid";         // "grid" (1-D or 2-D) or "lhs"
+  int samples = 10;                    // lhs: number of points
+  std::vector<SweepParam> params;      // 1 or 2 for a grid, >= 1 for lhs
+};
+
+struct ExperimentConfig {
+  std::string path;  // the file it was read from
+  std::string name;  // its stem: the default output folder is results/NAME
+  ExperimentKind kind = ExperimentKind::kSeries;
+  std::string title;
+  std::uint64_t seed = 1;
+  std::int64_t pairs = 10;
+  double minutes = 10.0;
+  std::string field = "mirosot";
+  double camera_noise = 0.0;
+  double heading_noise = 0.0;
+  int latency = 0;
+  SeriesSection series;
+  TournamentSection tournament;
+  SweepSection sweep;
+  TuneDef tune;  // kind "tune": every TuneDef field; match, seed, pairs set from above
+
+  MatchConfig Match() const;  // the match config these fields define
+};
+
+// Size overrides from the command line (negative / zero = keep the file's value).
+struct ConfigOverrides {
+  std::int64_t pairs = 0;
+  double minutes = 0.0;
+};
+
+// Reads and validates `path` (see the top of this file). Throws std::runtime_error when
+// the file cannot be read, std::invalid_argument for anything invalid.
+ExperimentConfig LoadExperimentConfig(const std::string& path,
+                                      const ConfigOverrides& overrides = {});
+// The same from TOML text (`path` only names it in messages; name = its stem).
+ExperimentConfig ParseExperimentConfig(const std::string& text, const std::string& path,
+                                       const ConfigOverrides& overrides = {});
+
+// The fully resolved config: every field of the kind, defaults included, plus each
+// strategy spec resolved to every parameter value ("resolved"). Deterministic: the
+// config hash and the manifest are computed from it.
+nlohmann::ordered_json ResolvedConfigJson(const ExperimentConfig& config);
+
+}  // namespace pitchlab

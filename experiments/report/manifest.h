@@ -1,0 +1,41 @@
+// manifest.json: the provenance of a run. This is the ONLY output file that may differ
+// between reruns (wall time, machine, git state); the data and summaries never hold any
+// of it, so they stay byte-identical.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace pitchlab {
+
+// FNV-1a 64 of the resolved config's compact JSON text, as 16 hex digits.
+std::string ConfigHash(const nlohmann::ordered_json& resolved_config);
+
+// {"commit": "<sha>" | "unknown", "dirty": true/false | "unknown"} of the git checkout
+// holding `dir` (runs `git rev-parse HEAD` and `git status --porcelain` there).
+nlohmann::ordered_json GitState(const std::string& dir);
+
+// Versions of Box2D, Eigen, NLopt, TBB, toml++, fmt and nlohmann-json, from their
+// version macros (Box2D and NLopt: their runtime version calls).
+nlohmann::ordered_json DependencyVersions();
+
+// {"system", "release", "machine" (uname), "cores" (hardware threads)}.
+nlohmann::ordered_json MachineInfo();
+
+struct ManifestInput {
+  std::string config_path;
+  nlohmann::ordered_json resolved_config;
+  nlohmann::ordered_json seeds;  // the run seed and how game seeds derive from it
+  int threads = 0;               // as asked (0 = all cores) ...
+  int threads_used = 0;          // ... and what that meant
+  double wall_seconds = 0.0;
+  std::int64_t games_played = 0, games_resumed = 0;
+  std::vector<std::string> files;  // the run's files
+  std::string command;             // the command line that ran it
+};
+
+nlohmann::ordered_json ManifestJson(const ManifestInput& in);
+
+}  // namespace pitchlab

@@ -1,0 +1,64 @@
+#include "experiments/report/markdown.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace pitchlab {
+
+std::string MarkdownTable(const std::vector<std::string>& header,
+                          const std::vector<std::vector<std::string>>& rows) {
+  auto cell = [](const std::string& s) {
+    std::string out;
+    for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+    return out;
+  };
+  std::string out = "|";
+  for (const auto& h : header) out += " " + cell(h) + " |";
+  out += "\n|";
+  for (std::size_t i = 0; i < header.size(); ++i) out += i == 0 ? "---|" : "---:|";
+  out += "\n";
+  for (const auto& row : rows) {
+    out += "|";
+    for (const auto& c : row) out += " " + cell(c) + " |";
+    out += "\n";
+  }
+  return out;
+}
+
+std::string Fixed2(double v) {
+  return std::isfinite(v) ? fmt::format("{:.2f}", v) : "n/a";
+}
+
+std::string Fixed2(const nlohmann::ordered_json& v) {
+  return v.is_number() ? Fixed2(v.get<double>()) : "n/a";
+}
+
+namespace {
+std::string End(const nlohmann::ordered_json& v, bool low) {
+  if (v.is_number()) {
+    const double d = v.get<double>();
+    if (std::isfinite(d)) return fmt::format("{:.2f}", d);
+    return d < 0 ? "-inf" : "inf";
+  }
+  return low ? "-inf" : "inf";  // null = unbounded (one sample, perfect score)
+}
+}  // namespace
+
+std::string WithInterval(const nlohmann::ordered_json& value,
+                         const nlohmann::ordered_json& ci) {
+  if (!ci.is_array() || ci.size() != 2) return Fixed2(value);
+  return Fixed2(value) + " [" + End(ci[0], true) + ", " + End(ci[1], false) + "]";
+}
+
+std::string WithInterval(const nlohmann::ordered_json& m) {
+  return WithInterval(m.value("mean", nlohmann::ordered_json()),
+                      m.value("ci95", nlohmann::ordered_json()));
+}
+
+std::string WithIntervalOf(const nlohmann::ordered_json& obj, const std::string& key) {
+  if (!obj.contains(key)) return "n/a";
+  return WithInterval(obj[key], obj.value(key + "_ci95", nlohmann::ordered_json()));
+}
+
+}  // namespace pitchlab

@@ -1,0 +1,24 @@
+// Markdown text for summary.md: tables and fixed-format numbers (deterministic text).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace pitchlab {
+
+// A GitHub-flavoured Markdown table ('|' in cells escaped).
+std::string MarkdownTable(const std::vector<std::string>& header,
+                          const std::vector<std::vector<std::string>>& rows);
+// "1.23" (two decimals); "n/a" for non-finite or null.
+std::string Fixed2(double v);
+std::string Fixed2(const nlohmann::ordered_json& v);
+// "1.23 [0.98, 1.48]" from a {"mean", "ci95": [lo, hi]} object (MeanJson) or from
+// a value and a two-element interval; infinite ends print as "-inf" / "inf".
+std::string WithInterval(const nlohmann::ordered_json& mean_ci);
+std::string WithInterval(const nlohmann::ordered_json& value,
+                         const nlohmann::ordered_json& ci);
+// WithInterval(obj[key], obj[key + "_ci95"]), "n/a" when the key is absent.
+std::string WithIntervalOf(const nlohmann::ordered_json& obj, const std::string& key);
+
+}  // namespace pitchlab

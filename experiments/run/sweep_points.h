@@ -1,0 +1,47 @@
+// The points of a sweep: a 1-D or 2-D grid, or a Latin hypercube, over parameters of
+// one strategy, each point turned into a strategy spec.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "experiments/config/experiment_config.h"
+
+namespace pitchlab {
+
+struct SweepPoint {
+  std::vector<double> values;  // one per swept parameter, in the config's order
+  std::string spec;            // the base spec with these values set
+};
+
+// The values of one grid parameter: its explicit values, or min + k * step for every
+// k with min + k * step <= max (+1e-9 * step, so a step that divides the range ends on
+// max despite rounding), or `count` values evenly spaced from min to max. Doubles are
+// rounded to 12 significant digits (0.15, not 0.15000000000000002), integers to the
+// nearest integer (duplicates removed).
+std::vector<double> GridValues(const SweepParam& p);
+
+// Every combination of the parameters' grid values; the first parameter varies slowest
+// (point index = i0 * n1 + i1 for two parameters).
+std::vector<std::vector<double>> GridPoints(const std::vector<SweepParam>& params);
+
+// A Latin hypercube of `samples` points in the parameters' [min, max] box: along each
+// parameter the range is cut into `samples` equal strata and every stratum holds
+// exactly one point, at a uniform position inside it; strata are matched across
+// parameters by independent random permutations. A pure function of `seed`
+// (pitchlab::Rng). Integer parameters are rounded afterwards (strata narrower than 1
+// may then share a value).
+std::vector<std::vector<double>> LatinHypercube(const std::vector<SweepParam>& params,
+                                                int samples, std::uint64_t seed);
+
+// `base` (a spec, possibly with arguments) with each parameter set to its value
+// (replacing an argument of the same name). Values print as the shortest round-trip
+// decimal, integers as integers.
+std::string PointSpec(const std::string& base, const std::vector<SweepParam>& params,
+                      const std::vector<double>& values);
+
+// The points of `sweep`: the grid, or the Latin hypercube drawn from `seed`.
+std::vector<SweepPoint> SweepPoints(const SweepSection& sweep, std::uint64_t seed);
+
+}  // namespace pitchlab

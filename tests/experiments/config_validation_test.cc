@@ -1,0 +1,135 @@
+// Experiment config validation: every error names file:line:column and the key, says
+// what is allowed, and stops before any game.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "experiments/config/experiment_config.h"
+
+namespace pitchlab {
+namespace {
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseExperimentConfig(text, "exp.toml");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ConfigValidation, UnknownTopLevelKeyHasPositionAndSuggestion) {
+  const std::string e = ErrorOf(
+      "kind = \"series\"\n"
+      "pairz = 3\n"
+      "[series]\nhome = \"chaser\"\naway = \"wall\"\n");
+  EXPECT_NE(e.find("exp.toml:2:1:"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'pairz'"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'pairs'"), std::string::npos) << e;
+}
+
+TEST(ConfigValidation, UnknownKeyInSectionNamesSectionAndColumn) {
+  const std::string e = ErrorOf(
+      "kind = \"series\"\n"
+      "[series]\nhome = \"chaser\"\naway = \"wall\"\n  prefix_pair = 2\n");
+  EXPECT_NE(e.find("exp.toml:5:3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("'series.prefix_pair'"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'prefix_pairs'"), std::string::npos) << e;
+}
+
+TEST(ConfigValidation, WrongTypeSaysWhatIsAllowed) {
+  const std::string e = ErrorOf(
+      "kind = \"series\"\nminutes = \"long\"\n[series]\nhome = \"chaser\"\naway = "
+      "\"wall\"\n");
+  EXPECT_NE(e.find("exp.toml:2:11:"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'minutes'"), std::string::npos) << e;
+  EXPECT_NE(e.find("must be a number in [0.01, 120], got a string"), std::string::npos)
+      << e;
+}
+
+TEST(ConfigValidation, OutOfRange) {
+  const std::string e = ErrorOf(
+      "kind = \"series\"\npairs = 0\n[series]\nhome = \"chaser\"\naway = \"wall\"\n");
+  EXPECT_NE(e.find("exp.toml:2:9:"), std::string::npos) << e;
+  EXPECT_NE(e.find("must be an integer in [1, 10000000], got 0"), std::string::npos) << e;
+}
+
+TEST(ConfigValidation, MissingRequired) {
+  EXPECT_NE(ErrorOf("pairs = 2\n").find("missing required key 'kind'"),
+            std::string::npos);
+  const std::string e = ErrorOf("kind = \"series\"\n[series]\nhome = \"chaser\"\n");
+  EXPECT_NE(e.find("missing required key 'series.away'"), std::string::npos) << e;
+}
+
+TEST(ConfigValidation, BadChoiceAndBadSpecAndSweepParameter) {
+  const std::string kind = ErrorOf("kind = \"sweeep\"\n");
+  EXPECT_NE(kind.find("must be one of series, tournament, sweep, tune"),
+            std::string::npos)
+      << kind;
+  EXPECT_NE(kind.find("did you mean 'sweep'"), std::string::npos) << kind;
+  const std::string spec =
+      ErrorOf("kind = \"series\"\n[series]\nhome = \"chaserr\"\naway = \"wall\"\n");
+  EXPECT_NE(spec.find("exp.toml:3:8: key 'series.home'"), std::string::npos) << spec;
+  EXPECT_NE(spec.find("chaser"), std::string::npos) << spec;
+  const std::string param = ErrorOf(
+      "kind = \"sweep\"\n[sweep]\nstrategy = \"principle\"\nopponents = [\"idle\"]\n"
+      "[[sweep.params]]\nname = \"k11\"\nmin = 0.0\nmax = 1.0\nstep = 0.5\n");
+  EXPECT_NE(param.find("exp.toml:6:8: key 'sweep.params[0].name'"), std::string::npos)
+      << param;
+  EXPECT_NE(param.find("did you mean 'k1'"), std::string::npos) << param;
+  const std::string range = ErrorOf(
+      "kind = \"sweep\"\n[sweep]\nstrategy = \"principle\"\nopponents = [\"idle\"]\n"
+      "[[sweep.params]]\nname = \"k1\"\nmin = 0.0\nmax = 1.5\nstep = 0.5\n");
+  EXPECT_NE(range.find("key 'sweep.params[0].max': must be a number in [0, 1], got 1.5"),
+            std::string::npos)
+      << range;
+}
+
+TEST(ConfigValidation, SectionOfAnotherKindIsRefused) {
+  const std::string e = ErrorOf(
+      "kind = \"series\"\n[series]\nhome = \"chaser\"\naway = "
+      "\"wall\"\n[sweep]\nstrategy = \"x\"\n");
+  EXPECT_NE(e.find("section [sweep] does not belong to kind 'series'"), std::string::npos)
+      << e;
+}
+
+TEST(ConfigDefaults, ResolvedConfigHoldsEveryDefault) {
+  const ExperimentConfig c = ParseExperimentConfig(
+      "kind = \"series\"\n[series]\nhome = \"chaser\"\naway = \"wall\"\n",
+      "dir/my_exp.toml");
+  EXPECT_EQ(c.name, "my_exp");
+  EXPECT_EQ(c.pairs, 10);
+  EXPECT_DOUBLE_EQ(c.minutes, 10.0);
+  EXPECT_EQ(c.seed, 1u);
+  const nlohmann::ordered_json j = ResolvedConfigJson(c);
+  EXPECT_EQ(j["pairs"], 10);
+  EXPECT_EQ(j["minutes"], 10.0);
+  EXPECT_EQ(j["match"]["field"], "mirosot");
+  EXPECT_EQ(j["match"]["latency"], 0);
+  EXPECT_EQ(j["series"]["prefix_pairs"], 0);
+  EXPECT_EQ(j["series"]["compare_paper"], false);
+  EXPECT_DOUBLE_EQ(j["match_config"]["half_duration"].get<double>(), 300.0);
+  // Specs resolve to every parameter.
+  const std::string chaser = j["resolved"]["chaser"].get<std::string>();
+  EXPECT_EQ(chaser.rfind("chaser(", 0), 0u);
+  EXPECT_NE(chaser.find("max_speed="), std::string::npos);
+}
+
+TEST(ConfigDefaults, OverridesReplaceSizeKnobs) {
+  ConfigOverrides o;
+  o.pairs = 3;
+  o.minutes = 0.5;
+  const ExperimentConfig c = ParseExperimentConfig(
+      "kind = \"series\"\npairs = 100\nminutes = 5\n[series]\nhome = \"chaser\"\naway = "
+      "\"wall\"\n"
+      "prefix_pairs = 5\n",
+      "x.toml", o);
+  EXPECT_EQ(c.pairs, 3);
+  EXPECT_DOUBLE_EQ(c.minutes, 0.5);
+  EXPECT_EQ(c.series.prefix_pairs, 3);  // clipped to the run
+  EXPECT_DOUBLE_EQ(c.Match().half_duration, 15.0);
+}
+
+}  // namespace
+}  // namespace pitchlab

@@ -1,0 +1,119 @@
+// SVG writers: well-formed standalone documents, the data drawn, finite numbers only,
+// deterministic text.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+#include <stdexcept>
+
+#include "experiments/plot/heatmap.h"
+#include "experiments/plot/interval_chart.h"
+#include "experiments/plot/line_chart.h"
+#include "experiments/plot/svg_canvas.h"
+
+namespace pitchlab {
+namespace {
+
+int Count(const std::string& s, const std::string& what) {
+  int n = 0;
+  for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+
+// Parse-level checks: one <svg> root closed at the end, balanced groups, no nan/inf in
+// any attribute value.
+void ExpectWellFormed(const std::string& svg) {
+  EXPECT_EQ(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
+  EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
+  EXPECT_EQ(Count(svg, "<svg"), 1);
+  EXPECT_EQ(Count(svg, "<g "), Count(svg, "</g>"));
+  EXPECT_EQ(Count(svg, "<text"), Count(svg, "</text>"));
+  const std::regex attr("=\"([^\"]*)\"");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), attr);
+       it != std::sregex_iterator(); ++it) {
+    const std::string v = (*it)[1];
+    EXPECT_EQ(v.find("nan"), std::string::npos) << v;
+    EXPECT_EQ(v.find("inf"), std::string::npos) << v;
+  }
+}
+
+TEST(LineChartSvg, DrawsSeriesBandsAndSkipsNonFinite) {
+  LineChart c;
+  c.title = "goal diff <vs> k1";
+  c.x_label = "k1";
+  c.y_label = "goals";
+  c.series.push_back({"a", {0, 0.5, 1}, {1, 2, 3}, {0, 1, 2}, {2, 3, 4}});
+  c.series.push_back({"b", {0, 0.5, 1}, {0, NAN, 1}, {}, {}});
+  const std::string svg = LineChartSvg(c);
+  ExpectWellFormed(svg);
+  EXPECT_EQ(Count(svg, "class=\"line\""), 2);
+  EXPECT_EQ(Count(svg, "class=\"band\""), 1);
+  EXPECT_NE(svg.find("goal diff &lt;vs&gt; k1"), std::string::npos);
+  // Frame: x 0..1 over 520 px from 70; y 0..4 over 330 px from 40. Point (0.5, 2) of a:
+  EXPECT_NE(svg.find("L330.00,205.00"), std::string::npos) << svg;
+  // b's NaN splits it into two subpaths of one point each.
+  EXPECT_NE(svg.find("d=\"M70.00,370.00 M590.00,287.50\""), std::string::npos) << svg;
+  EXPECT_EQ(svg, LineChartSvg(c));  // deterministic
+}
+
+TEST(LineChartSvg, RejectsMismatchedLengths) {
+  LineChart c;
+  c.series.push_back({"bad", {0, 1}, {1}, {}, {}});
+  EXPECT_THROW(LineChartSvg(c), std::invalid_argument);
+  c.series[0] = {"bad", {0, 1}, {1, 2}, {0}, {1}};
+  EXPECT_THROW(LineChartSvg(c), std::invalid_argument);
+}
+
+TEST(LineChartSvg, InfiniteBandEndsBreakTheBand) {
+  LineChart c;
+  c.series.push_back(
+      {"one pair", {0, 1, 2}, {1, 1, 1}, {-INFINITY, 0, 0}, {INFINITY, 2, 2}});
+  const std::string svg = LineChartSvg(c);
+  ExpectWellFormed(svg);
+  EXPECT_EQ(Count(svg, "class=\"band\""), 1);
+}
+
+TEST(HeatmapSvg, OneCellPerPointAndAColourBar) {
+  Heatmap m;
+  m.title = "goal diff";
+  m.x = {0, 1, 2};
+  m.y = {10, 20};
+  m.values = {-1, 0, 1, 2, NAN, -2};
+  const std::string svg = HeatmapSvg(m);
+  ExpectWellFormed(svg);
+  const std::size_t cells = svg.find("<g class=\"cells\">");
+  ASSERT_NE(cells, std::string::npos);
+  EXPECT_EQ(Count(svg.substr(cells, svg.find("</g>", cells) - cells), "<rect"), 6);
+  EXPECT_NE(svg.find("fill=\"#bdbdbd\""), std::string::npos);  // the NaN cell
+  EXPECT_NE(svg.find("fill=\"#f7f7f7\""),
+            std::string::npos);  // 0 is white (range spans 0)
+  m.values.pop_back();
+  EXPECT_THROW(HeatmapSvg(m), std::invalid_argument);
+}
+
+TEST(IntervalChartSvg, ErrorBarsPerItem) {
+  IntervalChart c;
+  c.title = "ratings";
+  c.value_label = "Elo";
+  c.reference = 0;
+  c.items = {
+      {"principle", 100, 50, 150}, {"idle", -400, -INFINITY, -300}, {"x", NAN, NAN, NAN}};
+  const std::string svg = IntervalChartSvg(c);
+  ExpectWellFormed(svg);
+  EXPECT_EQ(Count(svg, "class=\"errorbar\""), 2);
+  EXPECT_NE(svg.find(">n/a<"), std::string::npos);
+  EXPECT_THROW(IntervalChartSvg(IntervalChart{}), std::invalid_argument);
+}
+
+TEST(SvgCanvas, NiceAxisAndNumbers) {
+  const svg::Axis a = svg::NiceAxis(0.03, 0.97);
+  EXPECT_DOUBLE_EQ(a.lo, 0.0);
+  EXPECT_DOUBLE_EQ(a.hi, 1.0);
+  EXPECT_EQ(a.ticks.size(), 6u);  // step 0.2
+  EXPECT_EQ(svg::Num(-0.001), "0.00");
+  EXPECT_EQ(svg::TickLabel(0.25), "0.25");
+  EXPECT_THROW(svg::Num(NAN), std::logic_error);
+}
+
+}  // namespace
+}  // namespace pitchlab

@@ -1,0 +1,65 @@
+// Manifest pieces and Markdown helpers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "experiments/report/manifest.h"
+#include "experiments/report/markdown.h"
+#include "experiments/report/paper_tables.h"
+
+namespace pitchlab {
+namespace {
+
+TEST(ReportManifest, ConfigHashIsFnv1aOfCompactJson) {
+  // FNV-1a 64 of "{}" computed by hand: offset basis, xor '{' and '}' with the prime.
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : std::string("{}")) h = (h ^ c) * 0x100000001b3ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  EXPECT_EQ(ConfigHash(nlohmann::ordered_json::object()), buf);
+  EXPECT_NE(ConfigHash({{"pairs", 1}}), ConfigHash({{"pairs", 2}}));
+}
+
+TEST(ReportManifest, GitStateOutsideACheckoutIsUnknown) {
+  const auto j = GitState("/");
+  EXPECT_EQ(j["commit"], "unknown");
+  EXPECT_EQ(j["dirty"], "unknown");
+}
+
+TEST(ReportManifest, DependencyVersionsAreAllThere) {
+  const auto j = DependencyVersions();
+  for (const char* k :
+       {"box2d", "eigen", "nlopt", "tbb", "tomlplusplus", "fmt", "nlohmann_json"}) {
+    ASSERT_TRUE(j.contains(k)) << k;
+    EXPECT_NE(j[k].get<std::string>().find('.'), std::string::npos) << k;
+  }
+  // Box2D 2.4.1 itself reports b2_version 2.4.0 (its source never bumped it).
+  EXPECT_EQ(j["box2d"].get<std::string>().rfind("2.4.", 0), 0u);
+  EXPECT_GE(MachineInfo()["cores"].get<int>(), 1);
+}
+
+TEST(ReportMarkdown, TablesAndIntervals) {
+  EXPECT_EQ(MarkdownTable({"a", "b"}, {{"x|y", "1"}}),
+            "| a | b |\n|---|---:|\n| x\\|y | 1 |\n");
+  nlohmann::ordered_json m = {{"mean", 1.234}, {"ci95", {0.5, nullptr}}};
+  EXPECT_EQ(WithInterval(m), "1.23 [0.50, inf]");
+  EXPECT_EQ(Fixed2(NAN), "n/a");
+}
+
+TEST(ReportPaper, ComparisonPutsPaperNumbersBesideOurs) {
+  nlohmann::ordered_json enc;
+  enc["stats"]["a"]["goals"] = {{"mean", 2.5}, {"ci95", {2.0, 3.0}}};
+  enc["stats"]["b"]["goals"] = {{"mean", 0.5}, {"ci95", {0.0, 1.0}}};
+  const std::string md = PaperReplicationMarkdown(enc);
+  EXPECT_NE(
+      md.find("| goals scored | 3.00 | 2.50 [2.00, 3.00] | 1.00 | 0.50 [0.00, 1.00] |"),
+      std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| ball possession (%) | 72.30 | n/a | 27.70 | n/a |"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(PaperReferenceRows().size(), 8u);
+}
+
+}  // namespace
+}  // namespace pitchlab
