@@ -1,14 +1,23 @@
 #!/usr/bin/env bash
 # Installs everything pitchlab needs on Debian 12 (as root). Idempotent: packages
 # already present are skipped by apt, and apt's lists are refreshed only when a
-# package is missing.
+# package is missing; `npm ci` for the viewer's browser test runs only when
+# tests/viewer/node_modules is missing or package-lock.json changed since it last ran.
 set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
 packages=(
   build-essential cmake ninja-build git
   libbox2d-dev libeigen3-dev libnlopt-cxx-dev libtbb-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # The replay viewer's browser test (tests/viewer): headless chromium.
+  chromium
 )
+# Node.js and npm for that test. A machine may already have a Node.js of its own (e.g.
+# NodeSource's, which bundles npm and conflicts with Debian's npm package): install
+# Debian's only when the command is missing.
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")
@@ -20,4 +29,20 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 else
   echo "install-deps: all packages present" >&2
+fi
+
+# playwright-core for tests/viewer, exactly as locked. Browsers are never downloaded:
+# the test drives /usr/bin/chromium. The lock file's hash, stored in node_modules after
+# a successful `npm ci`, tells whether it must run again.
+viewer="$root/tests/viewer"
+if [ -f "$viewer/package-lock.json" ]; then
+  stamp="$viewer/node_modules/.pitchlab-lock.sha256"
+  want="$(sha256sum "$viewer/package-lock.json" | cut -d' ' -f1)"
+  if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
+    echo "install-deps: npm ci in tests/viewer" >&2
+    (cd "$viewer" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund)
+    echo "$want" >"$stamp"
+  else
+    echo "install-deps: tests/viewer/node_modules up to date" >&2
+  fi
 fi

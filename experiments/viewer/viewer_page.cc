@@ -1,0 +1,290 @@
+#include "experiments/viewer/viewer_page.h"
+
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string_view>
+
+#include "engine/referee/call.h"
+#include "engine/world_state.h"
+#include "pitchlab_viewer_assets.h"  // generated: kViewerHtml, kViewerCss, kViewerJs
+
+namespace pitchlab {
+namespace {
+
+using nlohmann::json;
+
+// Overwrites `*value` with j[key] when that is a number (other types are ignored: an
+// older replay may lack a key, and the preset value is then the best guess).
+void ReadNumber(const json& j, const char* key, double* value) {
+  const auto it = j.find(key);
+  if (it != j.end() && it->is_number()) *value = it->get<double>();
+}
+
+// A JSON string literal; invalid UTF-8 (a strategy name is free text) is replaced
+// rather than thrown on.
+std::string Quoted(const std::string& s) {
+  return json(s).dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+// Fixed decimals, as "%.{d}f", but never "-0.000": a sign on a zero is noise.
+void AppendFixed(std::string& out, double v, int decimals) {
+  const std::size_t start = out.size();
+  fmt::format_to(std::back_inserter(out), "{:.{}f}", v, decimals);
+  if (out[start] != '-') return;
+  for (std::size_t i = start + 1; i < out.size(); ++i) {
+    if (out[i] != '0' && out[i] != '.') return;
+  }
+  out.erase(start, 1);
+}
+
+int LabelOrMinusOne(std::uint8_t index) {
+  return index == kNoLabel ? -1 : static_cast<int>(index);
+}
+
+std::string TeamJson(const std::string& name, const LabelSet& labels) {
+  std::string out = "{\"name\":" + Quoted(name) + ",\"modes\":[";
+  for (std::size_t i = 0; i < labels.modes.size(); ++i) {
+    if (i > 0) out += ',';
+    out += Quoted(labels.modes[i]);
+  }
+  out += "],\"roles\":[";
+  for (std::size_t i = 0; i < labels.roles.size(); ++i) {
+    if (i > 0) out += ',';
+    out += Quoted(labels.roles[i]);
+  }
+  return out + "]}";
+}
+
+std::string FieldJson(const FieldGeometry& f) {
+  std::string out = "{\"name\":" + Quoted(f.name);
+  const std::pair<const char*, double> lengths[] = {
+      {"length", f.length},
+      {"width", f.width},
+      {"wall_thickness", f.wall_thickness},
+      {"corner_triangle", f.corner_triangle},
+      {"goal_width", f.goal_width},
+      {"goal_depth", f.goal_depth},
+      {"goal_area_width", f.goal_area_width},
+      {"goal_area_depth", f.goal_area_depth},
+      {"penalty_area_width", f.penalty_area_width},
+      {"penalty_area_depth", f.penalty_area_depth},
+      {"penalty_spot_distance", f.penalty_spot_distance},
+      {"free_ball_spot_from_goal_line", f.free_ball_spot_from_goal_line},
+      {"free_ball_spot_from_side_wall", f.free_ball_spot_from_side_wall},
+      {"centre_circle_radius", f.centre_circle_radius},
+  };
+  for (const auto& [key, value] : lengths) {
+    out += fmt::format(",\"{}\":", key);
+    AppendFixed(out, value, 4);
+  }
+  return out + "}";
+}
+
+// The names of enum values 0..count-1, as a JSON array.
+template <typename Enum, typename NameFn>
+std::string NamesJson(int count, NameFn name) {
+  std::string out = "[";
+  for (int i = 0; i < count; ++i) {
+    if (i > 0) out += ',';
+    out += Quoted(name(static_cast<Enum>(i)));
+  }
+  return out + "]";
+}
+
+// Appends `"key":[...]` with one or more values per tick, produced by `emit(out, tick)`.
+template <typename Emit>
+void AppendColumn(std::string& out, const char* key, const std::vector<TickRecord>& ticks,
+                  Emit emit) {
+  out += fmt::format(",\"{}\":[", key);
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    if (i > 0) out += ',';
+    emit(out, ticks[i]);
+  }
+  out += ']';
+}
+
+// Replaces the first `marker` at or after `*from` and moves `*from` past the inserted
+// text, so text inserted earlier (a team name, say) is never searched for markers.
+void ReplaceMarker(std::string& page, std::size_t* from, std::string_view marker,
+                   std::string_view text) {
+  const std::size_t at = page.find(marker, *from);
+  if (at == std::string::npos) {
+    // The template is ours and built in: a missing marker is a build defect.
+    throw std::logic_error("viewer template lacks the marker '" + std::string(marker) +
+                           "'");
+  }
+  page.replace(at, marker.size(), text);
+  *from = at + text.size();
+}
+
+}  // namespace
+
+ViewerScene SceneFromReplayHeader(const ReplayHeader& header) {
+  ViewerScene scene;
+  try {
+    scene.field = FieldPreset(header.field_name);
+  } catch (const std::invalid_argument&) {
+    scene.field = FieldPreset("mirosot");  // an unknown field: draw the nearest we know
+    scene.field.name = header.field_name;
+  }
+  const json config =
+      json::parse(header.config_json, nullptr, /*allow_exceptions=*/false);
+  if (config.is_object()) {
+    if (const auto f = config.find("field"); f != config.end() && f->is_object()) {
+      FieldGeometry& g = scene.field;
+      ReadNumber(*f, "corner_triangle", &g.corner_triangle);
+      ReadNumber(*f, "goal_width", &g.goal_width);
+      ReadNumber(*f, "goal_depth", &g.goal_depth);
+      ReadNumber(*f, "goal_area_width", &g.goal_area_width);
+      ReadNumber(*f, "goal_area_depth", &g.goal_area_depth);
+      ReadNumber(*f, "penalty_area_width", &g.penalty_area_width);
+      ReadNumber(*f, "penalty_area_depth", &g.penalty_area_depth);
+      ReadNumber(*f, "penalty_spot_distance", &g.penalty_spot_distance);
+      ReadNumber(*f, "free_ball_spot_from_goal_line", &g.free_ball_spot_from_goal_line);
+      ReadNumber(*f, "free_ball_spot_from_side_wall", &g.free_ball_spot_from_side_wall);
+      ReadNumber(*f, "centre_circle_radius", &g.centre_circle_radius);
+    }
+    if (const auto r = config.find("robot"); r != config.end() && r->is_object()) {
+      ReadNumber(*r, "size", &scene.robot_size);
+    }
+    if (const auto b = config.find("ball"); b != config.end() && b->is_object()) {
+      ReadNumber(*b, "radius", &scene.ball_radius);
+    }
+  }
+  scene.field.length = header.field_length;
+  scene.field.width = header.field_width;
+  return scene;
+}
+
+std::string ViewerReplayJson(const Replay& replay) {
+  const ReplayHeader& h = replay.header;
+  const ViewerScene scene = SceneFromReplayHeader(h);
+  const std::vector<TickRecord>& ticks = replay.ticks;
+  std::string out;
+  // About 230 bytes a tick; reserving avoids re-copying a multi-megabyte string.
+  out.reserve(4096 + ticks.size() * 240);
+  out += "{\"format\":\"pitchlab-viewer\",\"version\":1";
+  out += ",\"home\":" + TeamJson(h.home_name, h.labels[kHome]);
+  out += ",\"away\":" + TeamJson(h.away_name, h.labels[kAway]);
+  out += ",\"field\":" + FieldJson(scene.field);
+  out += ",\"robot_size\":";
+  AppendFixed(out, scene.robot_size, 4);
+  out += ",\"ball_radius\":";
+  AppendFixed(out, scene.ball_radius, 5);
+  out += fmt::format(",\"hz\":{},\"half_duration\":{}", h.decision_hz, h.half_duration);
+  out += fmt::format(",\"seed\":\"{}\",\"match_hash\":\"{:016x}\"", h.seed,
+                     replay.match_hash);
+  // GameState has no kCount: its six values are the SimuroSot gameState codes 0..5.
+  out += ",\"states\":" + NamesJson<GameState>(6, GameStateName);
+  out += ",\"calls\":" +
+         NamesJson<CallKind>(static_cast<int>(CallKind::kFullTime) + 1, CallKindName);
+  out += ",\"fouls\":" +
+         NamesJson<FoulKind>(static_cast<int>(FoulKind::kCount), FoulKindName);
+  out += fmt::format(",\"n\":{}", ticks.size());
+
+  AppendColumn(out, "tick", ticks,
+               [](std::string& o, const TickRecord& t) { o += std::to_string(t.tick); });
+  AppendColumn(out, "time", ticks,
+               [](std::string& o, const TickRecord& t) { AppendFixed(o, t.time, 3); });
+  AppendColumn(out, "half", ticks, [](std::string& o, const TickRecord& t) {
+    o += std::to_string(static_cast<int>(t.half));
+  });
+  AppendColumn(out, "state", ticks, [](std::string& o, const TickRecord& t) {
+    o += std::to_string(static_cast<int>(t.game_state));
+  });
+  AppendColumn(out, "score", ticks, [](std::string& o, const TickRecord& t) {
+    o += fmt::format("{},{}", t.score[kHome], t.score[kAway]);
+  });
+  AppendColumn(out, "mode", ticks, [](std::string& o, const TickRecord& t) {
+    o += fmt::format("{},{}", LabelOrMinusOne(t.mode[kHome]),
+                     LabelOrMinusOne(t.mode[kAway]));
+  });
+  AppendColumn(out, "roles", ticks, [](std::string& o, const TickRecord& t) {
+    for (int team = 0; team < kTeams; ++team) {
+      for (int r = 0; r < kRobotsPerTeam; ++r) {
+        if (team + r > 0) o += ',';
+        o += std::to_string(LabelOrMinusOne(t.roles[team][r]));
+      }
+    }
+  });
+  AppendColumn(out, "ball", ticks, [](std::string& o, const TickRecord& t) {
+    AppendFixed(o, t.ball.x, 3);
+    o += ',';
+    AppendFixed(o, t.ball.y, 3);
+  });
+  AppendColumn(out, "robots", ticks, [](std::string& o, const TickRecord& t) {
+    for (int team = 0; team < kTeams; ++team) {
+      for (int r = 0; r < kRobotsPerTeam; ++r) {
+        if (team + r > 0) o += ',';
+        AppendFixed(o, t.robot_pos[team][r].x, 3);
+        o += ',';
+        AppendFixed(o, t.robot_pos[team][r].y, 3);
+        o += ',';
+        AppendFixed(o, t.robot_heading[team][r], 3);
+      }
+    }
+  });
+  out += ",\"events\":[";
+  bool first = true;
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    const TickRecord& t = ticks[i];
+    if (t.call == CallKind::kNone) continue;
+    if (!first) out += ',';
+    first = false;
+    out += fmt::format("[{},{},{},{}]", i, static_cast<int>(t.call),
+                       static_cast<int>(t.call_team), static_cast<int>(t.foul));
+  }
+  out += "]}";
+  // '<' only occurs inside JSON strings (names); escaped, "</script>" cannot end the
+  // page's data block early.
+  std::string safe;
+  safe.reserve(out.size());
+  for (const char c : out) {
+    if (c == '<') {
+      safe += "\\u003c";
+    } else {
+      safe += c;
+    }
+  }
+  return safe;
+}
+
+std::string ViewerHtml(const Replay& replay) {
+  std::string page(viewer_assets::kViewerHtml);
+  const std::string title = replay.header.home_name + " vs " + replay.header.away_name;
+  std::string escaped_title;
+  for (const char c : title) {
+    switch (c) {
+      case '<':
+        escaped_title += "&lt;";
+        break;
+      case '>':
+        escaped_title += "&gt;";
+        break;
+      case '&':
+        escaped_title += "&amp;";
+        break;
+      case '"':
+        escaped_title += "&quot;";
+        break;
+      default:
+        escaped_title += c;
+    }
+  }
+  // The markers in the order they appear in viewer.html. The page links viewer.css and
+  // viewer.js so that it also opens from the source folder while being worked on.
+  std::size_t from = 0;
+  ReplaceMarker(page, &from, "@PITCHLAB_TITLE@", escaped_title);
+  ReplaceMarker(page, &from, "<link rel=\"stylesheet\" href=\"viewer.css\">",
+                "<style>\n" + std::string(viewer_assets::kViewerCss) + "</style>");
+  ReplaceMarker(page, &from, "@PITCHLAB_REPLAY_JSON@", ViewerReplayJson(replay));
+  ReplaceMarker(page, &from, "<script src=\"viewer.js\"></script>",
+                "<script>\n" + std::string(viewer_assets::kViewerJs) + "</script>");
+  return page;
+}
+
+}  // namespace pitchlab
