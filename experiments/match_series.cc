@@ -20,9 +20,9 @@ GameRecord PlayGame(const MatchConfig& config, const GameJob& job) {
   return record;
 }
 
-std::vector<GameRecord> PlayGames(const MatchConfig& config, const std::vector<GameJob>& jobs,
-                                  int threads,
-                                  const std::function<void(const GameRecord&)>& on_done) {
+std::vector<GameRecord> PlayGames(const MatchConfig& config,
+                                  const std::vector<GameJob>& jobs, int threads,
+                                  const GameDone& on_done) {
   std::vector<GameRecord> records(jobs.size());
   const int n_threads = threads > 0 ? threads : tbb::info::default_concurrency();
   tbb::task_arena arena(n_threads);
@@ -31,7 +31,7 @@ std::vector<GameRecord> PlayGames(const MatchConfig& config, const std::vector<G
                       [&](const tbb::blocked_range<std::size_t>& range) {
                         for (std::size_t i = range.begin(); i != range.end(); ++i) {
                           records[i] = PlayGame(config, jobs[i]);
-                          if (on_done) on_done(records[i]);
+                          if (on_done) on_done(i, records[i]);
                         }
                       });
   });

@@ -31,11 +31,16 @@ struct GameRecord {
 // a bad spec) and the match, and plays it to the end.
 GameRecord PlayGame(const MatchConfig& config, const GameJob& job);
 
-// Plays every job on up to `threads` worker threads (0 = all cores). `on_done` (if set)
-// is called once per finished game, from the worker thread, in completion order.
-std::vector<GameRecord> PlayGames(const MatchConfig& config, const std::vector<GameJob>& jobs,
-                                  int threads,
-                                  const std::function<void(const GameRecord&)>& on_done = {});
+// Called once per finished game with its index in `jobs`, from the worker thread, in
+// completion order. It may take what it needs out of the record (e.g. write and drop its
+// replay, so that a long series does not hold every replay in memory).
+using GameDone = std::function<void(std::size_t index, GameRecord& record)>;
+
+// Plays every job on up to `threads` worker threads (0 = all cores); records come back
+// in job order.
+std::vector<GameRecord> PlayGames(const MatchConfig& config,
+                                  const std::vector<GameJob>& jobs, int threads,
+                                  const GameDone& on_done = {});
 
 // Checks that both specs build (so a typo fails before any game is played).
 void CheckSpecs(const std::vector<std::string>& specs);

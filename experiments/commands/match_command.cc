@@ -1,4 +1,5 @@
 // `pitchlab match`: plays a series of games between two specs and prints statistics.
+#include <atomic>
 #include <iostream>
 #include <memory>
 
@@ -11,6 +12,7 @@
 #include "experiments/match_series.h"
 #include "experiments/paper_tables.h"
 #include "experiments/progress.h"
+#include "experiments/runner/kept_replays.h"
 #include "experiments/series_summary.h"
 #include "experiments/stats_json.h"
 
@@ -30,12 +32,41 @@ struct MatchOptions {
   int latency = 0;
   bool quiet = false;
   bool paper = false;
+  std::string keep_replays;
+  std::string replay_dir = "results/replays";
 };
 
 std::vector<GameStats> PaperGameStats(const std::vector<GameRecord>& records) {
   std::vector<GameStats> games;
   for (const GameRecord& r : records) games.push_back(r.result.stats.team);
   return games;
+}
+
+// Game `index` of the series as a job (for kept replays' names and checks).
+Job SeriesJob(const GameJob& g, std::int64_t index) {
+  Job j;
+  j.index = index;
+  j.pair = index;
+  j.home = g.home_spec;
+  j.away = g.away_spec;
+  j.seed = g.seed;
+  return j;
+}
+
+// Writes game `index`'s replay to DIR/job-<index>.pitchreplay when `keep` selects it
+// (recorded already when the index alone decided it; else played again).
+void KeepMatchReplay(const MatchConfig& config, const ReplaySelection& keep,
+                     const std::string& dir, std::int64_t index, const GameRecord& r,
+                     std::atomic<int>& kept) {
+  const std::optional<bool> before = keep.SelectsBeforePlay(index);
+  if (before == false) return;
+  const Job job = SeriesJob(r.job, index);
+  if (before == true) {
+    WriteKeptReplay(*r.replay, job, r.result.hash, dir);
+  } else if (!KeepReplays(config, job, r.result, keep, dir)) {
+    return;
+  }
+  ++kept;
 }
 
 int RunMatch(const MatchOptions& o) {
@@ -47,14 +78,23 @@ int RunMatch(const MatchOptions& o) {
   ValidateMatchConfig(config);
   CheckSpecs({o.home, o.away});
 
+  const ReplaySelection keep = ReplaySelection::Parse(o.keep_replays);
   std::vector<GameJob> jobs;
   for (int i = 0; i < o.games; ++i) {
-    jobs.push_back({o.home, o.away, SeedFor(o.seed, static_cast<std::uint64_t>(i)),
-                    i == 0 && !o.replay.empty()});
+    jobs.push_back(
+        {o.home, o.away, SeedFor(o.seed, static_cast<std::uint64_t>(i)),
+         (i == 0 && !o.replay.empty()) || keep.SelectsBeforePlay(i).value_or(false)});
   }
   Progress progress("match", o.games, !o.quiet && o.games > 1);
+  std::atomic<int> kept{0};
   std::vector<GameRecord> records =
-      PlayGames(config, jobs, o.threads, [&](const GameRecord&) { progress.Done(); });
+      PlayGames(config, jobs, o.threads, [&](std::size_t i, GameRecord& r) {
+        KeepMatchReplay(config, keep, o.replay_dir, static_cast<std::int64_t>(i), r,
+                        kept);
+        // Only game 0's replay (for --replay) stays in memory.
+        if (i != 0 || o.replay.empty()) r.replay.reset();
+        progress.Done();
+      });
   progress.Finish();
   if (!o.replay.empty() && records.front().replay) {
     WriteReplay(*records.front().replay, o.replay);
@@ -90,6 +130,11 @@ int RunMatch(const MatchOptions& o) {
       std::cout << fmt::format("match hash {:016x}\n", records.front().result.hash);
     }
     if (!o.replay.empty()) std::cout << "replay of game 1 written to " << o.replay << "\n";
+    if (kept > 0) {
+      std::cout << fmt::format("replays of {} game(s) selected by '{}' written to "
+                               "{}/job-<game index from 0>.pitchreplay\n",
+                               kept.load(), keep.text(), o.replay_dir);
+    }
   }
   return 0;
 }
@@ -123,6 +168,12 @@ CommandRunner AddMatchCommand(CLI::App& app) {
   cmd->add_option("--latency", o->latency, "Camera latency in decision ticks")
       ->check(CLI::Range(0, 60));
   cmd->add_flag("--quiet", o->quiet, "No progress on stderr");
+  cmd->add_option("--keep-replays", o->keep_replays,
+                  "Keep the replays of these games (index from 0) in --replay-dir: terms all, "
+                  "none, first:N, jobs:I,J, goals, own_goals, fouls, disallowed, draws; "
+                  "',' = or, '+' = and");
+  cmd->add_option("--replay-dir", o->replay_dir, "Folder of the replays --keep-replays keeps")
+      ->capture_default_str();
   cmd->add_flag("--paper", o->paper,
                 "Print the paper's Tables 2-4 beside ours (automatic for principle vs "
                 "simurosot_default)");

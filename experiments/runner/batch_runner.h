@@ -10,18 +10,24 @@
 
 #include <cstdint>
 #include <functional>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "engine/match_config.h"
 #include "experiments/progress.h"
 #include "experiments/runner/game_stream.h"
 #include "experiments/runner/job.h"
+#include "experiments/runner/replay_selection.h"
 
 namespace pitchlab {
 
 struct BatchOptions {
   int threads = 0;  // 0 = all cores
+  // Games whose replay is kept, in replay_dir (experiments/runner/kept_replays.h). A
+  // replay is written just before the game's line reaches the stream, so every game in
+  // the stream has its replay on disk, and no game the run did not report has one.
+  ReplaySelection keep_replays;
+  std::string replay_dir;
 };
 
 // Called in job order with each newly played game's line. Return false to stop: no
@@ -30,8 +36,8 @@ struct BatchOptions {
 using GameSink = std::function<bool(const Job& job, const nlohmann::ordered_json& game)>;
 
 // Plays jobs [first, schedule.size()) and returns how many it reported.
-std::int64_t RunBatch(const MatchConfig& config, const Schedule& schedule, std::int64_t first,
-                      GameStream* stream, const GameSink& sink, const BatchOptions& options,
-                      Progress* progress);
+std::int64_t RunBatch(const MatchConfig& config, const Schedule& schedule,
+                      std::int64_t first, GameStream* stream, const GameSink& sink,
+                      const BatchOptions& options, Progress* progress);
 
 }  // namespace pitchlab

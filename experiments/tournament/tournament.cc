@@ -1,18 +1,20 @@
 #include "experiments/tournament/tournament.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "engine/match_config_json.h"
 #include "experiments/match_series.h"
 #include "experiments/progress.h"
 #include "experiments/runner/batch_runner.h"
 #include "experiments/runner/game_stream.h"
+#include "experiments/runner/kept_replays.h"
 #include "experiments/stats/ratings.h"
+#include "experiments/tournament/standings.h"
 #include "strategies/registry.h"
 
 namespace pitchlab {
@@ -62,7 +64,9 @@ void WriteFileAtomically(const std::string& path, const std::string& text) {
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path +
+                             "': " + ec.message());
 }
 
 TournamentResult RunTournament(const TournamentDef& def) {
@@ -70,7 +74,8 @@ TournamentResult RunTournament(const TournamentDef& def) {
     throw std::invalid_argument("tournament: needs at least two entrants; got " +
                                 std::to_string(def.entrants.size()));
   }
-  if (def.pairs < 1) throw std::invalid_argument("tournament: --pairs must be at least 1");
+  if (def.pairs < 1)
+    throw std::invalid_argument("tournament: --pairs must be at least 1");
   ValidateMatchConfig(def.match);
   nlohmann::ordered_json resolved = nlohmann::ordered_json::array();
   for (const std::string& s : def.entrants) resolved.push_back(ResolveSpec(s));
@@ -80,11 +85,18 @@ TournamentResult RunTournament(const TournamentDef& def) {
   if (!anchor_found) {
     throw std::invalid_argument("tournament: anchor '" + anchor + "' is not an entrant");
   }
+  const bool keep = !def.keep_replays.SelectsNothing();
+  if (keep && def.out_dir.empty()) {
+    throw std::invalid_argument("tournament: keep_replays '" + def.keep_replays.text() +
+                                "' needs an output folder (out_dir is empty)");
+  }
+  const std::string replay_dir = def.out_dir + "/replays";
 
   TournamentResult r;
   r.entrants = def.entrants;
-  r.encounters = def.gauntlet ? Gauntlet(static_cast<int>(def.entrants.size()), def.candidates)
-                              : RoundRobin(static_cast<int>(def.entrants.size()));
+  r.encounters = def.gauntlet
+                     ? Gauntlet(static_cast<int>(def.entrants.size()), def.candidates)
+                     : RoundRobin(static_cast<int>(def.entrants.size()));
   r.tallies.resize(r.encounters.size());
   const Schedule schedule(def.entrants, r.encounters, def.pairs, def.seed);
 
@@ -97,26 +109,35 @@ TournamentResult RunTournament(const TournamentDef& def) {
   run["seed"] = def.seed;
   run["match"] = nlohmann::ordered_json::parse(MatchConfigJson(def.match));
 
+  MissingReplays missing(def.keep_replays, replay_dir);
   auto tally = [&](const Job& job, const nlohmann::ordered_json& game) {
     r.tallies[job.encounter].Add(job, game);
+    if (keep && def.keep_replays.Selects(job.index, FactsOf(game))) ++r.replays_kept;
   };
   std::unique_ptr<GameStream> stream;
   if (!def.out_dir.empty()) {
     std::filesystem::create_directories(def.out_dir);
-    stream = std::make_unique<GameStream>(def.out_dir + "/games.jsonl", run,
-                                          [&](const nlohmann::ordered_json& g) {
-                                            tally(schedule.At(g["job"].get<std::int64_t>()), g);
-                                          });
+    stream = std::make_unique<GameStream>(
+        def.out_dir + "/games.jsonl", run, [&](const nlohmann::ordered_json& g) {
+          const Job job = schedule.At(g["job"].get<std::int64_t>());
+          tally(job, g);
+          if (keep) missing.Visit(job, g);
+        });
     r.games_resumed = stream->existing_games();
   }
+  missing.Write(def.match, def.threads);
+  auto standings = [&] { return StandingsText(r.entrants, r.encounters, r.tallies); };
   Progress progress("tournament", schedule.size() - r.games_resumed, def.progress);
-  r.games_played = RunBatch(def.match, schedule, r.games_resumed, stream.get(),
-                            [&](const Job& job, const nlohmann::ordered_json& game) {
-                              tally(job, game);
-                              return true;
-                            },
-                            BatchOptions{def.threads}, &progress);
-  progress.Finish();
+  BatchOptions options{def.threads, def.keep_replays, keep ? replay_dir : std::string()};
+  r.games_played = RunBatch(
+      def.match, schedule, r.games_resumed, stream.get(),
+      [&](const Job& job, const nlohmann::ordered_json& game) {
+        tally(job, game);
+        progress.Done(1, standings);
+        return true;
+      },
+      options, nullptr);
+  progress.Finish(standings());
 
   nlohmann::ordered_json encounters = nlohmann::ordered_json::array();
   for (std::size_t e = 0; e < r.encounters.size(); ++e) {
@@ -200,9 +221,10 @@ std::string TournamentTable(const TournamentResult& r) {
     for (int j = 0; j < n; ++j) {
       bool played = false;
       const stats::Trinomial t = i == j ? stats::Trinomial{} : Versus(r, i, j, &played);
-      out += played ? fmt::format(" {:>14}", fmt::format("{}-{}-{} {:g}", t.wins, t.draws,
-                                                          t.losses, t.wins + 0.5 * t.draws))
-                    : fmt::format(" {:>14}", "·");
+      out += played
+                 ? fmt::format(" {:>14}", fmt::format("{}-{}-{} {:g}", t.wins, t.draws,
+                                                      t.losses, t.wins + 0.5 * t.draws))
+                 : fmt::format(" {:>14}", "·");
     }
     out += "\n";
   }
@@ -216,10 +238,11 @@ std::string TournamentTable(const TournamentResult& r) {
   int rank = 1;
   for (const auto* j : ratings) {
     const double elo = (*j)["elo"].get<double>();
-    out += fmt::format("  {:>2}. {:<40} {:>8.1f}  [{:.1f}, {:.1f}]  {:g}/{} points\n", rank++,
-                       (*j)["spec"].get<std::string>().substr(0, 40), elo,
-                       (*j)["elo_ci95"][0].get<double>(), (*j)["elo_ci95"][1].get<double>(),
-                       (*j)["points"].get<double>(), (*j)["games"].get<std::int64_t>());
+    out +=
+        fmt::format("  {:>2}. {:<40} {:>8.1f}  [{:.1f}, {:.1f}]  {:g}/{} points\n",
+                    rank++, (*j)["spec"].get<std::string>().substr(0, 40), elo,
+                    (*j)["elo_ci95"][0].get<double>(), (*j)["elo_ci95"][1].get<double>(),
+                    (*j)["points"].get<double>(), (*j)["games"].get<std::int64_t>());
   }
   return out;
 }

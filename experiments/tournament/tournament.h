@@ -3,16 +3,19 @@
 //   games.jsonl     every game, in job order (also the checkpoint: rerun to resume)
 //   summary.json    encounters and ratings, as `--json` prints them
 //   crosstable.csv  W-D-L and points of each entrant (row) against each other (column)
+//   replays/        job-<index>.pitchreplay of the games `keep_replays` selects
+//                   (experiments/runner/kept_replays.h); a resumed run also writes the
+//                   selected replays missing for games played before
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "engine/match_config.h"
 #include "experiments/runner/job.h"
+#include "experiments/runner/replay_selection.h"
 #include "experiments/tournament/encounter_tally.h"
 
 namespace pitchlab {
@@ -22,12 +25,13 @@ struct TournamentDef {
   std::int64_t pairs = 10;
   std::uint64_t seed = 1;
   bool gauntlet = false;
-  int candidates = 1;   // gauntlet: the first `candidates` entrants
-  std::string anchor;   // entrant whose rating is 0 ("" = the last entrant)
+  int candidates = 1;  // gauntlet: the first `candidates` entrants
+  std::string anchor;  // entrant whose rating is 0 ("" = the last entrant)
   MatchConfig match;
   int threads = 0;
   std::string out_dir;  // "" = no files
   bool progress = true;
+  ReplaySelection keep_replays;  // needs out_dir; default: none
 };
 
 struct TournamentResult {
@@ -36,11 +40,13 @@ struct TournamentResult {
   std::vector<EncounterTally> tallies;  // one per encounter
   std::int64_t games_played = 0;        // this invocation (the rest were resumed)
   std::int64_t games_resumed = 0;
-  nlohmann::ordered_json summary;       // encounters + ratings
+  std::int64_t replays_kept = 0;   // games of the whole run that keep_replays selects
+  nlohmann::ordered_json summary;  // encounters + ratings
 };
 
 // Plays (or resumes) the tournament and writes its files. Throws std::invalid_argument
-// for a bad definition (fewer than two entrants, a bad spec, pairs < 1) before any game.
+// for a bad definition (fewer than two entrants, a bad spec, pairs < 1, replays to keep
+// without an output folder) before any game.
 TournamentResult RunTournament(const TournamentDef& def);
 
 // The standings and crosstable as text.
