@@ -30,6 +30,8 @@ nlohmann::ordered_json ResolvedConfigJson(const ExperimentConfig& c) {
   j["seed"] = c.seed;
   j["pairs"] = c.pairs;
   j["minutes"] = c.minutes;
+  // Only when set: keeping replays changes no game, so a config without it keeps its hash.
+  if (!c.keep_replays.SelectsNothing()) j["keep_replays"] = c.keep_replays.text();
   j["match"] = {{"field", c.field},
                 {"camera_noise", c.camera_noise},
                 {"heading_noise", c.heading_noise},

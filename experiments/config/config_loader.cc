@@ -332,8 +332,8 @@ ExperimentConfig ParseExperimentConfig(const std::string& text, const std::strin
   c.name = std::filesystem::path(path).stem().string();
   const TomlSection top(path, root, "");
   const std::vector<std::string> kinds = {"series", "tournament", "sweep", "tune"};
-  top.CheckNoUnknownKeys({"kind", "title", "seed", "pairs", "minutes", "match", "series",
-                          "tournament", "sweep", "tune"});
+  top.CheckNoUnknownKeys({"kind", "title", "seed", "pairs", "minutes", "keep_replays",
+                          "match", "series", "tournament", "sweep", "tune"});
   const std::string kind = [&] {
     if (!top.Has("kind")) {
       throw std::invalid_argument(path + ":1:1: missing required key 'kind' (one of " +
@@ -353,6 +353,18 @@ ExperimentConfig ParseExperimentConfig(const std::string& text, const std::strin
     }
   }
   c.title = top.String("title", "");
+  if (top.Has("keep_replays")) {
+    if (c.kind == ExperimentKind::kTune) {
+      throw std::invalid_argument(top.At("keep_replays") +
+                                  "keep_replays is for kinds series, tournament and sweep");
+    }
+    const std::string text = top.String("keep_replays", "");
+    try {
+      c.keep_replays = ReplaySelection::Parse(text);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(top.At("keep_replays") + e.what());
+    }
+  }
   c.seed = static_cast<std::uint64_t>(top.Int("seed", 1, 0, INT64_MAX));
   c.pairs = overrides.pairs > 0 ? overrides.pairs : top.Int("pairs", 10, 1, kMaxPairs);
   c.minutes = overrides.minutes > 0 ? overrides.minutes

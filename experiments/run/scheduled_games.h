@@ -1,6 +1,7 @@
 // Plays (or resumes) the games of a schedule into OUT/games.jsonl: the stream's header
 // is `run`, games already in it are replayed to `sink` first, then the missing ones are
-// played on the batch runner (in job order, whatever the thread count).
+// played on the batch runner (in job order, whatever the thread count). The games
+// `keep_replays` selects get their replay in OUT/replays (resumed ones too, if missing).
 #pragma once
 
 #include <cstdint>
@@ -10,6 +11,7 @@
 
 #include "engine/match_config.h"
 #include "experiments/runner/job.h"
+#include "experiments/runner/replay_selection.h"
 
 namespace pitchlab {
 
@@ -21,6 +23,7 @@ struct ScheduledGames {
 ScheduledGames PlayScheduledGames(
     const MatchConfig& match, const Schedule& schedule, const nlohmann::ordered_json& run,
     const std::string& out_dir, int threads, bool progress, const std::string& label,
-    const std::function<void(const Job&, const nlohmann::ordered_json&)>& sink);
+    const std::function<void(const Job&, const nlohmann::ordered_json&)>& sink,
+    const ReplaySelection& keep_replays = {});
 
 }  // namespace pitchlab

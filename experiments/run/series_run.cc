@@ -57,7 +57,8 @@ KindOutput RunSeriesKind(const ExperimentConfig& c, const RunOptions& o) {
       [&](const Job& job, const nlohmann::ordered_json& game) {
         all.Add(job, game);
         if (job.pair < s.prefix_pairs) prefix.Add(job, game);
-      });
+      },
+      c.keep_replays);
   out.games_played = g.played;
   out.games_resumed = g.resumed;
 

@@ -97,7 +97,8 @@ KindOutput RunSweepKind(const ExperimentConfig& c, const RunOptions& o) {
       c.Match(), schedule, run, o.out_dir, o.threads, o.progress, "sweep",
       [&](const Job& job, const nlohmann::ordered_json& game) {
         stats[job.encounter].Add(job, game);
-      });
+      },
+      c.keep_replays);
   out.games_played = g.played;
   out.games_resumed = g.resumed;
 

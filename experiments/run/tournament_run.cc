@@ -23,6 +23,7 @@ KindOutput RunTournamentKind(const ExperimentConfig& c, const RunOptions& o) {
   def.threads = o.threads;
   def.out_dir = o.out_dir;
   def.progress = o.progress;
+  def.keep_replays = c.keep_replays;
   const TournamentResult r = RunTournament(def);
 
   KindOutput out;

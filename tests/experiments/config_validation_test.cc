@@ -86,6 +86,24 @@ TEST(ConfigValidation, BadChoiceAndBadSpecAndSweepParameter) {
       << range;
 }
 
+TEST(ConfigValidation, KeepReplaysIsASelectionWithItsPosition) {
+  const std::string e = ErrorOf(
+      "kind = \"series\"\nkeep_replays = \"own_gaols\"\n"
+      "[series]\nhome = \"chaser\"\naway = \"wall\"\n");
+  EXPECT_NE(e.find("exp.toml:2:"), std::string::npos) << e;
+  EXPECT_NE(e.find("own_gaols"), std::string::npos) << e;
+  const std::string tune = ErrorOf(
+      "kind = \"tune\"\nkeep_replays = \"all\"\n"
+      "[tune]\nparams = [\"k1\"]\nopponents = [\"chaser\"]\n");
+  EXPECT_NE(tune.find("series, tournament and sweep"), std::string::npos) << tune;
+  const ExperimentConfig ok = ParseExperimentConfig(
+      "kind = \"series\"\nkeep_replays = \"own_goals\"\n"
+      "[series]\nhome = \"chaser\"\naway = \"wall\"\n",
+      "exp.toml");
+  EXPECT_EQ(ok.keep_replays.text(), "own_goals");
+  EXPECT_EQ(ResolvedConfigJson(ok)["keep_replays"], "own_goals");
+}
+
 TEST(ConfigValidation, SectionOfAnotherKindIsRefused) {
   const std::string e = ErrorOf(
       "kind = \"series\"\n[series]\nhome = \"chaser\"\naway = "

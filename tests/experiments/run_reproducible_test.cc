@@ -134,5 +134,46 @@ TEST_F(RunCommandTest, TournamentWritesRatingsPlot) {
   EXPECT_NE(svg.find("data-label=\"chaser\""), std::string::npos);
 }
 
+TEST_F(RunCommandTest, KeepReplaysKeepsTheSelectedGamesOfEveryKind) {
+  const std::string series = Config(
+      "keep_series",
+      "kind = \"series\"\npairs = 2\nminutes = 0.1\nkeep_replays = \"first:3\"\n"
+      "[series]\nhome = \"chaser\"\naway = \"wall\"\n");
+  const auto a =
+      testing::RunPitchlab("run " + series + " --quiet --out " + (dir_ / "s").string());
+  ASSERT_EQ(a.exit_code, 0) << a.out;
+  for (int job = 0; job < 4; ++job) {
+    EXPECT_EQ(fs::exists(dir_ / "s" / "replays" / ("job-" + std::to_string(job) + ".pitchreplay")),
+              job < 3)
+        << job;
+  }
+  // A kept replay is the game of the stream: same hash.
+  const auto replay = testing::RunPitchlab(
+      "replay " + (dir_ / "s" / "replays" / "job-1.pitchreplay").string());
+  ASSERT_EQ(replay.exit_code, 0) << replay.out;
+  std::ifstream games(dir_ / "s" / "games.jsonl");
+  std::string line;
+  std::getline(games, line);  // header
+  std::getline(games, line);  // job 0
+  std::getline(games, line);  // job 1
+  const std::string hash = nlohmann::json::parse(line)["hash"].get<std::string>();
+  EXPECT_NE(replay.out.find(hash), std::string::npos) << replay.out;
+  // Deleting a replay and rerunning writes it again without playing any game.
+  fs::remove(dir_ / "s" / "replays" / "job-2.pitchreplay");
+  const auto again =
+      testing::RunPitchlab("run " + series + " --quiet --out " + (dir_ / "s").string());
+  ASSERT_EQ(again.exit_code, 0) << again.out;
+  EXPECT_TRUE(fs::exists(dir_ / "s" / "replays" / "job-2.pitchreplay"));
+
+  const std::string tour = Config(
+      "keep_tour",
+      "kind = \"tournament\"\npairs = 1\nminutes = 0.1\nkeep_replays = \"jobs:1\"\n"
+      "[tournament]\nentrants = [\"chaser\", \"wall\"]\n");
+  const auto t = testing::RunPitchlab("run " + tour + " --quiet --out " + (dir_ / "t").string());
+  ASSERT_EQ(t.exit_code, 0) << t.out;
+  EXPECT_FALSE(fs::exists(dir_ / "t" / "replays" / "job-0.pitchreplay"));
+  EXPECT_TRUE(fs::exists(dir_ / "t" / "replays" / "job-1.pitchreplay"));
+}
+
 }  // namespace
 }  // namespace pitchlab
