@@ -88,6 +88,17 @@ nlohmann::ordered_json MeanJson(const std::optional<stats::MeanSummary>& om) {
 
 }  // namespace
 
+const std::vector<PaperNumber>& PaperNumbers() {
+  static const std::vector<PaperNumber> numbers = [] {
+    std::vector<PaperNumber> v;
+    for (const MetricDef& def : Metrics()) {
+      v.push_back({def.metric, def.label, def.paper_home, def.paper_away});
+    }
+    return v;
+  }();
+  return numbers;
+}
+
 std::vector<PaperRow> ComparePaper(const std::vector<GameStats>& games) {
   if (games.empty()) throw std::invalid_argument("paper comparison: no games to compare");
   std::vector<PaperRow> rows;

@@ -38,6 +38,15 @@ struct PaperRow {
   std::optional<stats::MeanSummary> home, away;
 };
 
+// The paper's own numbers, in table order: the one home of them in pitchlab (experiment
+// reports read them from here too).
+struct PaperNumber {
+  std::string metric;  // a name from the list above
+  std::string label;   // the paper's wording
+  std::optional<double> home, away;  // none where the paper gives no figure
+};
+const std::vector<PaperNumber>& PaperNumbers();
+
 // One entry per game: the statistics of the home team [0] and the away team [1].
 using GameStats = std::array<TeamStats, 2>;
 

@@ -2,21 +2,25 @@
 
 #include <cmath>
 
+#include "experiments/paper_tables.h"
 #include "experiments/report/markdown.h"
 
 namespace pitchlab {
 
 const std::vector<PaperReferenceRow>& PaperReferenceRows() {
-  static const std::vector<PaperReferenceRow> rows = {
-      {"goals", "goals scored", 3.0, 1.0},
-      {"passes", "successful passes", 4.8, 1.2},
-      {"possession_pct", "ball possession (%)", 72.3, 27.7},
-      {"fouls_and_stalemates", "fouls and stalemates", 1.8, 8.7},
-      {"own_goals", "own goals", 0.6, 0.5},
-      {"disallowed_goals", "disallowed goals", 0.9, 0.8},
-      {"mode.defense_pct", "time in defense tactic (%)", 44.0, NAN},
-      {"mode.attack_pct", "time in attack tactic (%)", 56.0, NAN},
-  };
+  // The paper's numbers live in experiments/paper_tables.h; here they are keyed by the
+  // statistic names of encounter_stats.h (the tactic shares are "mode.<name>_pct"),
+  // without the games-won row (a report states wins itself).
+  static const std::vector<PaperReferenceRow> rows = [] {
+    std::vector<PaperReferenceRow> v;
+    for (const PaperNumber& n : PaperNumbers()) {
+      if (n.metric == "wins_pct") continue;
+      const bool mode = n.metric == "defense_pct" || n.metric == "attack_pct";
+      v.push_back({mode ? "mode." + n.metric : n.metric, n.label, n.home.value_or(NAN),
+                   n.away.value_or(NAN)});
+    }
+    return v;
+  }();
   return rows;
 }
 
