@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <regex>
 #include <stdexcept>
 
 #include "experiments/plot/heatmap.h"
@@ -28,13 +27,20 @@ void ExpectWellFormed(const std::string& svg) {
   EXPECT_EQ(Count(svg, "<svg"), 1);
   EXPECT_EQ(Count(svg, "<g "), Count(svg, "</g>"));
   EXPECT_EQ(Count(svg, "<text"), Count(svg, "</text>"));
-  const std::regex attr("=\"([^\"]*)\"");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), attr);
-       it != std::sregex_iterator(); ++it) {
-    const std::string v = (*it)[1];
+  // Every attribute value: the text between =" and the next ". (A plain scan: GCC 12
+  // warns falsely inside <regex> under the sanitizer build's -Werror.)
+  int values = 0;
+  for (std::size_t at = svg.find("=\""); at != std::string::npos; at = svg.find("=\"", at)) {
+    const std::size_t begin = at + 2;
+    const std::size_t end = svg.find('"', begin);
+    ASSERT_NE(end, std::string::npos) << "unterminated attribute at " << at;
+    const std::string v = svg.substr(begin, end - begin);
     EXPECT_EQ(v.find("nan"), std::string::npos) << v;
     EXPECT_EQ(v.find("inf"), std::string::npos) << v;
+    ++values;
+    at = end + 1;
   }
+  EXPECT_GT(values, 0);
 }
 
 TEST(LineChartSvg, DrawsSeriesBandsAndSkipsNonFinite) {
