@@ -1,7 +1,7 @@
 // Replays: a compact record of every tick of a match, written to a binary file and
 // exportable as JSON lines.
 //
-// File layout, version 1, every integer little-endian whatever the host:
+// File layout, version 2, every integer little-endian whatever the host:
 //   8 bytes   magic "PLREPLAY"
 //   u32       format version (kReplayVersion)
 //   u32       header length N (bytes)
@@ -23,7 +23,12 @@
 //     off 35  i32 x2  ball x, y in units of 0.1 mm
 //     off 43  10 x {i32 x, i32 y in 0.1 mm; u16 heading in 2^-16 turns}, home robots
 //             0..4 then away robots 0..4
-//   trailer   8 bytes magic "PLREPEND", u64 tick count K, u64 match hash
+//   trailer   8 bytes magic "PLREPEND", u64 tick count K, u64 match hash, u32 CRC-32
+//             (engine/base/crc32.h) of every byte of the file before it
+// Version 1 is the same without the CRC-32 (a 24-byte trailer). It is still read, so
+// replays written before checksums stay watchable, but nothing in it guards against
+// damage: Replay::version tells, and `pitchlab replay` / `view` warn about it (their
+// --verify re-simulates a replay from its header and compares every tick and the hash).
 // A position v (m) is stored as round(v * 1e4) (error <= 0.05 mm), a heading h (rad) as
 // round(h / 2pi * 65536) mod 65536 (error <= pi / 65536 rad, about 4.8e-5 rad) and read
 // back in [-pi, pi). A 10-minute match at 60 Hz (36,000 ticks) takes about 5.1 MB.
@@ -36,14 +41,19 @@
 #include <string>
 #include <vector>
 
+#include "engine/base/text_file.h"
 #include "engine/referee/call.h"
 #include "engine/team.h"
 #include "engine/world_state.h"
 
 namespace pitchlab {
 
-inline constexpr std::uint32_t kReplayVersion = 1;
+inline constexpr std::uint32_t kReplayVersion = 2;
 inline constexpr std::size_t kReplayRecordBytes = 143;
+// What ReadReplay accepts at most: the longest match the match config allows (two
+// halves of 3600 s at 1000 Hz) takes about 1.03 GB; the header is a few kB.
+inline constexpr std::size_t kMaxReplayBytes = std::size_t{1200} << 20;
+inline constexpr std::size_t kMaxReplayHeaderBytes = std::size_t{1} << 20;
 
 struct ReplayHeader {
   std::string home_name, away_name;
@@ -80,6 +90,7 @@ struct Replay {
   ReplayHeader header;
   std::vector<TickRecord> ticks;
   std::uint64_t match_hash = 0;
+  std::uint32_t version = kReplayVersion;  // of the file it was read from (1: no checksum)
 };
 
 // Builds a TickRecord from the state after a tick (unquantised; scores above 255 are
@@ -87,14 +98,21 @@ struct Replay {
 TickRecord MakeTickRecord(const WorldState& world,
                           const std::array<TeamCommand, kTeams>& cmds, const Call* call);
 
-// Binary I/O. Write goes to `path + ".tmp"`, then renames it, so a failed write never
-// leaves a half file under the final name; it throws std::runtime_error naming the file
-// when it cannot write, std::invalid_argument when a record cannot be stored (see
-// QuantiseTick). Read throws std::runtime_error naming the file and what is wrong (cannot
-// open, bad magic, unsupported version, truncated header, bad header JSON, truncated
-// record N, missing or truncated trailer, tick count mismatch, a field out of range).
-void WriteReplay(const Replay& replay, const std::string& path);
+// Binary I/O. Write goes through WriteFileAtomically (engine/base/text_file.h:
+// a temporary file, fsync, rename; `target` says whether an existing device such as
+// /dev/null is written into rather than refused), so a failed write never leaves a half
+// file under the final name; it throws std::runtime_error naming the file when it
+// cannot write, std::invalid_argument when a record cannot be stored (see
+// QuantiseTick). Read throws std::runtime_error naming the file and what is wrong
+// (cannot open, bad magic, unsupported version, truncated header, header too large,
+// bad header JSON, a header value out of range, truncated record N, missing or
+// truncated trailer, tick count mismatch, bad checksum, a field out of range); it reads
+// at most kMaxReplayBytes and stops at the magic when the file is not a replay.
+void WriteReplay(const Replay& replay, const std::string& path,
+                 WriteTarget target = WriteTarget::kRegularFile);
 Replay ReadReplay(const std::string& path);
+// The same checks on a replay file's bytes (`path` only names it in messages).
+Replay ParseReplay(const std::string& data, const std::string& path);
 // The stored (quantised) values round-trip exactly: Read(Write(r)) == Quantise(r), and
 // Quantise(Quantise(t)) == Quantise(t). Throws std::invalid_argument naming the tick and
 // the field for a non-finite position or heading or a position beyond +-214 km.

@@ -19,6 +19,22 @@ nlohmann::json ReplayHeaderToJson(const ReplayHeader& header);
 
 namespace replay_codec {
 
+inline constexpr char kMagic[8] = {'P', 'L', 'R', 'E', 'P', 'L', 'A', 'Y'};
+inline constexpr char kTrailerMagic[8] = {'P', 'L', 'R', 'E', 'P', 'E', 'N', 'D'};
+inline constexpr std::size_t kPreambleBytes = 16;  // magic, version, header length
+
+// magic, tick count, match hash; version 2 adds the CRC-32 of every byte before it.
+inline std::size_t TrailerBytes(std::uint32_t version) { return version == 1 ? 24 : 28; }
+
+inline std::string FileError(const std::string& path, const std::string& what) {
+  return "replay file '" + path + "': " + what;
+}
+
+
+// The enum fields a record may hold; "" when they are all in range, else what is wrong.
+// Writer and reader apply the same check, so whatever is written reads back.
+std::string RecordRangeError(const TickRecord& t);
+
 inline constexpr double kPositionUnitsPerMetre = 10000.0;  // 0.1 mm
 inline constexpr double kHeadingUnitsPerTurn = 65536.0;    // 2^-16 turns
 

@@ -13,7 +13,7 @@ namespace pitchlab {
 std::vector<std::pair<std::string, ParamValue>> LoadParamsFile(const std::string& path,
                                                                std::string_view owner,
                                                                const ParamTable& table) {
-  const std::string text = ReadTextFile(path, "params file");
+  const std::string text = ReadTextFile(path, "params file", kMaxParamsFileBytes);
 
   toml::table root;
   try {

@@ -5,6 +5,7 @@
 // relative path is relative to the working directory.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -13,6 +14,10 @@
 #include "strategies/params.h"
 
 namespace pitchlab {
+
+// The largest parameter file read (one is a few hundred bytes; this stops
+// params=/dev/zero at once). A folder is an error, not an empty file.
+inline constexpr std::size_t kMaxParamsFileBytes = std::size_t{1} << 20;
 
 // Reads `path` and returns the values it sets, each checked against `table` (for the
 // strategy `owner`), in the order of the file. Throws std::runtime_error when the file

@@ -1,6 +1,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "engine/base/text_file.h"
 #include "experiments/commands/commands.h"
 #include "experiments/commands/config_command.h"
 
@@ -25,20 +26,35 @@ int RunCli(int argc, char** argv) {
   add(AddTuneCommand);
   add(AddRunCommand);
   add(AddViewCommand);
+  add(AddVerifyCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);  // --help, or what was wrong with the arguments
+    try {
+      FlushStandardOutput();
+    } catch (const std::exception& flush) {
+      std::cerr << "pitchlab: error: " << flush.what() << "\n";
+      return 1;
+    }
+    return code;
   }
   try {
+    int code = 0;
     for (auto& [sub, run] : commands) {
-      if (sub->parsed()) return run();
+      if (sub->parsed()) {
+        code = run();
+        break;
+      }
     }
+    // What a command printed must have reached its reader (a full disk, /dev/full, a
+    // closed pipe): else the command failed, whatever it returned.
+    FlushStandardOutput();
+    return code;
   } catch (const std::exception& e) {
     std::cerr << "pitchlab: error: " << e.what() << "\n";
     return 1;
   }
-  return 0;
 }
 
 }  // namespace pitchlab

@@ -11,6 +11,7 @@
 
 #include "engine/match_config_json.h"
 #include "engine/replay.h"
+#include "experiments/commands/cli_checks.h"
 #include "experiments/commands/commands.h"
 #include "experiments/commands/config_command.h"
 #include "experiments/config/match_flags.h"
@@ -132,7 +133,8 @@ int RunMatch(MatchOptions& o) {
   });
   progress.Finish();
   if (!o.replay.empty()) {
-    WriteReplay(RecordGame(schedule.At(0), GameHash(series.lines.front())), o.replay);
+    WriteReplay(RecordGame(schedule.At(0), GameHash(series.lines.front())), o.replay,
+                WriteTarget::kAlsoDevice);
   }
   const SeriesSummary summary = Summarize(series.stats);
   std::optional<std::vector<PaperRow>> paper;  // the paper's Tables 2-4 beside ours
@@ -161,13 +163,14 @@ CommandRunner AddMatchCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--seed", o->seed,
                   "Run seed; games 2k and 2k+1 (a pair) play with seed hash(seed, k)")
+      ->check(UnsignedDecimal())
       ->capture_default_str();
   cmd->add_option("--games", o->games, "Number of games (2N = N side-swapped pairs)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000}))
       ->capture_default_str();
   CLI::Option* minutes =
       cmd->add_option("--minutes", o->minutes, "Match length in minutes (two halves)")
-          ->check(CLI::Range(0.01, 120.0))
+          ->check(FiniteRange(0.01, 120.0))
           ->capture_default_str();
   cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")
       ->check(CLI::Range(0, 1024))

@@ -1,12 +1,16 @@
-// `pitchlab replay FILE`: summarises a replay file, or exports it as JSON lines.
-#include <fstream>
-#include <iostream>
-#include <memory>
-
+// `pitchlab replay FILE`: summarises a replay file, or exports it as JSON lines; with
+// --verify it first plays the match again from the replay's header and checks that
+// every tick and the match hash agree (experiments/play/replay_check.h).
 #include <fmt/format.h>
 
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "engine/base/text_file.h"
 #include "engine/replay.h"
 #include "experiments/commands/commands.h"
+#include "experiments/commands/replay_checks.h"
 
 namespace pitchlab {
 namespace {
@@ -14,30 +18,12 @@ namespace {
 struct ReplayOptions {
   std::string file;
   std::string jsonl;  // "-" for stdout
+  bool verify = false;
 };
 
-int RunReplay(const ReplayOptions& o) {
-  const Replay replay = ReadReplay(o.file);
-  if (!o.jsonl.empty()) {
-    if (o.jsonl == "-") {
-      ExportReplayJsonl(replay, std::cout);
-      return 0;
-    }
-    const std::string tmp = o.jsonl + ".tmp";
-    {
-      std::ofstream out(tmp);
-      if (!out) throw std::runtime_error("cannot write '" + tmp + "'");
-      ExportReplayJsonl(replay, out);
-      if (!out) throw std::runtime_error("error while writing '" + tmp + "'");
-    }
-    if (std::rename(tmp.c_str(), o.jsonl.c_str()) != 0) {
-      throw std::runtime_error("cannot rename '" + tmp + "' to '" + o.jsonl + "'");
-    }
-    std::cout << "wrote " << replay.ticks.size() + 1 << " lines to " << o.jsonl << "\n";
-    return 0;
-  }
+void PrintSummary(const std::string& file, const Replay& replay) {
   const ReplayHeader& h = replay.header;
-  std::cout << fmt::format("{}: {} (home) vs {} (away), field {}, seed {}\n", o.file,
+  std::cout << fmt::format("{}: {} (home) vs {} (away), field {}, seed {}\n", file,
                            h.home_name, h.away_name, h.field_name, h.seed);
   std::cout << fmt::format("{} ticks at {} Hz ({:.1f} s), match hash {:016x}\n",
                            replay.ticks.size(), h.decision_hz,
@@ -54,6 +40,22 @@ int RunReplay(const ReplayOptions& o) {
                                  ? std::string(" (") + FoulKindName(t.foul) + ")"
                                  : std::string());
   }
+}
+
+int RunReplay(const ReplayOptions& o) {
+  const Replay replay = ReadCheckedReplay(o.file, o.verify);
+  if (o.jsonl.empty()) {
+    PrintSummary(o.file, replay);
+    return 0;
+  }
+  if (o.jsonl == "-") {
+    ExportReplayJsonl(replay, std::cout);
+    return 0;
+  }
+  std::ostringstream text;
+  ExportReplayJsonl(replay, text);
+  WriteFileAtomically(o.jsonl, text.str(), WriteTarget::kAlsoDevice);
+  std::cout << "wrote " << replay.ticks.size() + 1 << " lines to " << o.jsonl << "\n";
   return 0;
 }
 
@@ -63,12 +65,15 @@ CommandRunner AddReplayCommand(CLI::App& app) {
   auto o = std::make_shared<ReplayOptions>();
   CLI::App* cmd = app.add_subcommand(
       "replay", "Summarise a replay file (teams, score, every call), or export it as JSON lines");
+  // No CLI::ExistingFile check: ReadReplay's error names the file and says what is wrong.
   cmd->add_option("file", o->file, "Replay file written by 'pitchlab match --replay'")
-      ->required()
-      ->check(CLI::ExistingFile);
+      ->required();
   cmd->add_option("--jsonl", o->jsonl,
                   "Export as JSON lines to this file ('-' for stdout): a header line, then "
                   "one line per tick");
+  cmd->add_flag("--verify", o->verify,
+                "Play the match again from the replay's header and check that every tick "
+                "and the match hash agree (exit 1 when they do not)");
   return [o] { return RunReplay(*o); };
 }
 

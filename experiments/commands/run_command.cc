@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "experiments/commands/cli_checks.h"
 #include "experiments/commands/commands.h"
 #include "experiments/commands/config_command.h"
 #include "experiments/config/experiment_config.h"
@@ -63,7 +64,7 @@ CommandRunner AddRunCommand(CLI::App& app) {
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{10000000}));
   cmd->add_option("--minutes", o->minutes,
                   "Override the config's match minutes (quick look)")
-      ->check(CLI::Range(0.01, 120.0));
+      ->check(FiniteRange(0.01, 120.0));
   AddMatchFlag(cmd, &o->match)
       ->description(
           "Override the config's [match] condition KEY with VALUE (repeatable), e.g. "

@@ -3,6 +3,7 @@
 // played until the log-likelihood ratio crosses a bound.
 #include <memory>
 
+#include "experiments/commands/cli_checks.h"
 #include "experiments/commands/commands.h"
 #include "experiments/commands/config_command.h"
 #include "experiments/config/match_flags.h"
@@ -41,21 +42,25 @@ CommandRunner AddTestCommand(CLI::App& app) {
       "rerun the same command to resume");
   cmd->add_option("--candidate", s.candidate, "Candidate strategy spec")->required();
   cmd->add_option("--baseline", s.baseline, "Baseline strategy spec")->required();
-  cmd->add_option("--elo0", s.elo0, "Elo under H0")->capture_default_str();
-  cmd->add_option("--elo1", s.elo1, "Elo under H1")->capture_default_str();
+  cmd->add_option("--elo0", s.elo0, "Elo under H0")
+      ->check(FiniteRange(-1000, 1000))
+      ->capture_default_str();
+  cmd->add_option("--elo1", s.elo1, "Elo under H1")
+      ->check(FiniteRange(-1000, 1000))
+      ->capture_default_str();
   cmd->add_option("--alpha", s.alpha, "False-positive rate")
-      ->check(CLI::Range(1e-6, 0.5))
+      ->check(FiniteRange(1e-6, 0.5))
       ->capture_default_str();
   cmd->add_option("--beta", s.beta, "False-negative rate")
-      ->check(CLI::Range(1e-6, 0.5))
+      ->check(FiniteRange(1e-6, 0.5))
       ->capture_default_str();
   cmd->add_option("--max-pairs", c.pairs, "Stop undecided after this many pairs")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{10000000}))
       ->capture_default_str();
-  cmd->add_option("--seed", c.seed, "Run seed")->capture_default_str();
+  cmd->add_option("--seed", c.seed, "Run seed")->check(UnsignedDecimal())->capture_default_str();
   CLI::Option* minutes =
       cmd->add_option("--minutes", c.minutes, "Match length in minutes")
-          ->check(CLI::Range(0.01, 120.0))
+          ->check(FiniteRange(0.01, 120.0))
           ->capture_default_str();
   AddMatchFlag(cmd, &o->match);
   cmd->add_option("--threads", o->run.threads, "Worker threads (0 = all cores)")

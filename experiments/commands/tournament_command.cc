@@ -3,6 +3,7 @@
 #include <memory>
 #include <sstream>
 
+#include "experiments/commands/cli_checks.h"
 #include "experiments/commands/commands.h"
 #include "experiments/commands/config_command.h"
 #include "experiments/config/match_flags.h"
@@ -55,10 +56,10 @@ CommandRunner AddTournamentCommand(CLI::App& app) {
   cmd->add_option("--pairs", c.pairs, "Side-swapped pairs of games per encounter")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{10000000}))
       ->capture_default_str();
-  cmd->add_option("--seed", c.seed, "Run seed")->capture_default_str();
+  cmd->add_option("--seed", c.seed, "Run seed")->check(UnsignedDecimal())->capture_default_str();
   CLI::Option* minutes =
       cmd->add_option("--minutes", c.minutes, "Match length in minutes")
-          ->check(CLI::Range(0.01, 120.0))
+          ->check(FiniteRange(0.01, 120.0))
           ->capture_default_str();
   AddMatchFlag(cmd, &o->match);
   cmd->add_option("--threads", o->run.threads, "Worker threads (0 = all cores)")

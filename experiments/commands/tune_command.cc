@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "engine/base/number_format.h"
+#include "experiments/commands/cli_checks.h"
 #include "experiments/commands/commands.h"
 #include "experiments/commands/config_command.h"
 #include "experiments/config/match_flags.h"
@@ -84,7 +85,7 @@ void AddSubjectOptions(CLI::App* cmd, TuneOptions* o) {
       ->capture_default_str();
   cmd->add_option("--step", d.step,
                   "Initial step, as a fraction of every range (CMA-ES sigma0)")
-      ->check(CLI::Range(1e-6, 1.0))
+      ->check(FiniteRange(1e-6, 1.0))
       ->capture_default_str();
 }
 
@@ -114,7 +115,7 @@ void AddSearchOptions(CLI::App* cmd, TuneOptions* o) {
       ->capture_default_str();
   cmd->add_option("--race-z", d.race_z,
                   "Racing: one-sided z of 'clearly worse' (1.645 = 5%)")
-      ->check(CLI::Range(0.0, 10.0))
+      ->check(FiniteRange(0.0, 10.0))
       ->capture_default_str();
 }
 
@@ -135,10 +136,11 @@ CommandRunner AddTuneCommand(CLI::App& app) {
   CLI::Option* minutes =
       cmd->add_option("--minutes", o->config.minutes,
                       "Match length in minutes (two equal halves)")
-          ->check(CLI::Range(0.01, 120.0))
+          ->check(FiniteRange(0.01, 120.0))
           ->capture_default_str();
   AddMatchFlag(cmd, &o->match);
   cmd->add_option("--seed", o->config.seed, "Run seed (every game seed derives from it)")
+      ->check(UnsignedDecimal())
       ->capture_default_str();
   cmd->add_option("--threads", o->run.threads, "Worker threads (0 = all cores)")
       ->check(CLI::Range(0, 1024))
@@ -152,7 +154,7 @@ CommandRunner AddTuneCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--sprt-elo1", d.sprt_elo1,
                   "Validation SPRT of best vs defaults: H1 Elo (H0 is 0)")
-      ->check(CLI::Range(0.1, 1000.0))
+      ->check(FiniteRange(0.1, 1000.0))
       ->capture_default_str();
   cmd->add_flag("--json", o->run.json, "Print the tuning summary as JSON instead of the text report");
   cmd->add_flag("--quiet", o->run.quiet, "No progress on stderr");

@@ -2,13 +2,13 @@
 // file, default REPLAY.html next to the replay) and prints its path; with --serve it
 // serves the page on 127.0.0.1 instead and prints the URL. Needs no network.
 #include <csignal>
-#include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
+#include "engine/base/text_file.h"
 #include "engine/replay.h"
 #include "experiments/commands/commands.h"
+#include "experiments/commands/replay_checks.h"
 #include "experiments/viewer/page_server.h"
 #include "experiments/viewer/viewer_page.h"
 
@@ -20,23 +20,8 @@ struct ViewOptions {
   std::string out;  // empty: REPLAY.html (when not serving)
   bool serve = false;
   int port = 0;  // 0: any free port
+  bool verify = false;
 };
-
-// Written to `path + ".tmp"` then renamed, so a failed write never leaves half a page.
-void WritePage(const std::string& page, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot write '" + tmp + "'");
-    out << page;
-    out.flush();
-    if (!out) throw std::runtime_error("error while writing '" + tmp + "' (disk full?)");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "'");
-  }
-}
 
 // The server being run, for the signal handler; Stop() is async-signal-safe.
 PageServer* g_serving = nullptr;
@@ -45,16 +30,19 @@ extern "C" void StopServing(int) {
 }
 
 int RunView(const ViewOptions& o) {
-  const Replay replay = ReadReplay(o.replay);  // throws naming the file and the defect
+  // Throws naming the file and the defect.
+  const Replay replay = ReadCheckedReplay(o.replay, o.verify);
   const std::string page = ViewerHtml(replay);
   if (!o.serve || !o.out.empty()) {
     const std::string path = o.out.empty() ? o.replay + ".html" : o.out;
-    WritePage(page, path);
+    // Atomic: a failed write never leaves half a page; --out /dev/null is written into.
+    WriteFileAtomically(path, page, WriteTarget::kAlsoDevice);
     std::cout << path << "\n";
   }
   if (!o.serve) return 0;
   PageServer server(page, o.port);
-  std::cout << server.Url() << std::endl;  // flushed: scripts wait for this line
+  std::cout << server.Url() << "\n";
+  FlushStandardOutput();  // scripts wait for this line; nobody reading it: stop
   std::cerr << "serving " << o.replay << " on " << server.Url()
             << " (127.0.0.1 only); Ctrl-C to stop\n";
   g_serving = &server;
@@ -82,6 +70,9 @@ CommandRunner AddViewCommand(CLI::App& app) {
   CLI::Option* serve =
       cmd->add_flag("--serve", o->serve,
                     "Serve the page on 127.0.0.1 until interrupted, print the URL");
+  cmd->add_flag("--verify", o->verify,
+                "First play the match again from the replay's header and check that every "
+                "tick and the match hash agree (exit 1 when they do not)");
   cmd->add_option("--port", o->port, "Port for --serve (0: any free port)")
       ->check(CLI::Range(0, 65535))
       ->needs(serve);

@@ -14,6 +14,7 @@
 #include "experiments/config/config_sections.h"
 #include "experiments/config/experiment_config.h"
 #include "engine/base/toml_section.h"
+#include "experiments/play/job.h"
 #include "experiments/stats/sprt.h"
 #include "experiments/tune/tune_space.h"
 #include "optimizer/optimizer.h"
@@ -60,6 +61,9 @@ void ReadTournament(const TomlSection& s, ExperimentConfig& c) {
   s.CheckNoUnknownKeys({"entrants", "gauntlet", "candidates", "anchor"});
   TournamentSection& t = c.tournament;
   t.entrants = CheckedSpecs(s, "entrants", 2);
+  if (const std::string e = DuplicateEntrantError(MakeEntrants(t.entrants)); !e.empty()) {
+    throw std::invalid_argument(s.At("entrants") + e);
+  }
   t.gauntlet = s.Bool("gauntlet", false);
   t.candidates = static_cast<int>(
       s.Int("candidates", 1, 1, static_cast<std::int64_t>(t.entrants.size()) - 1));
@@ -223,6 +227,10 @@ const char* ExperimentKindName(ExperimentKind kind) {
 
 ExperimentConfig ParseExperimentConfig(const std::string& text, const std::string& path,
                                        const ConfigOverrides& overrides) {
+  if (!(overrides.minutes == 0.0 || (overrides.minutes >= 0.01 && overrides.minutes <= 120.0))) {
+    throw std::invalid_argument("--minutes: must be a finite number in [0.01, 120], got " +
+                                FormatDouble(overrides.minutes));
+  }
   toml::table root;
   try {
     root = toml::parse(text, path);
@@ -270,7 +278,10 @@ ExperimentConfig ParseExperimentConfig(const std::string& text, const std::strin
     }
   }
   c.seed = static_cast<std::uint64_t>(top.Int("seed", 1, 0, INT64_MAX));
-  c.pairs = overrides.pairs > 0 ? overrides.pairs : top.Int("pairs", 10, 1, kMaxPairs);
+  // The file's value is checked even when --pairs replaces it: a broken config is
+  // broken whatever the command line says.
+  c.pairs = top.Int("pairs", 10, 1, kMaxPairs);
+  if (overrides.pairs > 0) c.pairs = overrides.pairs;
   ReadMatch(top, overrides, c);  // minutes and [match]
   const toml::table* section = top.Table(kind);
   toml::table empty;
@@ -300,7 +311,8 @@ ExperimentConfig ParseExperimentConfig(const std::string& text, const std::strin
 
 ExperimentConfig LoadExperimentConfig(const std::string& path,
                                       const ConfigOverrides& overrides) {
-  return ParseExperimentConfig(ReadTextFile(path, "experiment config"), path, overrides);
+  return ParseExperimentConfig(ReadTextFile(path, "experiment config", kMaxConfigBytes), path,
+                               overrides);
 }
 
 }  // namespace pitchlab

@@ -21,6 +21,7 @@
 // of grid, lhs; got 'grdi'; did you mean 'grid'?".
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -67,11 +68,21 @@ struct SweepParam {
   bool integer = false;        // the parameter is declared as an integer
 
   bool IsMatchCondition() const { return name.starts_with(kMatchPrefix); }
+  // How many grid values it gives, before integer rounding merges some (a double: a
+  // tiny step gives more than any integer holds).
+  double GridCount() const {
+    if (!values.empty()) return static_cast<double>(values.size());
+    if (step > 0) return std::floor((max - min) / step + 1e-9) + 1.0;
+    return count;
+  }
   // The match condition's key ("camera.position_noise" for
   // "match.camera.position_noise").
   std::string MatchKey() const { return name.substr(kMatchPrefix.size()); }
   static constexpr std::string_view kMatchPrefix = "match.";
 };
+
+// The most points a sweep may have (grid values multiplied, or Latin hypercube samples).
+inline constexpr double kMaxSweepPoints = 10000;
 
 struct SweepSection {
   std::string strategy;  // base spec of the swept strategy (required); may hold args
@@ -120,8 +131,12 @@ struct ConfigOverrides {
   std::vector<std::string> match;
 };
 
+// The largest config file read (a config is a few kB; this stops /dev/zero at once).
+inline constexpr std::size_t kMaxConfigBytes = std::size_t{1} << 20;
+
 // Reads and validates `path` (see the top of this file). Throws std::runtime_error when
-// the file cannot be read, std::invalid_argument for anything invalid.
+// the file cannot be read (or is larger than kMaxConfigBytes), std::invalid_argument
+// for anything invalid. A key an override replaces is validated all the same.
 ExperimentConfig LoadExperimentConfig(const std::string& path,
                                       const ConfigOverrides& overrides = {});
 // The same from TOML text (`path` only names it in messages; name = its stem).

@@ -122,11 +122,19 @@ void ReadSweepParam(const TomlSection& s, const ParamTable& table,
     return;
   }
   p.step = s.Double("step", 0.0, 0.0, p.max - p.min);
-  p.count = static_cast<int>(s.Int("count", 0, 2, 10000));
+  p.count = static_cast<int>(s.Int("count", 0, 2, static_cast<std::int64_t>(kMaxSweepPoints)));
   if ((p.step > 0) == (p.count > 0)) {
     throw std::invalid_argument(
         s.At("step") +
         "a grid parameter needs exactly one of step (> 0) or count (>= 2)");
+  }
+  // Counted before any value is made: step = 1e-12 must not build 10^12 of them.
+  if (!(p.GridCount() <= kMaxSweepPoints)) {
+    throw std::invalid_argument(
+        s.At("step") + fmt::format("step {} from {} to {} gives {:.0f} values; a sweep has "
+                                   "at most {:.0f} points (use a larger step)",
+                                   FormatDouble(p.step), FormatDouble(p.min),
+                                   FormatDouble(p.max), p.GridCount(), kMaxSweepPoints));
   }
 }
 
@@ -176,7 +184,8 @@ void ReadSweep(const TomlSection& s, ExperimentConfig& c) {
   w.opponents = CheckedSpecs(s, "opponents", 1);
   w.design = s.Choice("design", "grid", {"grid", "lhs"});
   const bool lhs = w.design == "lhs";
-  w.samples = static_cast<int>(s.Int("samples", 10, 2, 100000));
+  w.samples =
+      static_cast<int>(s.Int("samples", 10, 2, static_cast<std::int64_t>(kMaxSweepPoints)));
   if (!lhs && s.Has("samples")) {
     throw std::invalid_argument(
         s.At("samples") + "only a Latin hypercube (design = \"lhs\") takes samples");
@@ -209,6 +218,16 @@ void ReadSweep(const TomlSection& s, ExperimentConfig& c) {
       }
     }
     w.params.push_back(std::move(p));
+  }
+  if (!lhs) {
+    double points = 1;
+    for (const SweepParam& p : w.params) points *= p.GridCount();
+    if (points > kMaxSweepPoints) {
+      throw std::invalid_argument(
+          s.At("params") + fmt::format("the grid has {:.0f} points; a sweep has at most "
+                                       "{:.0f} (use fewer values)",
+                                       points, kMaxSweepPoints));
+    }
   }
   CheckMatchCorners(s, w.params, c.match);
 }

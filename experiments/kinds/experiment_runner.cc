@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "engine/base/folder_lock.h"
 #include "engine/base/text_file.h"
 #include "experiments/report/manifest.h"
 
@@ -47,11 +48,13 @@ void Summarize(const ExperimentConfig& config, const std::string& config_hash,
   r->markdown += k.markdown;
 }
 
-// The regular files of the folder, sorted, manifest.json included (written last).
+// The regular files of the folder, sorted, manifest.json included (written last);
+// hidden ones (the lock, temporary files) are not the run's.
 std::vector<std::string> FolderFiles(const std::string& dir) {
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (e.is_regular_file()) files.push_back(e.path().filename().string());
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file() && !name.starts_with(".")) files.push_back(name);
   }
   if (std::find(files.begin(), files.end(), "manifest.json") == files.end()) {
     files.push_back("manifest.json");
@@ -104,6 +107,9 @@ RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   const auto start = std::chrono::steady_clock::now();
   const nlohmann::ordered_json resolved = ResolvedConfigJson(config);
   std::filesystem::create_directories(options.out_dir);
+  // One run per folder at a time; what a killed run left half-written goes.
+  const FolderLock lock(options.out_dir);
+  RemoveStaleTempFiles(options.out_dir);
   const KindOutput k = RunKind(config, options);
 
   RunOutcome r;

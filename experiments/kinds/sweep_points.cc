@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <numeric>
+#include <stdexcept>
 
 #include "engine/base/number_format.h"
 #include "engine/base/rng.h"
@@ -30,6 +31,10 @@ constexpr std::uint64_t kLhsStream = 0x4C48535F53574545ull;  // "LHS_SWEE"
 }  // namespace
 
 std::vector<double> GridValues(const SweepParam& p) {
+  if (!(p.GridCount() <= kMaxSweepPoints)) {  // a config that was not loaded and checked
+    throw std::invalid_argument(fmt::format("sweep parameter '{}' gives {:.0f} values; at most {:.0f}",
+                                            p.name, p.GridCount(), kMaxSweepPoints));
+  }
   std::vector<double> out;
   auto push = [&](double v) {
     v = Finish(p, v);
@@ -65,6 +70,10 @@ std::vector<std::vector<double>> GridPoints(const std::vector<SweepParam>& param
 
 std::vector<std::vector<double>> LatinHypercube(const std::vector<SweepParam>& params,
                                                 int samples, std::uint64_t seed) {
+  if (samples > kMaxSweepPoints) {
+    throw std::invalid_argument(fmt::format("a Latin hypercube of {} samples; at most {:.0f}",
+                                            samples, kMaxSweepPoints));
+  }
   const auto n = static_cast<std::size_t>(samples < 0 ? 0 : samples);
   std::vector<std::vector<double>> points(n, std::vector<double>(params.size()));
   Rng rng(SeedFor(seed, kLhsStream));

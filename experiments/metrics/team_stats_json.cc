@@ -1,6 +1,8 @@
 #include "experiments/metrics/team_stats_json.h"
 
+#include <cstdint>
 #include <stdexcept>
+#include <string>
 
 namespace pitchlab {
 namespace {
@@ -78,6 +80,71 @@ nlohmann::ordered_json TeamStatsJson(const TeamStats& s) {
   j["mode_share"] = s.mode_share;
   j["role_share"] = s.role_share;
   return j;
+}
+
+namespace {
+
+constexpr std::int64_t kMaxCount = 1'000'000'000;
+
+std::string CountError(const nlohmann::json& j, const std::string& key,
+                       std::int64_t* value) {
+  if (!j.contains(key)) return "missing key '" + key + "'";
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_number_integer() || v.get<std::int64_t>() < 0 ||
+      v.get<std::int64_t>() > kMaxCount ||
+      (v.is_number_unsigned() && v.get<std::uint64_t>() > kMaxCount)) {
+    return "'" + key + "' must be an integer in [0, 1000000000], got " + v.dump();
+  }
+  *value = v.get<std::int64_t>();
+  return "";
+}
+
+std::string ShareError(const nlohmann::json& v, const std::string& key) {
+  if (!v.is_number() || !(v.get<double>() >= 0.0 && v.get<double>() <= 1.0)) {
+    return "'" + key + "' must be a number in [0, 1], got " + v.dump();
+  }
+  return "";
+}
+
+std::string SharesError(const nlohmann::json& j, const std::string& key) {
+  if (!j.contains(key)) return "missing key '" + key + "'";
+  if (!j.at(key).is_object()) return "'" + key + "' must be an object";
+  for (const auto& [name, share] : j.at(key).items()) {
+    if (std::string e = ShareError(share, key + "." + name); !e.empty()) return e;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string TeamStatsJsonError(const nlohmann::json& j) {
+  if (!j.is_object()) return "must be an object, got " + std::string(j.type_name());
+  std::int64_t n = 0;
+  for (const char* key : {"goals", "own_goals", "disallowed_goals", "fouls_total",
+                          "stalemates", "passes", "shots"}) {
+    if (std::string e = CountError(j, key, &n); !e.empty()) return e;
+  }
+  if (!j.contains("fouls") || !j.at("fouls").is_object()) {
+    return "'fouls' must be an object of counts by kind";
+  }
+  std::int64_t total = 0;
+  for (int k = 1; k < static_cast<int>(FoulKind::kCount); ++k) {
+    const std::string kind = FoulKindName(static_cast<FoulKind>(k));
+    if (std::string e = CountError(j.at("fouls"), kind, &n); !e.empty()) {
+      return "'fouls': " + e;
+    }
+    total += n;
+  }
+  if (j.at("fouls_total").get<std::int64_t>() != total) {
+    return "'fouls_total' is " + j.at("fouls_total").dump() +
+           " but the fouls by kind add up to " + std::to_string(total);
+  }
+  if (!j.contains("possession")) return "missing key 'possession'";
+  if (std::string e = ShareError(j.at("possession"), "possession"); !e.empty()) return e;
+  for (const char* key : {"mode_share", "role_share"}) {
+    if (std::string e = SharesError(j, key); !e.empty()) return e;
+  }
+  return "";
 }
 
 }  // namespace pitchlab

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "engine/match_stats.h"
 
@@ -19,5 +20,11 @@ nlohmann::ordered_json TeamStatsJson(const TeamStats& s);
 // The inverse of TeamStatsJson (e.g. for a game line read back from a JSONL stream).
 // Throws std::invalid_argument naming the first missing or mistyped key.
 TeamStats TeamStatsFromJson(const nlohmann::json& j);
+
+// What is wrong with `j` as TeamStatsJson output, or "" when nothing is: every key
+// present with its type, counts integers in [0, 10^9], fouls_total the sum of the fouls,
+// possession and every share in [0, 1]. The message names the key ("'passes' must be
+// an integer in [0, 1000000000], got -1"), for callers to prefix with where `j` is.
+std::string TeamStatsJsonError(const nlohmann::json& j);
 
 }  // namespace pitchlab

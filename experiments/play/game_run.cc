@@ -4,8 +4,12 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <stdexcept>
+#include <utility>
 
+#include "engine/base/folder_lock.h"
+#include "engine/base/text_file.h"
 #include "experiments/play/batch_runner.h"
 #include "experiments/play/kept_replays.h"
 
@@ -26,10 +30,40 @@ GameRun::GameRun(const nlohmann::ordered_json& header, GameRunOptions options)
   if (ec) {
     throw std::runtime_error("cannot create '" + options_.out_dir + "': " + ec.message());
   }
+  lock_ = std::make_unique<FolderLock>(options_.out_dir);  // one run per folder
+  // The folder's own replays stay in it: its replays/ must not be a link elsewhere.
+  if (options_.replay_dir == options_.out_dir + "/replays") {
+    if (std::filesystem::is_symlink(options_.replay_dir, ec)) {
+      throw std::runtime_error("'" + options_.replay_dir +
+                               "' is a symbolic link; pitchlab keeps an output folder's "
+                               "replays inside it (remove the link)");
+    }
+    RemoveStaleTempFiles(options_.replay_dir);  // ours alone: the folder is locked
+  }
   stream_ = std::make_unique<GameStream>(options_.out_dir + "/games.jsonl", header);
+  if (!stream_->recovery().empty()) {
+    std::cerr << "pitchlab: warning: " << stream_->recovery() << "\n";
+  }
 }
 
 GameRun::~GameRun() = default;
+
+// The stream's lines are checked already (stream_reader.h); this checks that the game
+// is the one the schedule asks for here.
+void GameRun::CheckStoredGame(const Job& job, const nlohmann::ordered_json& game) const {
+  const std::pair<const char*, nlohmann::ordered_json> want[] = {
+      {"encounter", job.encounter}, {"pair", job.pair},           {"side", job.side},
+      {"home", job.home_spec()},    {"away", job.away_spec()}, {"seed", job.seed}};
+  for (const auto& [key, value] : want) {
+    if (game.at(key) != value) {
+      throw std::runtime_error(fmt::format(
+          "{}:{}: game {} is not the game this run asks for (field '{}' is {}, this run's "
+          "is {}); the file belongs to another run: use another output folder, or delete "
+          "it to start over",
+          stream_->path(), job.index + 2, job.index, key, game.at(key).dump(), value.dump()));
+    }
+  }
+}
 
 // Feeds the stored games of jobs [first, ...) to the sink; returns the first job index
 // not taken from the stream.
@@ -42,13 +76,7 @@ std::int64_t GameRun::TakeStored(const Schedule& schedule, std::int64_t first,
   for (; j < last && stream_ != nullptr && stream_->ReadExisting(&game); ++j) {
     Job job = schedule.At(j);
     job.index = next_;
-    if (game.value("seed", std::uint64_t{0}) != job.seed ||
-        game.value("home", "") != job.home_spec() || game.value("away", "") != job.away_spec()) {
-      throw std::runtime_error(fmt::format(
-          "'{}': game {} is not the game this run asks for (seed or teams differ); the file "
-          "belongs to another run or is damaged: delete it to start over",
-          stream_->path(), next_));
-    }
+    CheckStoredGame(job, game);
     ++next_;
     ++resumed_;
     if (keep) {
@@ -102,6 +130,7 @@ bool GameRun::Play(const Schedule& schedule, std::int64_t first, std::int64_t la
         if (!go_on) stopped = true;
         return go_on;
       });
+  if (stream_ != nullptr) stream_->Sync();
   return !stopped;
 }
 

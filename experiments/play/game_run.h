@@ -12,7 +12,9 @@
 // runner; `sink` sees every game in order, resumed or played, and may stop the run by
 // returning false (an SPRT decided), which is as reproducible as a full run. The games
 // `keep_replays` selects get a replay in the replay folder (resumed ones too, when
-// theirs is missing). The stream is the only file a GameRun writes.
+// theirs is missing). The stream is the only file a GameRun writes; while it runs, it
+// holds the output folder's lock (engine/base/folder_lock.h), so a second run into the
+// same folder is refused. Lines cut off a damaged stream are reported on stderr.
 #pragma once
 
 #include <cstdint>
@@ -27,6 +29,8 @@
 #include "experiments/play/replay_selection.h"
 
 namespace pitchlab {
+
+class FolderLock;
 
 struct GameRunOptions {
   std::string out_dir;     // "" = no stream: nothing written, nothing resumed
@@ -66,12 +70,14 @@ class GameRun {
   std::int64_t stored() const { return stream_ ? stream_->existing_games() : 0; }
 
  private:
+  void CheckStoredGame(const Job& job, const nlohmann::ordered_json& game) const;
   std::int64_t TakeStored(const Schedule& schedule, std::int64_t first, std::int64_t last,
                           const GameSink& sink, bool* stopped);
 
   GameRunOptions options_;
   Progress* progress_ = nullptr;
   Progress::StatusFn status_;
+  std::unique_ptr<FolderLock> lock_;  // held while the stream is open
   std::unique_ptr<GameStream> stream_;
   std::int64_t next_ = 0;
   std::int64_t played_ = 0;

@@ -1,20 +1,22 @@
 #include "experiments/play/game_stream.h"
 
+#include <fmt/format.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 
-#include <fmt/format.h>
-
+#include "engine/base/text_file.h"
 #include "experiments/metrics/team_stats_json.h"
+#include "experiments/play/stream_record.h"
 
 namespace pitchlab {
 namespace {
 
 nlohmann::ordered_json Header(const nlohmann::ordered_json& run) {
-  return {{"type", "pitchlab_games"}, {"version", 1}, {"run", run}};
+  return {{"type", "pitchlab_games"}, {"version", kStreamVersion}, {"run", run}};
 }
 
 }  // namespace
@@ -36,98 +38,102 @@ std::string FirstDifference(const nlohmann::ordered_json& a, const nlohmann::ord
   return a == b ? "" : (prefix.empty() ? "(top level)" : prefix);
 }
 
+namespace {
+
+// True when `path` is a regular file holding no complete line, only the start of
+// `header_line`: the header write of this run was cut short (a disk full), so nothing
+// of value is in it.
+bool HoldsOnlyStartOf(const std::string& path, const std::string& header_line) {
+  struct stat st {};
+  if (lstat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode) ||
+      static_cast<std::size_t>(st.st_size) >= header_line.size()) {
+    return false;
+  }
+  const std::string content = ReadTextFile(path, "game stream", header_line.size());
+  return content.find('\n') == std::string::npos && header_line.starts_with(content);
+}
+
+}  // namespace
+
 GameStream::GameStream(std::string path, const nlohmann::ordered_json& run)
     : path_(std::move(path)) {
   const nlohmann::ordered_json header = Header(run);
-  std::error_code ec;
-  if (std::filesystem::exists(path_, ec)) {
-    ScanExisting(header);
-    file_ = std::fopen(path_.c_str(), "ab");
-    reader_ = std::make_unique<std::ifstream>(path_, std::ios::binary);
-    reader_->seekg(header_bytes_);
-  } else {
-    file_ = std::fopen(path_.c_str(), "wb");
-    if (file_ != nullptr) {
-      const std::string line = header.dump() + "\n";
-      std::fwrite(line.data(), 1, line.size(), file_);
-      std::fflush(file_);
-    }
+  const std::string header_line = SealRecord(header) + "\n";
+  struct stat st {};
+  if (lstat(path_.c_str(), &st) != 0 || HoldsOnlyStartOf(path_, header_line)) {
+    WriteFileAtomically(path_, header_line);  // the file holds its header or nothing
+    fd_ = OpenRegularForAppend(path_);
+    return;
   }
-  if (file_ == nullptr) throw std::runtime_error("cannot open '" + path_ + "' for writing");
+  fd_ = OpenRegularForAppend(path_);  // refuses a link or anything but a regular file
+  try {
+    Resume(header);
+  } catch (...) {
+    close(fd_);
+    fd_ = -1;
+    throw;
+  }
 }
 
-// Checks the header and counts the complete game lines; cuts a torn end off the file.
-void GameStream::ScanExisting(const nlohmann::ordered_json& header) {
-  std::ifstream in(path_, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read '" + path_ + "'");
-  std::string line;
-  std::int64_t good_bytes = 0;
-  std::int64_t line_no = 0;
-  bool header_seen = false;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (in.eof()) break;  // a last line without '\n' is torn
-    nlohmann::ordered_json j;
-    try {
-      j = nlohmann::ordered_json::parse(line);
-    } catch (const nlohmann::json::exception&) {
-      if (!header_seen) {
-        throw std::runtime_error(fmt::format("'{}' line 1: not a pitchlab game stream header; "
-                                             "refusing to touch it (use another output folder)",
-                                             path_));
-      }
-      break;  // a torn line: everything from here on is played again
-    }
-    if (!header_seen) {
-      const std::string diff = FirstDifference(j, header);
-      if (!diff.empty()) {
-        throw std::runtime_error(fmt::format(
-            "'{}' holds games of a different run ('{}' differs from this run's); refusing "
-            "to mix them. Use another --out folder, or delete the file to start over",
-            path_, diff));
-      }
-      header_seen = true;
-      header_bytes_ = static_cast<std::int64_t>(line.size()) + 1;
-    } else if (!j.contains("job") || !j["job"].is_number_integer() ||
-               j["job"].get<std::int64_t>() != existing_) {
-      throw std::runtime_error(fmt::format("'{}' line {}: expected game {} here; the file "
-                                           "is damaged (delete it to start over)",
-                                           path_, line_no, existing_));
-    } else {
-      ++existing_;
-    }
-    good_bytes += static_cast<std::int64_t>(line.size()) + 1;
+// Checks the header and the game lines; cuts the file at the first bad one.
+void GameStream::Resume(const nlohmann::ordered_json& header) {
+  StreamReader reader(path_);
+  if (!reader.has_header()) {
+    throw std::runtime_error(fmt::format(
+        "'{}' is empty or cut inside its first line, and that is not the start of this "
+        "run's header; refusing to touch it (delete it to start over)",
+        path_));
   }
-  if (!header_seen) {
-    throw std::runtime_error("'" + path_ + "' is empty or torn before its header; delete it");
+  if (reader.version() == 1) {
+    throw std::runtime_error(fmt::format(
+        "{}:1: a version-1 game stream, written before every line carried a checksum; "
+        "this build resumes version {} only. Move it away (or delete it) and run again "
+        "to play its games again; `pitchlab verify` still checks it by re-simulation",
+        path_, kStreamVersion));
   }
-  in.close();
-  std::error_code ec;
-  std::filesystem::resize_file(path_, static_cast<std::uintmax_t>(good_bytes), ec);
-  if (ec) throw std::runtime_error("cannot cut the torn end of '" + path_ + "': " + ec.message());
+  const std::string diff = FirstDifference(reader.header(), header);
+  if (!diff.empty()) {
+    throw std::runtime_error(fmt::format(
+        "'{}' holds games of a different run ('{}' differs from this run's); refusing "
+        "to mix them. Use another --out folder, or delete the file to start over",
+        path_, diff));
+  }
+  nlohmann::ordered_json game;
+  while (reader.Next(&game)) ++existing_;
+  if (!reader.problem().empty()) {
+    recovery_ = fmt::format("{}; {} games kept, the rest are played again",
+                            reader.problem(), existing_);
+    if (ftruncate(fd_, static_cast<off_t>(reader.good_bytes())) != 0) {
+      throw std::runtime_error("cannot cut the bad end off '" + path_ +
+                               "': " + std::strerror(errno));
+    }
+    SyncFile(fd_, path_);
+  }
+  reader_ = std::make_unique<StreamReader>(path_);
 }
 
 GameStream::~GameStream() {
-  if (file_ != nullptr) std::fclose(file_);
+  if (fd_ >= 0) {
+    fsync(fd_);  // best effort here; Sync() is the checked one
+    close(fd_);
+  }
 }
 
 bool GameStream::ReadExisting(nlohmann::ordered_json* game) {
   if (read_ >= existing_) return false;
-  std::string line;
-  if (!std::getline(*reader_, line)) {
-    throw std::runtime_error(fmt::format("'{}': cannot read back game {}", path_, read_));
+  if (reader_ == nullptr || !reader_->Next(game)) {
+    throw std::runtime_error(fmt::format("'{}': cannot read back game {}: {}", path_, read_,
+                                         reader_ ? reader_->problem() : "no reader"));
   }
-  *game = nlohmann::ordered_json::parse(line);
   ++read_;
   return true;
 }
 
 void GameStream::Append(const nlohmann::ordered_json& game) {
-  const std::string line = game.dump() + "\n";
-  if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0) {
-    throw std::runtime_error("error while writing '" + path_ + "' (disk full?)");
-  }
+  WriteAll(fd_, SealRecord(game) + "\n", path_);
 }
+
+void GameStream::Sync() { SyncFile(fd_, path_); }
 
 nlohmann::ordered_json GameJson(const Job& job, const MatchResult& r) {
   nlohmann::ordered_json g;

@@ -1,20 +1,24 @@
 // The JSON-lines game stream of a run, which is also its checkpoint.
 //
-// Line 1 is the header: {"type": "pitchlab_games", "version": 1, "run": {...}} where
+// Line 1 is the header: {"type": "pitchlab_games", "version": 2, "run": {...}} where
 // "run" is everything that defines the run's games (entrants, pairs, seed, match
 // config...). Every further line is one game, in job order (the batch runner writes in
 // order): {"job", "encounter", "pair", "side", "home", "away", "seed", "score",
-// "hash", "stats": {"home", "away"}}.
+// "hash", "stats": {"home", "away"}}. Every line, the header too, ends with its
+// checksum, "crc" (stream_record.h), so any change to a line is detected.
 //
-// Reopening a stream whose header matches resumes it: its complete game lines are read
-// back one by one (ReadExisting; a torn last line, from a kill mid-write, is cut off)
-// and only the missing games are played (experiments/play/game_run.h). A header that differs is refused with a message naming the first key
-// that differs, and the file is left untouched.
+// Reopening a stream whose header matches resumes it: its game lines are read back and
+// checked one by one (stream_reader.h: checksum, every field, the job numbers) and only
+// the missing games are played (experiments/play/game_run.h). Reading stops at the
+// first line that fails: the lines before it are kept, the file is cut there and
+// recovery() says so ("FILE:LINE: bad checksum ...; 49 games kept, the rest are played
+// again"); a torn last line (a kill mid-write) is the usual case. A header that differs
+// is refused with a message naming the first key that differs, and so is a version-1
+// stream (no checksums); the file is then left untouched. A file holding nothing but
+// the start of this run's header (a disk full while creating it) is started over.
 #pragma once
 
 #include <cstdint>
-#include <cstdio>
-#include <fstream>
 #include <memory>
 #include <string>
 
@@ -22,37 +26,45 @@
 
 #include "engine/match.h"
 #include "experiments/play/job.h"
+#include "experiments/play/stream_reader.h"
 
 namespace pitchlab {
 
 class GameStream {
  public:
-  // Opens or creates `path` (its folder must exist): a new file gets the header line; an
-  // existing one must have this header (else std::runtime_error naming the first key
-  // that differs), its torn end is cut off, and its games are read back in order by
+  // Opens or creates `path` (its folder must exist; the caller holds its lock): a new
+  // file gets the header line (written atomically); an existing one must have this
+  // header (else std::runtime_error naming the first key that differs), its games are
+  // checked, its bad end is cut off, and its games are read back in order by
   // ReadExisting.
   GameStream(std::string path, const nlohmann::ordered_json& run);
   ~GameStream();
   GameStream(const GameStream&) = delete;
   GameStream& operator=(const GameStream&) = delete;
 
-  // Games already in the file when it was opened.
+  // Games already in the file when it was opened (the good ones).
   std::int64_t existing_games() const { return existing_; }
-  // The next of those games, in file order; false when every one has been read.
+  // What was cut off the end of the file when it was opened, "" when nothing was.
+  const std::string& recovery() const { return recovery_; }
+  // The next of those games (without its "crc"), in file order; false when every one
+  // has been read.
   bool ReadExisting(nlohmann::ordered_json* game);
-  // Appends one game line and flushes it to the OS.
+  // Appends one game line (sealed with its checksum) and hands it to the OS; throws
+  // std::runtime_error naming the file when the write fails (disk full).
   void Append(const nlohmann::ordered_json& game);
+  // fsync: every appended line is on the disk. Throws when it fails.
+  void Sync();
   const std::string& path() const { return path_; }
 
  private:
-  void ScanExisting(const nlohmann::ordered_json& header);
+  void Resume(const nlohmann::ordered_json& header);
 
   std::string path_;
-  std::FILE* file_ = nullptr;
+  int fd_ = -1;
   std::int64_t existing_ = 0;
   std::int64_t read_ = 0;
-  std::int64_t header_bytes_ = 0;
-  std::unique_ptr<std::ifstream> reader_;
+  std::string recovery_;
+  std::unique_ptr<StreamReader> reader_;
 };
 
 // The JSON line of a played game.

@@ -1,5 +1,7 @@
 #include "experiments/play/job.h"
 
+#include <fmt/format.h>
+
 #include <stdexcept>
 
 #include "engine/base/rng.h"
@@ -21,6 +23,20 @@ std::vector<EntrantPtr> MakeEntrants(const std::vector<std::string>& specs) {
   out.reserve(specs.size());
   for (const std::string& s : specs) out.push_back(MakeEntrant(s));
   return out;
+}
+
+std::string DuplicateEntrantError(const std::vector<EntrantPtr>& entrants) {
+  for (std::size_t i = 0; i < entrants.size(); ++i) {
+    for (std::size_t j = i + 1; j < entrants.size(); ++j) {
+      const bool same_text = entrants[i]->spec == entrants[j]->spec;
+      if (!same_text && entrants[i]->def->resolved != entrants[j]->def->resolved) continue;
+      return fmt::format(
+          "entrants {} and {} ('{}'{}) are the same team; every entrant must differ", i + 1,
+          j + 1, entrants[i]->spec,
+          same_text ? std::string() : " and '" + entrants[j]->spec + "', which resolve alike");
+    }
+  }
+  return "";
 }
 
 std::vector<EncounterDef> RoundRobin(int entrants) {

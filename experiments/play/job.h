@@ -40,6 +40,10 @@ EntrantPtr MakeEntrant(const std::string& spec);
 // named by its canonical spec.
 EntrantPtr MakeEntrant(StrategyDef def);
 std::vector<EntrantPtr> MakeEntrants(const std::vector<std::string>& specs);
+// "" when no two entrants are the same team, else what is wrong: "entrants 1 and 3
+// ('chaser' and 'chaser(wall_margin=0.08)') are the same team; every entrant must
+// differ" (1-based). Checked before any game: a duplicate would only fail at the end.
+std::string DuplicateEntrantError(const std::vector<EntrantPtr>& entrants);
 
 struct Job {
   std::int64_t index = 0;  // number in the run's stream (game lines are in this order)

@@ -85,6 +85,9 @@ nlohmann::ordered_json RunJson(const TournamentDef& def,
 TournamentResult RunTournament(const TournamentDef& def) {
   CheckDef(def);
   const std::vector<EntrantPtr> entrants = MakeEntrants(def.entrants);
+  if (const std::string e = DuplicateEntrantError(entrants); !e.empty()) {
+    throw std::invalid_argument("tournament: " + e);  // before any game
+  }
   TournamentResult r;
   r.entrants = def.entrants;
   r.encounters = def.gauntlet ? Gauntlet(static_cast<int>(def.entrants.size()), def.candidates)

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -45,6 +46,12 @@ std::string Response(const char* status, const char* type, const std::string& bo
   return r;
 }
 
+using Clock = std::chrono::steady_clock;
+
+// While accept() fails for lack of file descriptors, it is retried this often (not at
+// once: the listening socket stays readable, and retrying at once would spin).
+constexpr std::chrono::milliseconds kAcceptPause{100};
+
 // One accepted connection: what it sent so far, then what is left to send back.
 struct Client {
   int fd = -1;
@@ -52,6 +59,7 @@ struct Client {
   std::string out;
   std::size_t sent = 0;
   bool answering = false;
+  Clock::time_point last_activity;
 };
 
 // Reads what the client sent; once its request is complete, prepares the answer.
@@ -61,9 +69,10 @@ bool ReadRequest(Client& c, const std::string& page) {
   const ssize_t n = recv(c.fd, buf, sizeof buf, 0);
   if (n > 0) {
     c.in.append(buf, static_cast<std::size_t>(n));
-    const std::size_t end = c.in.find("\r\n\r\n");
+    c.last_activity = Clock::now();
+    const std::size_t end = RequestEnd(c.in);
     if (end != std::string::npos) {
-      c.out = AnswerHttpRequest(c.in.substr(0, end + 2), page);
+      c.out = AnswerHttpRequest(c.in.substr(0, end), page);
       c.answering = true;
       return false;
     }
@@ -79,6 +88,7 @@ bool WriteAnswer(Client& c, std::size_t* answered) {
   const ssize_t n = send(c.fd, c.out.data() + c.sent, c.out.size() - c.sent, MSG_NOSIGNAL);
   if (n > 0) {
     c.sent += static_cast<std::size_t>(n);
+    c.last_activity = Clock::now();
     if (c.sent < c.out.size()) return false;
     ++*answered;
     return true;
@@ -98,9 +108,20 @@ void CloseWhere(std::vector<Client>& clients, bool (*done)(const Client&)) {
 
 }  // namespace
 
+std::size_t RequestEnd(const std::string& received) {
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t lf = received.find('\n', begin);
+    if (lf == std::string::npos) return std::string::npos;
+    const std::size_t length = lf - begin;
+    if (length == 0 || (length == 1 && received[begin] == '\r')) return lf + 1;
+    begin = lf + 1;
+  }
+}
+
 std::string AnswerHttpRequest(const std::string& request, const std::string& page) {
-  const std::size_t line_end = request.find("\r\n");
-  const std::string line = request.substr(0, line_end);
+  std::string line = request.substr(0, request.find('\n'));
+  if (!line.empty() && line.back() == '\r') line.pop_back();
   const std::size_t sp1 = line.find(' ');
   const std::size_t sp2 = sp1 == std::string::npos ? sp1 : line.find(' ', sp1 + 1);
   if (sp1 == std::string::npos) {
@@ -123,7 +144,8 @@ std::string AnswerHttpRequest(const std::string& request, const std::string& pag
                   "not found: this server only serves the replay page at /\n", head);
 }
 
-PageServer::PageServer(std::string page, int port) : page_(std::move(page)) {
+PageServer::PageServer(std::string page, int port, PageServerLimits limits)
+    : page_(std::move(page)), limits_(limits) {
   if (port < 0 || port > 65535) {
     throw std::invalid_argument(
         "--port: " + std::to_string(port) +
@@ -175,6 +197,7 @@ void PageServer::Stop() {
 void PageServer::Serve(std::size_t max_answers) {
   std::vector<Client> clients;
   std::size_t answered = 0;
+  Clock::time_point accept_again{};  // accept() failed for lack of descriptors: wait
   const auto some_answering = [&clients] {
     return std::any_of(clients.begin(), clients.end(), [](const Client& c) { return c.answering; });
   };
@@ -182,34 +205,53 @@ void PageServer::Serve(std::size_t max_answers) {
     const bool accepting = max_answers == 0 || answered < max_answers;
     // Done: finish the answers in flight, drop connections that asked nothing yet.
     if (!accepting) CloseWhere(clients, [](const Client& c) { return !c.answering; });
+    const Clock::time_point now = Clock::now();
+    const bool listen = accepting && clients.size() < limits_.max_connections &&
+                        now >= accept_again;
     std::vector<pollfd> fds;
     fds.push_back({wake_pipe_[0], POLLIN, 0});
-    fds.push_back({listen_fd_, static_cast<short>(accepting ? POLLIN : 0), 0});
+    fds.push_back({listen_fd_, static_cast<short>(listen ? POLLIN : 0), 0});
+    Clock::time_point wake = now >= accept_again ? Clock::time_point::max() : accept_again;
     for (const Client& c : clients) {
       fds.push_back({c.fd, static_cast<short>(c.answering ? POLLOUT : POLLIN), 0});
+      wake = std::min(wake, c.last_activity + limits_.idle_timeout);
     }
-    if (poll(fds.data(), fds.size(), -1) < 0) {
+    const int timeout_ms =
+        wake == Clock::time_point::max()
+            ? -1
+            : static_cast<int>(std::clamp<std::int64_t>(
+                  std::chrono::ceil<std::chrono::milliseconds>(wake - now).count(), 0, 60'000));
+    if (poll(fds.data(), fds.size(), timeout_ms) < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error(SystemError("page server: poll()"));
     }
     if (fds[0].revents != 0) break;  // Stop()
     // Clients first, since accepting appends to `clients`.
+    const Clock::time_point after = Clock::now();
     for (std::size_t i = 0; i < clients.size(); ++i) {
       Client& c = clients[i];
-      if (fds[i + 2].revents == 0) continue;
-      const bool done = c.answering ? WriteAnswer(c, &answered) : ReadRequest(c, page_);
+      bool done = after - c.last_activity >= limits_.idle_timeout;  // idle: close it
+      if (!done && fds[i + 2].revents != 0) {
+        done = c.answering ? WriteAnswer(c, &answered) : ReadRequest(c, page_);
+      }
       if (done) {
         close(c.fd);
         c.fd = -1;
       }
     }
     std::erase_if(clients, [](const Client& c) { return c.fd < 0; });
-    if (accepting && (fds[1].revents & POLLIN) != 0) {
-      while (true) {
+    if (listen && (fds[1].revents & POLLIN) != 0) {
+      while (clients.size() < limits_.max_connections) {
         const int fd = accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
-        if (fd < 0) break;  // EAGAIN: no more waiting; anything else: try again later
+        if (fd < 0) {
+          if (errno == EMFILE || errno == ENFILE || errno == ENOBUFS || errno == ENOMEM) {
+            accept_again = Clock::now() + kAcceptPause;
+          }
+          break;  // EAGAIN: no more waiting; anything else: try again later
+        }
         Client c;
         c.fd = fd;
+        c.last_activity = Clock::now();
         clients.push_back(std::move(c));
       }
     }

@@ -1,0 +1,30 @@
+#include "experiments/commands/replay_checks.h"
+
+#include <iostream>
+#include <stdexcept>
+
+#include "experiments/play/replay_check.h"
+
+namespace pitchlab {
+
+Replay ReadCheckedReplay(const std::string& path, bool verify) {
+  Replay replay = ReadReplay(path);
+  if (replay.version < 2) {
+    std::cerr << "pitchlab: warning: '" << path << "' is a version-" << replay.version
+              << " replay, written before replays carried a checksum: damage to it would "
+                 "go unnoticed" << (verify ? "" : " (--verify checks it by re-simulation)")
+              << "\n";
+  }
+  if (!verify) return replay;
+  const Replay again = Resimulate(replay);
+  if (const auto diff = FirstDifference(replay, again)) {
+    throw std::runtime_error("replay file '" + path +
+                             "' is not the match its header describes: played again, it "
+                             "differs at " + *diff);
+  }
+  std::cerr << "verified: '" << path << "' played again from its header gives the same "
+            << replay.ticks.size() << " ticks and match hash\n";
+  return replay;
+}
+
+}  // namespace pitchlab
