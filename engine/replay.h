@@ -25,10 +25,10 @@
 //             0..4 then away robots 0..4
 //   trailer   8 bytes magic "PLREPEND", u64 tick count K, u64 match hash, u32 CRC-32
 //             (engine/base/crc32.h) of every byte of the file before it
-// Version 1 is the same without the CRC-32 (a 24-byte trailer). It is still read, so
-// replays written before checksums stay watchable, but nothing in it guards against
-// damage: Replay::version tells, and `pitchlab replay` / `view` warn about it (their
-// --verify re-simulates a replay from its header and compares every tick and the hash).
+// Version 1 is the same without the CRC-32 (a 24-byte trailer). ReadReplay still parses
+// it (Replay::version tells), but nothing in it guards against damage, so `pitchlab
+// replay` / `view` refuse it unless --verify re-simulates it from its header and every
+// tick and the match hash agree.
 // A position v (m) is stored as round(v * 1e4) (error <= 0.05 mm), a heading h (rad) as
 // round(h / 2pi * 65536) mod 65536 (error <= pi / 65536 rad, about 4.8e-5 rad) and read
 // back in [-pi, pi). A 10-minute match at 60 Hz (36,000 ticks) takes about 5.1 MB.

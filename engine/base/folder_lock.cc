@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <climits>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -42,13 +43,25 @@ std::string ReadHolder(int fd) {
   return text.empty() ? "a process that has not said who it is yet" : text;
 }
 
+// This process's start, as UTC "2024-05-01T12:00:00Z" (the wall clock: the lock file
+// tells people who holds a folder; it is no outcome of any run).
+std::string StartTime() {
+  static const std::time_t start = std::time(nullptr);  // the first lock taken
+  std::tm utc{};
+  gmtime_r(&start, &utc);
+  char text[32] = {};
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
 }  // namespace
 
 std::string ProcessDescription() {
   char host[HOST_NAME_MAX + 1] = {};
   if (gethostname(host, sizeof host - 1) != 0) std::strcpy(host, "?");
   std::ostringstream out;
-  out << "pid " << getpid() << " host " << host << " command " << CommandLine();
+  out << "pid " << getpid() << " host " << host << " started " << StartTime() << " command "
+      << CommandLine();
   return out.str();
 }
 

@@ -2,7 +2,7 @@
 // at once (their streams would interleave into duplicate and torn lines).
 //
 // The lock is flock(LOCK_EX | LOCK_NB) on DIR/.lock, a file holding "pid P host H
-// command C" of the holder. A second process asking for it is refused at once with that
+// started T command C" of the holder (T in UTC). A second process asking for it is refused at once with that
 // text; the kernel releases the lock when the holder exits, however it exits (kill -9
 // included), so a stale .lock file from a killed run is simply taken over. Within one
 // process the lock is shared: a FolderLock taken while another FolderLock of the same
@@ -17,8 +17,9 @@ namespace pitchlab {
 class FolderLock {
  public:
   // Locks `dir` (which must exist). Throws std::runtime_error
-  //   "output folder 'DIR' is in use by another run (pid 123 host h command pitchlab run
-  //   ...); wait for it to finish, or use another output folder"
+  //   "output folder 'DIR' is in use by another run (pid 123 host h started
+  //   2024-05-01T12:00:00Z command pitchlab run ...); wait for it to finish, or use
+  //   another output folder"
   // when another process holds it, or naming the reason when .lock cannot be made.
   explicit FolderLock(const std::string& dir);
   ~FolderLock();
@@ -34,7 +35,7 @@ class FolderLock {
   std::shared_ptr<Held> held_;
 };
 
-// "pid P host H command C" of this process (the text a lock file holds).
+// "pid P host H started T command C" of this process (the text a lock file holds).
 std::string ProcessDescription();
 
 }  // namespace pitchlab

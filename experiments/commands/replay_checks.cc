@@ -9,11 +9,12 @@ namespace pitchlab {
 
 Replay ReadCheckedReplay(const std::string& path, bool verify) {
   Replay replay = ReadReplay(path);
-  if (replay.version < 2) {
-    std::cerr << "pitchlab: warning: '" << path << "' is a version-" << replay.version
-              << " replay, written before replays carried a checksum: damage to it would "
-                 "go unnoticed" << (verify ? "" : " (--verify checks it by re-simulation)")
-              << "\n";
+  if (replay.version < 2 && !verify) {
+    throw std::runtime_error(
+        "replay file '" + path + "': a version-" + std::to_string(replay.version) +
+        " replay, written before replays carried a checksum, so damage to it cannot be "
+        "told from data; add --verify to play it again from its header and use it only "
+        "if every tick and the match hash agree");
   }
   if (!verify) return replay;
   const Replay again = Resimulate(replay);

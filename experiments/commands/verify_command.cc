@@ -63,13 +63,12 @@ int RunVerify(const VerifyCommandOptions& o) {
   VerifyOptions options;
   options.games = o.games;
   options.threads = o.threads;
+  if (is_dir) options.replay_dir = o.dir + "/replays";
   if (!o.seed.empty()) options.seed = std::stoull(o.seed);
   VerifyReport report = VerifyStream(stream, options);
   if (is_dir) CheckManifest(dir, &report);
-  std::cout << fmt::format("{}: {} games (stream version {}{})\n", stream, report.games,
-                           report.version,
-                           report.version < 2 ? ", no checksums: fields checked only"
-                                              : ", every line's checksum checked");
+  std::cout << fmt::format("{}: {} games, every line's checksum and fields checked\n",
+                           stream, report.games);
   std::cout << fmt::format("played again: {} game(s) chosen with seed {}{}\n",
                            report.replayed.size(), report.seed,
                            report.replayed.empty() ? "" : " (jobs " + [&] {
@@ -79,6 +78,10 @@ int RunVerify(const VerifyCommandOptions& o) {
                              }
                              return jobs;
                            }() + ")");
+  if (report.replays_checked > 0) {
+    std::cout << fmt::format("kept replays: {} read, checksums and match hashes checked\n",
+                             report.replays_checked);
+  }
   for (const std::string& p : report.problems) std::cout << "problem: " << p << "\n";
   if (!report.ok()) {
     std::cout << fmt::format("FAILED: {} problem(s)\n", report.problems.size());

@@ -6,6 +6,8 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include "engine/base/text_file.h"
@@ -75,6 +77,20 @@ GameStream::GameStream(std::string path, const nlohmann::ordered_json& run)
   }
 }
 
+// The bytes of the stream from `offset` on, when they are more than one torn last line
+// (a kill mid-write, which holds nothing of value), are copied to PATH.cut-at-line-N
+// before the stream is cut there, so that nothing once written is lost; returns that
+// file's name, or "" when nothing was worth keeping.
+std::string GameStream::KeepCutOff(std::int64_t offset, std::int64_t line) const {
+  std::ifstream in(path_, std::ios::binary);
+  if (!in.seekg(offset)) throw std::runtime_error("cannot read '" + path_ + "'");
+  const std::string tail{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (tail.find('\n') == std::string::npos) return "";
+  const std::string kept = fmt::format("{}.cut-at-line-{}", path_, line);
+  WriteFileAtomically(kept, tail);
+  return kept;
+}
+
 // Checks the header and the game lines; cuts the file at the first bad one.
 void GameStream::Resume(const nlohmann::ordered_json& header) {
   StreamReader reader(path_);
@@ -83,13 +99,6 @@ void GameStream::Resume(const nlohmann::ordered_json& header) {
         "'{}' is empty or cut inside its first line, and that is not the start of this "
         "run's header; refusing to touch it (delete it to start over)",
         path_));
-  }
-  if (reader.version() == 1) {
-    throw std::runtime_error(fmt::format(
-        "{}:1: a version-1 game stream, written before every line carried a checksum; "
-        "this build resumes version {} only. Move it away (or delete it) and run again "
-        "to play its games again; `pitchlab verify` still checks it by re-simulation",
-        path_, kStreamVersion));
   }
   const std::string diff = FirstDifference(reader.header(), header);
   if (!diff.empty()) {
@@ -101,8 +110,12 @@ void GameStream::Resume(const nlohmann::ordered_json& header) {
   nlohmann::ordered_json game;
   while (reader.Next(&game)) ++existing_;
   if (!reader.problem().empty()) {
-    recovery_ = fmt::format("{}; {} games kept, the rest are played again",
-                            reader.problem(), existing_);
+    const std::string kept = KeepCutOff(reader.good_bytes(), reader.problem_line());
+    recovery_ = fmt::format("{}; the {} games before it are kept, the rest are played "
+                            "again{}",
+                            reader.problem(), existing_,
+                            kept.empty() ? "" : " (the lines from there on are kept in '" +
+                                                    kept + "')");
     if (ftruncate(fd_, static_cast<off_t>(reader.good_bytes())) != 0) {
       throw std::runtime_error("cannot cut the bad end off '" + path_ +
                                "': " + std::strerror(errno));

@@ -11,8 +11,10 @@
 // checked one by one (stream_reader.h: checksum, every field, the job numbers) and only
 // the missing games are played (experiments/play/game_run.h). Reading stops at the
 // first line that fails: the lines before it are kept, the file is cut there and
-// recovery() says so ("FILE:LINE: bad checksum ...; 49 games kept, the rest are played
-// again"); a torn last line (a kill mid-write) is the usual case. A header that differs
+// recovery() says so ("FILE:LINE: bad checksum ...; the 49 games before it are kept,
+// the rest are played again"); what was cut off is first copied to
+// games.jsonl.cut-at-line-N (nothing once written is lost), unless it is only a torn
+// last line (a kill mid-write, the usual case). A header that differs
 // is refused with a message naming the first key that differs, and so is a version-1
 // stream (no checksums); the file is then left untouched. A file holding nothing but
 // the start of this run's header (a disk full while creating it) is started over.
@@ -58,6 +60,7 @@ class GameStream {
 
  private:
   void Resume(const nlohmann::ordered_json& header);
+  std::string KeepCutOff(std::int64_t offset, std::int64_t line) const;
 
   std::string path_;
   int fd_ = -1;

@@ -47,27 +47,27 @@ void StreamReader::ReadHeader() {
   }
   nlohmann::ordered_json j;
   if (const std::string sealed = OpenRecord(line, &j); !sealed.empty()) {
-    if (!ParseUnsealed(line, &j).empty()) {
-      throw std::runtime_error(at + "not a pitchlab game stream header (not JSON)");
+    if (!ParseUnsealed(line, &j).empty() || !IsStreamHeader(j)) {
+      throw std::runtime_error(at + "not a pitchlab game stream header");
     }
-    const bool ours = IsStreamHeader(j);
-    if (ours && j.contains("version") && j.at("version") == 1 && !j.contains("crc")) {
-      version_ = 1;  // written before records carried checksums
-    } else if (ours) {
-      throw std::runtime_error(at + "game stream header: " + sealed);
+    if (j.contains("version") && j.at("version") == 1 && !j.contains("crc")) {
+      throw std::runtime_error(fmt::format(
+          "{}a version-1 game stream: it predates checksums (its lines carry no 'crc'), "
+          "so damage to it cannot be told from data; this build reads version {} only. "
+          "Regenerate it: move it away (or delete it) and run the same command or config "
+          "again",
+          at, kStreamVersion));
     }
+    throw std::runtime_error(at + "game stream header: " + sealed);
   }
-  if (!IsStreamHeader(j) || !j.contains("run") ||
-      !j.contains("version") || !j.at("version").is_number_integer()) {
+  if (!IsStreamHeader(j) || !j.contains("run") || !j.contains("version")) {
     throw std::runtime_error(at + "not a pitchlab game stream header");
   }
-  const nlohmann::ordered_json& version = j.at("version");
-  if (version != 1 && version != kStreamVersion) {
+  if (j.at("version") != kStreamVersion) {
     throw std::runtime_error(fmt::format("{}game stream version {}; this build reads "
-                                         "versions 1 and {}",
-                                         at, version.dump(), kStreamVersion));
+                                         "version {} only",
+                                         at, j.at("version").dump(), kStreamVersion));
   }
-  version_ = version.get<int>();
   header_ = std::move(j);
   has_header_ = true;
   good_bytes_ = static_cast<std::int64_t>(line.size()) + 1;
@@ -88,11 +88,12 @@ bool StreamReader::Next(nlohmann::ordered_json* game) {
   } else if (end == LineEnd::kTooLong) {
     what = fmt::format("line longer than {} bytes", kMaxStreamLineBytes);
   } else {
-    what = version_ == 1 ? ParseUnsealed(line, &j) : OpenRecord(line, &j);
+    what = OpenRecord(line, &j);
     if (what.empty()) what = GameLineError(j, games_);
   }
   if (!what.empty()) {
     problem_ = fmt::format("{}:{}: {}", path_, line_no_, what);
+    problem_line_ = line_no_;
     stopped_ = true;
     return false;
   }

@@ -20,15 +20,15 @@ class StreamReader {
  public:
   // Opens `path` and reads its header (line 1). Throws std::runtime_error when the file
   // cannot be read, and "FILE:1: ..." when line 1 is complete but not a pitchlab game
-  // stream header, has a bad checksum or a version this build does not read (1 and 2
-  // are read; version 1 has no checksums). A file without one complete line (empty, or
-  // cut inside the header) has no header: has_header() is false.
+  // stream header, has a bad checksum or a version this build does not read (only
+  // kStreamVersion: a version-1 stream, which has no checksums, is refused saying it
+  // predates them). A file without one complete line (empty, or cut inside the header)
+  // has no header: has_header() is false.
   explicit StreamReader(std::string path);
 
   bool has_header() const { return has_header_; }
   // The header without its "crc" (valid when has_header()).
   const nlohmann::ordered_json& header() const { return header_; }
-  int version() const { return version_; }
 
   // The next game line, checked; false at the end of the file or at the first bad
   // record (then problem() says what was wrong with it).
@@ -39,6 +39,7 @@ class StreamReader {
   // "FILE:LINE: what" about the record reading stopped at; "" when the file ended
   // cleanly. A last line without its '\n' (a write cut short) is such a record.
   const std::string& problem() const { return problem_; }
+  std::int64_t problem_line() const { return problem_line_; }  // 1-based; 0: none
   const std::string& path() const { return path_; }
 
  private:
@@ -50,11 +51,11 @@ class StreamReader {
   std::ifstream in_;
   nlohmann::ordered_json header_;
   bool has_header_ = false;
-  int version_ = 0;
   std::int64_t line_no_ = 0;
   std::int64_t games_ = 0;
   std::int64_t good_bytes_ = 0;
   std::string problem_;
+  std::int64_t problem_line_ = 0;
   bool stopped_ = false;
 };
 

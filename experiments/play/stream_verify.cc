@@ -13,6 +13,7 @@
 #include "engine/match_config_json.h"
 #include "experiments/play/batch_runner.h"
 #include "experiments/play/game_stream.h"
+#include "experiments/play/kept_replays_check.h"
 #include "experiments/play/stream_reader.h"
 
 namespace pitchlab {
@@ -140,12 +141,16 @@ VerifyReport VerifyStream(const std::string& path, const VerifyOptions& options)
   if (!reader.has_header()) {
     throw std::runtime_error("'" + path + "' has no complete header line: nothing to verify");
   }
-  report.version = reader.version();
   Json game;
-  while (reader.Next(&game)) {
-  }
+  std::vector<std::string> hashes;  // of every good line, for the kept replays
+  while (reader.Next(&game)) hashes.push_back(game.at("hash").get<std::string>());
   report.games = reader.games();
   if (!reader.problem().empty()) report.problems.push_back(reader.problem());
+  if (!options.replay_dir.empty()) {
+    KeptReplaysReport kept = CheckKeptReplays(options.replay_dir, hashes);
+    report.replays_checked = kept.checked;
+    for (std::string& p : kept.problems) report.problems.push_back(std::move(p));
+  }
   const Json& run = reader.header().at("run");
   const bool has_seed = run.is_object() && run.contains("seed") && run["seed"].is_number_unsigned();
   report.seed = options.seed ? *options.seed : has_seed ? run["seed"].get<std::uint64_t>() : 0;

@@ -17,13 +17,15 @@ struct VerifyOptions {
   // The seed that chooses them; default the run's seed (run.seed in the header).
   std::optional<std::uint64_t> seed;
   int threads = 0;  // 0 = all cores
+  // The run's kept replays (kept_replays_check.h) to check too; "" = none.
+  std::string replay_dir;
 };
 
 struct VerifyReport {
-  int version = 0;                     // the stream's format version
   std::int64_t games = 0;              // good game lines in the stream
   std::uint64_t seed = 0;              // the seed the games were chosen with
   std::vector<std::int64_t> replayed;  // job numbers played again, ascending
+  std::int64_t replays_checked = 0;    // kept replay files read and matched
   std::vector<std::string> problems;   // each damaged record or mismatch, "FILE:LINE: ..."
   bool ok() const { return problems.empty(); }
 };

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/base/crc32.h"
 #include "tests/engine/replay_test_util.h"
 
 namespace pitchlab {
@@ -108,7 +109,7 @@ TEST(Replay, FileFollowsTheDocumentedLittleEndianLayout) {
   EXPECT_EQ(header.at("record_bytes").get<std::size_t>(), kReplayRecordBytes);
   EXPECT_EQ(header.at("seed").get<std::uint64_t>(), r.header.seed);
   const std::size_t rec = 16 + header_bytes;
-  ASSERT_EQ(b.size(), rec + 3 * kReplayRecordBytes + 24);
+  ASSERT_EQ(b.size(), rec + 3 * kReplayRecordBytes + 28);
   EXPECT_EQ(static_cast<unsigned char>(b[rec + 0]), 0x08);  // i64 tick, low byte first
   EXPECT_EQ(static_cast<unsigned char>(b[rec + 7]), 0x01);
   EXPECT_EQ(U32At(b, rec + 35), 1235u);
@@ -119,6 +120,8 @@ TEST(Replay, FileFollowsTheDocumentedLittleEndianLayout) {
   EXPECT_EQ(b.substr(trailer, 8), "PLREPEND");
   EXPECT_EQ(U32At(b, trailer + 8), 3u);
   EXPECT_EQ(U32At(b, trailer + 16), 0x89ABCDEFu);  // low half of the hash
+  // The CRC-32 of every byte before it closes the file.
+  EXPECT_EQ(U32At(b, trailer + 24), Crc32(std::string_view(b).substr(0, trailer + 24)));
 }
 
 TEST(Replay, QuantisationErrorIsWithinTheStatedBounds) {
@@ -197,9 +200,9 @@ TEST(Replay, DamagedFilesGiveErrorsThatNameTheFile) {
   EXPECT_TRUE(Contains(e, "bad magic")) << e;
 
   bad = good;
-  bad[8] = 2;
+  bad[8] = 3;
   e = ReadError(path, bad);
-  EXPECT_TRUE(Contains(e, path) && Contains(e, "unsupported version 2")) << e;
+  EXPECT_TRUE(Contains(e, path) && Contains(e, "unsupported version 3")) << e;
 
   e = ReadError(path, good.substr(0, 16 + header_bytes / 2));
   EXPECT_TRUE(Contains(e, path) && Contains(e, "truncated header")) << e;
@@ -220,8 +223,15 @@ TEST(Replay, DamagedFilesGiveErrorsThatNameTheFile) {
   e = ReadError(path, bad);
   EXPECT_TRUE(Contains(e, path) && Contains(e, "declares 10 ticks")) << e;
 
+  // A changed byte (game_state of record 3) fails the checksum before it is read.
   bad = good;
-  bad[records + 3 * kReplayRecordBytes + 17] = 9;  // game_state of record 3
+  bad[records + 3 * kReplayRecordBytes + 17] = 9;
+  e = ReadError(path, bad);
+  EXPECT_TRUE(Contains(e, path) && Contains(e, "bad checksum")) << e;
+  // With a checksum that matches the change, the range check still names the field.
+  bad.resize(bad.size() - 4);
+  const std::uint32_t crc = Crc32(bad);
+  for (int k = 0; k < 4; ++k) bad.push_back(static_cast<char>((crc >> (8 * k)) & 0xFF));
   e = ReadError(path, bad);
   EXPECT_TRUE(Contains(e, "record 3") && Contains(e, "game_state")) << e;
 
