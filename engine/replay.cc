@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "engine/base/crc32.h"
+#include "engine/base/json_error.h"
 #include "engine/base/text_file.h"
 #include "engine/replay_codec.h"
 
@@ -158,7 +159,7 @@ void WriteReplay(const Replay& replay, const std::string& path, WriteTarget targ
     header = ReplayHeaderToJson(replay.header).dump();
   } catch (const json::exception& e) {
     throw std::invalid_argument("WriteReplay '" + path +
-                                "': the header cannot be written as JSON (" + e.what() +
+                                "': the header cannot be written as JSON (" + JsonErrorText(e) +
                                 "); names must be valid UTF-8");
   }
   std::string out;

@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "engine/base/crc32.h"
+#include "engine/base/json_error.h"
 #include "engine/replay.h"
 #include "engine/replay_codec.h"
 
@@ -157,7 +158,7 @@ ReplayHeader ParseHeader(const std::string& data, std::size_t header_bytes,
     }
     return h;
   } catch (const json::exception& e) {
-    throw std::runtime_error(FileError(path, std::string("bad header JSON: ") + e.what()));
+    throw std::runtime_error(FileError(path, "bad header JSON: " + JsonErrorText(e)));
   }
 }
 

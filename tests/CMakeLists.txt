@@ -44,6 +44,23 @@ if(TARGET strategies_tests)
     PITCHLAB_SAMPLE_TEAM_SO="$<TARGET_FILE:simurosot_sample_team>")
 endif()
 
+add_subdirectory(fuzz)
+
+# Every committed result whose games are committed is verified as fishtest verifies its
+# workers: every line's checksum and fields, and 2 games (chosen from the run's seed)
+# played again (`pitchlab verify`). A stream written before checksums is refused by
+# verify ("predates checksums"); such a test is reported as skipped until the result
+# is regenerated.
+file(GLOB result_streams CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/results/*/games.jsonl)
+foreach(stream IN LISTS result_streams)
+  get_filename_component(result_dir ${stream} DIRECTORY)
+  get_filename_component(result_name ${result_dir} NAME)
+  add_test(NAME verify_results_${result_name}
+           COMMAND pitchlab verify ${result_dir} --games 2 --threads 2)
+  set_tests_properties(verify_results_${result_name} PROPERTIES
+    LABELS verify SKIP_REGULAR_EXPRESSION "predates checksums" TIMEOUT 300)
+endforeach()
+
 # The include test: every #include of the code stays within its declared layers
 # (cmake/Layers.cmake), and the checker does catch a planted violation.
 add_subdirectory(layers)
