@@ -225,23 +225,11 @@ const char* ExperimentKindName(ExperimentKind kind) {
   return "?";
 }
 
-ExperimentConfig ParseExperimentConfig(const std::string& text, const std::string& path,
-                                       const ConfigOverrides& overrides) {
-  if (!(overrides.minutes == 0.0 || (overrides.minutes >= 0.01 && overrides.minutes <= 120.0))) {
-    throw std::invalid_argument("--minutes: must be a finite number in [0.01, 120], got " +
-                                FormatDouble(overrides.minutes));
-  }
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    throw std::invalid_argument(TomlWhere(path, e.source()) +
-                                ": invalid TOML: " + std::string(e.description()));
-  }
-  ExperimentConfig c;
-  c.path = path;
-  c.name = std::filesystem::path(path).stem().string();
-  const TomlSection top(path, root, "");
+namespace {
+
+// The config's kind (its required key 'kind'), set in `c`; no section of another kind
+// may be there.
+std::string ReadKind(const TomlSection& top, const std::string& path, ExperimentConfig& c) {
   const std::vector<std::string> kinds = {"series", "tournament", "sweep", "tune", "sprt"};
   top.CheckNoUnknownKeys({"kind", "title", "seed", "pairs", "minutes", "keep_replays",
                           "match", "series", "tournament", "sweep", "tune", "sprt"});
@@ -264,6 +252,29 @@ ExperimentConfig ParseExperimentConfig(const std::string& text, const std::strin
                                   kind + "])");
     }
   }
+  return kind;
+}
+
+}  // namespace
+
+ExperimentConfig ParseExperimentConfig(const std::string& text, const std::string& path,
+                                       const ConfigOverrides& overrides) {
+  if (!(overrides.minutes == 0.0 || (overrides.minutes >= 0.01 && overrides.minutes <= 120.0))) {
+    throw std::invalid_argument("--minutes: must be a finite number in [0.01, 120], got " +
+                                FormatDouble(overrides.minutes));
+  }
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    throw std::invalid_argument(TomlWhere(path, e.source()) +
+                                ": invalid TOML: " + std::string(e.description()));
+  }
+  ExperimentConfig c;
+  c.path = path;
+  c.name = std::filesystem::path(path).stem().string();
+  const TomlSection top(path, root, "");
+  const std::string kind = ReadKind(top, path, c);
   c.title = top.String("title", "");
   if (top.Has("keep_replays")) {
     if (c.kind == ExperimentKind::kTune) {

@@ -19,22 +19,19 @@
 #include "engine/base/folder_lock.h"
 #include "engine/base/text_file.h"
 
+#include "tests/test_dir.h"
+
 namespace pitchlab {
 namespace {
 
 namespace fs = std::filesystem;
 
-bool Contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
+using testing::Contains;
 
 class SafeFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(PITCHLAB_BINARY_DIR) / "test_tmp" / "safe_files" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = testing::FreshTestDir("safe_files");
   }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   // The names in the folder (temporary files included).

@@ -21,22 +21,19 @@
 #include "experiments/play/stream_reader.h"
 #include "tests/experiments/cli_runner.h"
 
+#include "tests/test_dir.h"
+
 namespace pitchlab {
 namespace {
 
 namespace fs = std::filesystem;
 
-bool Contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
+using testing::Contains;
 
 class ReliabilityCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(PITCHLAB_BINARY_DIR) / "test_tmp" / "reliability_cli" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = testing::FreshTestDir("reliability_cli");
   }
   std::string P(const std::string& name) const { return (dir_ / name).string(); }
   std::string Config(const std::string& name, const std::string& text) const {

@@ -16,15 +16,15 @@
 #include "experiments/play/stream_record.h"
 #include "tests/experiments/cli_runner.h"
 
+#include "tests/test_dir.h"
+
 namespace pitchlab {
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-bool Contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
+using testing::Contains;
 
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> out;
@@ -59,10 +59,7 @@ TEST(StreamRecord, SealedLinesOpenAndAnyChangeIsCaught) {
 class StreamRecovery : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(PITCHLAB_BINARY_DIR) / "test_tmp" / "stream_recovery" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = testing::FreshTestDir("stream_recovery");
   }
   // Six short games into OUT/games.jsonl (a rerun resumes them).
   testing::CliResult Play(const std::string& out) const {

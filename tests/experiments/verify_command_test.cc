@@ -14,14 +14,14 @@
 #include "experiments/play/stream_verify.h"
 #include "tests/experiments/cli_runner.h"
 
+#include "tests/test_dir.h"
+
 namespace pitchlab {
 namespace {
 
 namespace fs = std::filesystem;
 
-bool Contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
+using testing::Contains;
 
 TEST(ChooseGames, IsAPureFunctionOfTheSeedAndPicksDistinctGames) {
   const std::vector<std::int64_t> a = ChooseGames(1000, 8, 42);
@@ -38,10 +38,7 @@ TEST(ChooseGames, IsAPureFunctionOfTheSeedAndPicksDistinctGames) {
 class VerifyCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(PITCHLAB_BINARY_DIR) / "test_tmp" / "verify_command" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = testing::FreshTestDir("verify_command");
     const auto r = testing::RunPitchlab(
         "match --home chaser --away wall --games 6 --minutes 0.05 --seed 3 --quiet "
         "--keep-replays first:2 --out " + Out() + " --replay-dir " + Out() + "/replays");
