@@ -75,6 +75,24 @@ std::string ScoreAndStatsError(const Json& game) {
   return "";
 }
 
+// A forfeited game's "forfeit" (game_stream.h), when the line has one.
+std::string ForfeitError(const Json& game) {
+  if (!game.contains("forfeit")) return "";
+  const Json& f = game.at("forfeit");
+  if (!f.is_object()) return Field("forfeit") + " must be an object {team, tick, reason}";
+  if (!f.contains("team") || (f.at("team") != "home" && f.at("team") != "away")) {
+    return Field("forfeit.team") + " must be \"home\" or \"away\", got " +
+           (f.contains("team") ? f.at("team").dump() : std::string("nothing"));
+  }
+  std::int64_t tick = 0;
+  if (std::string e = IntegerError(f, "tick", 0, std::numeric_limits<std::int64_t>::max(), &tick);
+      !e.empty()) {
+    return "in field 'forfeit': " + e;
+  }
+  if (std::string e = StringError(f, "reason"); !e.empty()) return "in field 'forfeit': " + e;
+  return "";
+}
+
 }  // namespace
 
 std::string SealRecord(const Json& record) {
@@ -149,6 +167,7 @@ std::string GameLineError(const Json& game, std::int64_t expected_job) {
       !IsHex(hash.get<std::string>())) {
     return Field("hash") + " must be 16 lowercase hex digits, got " + hash.dump();
   }
+  if (std::string e = ForfeitError(game); !e.empty()) return e;
   return ScoreAndStatsError(game);
 }
 

@@ -31,7 +31,8 @@ std::string ParseUnsealed(std::string_view line, nlohmann::ordered_json* record)
 // What is wrong with a game line (the fields GameJson writes), or "": each field's type
 // and range; "job" equal to `expected_job` (the lines follow each other); the score
 // equal to each team's goals in "stats"; the statistics consistent
-// (TeamStatsJsonError). Fields it does not know are allowed (newer builds may add
+// (TeamStatsJsonError); a "forfeit", when there is one, {team: "home" | "away", tick
+// >= 0, reason: a non-empty string}. Fields it does not know are allowed (newer builds may add
 // some). Messages name the field: "field 'job' must be an integer, got \"7\"".
 std::string GameLineError(const nlohmann::ordered_json& game, std::int64_t expected_job);
 

@@ -136,7 +136,10 @@ TEST_F(StreamRecovery, ErrorsInRecordsNameTheFileTheLineAndTheField) {
       {"score", {99, 0}, "field 'stats.home.goals' is"},
       {"hash", "xyz", "field 'hash' must be 16 lowercase hex digits"},
       {"side", 2, "field 'side' must be an integer in [0, 1]"},
-      {"home", "", "field 'home' must be a non-empty string"}};
+      {"home", "", "field 'home' must be a non-empty string"},
+      {"forfeit", Json{{"team", "nobody"}}, "field 'forfeit.team' must be"},
+      {"forfeit", Json{{"team", "away"}, {"tick", -1}, {"reason", "x"}},
+       "in field 'forfeit': field 'tick'"}};
   for (const Case& c : cases) {
     std::vector<std::string> lines = good;
     Json game;
@@ -151,6 +154,17 @@ TEST_F(StreamRecovery, ErrorsInRecordsNameTheFileTheLineAndTheField) {
     EXPECT_TRUE(Contains(reader.problem(), Stream("a") + ":3: " + c.expected))
         << c.key << ": " << reader.problem();
   }
+}
+
+TEST_F(StreamRecovery, AForfeitWithItsFieldsIsAValidRecord) {
+  ASSERT_EQ(Play("a").exit_code, 0);
+  Json game;
+  ASSERT_EQ(OpenRecord(Lines(Read(Stream("a")))[1], &game), "");
+  game["forfeit"] = {{"team", "home"}, {"tick", 120}, {"reason", "time-out"}};
+  Json back;
+  ASSERT_EQ(OpenRecord(SealRecord(game), &back), "");  // sealed like every line
+  EXPECT_EQ(GameLineError(back, 0), "");
+  EXPECT_EQ(back["forfeit"]["tick"], 120);
 }
 
 TEST_F(StreamRecovery, AStreamWithoutChecksumsIsRefusedAndLeftAlone) {
