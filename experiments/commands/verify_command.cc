@@ -82,6 +82,7 @@ int RunVerify(const VerifyCommandOptions& o) {
     std::cout << fmt::format("kept replays: {} read, checksums and match hashes checked\n",
                              report.replays_checked);
   }
+  for (const std::string& n : report.notes) std::cout << "note: " << n << "\n";
   for (const std::string& p : report.problems) std::cout << "problem: " << p << "\n";
   if (!report.ok()) {
     std::cout << fmt::format("FAILED: {} problem(s)\n", report.problems.size());

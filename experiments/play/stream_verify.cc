@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "engine/base/json_error.h"
 #include "engine/base/rng.h"
 #include "engine/match_config_fields.h"
 #include "engine/match_config_json.h"
@@ -102,6 +103,14 @@ std::string ValueAt(const Json& j, const std::string& path) {
   return at->dump();
 }
 
+// Whether a game line records a forfeit for a time-out (game_stream.h: the one outcome
+// that depends on the machine's speed, so playing it again need not reproduce it).
+bool TimedOut(const Json& line) {
+  return line.contains("forfeit") && line["forfeit"].is_object() &&
+         line["forfeit"].contains("reason") && line["forfeit"]["reason"].is_string() &&
+         line["forfeit"]["reason"].get<std::string>().find("time limit") != std::string::npos;
+}
+
 // Every record checked; the lines of the jobs in `chosen` collected.
 std::vector<Json> ReadChosen(const std::string& path, const std::vector<std::int64_t>& chosen) {
   StreamReader reader(path);
@@ -165,7 +174,13 @@ VerifyReport VerifyStream(const std::string& path, const VerifyOptions& options)
   const std::map<std::string, std::string> resolved = ResolvedSpecs(run);
   const std::vector<Json> lines = ReadChosen(path, chosen);
   std::vector<Job> jobs;
-  for (const Json& line : lines) jobs.push_back(JobOf(line, run, base, resolved));
+  try {
+    for (const Json& line : lines) jobs.push_back(JobOf(line, run, base, resolved));
+  } catch (const nlohmann::json::exception& e) {  // a header of another build's shape
+    report.problems.push_back(path + ":1: the header cannot define its games again: " +
+                              JsonErrorText(e));
+    return report;
+  }
   std::size_t k = 0;
   RunBatch(
       static_cast<std::int64_t>(jobs.size()), [&](std::int64_t i) { return jobs[i]; },
@@ -173,10 +188,17 @@ VerifyReport VerifyStream(const std::string& path, const VerifyOptions& options)
       [&](const Job& job, const MatchResult& result) {
         const Json& stored = lines[k++];
         const Json again = GameJson(job, result);
-        if (const std::string key = FirstDifference(stored, again); !key.empty()) {
-          report.problems.push_back(fmt::format(
-              "{}:{}: game {} played again differs at '{}': stored {}, played again {}", path,
-              job.index + 2, job.index, key, ValueAt(stored, key), ValueAt(again, key)));
+        const std::string key = FirstDifference(stored, again);
+        const std::string where = fmt::format("{}:{}: game {} played again differs at '{}'",
+                                              path, job.index + 2, job.index, key);
+        if (key.empty()) {
+          // reproduced
+        } else if (TimedOut(stored) || TimedOut(again)) {
+          report.notes.push_back(where + ", but a team timed out in it (a time-out "
+                                         "forfeit depends on the machine's speed): not counted");
+        } else {
+          report.problems.push_back(where + ": stored " + ValueAt(stored, key) +
+                                    ", played again " + ValueAt(again, key));
         }
         report.replayed.push_back(job.index);
         return true;

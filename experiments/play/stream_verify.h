@@ -27,6 +27,7 @@ struct VerifyReport {
   std::vector<std::int64_t> replayed;  // job numbers played again, ascending
   std::int64_t replays_checked = 0;    // kept replay files read and matched
   std::vector<std::string> problems;   // each damaged record or mismatch, "FILE:LINE: ..."
+  std::vector<std::string> notes;      // differences not counted (time-out forfeits)
   bool ok() const { return problems.empty(); }
 };
 
