@@ -41,9 +41,9 @@ int CreateTemp(const std::string& dir, const std::string& name, std::string* tmp
     if (fd >= 0) return fd;
     if (errno != EEXIST) {
       const int error = errno;
-      const std::string name = *tmp;
+      const std::string failed = *tmp;
       tmp->clear();  // not ours to remove
-      Fail("cannot create the temporary file", name, error);
+      Fail("cannot create the temporary file", failed, error);
     }
   }
   tmp->clear();
