@@ -27,8 +27,8 @@ TickRecord GetRecord(const unsigned char* p, const std::string& path, std::size_
   t.tick = static_cast<std::int64_t>(replay_codec::GetU64(p + 0));
   t.time = std::bit_cast<double>(replay_codec::GetU64(p + 8));
   if (!std::isfinite(t.time)) {
-    throw std::runtime_error(
-        FileError(path, "record " + std::to_string(index) + ": time is not a finite number"));
+    throw std::runtime_error(FileError(
+        path, "record " + std::to_string(index) + ": time is not a finite number"));
   }
   t.half = p[16];
   t.game_state = static_cast<GameState>(p[17]);
@@ -82,9 +82,11 @@ ReplayHeader HeaderFromJson(const json& j) {
 }
 
 void CheckMagic(const std::string& data, const std::string& path) {
-  if (data.size() < sizeof kMagic || std::memcmp(data.data(), kMagic, sizeof kMagic) != 0) {
+  if (data.size() < sizeof kMagic ||
+      std::memcmp(data.data(), kMagic, sizeof kMagic) != 0) {
     throw std::runtime_error(FileError(
-        path, "bad magic: not a pitchlab replay (expected it to start with \"PLREPLAY\")"));
+        path,
+        "bad magic: not a pitchlab replay (expected it to start with \"PLREPLAY\")"));
   }
 }
 
@@ -95,19 +97,20 @@ std::size_t CheckPreamble(const std::string& data, const std::string& path,
   CheckMagic(data, path);
   if (data.size() < kPreambleBytes) {
     throw std::runtime_error(FileError(path, "truncated header (the file ends after " +
-                                                 std::to_string(data.size()) + " bytes)"));
+                                                 std::to_string(data.size()) +
+                                                 " bytes)"));
   }
   *version = replay_codec::GetU32(bytes + 8);
   if (*version != 1 && *version != kReplayVersion) {
-    throw std::runtime_error(FileError(path, "unsupported version " + std::to_string(*version) +
-                                                 "; this build reads versions 1 and " +
-                                                 std::to_string(kReplayVersion)));
+    throw std::runtime_error(FileError(
+        path, "unsupported version " + std::to_string(*version) +
+                  "; this build reads versions 1 and " + std::to_string(kReplayVersion)));
   }
   const std::size_t header_bytes = replay_codec::GetU32(bytes + 12);
   if (header_bytes > kMaxReplayHeaderBytes) {
     throw std::runtime_error(FileError(
-        path, "the header declares " + std::to_string(header_bytes) +
-                  " bytes; at most " + std::to_string(kMaxReplayHeaderBytes) + " are allowed"));
+        path, "the header declares " + std::to_string(header_bytes) + " bytes; at most " +
+                  std::to_string(kMaxReplayHeaderBytes) + " are allowed"));
   }
   if (data.size() - kPreambleBytes < header_bytes) {
     throw std::runtime_error(FileError(
@@ -121,7 +124,8 @@ std::size_t CheckPreamble(const std::string& data, const std::string& path,
 // trust them: the viewer draws with them, Resimulate plays with them).
 std::string HeaderRangeError(const ReplayHeader& h) {
   auto bad = [](const char* key, double v, const char* allowed) {
-    return std::string("header '") + key + "' = " + std::to_string(v) + "; allowed: " + allowed;
+    return std::string("header '") + key + "' = " + std::to_string(v) +
+           "; allowed: " + allowed;
   };
   if (!(h.decision_hz >= 1 && h.decision_hz <= 1e5)) {
     return bad("decision_hz", h.decision_hz, "1 to 100000 Hz");
@@ -168,16 +172,18 @@ ReplayHeader ParseHeader(const std::string& data, std::size_t header_bytes,
   const std::size_t complete = size / kReplayRecordBytes;
   const std::size_t stray = size % kReplayRecordBytes;
   const unsigned char* tail = body + complete * kReplayRecordBytes;
-  if (stray > 0 && std::memcmp(tail, kTrailerMagic, std::min(stray, sizeof kTrailerMagic)) == 0) {
-    throw std::runtime_error(FileError(path, "truncated trailer (" + std::to_string(stray) +
-                                                 " of " + std::to_string(trailer_bytes) +
-                                                 " bytes after " + std::to_string(complete) +
-                                                 " records)"));
+  if (stray > 0 &&
+      std::memcmp(tail, kTrailerMagic, std::min(stray, sizeof kTrailerMagic)) == 0) {
+    throw std::runtime_error(
+        FileError(path, "truncated trailer (" + std::to_string(stray) + " of " +
+                            std::to_string(trailer_bytes) + " bytes after " +
+                            std::to_string(complete) + " records)"));
   }
   if (stray > 0) {
     throw std::runtime_error(FileError(
-        path, "truncated record " + std::to_string(complete) + " (" + std::to_string(stray) +
-                  " of " + std::to_string(kReplayRecordBytes) + " bytes) and missing trailer"));
+        path, "truncated record " + std::to_string(complete) + " (" +
+                  std::to_string(stray) + " of " + std::to_string(kReplayRecordBytes) +
+                  " bytes) and missing trailer"));
   }
   throw std::runtime_error(
       FileError(path, "missing trailer after " + std::to_string(complete) + " records"));
@@ -201,8 +207,9 @@ std::string ReadReplayBytes(const std::string& path) {
       CheckMagic(data, path);
     }
     if (data.size() > kMaxReplayBytes) {
-      throw std::runtime_error(FileError(path, "larger than the limit of " +
-                                                   std::to_string(kMaxReplayBytes) + " bytes"));
+      throw std::runtime_error(FileError(
+          path,
+          "larger than the limit of " + std::to_string(kMaxReplayBytes) + " bytes"));
     }
     want = sizeof buf;
   }
@@ -229,7 +236,8 @@ Replay ParseReplay(const std::string& data, const std::string& path) {
   }
   const std::size_t record_bytes = body - trailer_bytes;
   const std::uint64_t declared = replay_codec::GetU64(bytes + trailer + 8);
-  if (record_bytes % kReplayRecordBytes != 0 || declared != record_bytes / kReplayRecordBytes) {
+  if (record_bytes % kReplayRecordBytes != 0 ||
+      declared != record_bytes / kReplayRecordBytes) {
     throw std::runtime_error(FileError(
         path, "the trailer declares " + std::to_string(declared) + " ticks but " +
                   std::to_string(record_bytes) + " bytes of records (" +
@@ -241,9 +249,10 @@ Replay ParseReplay(const std::string& data, const std::string& path) {
     const std::uint32_t stored = replay_codec::GetU32(bytes + data.size() - 4);
     const std::uint32_t actual = Crc32(std::string_view(data).substr(0, data.size() - 4));
     if (stored != actual) {
-      throw std::runtime_error(FileError(
-          path, "bad checksum (stored " + Crc32Hex(stored) + ", computed " + Crc32Hex(actual) +
-                    "): the file was damaged or changed after it was written"));
+      throw std::runtime_error(
+          FileError(path, "bad checksum (stored " + Crc32Hex(stored) + ", computed " +
+                              Crc32Hex(actual) +
+                              "): the file was damaged or changed after it was written"));
     }
   }
   Replay replay;
@@ -252,11 +261,14 @@ Replay ParseReplay(const std::string& data, const std::string& path) {
   replay.match_hash = replay_codec::GetU64(bytes + trailer + 16);
   replay.ticks.reserve(declared);
   for (std::size_t i = 0; i < declared; ++i) {
-    replay.ticks.push_back(GetRecord(bytes + body_begin + i * kReplayRecordBytes, path, i));
+    replay.ticks.push_back(
+        GetRecord(bytes + body_begin + i * kReplayRecordBytes, path, i));
   }
   return replay;
 }
 
-Replay ReadReplay(const std::string& path) { return ParseReplay(ReadReplayBytes(path), path); }
+Replay ReadReplay(const std::string& path) {
+  return ParseReplay(ReadReplayBytes(path), path);
+}
 
 }  // namespace pitchlab

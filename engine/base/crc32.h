@@ -29,7 +29,8 @@ inline constexpr std::array<std::uint32_t, 256> kTable = MakeTable();
 constexpr std::uint32_t Crc32(std::string_view data, std::uint32_t crc = 0) {
   crc = ~crc;
   for (const char ch : data) {
-    crc = crc32_detail::kTable[(crc ^ static_cast<unsigned char>(ch)) & 0xFFu] ^ (crc >> 8);
+    crc =
+        crc32_detail::kTable[(crc ^ static_cast<unsigned char>(ch)) & 0xFFu] ^ (crc >> 8);
   }
   return ~crc;
 }

@@ -25,7 +25,8 @@ std::string Reason(int error) { return std::strerror(error); }
 // The command line of this process from /proc (arguments joined by spaces).
 std::string CommandLine() {
   std::ifstream in("/proc/self/cmdline", std::ios::binary);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text((std::istreambuf_iterator<char>(in)),
+                   std::istreambuf_iterator<char>());
   while (!text.empty() && text.back() == '\0') text.pop_back();
   for (char& c : text) {
     if (c == '\0' || c == '\n') c = ' ';
@@ -60,8 +61,8 @@ std::string ProcessDescription() {
   char host[HOST_NAME_MAX + 1] = {};
   if (gethostname(host, sizeof host - 1) != 0) std::strcpy(host, "?");
   std::ostringstream out;
-  out << "pid " << getpid() << " host " << host << " started " << StartTime() << " command "
-      << CommandLine();
+  out << "pid " << getpid() << " host " << host << " started " << StartTime()
+      << " command " << CommandLine();
   return out.str();
 }
 
@@ -109,14 +110,15 @@ FolderLock::FolderLock(const std::string& dir) {
       const std::string holder = ReadHolder(fd);
       close(fd);
       if (error == EWOULDBLOCK) {
-        throw std::runtime_error("output folder '" + dir +
-                                 "' is in use by another run (" + holder +
-                                 "); wait for it to finish, or use another output folder");
+        throw std::runtime_error(
+            "output folder '" + dir + "' is in use by another run (" + holder +
+            "); wait for it to finish, or use another output folder");
       }
       throw std::runtime_error("cannot lock '" + path + "': " + Reason(error));
     }
     // Locked; but is it still the file at `path` (not one a finishing holder unlinked)?
-    struct stat by_fd {}, by_path {};
+    struct stat by_fd {
+    }, by_path{};
     if (fstat(fd, &by_fd) == 0 && stat(path.c_str(), &by_path) == 0 &&
         by_fd.st_dev == by_path.st_dev && by_fd.st_ino == by_path.st_ino) {
       const std::string text = ProcessDescription() + "\n";
@@ -130,7 +132,8 @@ FolderLock::FolderLock(const std::string& dir) {
       return;
     }
     close(fd);
-    if (attempt > 100) throw std::runtime_error("cannot lock '" + path + "': it keeps changing");
+    if (attempt > 100)
+      throw std::runtime_error("cannot lock '" + path + "': it keeps changing");
   }
 }
 

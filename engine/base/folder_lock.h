@@ -2,11 +2,12 @@
 // at once (their streams would interleave into duplicate and torn lines).
 //
 // The lock is flock(LOCK_EX | LOCK_NB) on DIR/.lock, a file holding "pid P host H
-// started T command C" of the holder (T in UTC). A second process asking for it is refused at once with that
-// text; the kernel releases the lock when the holder exits, however it exits (kill -9
-// included), so a stale .lock file from a killed run is simply taken over. Within one
-// process the lock is shared: a FolderLock taken while another FolderLock of the same
-// folder is alive (the runner, then the stream inside it) just adds a reference.
+// started T command C" of the holder (T in UTC). A second process asking for it is
+// refused at once with that text; the kernel releases the lock when the holder exits,
+// however it exits (kill -9 included), so a stale .lock file from a killed run is simply
+// taken over. Within one process the lock is shared: a FolderLock taken while another
+// FolderLock of the same folder is alive (the runner, then the stream inside it) just
+// adds a reference.
 #pragma once
 
 #include <memory>

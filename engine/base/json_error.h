@@ -10,7 +10,8 @@ namespace pitchlab {
 
 inline std::string JsonErrorText(const nlohmann::json::exception& e) {
   const std::string what = e.what();
-  const std::size_t end = what.starts_with("[json.exception.") ? what.find("] ") : std::string::npos;
+  const std::size_t end =
+      what.starts_with("[json.exception.") ? what.find("] ") : std::string::npos;
   return end == std::string::npos ? what : what.substr(end + 2);
 }
 

@@ -39,7 +39,8 @@ inline CLI::Validator UnsignedDecimal() {
         const char* end = text.data() + text.size();
         const auto [ptr, ec] = std::from_chars(text.data(), end, v, 10);
         if (text.empty() || ec != std::errc() || ptr != end) {
-          return "must be a whole number from 0 to 18446744073709551615, got '" + text + "'";
+          return "must be a whole number from 0 to 18446744073709551615, got '" + text +
+                 "'";
         }
         text = std::to_string(v);
         return "";

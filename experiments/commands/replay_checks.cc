@@ -21,7 +21,8 @@ Replay ReadCheckedReplay(const std::string& path, bool verify) {
   if (const auto diff = FirstDifference(replay, again)) {
     throw std::runtime_error("replay file '" + path +
                              "' is not the match its header describes: played again, it "
-                             "differs at " + *diff);
+                             "differs at " +
+                             *diff);
   }
   std::cerr << "verified: '" << path << "' played again from its header gives the same "
             << replay.ticks.size() << " ticks and match hash\n";

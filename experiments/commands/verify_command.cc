@@ -40,24 +40,30 @@ void CheckManifest(const std::string& dir, VerifyReport* report) {
   const auto& g = m["games"];
   if (!g.value("played", nlohmann::json()).is_number_integer() ||
       !g.value("resumed", nlohmann::json()).is_number_integer()) {
-    report->problems.push_back(path + ": 'games.played' and 'games.resumed' must be integers");
+    report->problems.push_back(path +
+                               ": 'games.played' and 'games.resumed' must be integers");
     return;
   }
-  const std::int64_t total = g["played"].get<std::int64_t>() + g["resumed"].get<std::int64_t>();
+  const std::int64_t total =
+      g["played"].get<std::int64_t>() + g["resumed"].get<std::int64_t>();
   if (total != report->games) {
-    report->problems.push_back(fmt::format(
-        "{}: says the run has {} games, games.jsonl holds {}", path, total, report->games));
+    report->problems.push_back(
+        fmt::format("{}: says the run has {} games, games.jsonl holds {}", path, total,
+                    report->games));
   }
 }
 
 int RunVerify(const VerifyCommandOptions& o) {
   const bool is_dir = std::filesystem::is_directory(o.dir);
-  const std::string dir = is_dir ? o.dir : std::filesystem::path(o.dir).parent_path().string();
+  const std::string dir =
+      is_dir ? o.dir : std::filesystem::path(o.dir).parent_path().string();
   const std::string stream = is_dir ? o.dir + "/games.jsonl" : o.dir;
   if (!std::filesystem::exists(stream)) {
     throw std::runtime_error(
-        "'" + o.dir + "' has no games.jsonl: nothing to verify (a run's folder keeps its games "
-        "there; a folder whose games were not kept, such as a committed tuning run's, can only "
+        "'" + o.dir +
+        "' has no games.jsonl: nothing to verify (a run's folder keeps its games "
+        "there; a folder whose games were not kept, such as a committed tuning run's, "
+        "can only "
         "be checked by running its config again)");
   }
   VerifyOptions options;
@@ -69,18 +75,19 @@ int RunVerify(const VerifyCommandOptions& o) {
   if (is_dir) CheckManifest(dir, &report);
   std::cout << fmt::format("{}: {} games, every line's checksum and fields checked\n",
                            stream, report.games);
-  std::cout << fmt::format("played again: {} game(s) chosen with seed {}{}\n",
-                           report.replayed.size(), report.seed,
-                           report.replayed.empty() ? "" : " (jobs " + [&] {
-                             std::string jobs;
-                             for (std::int64_t j : report.replayed) {
-                               jobs += (jobs.empty() ? "" : ", ") + std::to_string(j);
-                             }
-                             return jobs;
-                           }() + ")");
+  std::cout << fmt::format(
+      "played again: {} game(s) chosen with seed {}{}\n", report.replayed.size(),
+      report.seed, report.replayed.empty() ? "" : " (jobs " + [&] {
+        std::string jobs;
+        for (std::int64_t j : report.replayed) {
+          jobs += (jobs.empty() ? "" : ", ") + std::to_string(j);
+        }
+        return jobs;
+      }() + ")");
   if (report.replays_checked > 0) {
-    std::cout << fmt::format("kept replays: {} read, checksums and match hashes checked\n",
-                             report.replays_checked);
+    std::cout << fmt::format(
+        "kept replays: {} read, checksums and match hashes checked\n",
+        report.replays_checked);
   }
   for (const std::string& n : report.notes) std::cout << "note: " << n << "\n";
   for (const std::string& p : report.problems) std::cout << "problem: " << p << "\n";
@@ -88,7 +95,8 @@ int RunVerify(const VerifyCommandOptions& o) {
     std::cout << fmt::format("FAILED: {} problem(s)\n", report.problems.size());
     return 1;
   }
-  std::cout << "OK: every line checks, and every game played again gives its line exactly\n";
+  std::cout
+      << "OK: every line checks, and every game played again gives its line exactly\n";
   return 0;
 }
 
@@ -101,11 +109,13 @@ CommandRunner AddVerifyCommand(CLI::App& app) {
       "Verify a run's folder: check every line of its games.jsonl (checksums, fields, "
       "order) and play K of its games again (chosen from the run's seed); each must "
       "reproduce its line. Exit 1 on any problem");
-  cmd->add_option("dir", o->dir, "The run's output folder (or its games.jsonl)")->required();
+  cmd->add_option("dir", o->dir, "The run's output folder (or its games.jsonl)")
+      ->required();
   cmd->add_option("--games", o->games, "Games to play again (all when the run has fewer)")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000000}))
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed that chooses the games (default: the run's seed)")
+  cmd->add_option("--seed", o->seed,
+                  "Seed that chooses the games (default: the run's seed)")
       ->check(UnsignedDecimal());
   cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")
       ->check(CLI::Range(0, 1024));

@@ -48,9 +48,10 @@ KeptReplaysReport CheckKeptReplays(const std::string& dir,
       const Replay replay = ReadReplay(path);
       const std::string hash = fmt::format("{:016x}", replay.match_hash);
       if (hash != hashes[static_cast<std::size_t>(job)]) {
-        report.problems.push_back(fmt::format("{}: match hash {}, but game {} in the stream "
-                                              "has hash {}",
-                                              path, hash, job, hashes[job]));
+        report.problems.push_back(
+            fmt::format("{}: match hash {}, but game {} in the stream "
+                        "has hash {}",
+                        path, hash, job, hashes[job]));
       }
     } catch (const std::runtime_error& e) {
       report.problems.push_back(e.what());

@@ -64,9 +64,10 @@ void StreamReader::ReadHeader() {
     throw std::runtime_error(at + "not a pitchlab game stream header");
   }
   if (j.at("version") != kStreamVersion) {
-    throw std::runtime_error(fmt::format("{}game stream version {}; this build reads "
-                                         "version {} only",
-                                         at, j.at("version").dump(), kStreamVersion));
+    throw std::runtime_error(
+        fmt::format("{}game stream version {}; this build reads "
+                    "version {} only",
+                    at, j.at("version").dump(), kStreamVersion));
   }
   header_ = std::move(j);
   has_header_ = true;

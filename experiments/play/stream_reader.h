@@ -34,8 +34,8 @@ class StreamReader {
   // record (then problem() says what was wrong with it).
   bool Next(nlohmann::ordered_json* game);
 
-  std::int64_t games() const { return games_; }           // good game lines read
-  std::int64_t good_bytes() const { return good_bytes_; } // header + good game lines
+  std::int64_t games() const { return games_; }            // good game lines read
+  std::int64_t good_bytes() const { return good_bytes_; }  // header + good game lines
   // "FILE:LINE: what" about the record reading stopped at; "" when the file ended
   // cleanly. A last line without its '\n' (a write cut short) is such a record.
   const std::string& problem() const { return problem_; }

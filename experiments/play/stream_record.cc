@@ -27,12 +27,15 @@ std::string IntegerError(const Json& game, const std::string& key, std::int64_t 
                          std::int64_t hi, std::int64_t* value) {
   if (!game.contains(key)) return Field(key) + " is missing";
   const Json& v = game.at(key);
-  const bool ok = v.is_number_integer() &&
-                  !(v.is_number_unsigned() &&
-                    v.get<std::uint64_t>() >
-                        static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) &&
-                  v.get<std::int64_t>() >= lo && v.get<std::int64_t>() <= hi;
-  if (!ok) return fmt::format("{} must be an integer in [{}, {}], got {}", Field(key), lo, hi, v.dump());
+  const bool ok =
+      v.is_number_integer() &&
+      !(v.is_number_unsigned() &&
+        v.get<std::uint64_t>() >
+            static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) &&
+      v.get<std::int64_t>() >= lo && v.get<std::int64_t>() <= hi;
+  if (!ok)
+    return fmt::format("{} must be an integer in [{}, {}], got {}", Field(key), lo, hi,
+                       v.dump());
   *value = v.get<std::int64_t>();
   return "";
 }
@@ -85,11 +88,13 @@ std::string ForfeitError(const Json& game) {
            (f.contains("team") ? f.at("team").dump() : std::string("nothing"));
   }
   std::int64_t tick = 0;
-  if (std::string e = IntegerError(f, "tick", 0, std::numeric_limits<std::int64_t>::max(), &tick);
+  if (std::string e =
+          IntegerError(f, "tick", 0, std::numeric_limits<std::int64_t>::max(), &tick);
       !e.empty()) {
     return "in field 'forfeit': " + e;
   }
-  if (std::string e = StringError(f, "reason"); !e.empty()) return "in field 'forfeit': " + e;
+  if (std::string e = StringError(f, "reason"); !e.empty())
+    return "in field 'forfeit': " + e;
   return "";
 }
 
@@ -147,7 +152,8 @@ std::string GameLineError(const Json& game, std::int64_t expected_job) {
     return fmt::format("{} is {}, expected {} (the games follow each other in order)",
                        Field("job"), v, expected_job);
   }
-  if (std::string e = IntegerError(game, "encounter", 0, std::numeric_limits<int>::max(), &v);
+  if (std::string e =
+          IntegerError(game, "encounter", 0, std::numeric_limits<int>::max(), &v);
       !e.empty()) {
     return e;
   }
@@ -158,8 +164,10 @@ std::string GameLineError(const Json& game, std::int64_t expected_job) {
   }
   if (!game.contains("seed")) return Field("seed") + " is missing";
   if (!game.at("seed").is_number_unsigned() &&
-      !(game.at("seed").is_number_integer() && game.at("seed").get<std::int64_t>() >= 0)) {
-    return Field("seed") + " must be an integer in [0, 2^64), got " + game.at("seed").dump();
+      !(game.at("seed").is_number_integer() &&
+        game.at("seed").get<std::int64_t>() >= 0)) {
+    return Field("seed") + " must be an integer in [0, 2^64), got " +
+           game.at("seed").dump();
   }
   if (!game.contains("hash")) return Field("hash") + " is missing";
   const Json& hash = game.at("hash");

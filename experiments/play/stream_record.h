@@ -4,7 +4,8 @@
 // A sealed record is the object's compact JSON text with "crc": "<8 hex digits>"
 // appended as its last key, where the digits are the CRC-32 (engine/base/crc32.h) of
 // that text without the field, exactly as it was written:
-//   {"job":0,...,"stats":{...},"crc":"1c291ca3"}   crc = Crc32("{\"job\":0,...,\"stats\":{...}}")
+//   {"job":0,...,"stats":{...},"crc":"1c291ca3"}   crc =
+//   Crc32("{\"job\":0,...,\"stats\":{...}}")
 // So a line stays readable JSON, and any change to it (a torn write, a flipped bit, an
 // edited score) is told apart from a record pitchlab wrote.
 #pragma once
@@ -32,8 +33,8 @@ std::string ParseUnsealed(std::string_view line, nlohmann::ordered_json* record)
 // and range; "job" equal to `expected_job` (the lines follow each other); the score
 // equal to each team's goals in "stats"; the statistics consistent
 // (TeamStatsJsonError); a "forfeit", when there is one, {team: "home" | "away", tick
-// >= 0, reason: a non-empty string}. Fields it does not know are allowed (newer builds may add
-// some). Messages name the field: "field 'job' must be an integer, got \"7\"".
+// >= 0, reason: a non-empty string}. Fields it does not know are allowed (newer builds
+// may add some). Messages name the field: "field 'job' must be an integer, got \"7\"".
 std::string GameLineError(const nlohmann::ordered_json& game, std::int64_t expected_job);
 
 }  // namespace pitchlab

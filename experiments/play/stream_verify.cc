@@ -31,11 +31,13 @@ constexpr std::uint64_t kVerifyStream = 0x564552494659ull;
 // params file may have changed since).
 std::map<std::string, std::string> ResolvedSpecs(const Json& run) {
   std::map<std::string, std::string> out;
-  if (run.contains("entrants") && run.contains("resolved") && run["entrants"].is_array() &&
-      run["resolved"].is_array() && run["entrants"].size() == run["resolved"].size()) {
+  if (run.contains("entrants") && run.contains("resolved") &&
+      run["entrants"].is_array() && run["resolved"].is_array() &&
+      run["entrants"].size() == run["resolved"].size()) {
     for (std::size_t i = 0; i < run["entrants"].size(); ++i) {
       if (run["entrants"][i].is_string() && run["resolved"][i].is_string()) {
-        out[run["entrants"][i].get<std::string>()] = run["resolved"][i].get<std::string>();
+        out[run["entrants"][i].get<std::string>()] =
+            run["resolved"][i].get<std::string>();
       }
     }
   }
@@ -53,13 +55,15 @@ std::map<std::string, std::string> ResolvedSpecs(const Json& run) {
 // The match config of encounter `encounter`: the run's, with a sweep point's own
 // conditions ("point_match", one object per point; the points are the gauntlet's
 // candidates, so encounter e belongs to point e / opponents).
-std::shared_ptr<const MatchConfig> EncounterMatch(const Json& run, const MatchConfig& base,
+std::shared_ptr<const MatchConfig> EncounterMatch(const Json& run,
+                                                  const MatchConfig& base,
                                                   std::int64_t encounter) {
   if (!run.contains("point_match")) return std::make_shared<const MatchConfig>(base);
   const Json& points = run.at("point_match");
-  const std::int64_t opponents =
-      static_cast<std::int64_t>(run.at("entrants").size()) - static_cast<std::int64_t>(points.size());
-  if (opponents <= 0) throw std::runtime_error("header: 'point_match' does not fit 'entrants'");
+  const std::int64_t opponents = static_cast<std::int64_t>(run.at("entrants").size()) -
+                                 static_cast<std::int64_t>(points.size());
+  if (opponents <= 0)
+    throw std::runtime_error("header: 'point_match' does not fit 'entrants'");
   const Json& point = points.at(static_cast<std::size_t>(encounter / opponents));
   MatchConfig m = base;
   for (const auto& [key, value] : point.items()) {
@@ -108,11 +112,13 @@ std::string ValueAt(const Json& j, const std::string& path) {
 bool TimedOut(const Json& line) {
   return line.contains("forfeit") && line["forfeit"].is_object() &&
          line["forfeit"].contains("reason") && line["forfeit"]["reason"].is_string() &&
-         line["forfeit"]["reason"].get<std::string>().find("time limit") != std::string::npos;
+         line["forfeit"]["reason"].get<std::string>().find("time limit") !=
+             std::string::npos;
 }
 
 // Every record checked; the lines of the jobs in `chosen` collected.
-std::vector<Json> ReadChosen(const std::string& path, const std::vector<std::int64_t>& chosen) {
+std::vector<Json> ReadChosen(const std::string& path,
+                             const std::vector<std::int64_t>& chosen) {
   StreamReader reader(path);
   std::vector<Json> lines;
   Json game;
@@ -128,7 +134,8 @@ std::vector<Json> ReadChosen(const std::string& path, const std::vector<std::int
 
 }  // namespace
 
-std::vector<std::int64_t> ChooseGames(std::int64_t n, std::int64_t count, std::uint64_t seed) {
+std::vector<std::int64_t> ChooseGames(std::int64_t n, std::int64_t count,
+                                      std::uint64_t seed) {
   std::vector<std::int64_t> out;
   if (count >= n) {
     for (std::int64_t i = 0; i < n; ++i) out.push_back(i);
@@ -137,7 +144,8 @@ std::vector<std::int64_t> ChooseGames(std::int64_t n, std::int64_t count, std::u
   Rng rng(SeedFor(seed, kVerifyStream));
   std::set<std::int64_t> picked;
   for (std::int64_t j = n - count; j < n; ++j) {
-    const auto t = static_cast<std::int64_t>(rng.Below(static_cast<std::uint64_t>(j) + 1));
+    const auto t =
+        static_cast<std::int64_t>(rng.Below(static_cast<std::uint64_t>(j) + 1));
     picked.insert(picked.count(t) != 0 ? j : t);
   }
   out.assign(picked.begin(), picked.end());
@@ -148,7 +156,8 @@ VerifyReport VerifyStream(const std::string& path, const VerifyOptions& options)
   VerifyReport report;
   StreamReader reader(path);
   if (!reader.has_header()) {
-    throw std::runtime_error("'" + path + "' has no complete header line: nothing to verify");
+    throw std::runtime_error("'" + path +
+                             "' has no complete header line: nothing to verify");
   }
   Json game;
   std::vector<std::string> hashes;  // of every good line, for the kept replays
@@ -161,12 +170,17 @@ VerifyReport VerifyStream(const std::string& path, const VerifyOptions& options)
     for (std::string& p : kept.problems) report.problems.push_back(std::move(p));
   }
   const Json& run = reader.header().at("run");
-  const bool has_seed = run.is_object() && run.contains("seed") && run["seed"].is_number_unsigned();
-  report.seed = options.seed ? *options.seed : has_seed ? run["seed"].get<std::uint64_t>() : 0;
-  const std::vector<std::int64_t> chosen = ChooseGames(report.games, options.games, report.seed);
+  const bool has_seed =
+      run.is_object() && run.contains("seed") && run["seed"].is_number_unsigned();
+  report.seed = options.seed ? *options.seed
+                : has_seed   ? run["seed"].get<std::uint64_t>()
+                             : 0;
+  const std::vector<std::int64_t> chosen =
+      ChooseGames(report.games, options.games, report.seed);
   if (chosen.empty()) return report;
   if (!run.is_object() || !run.contains("match")) {
-    report.problems.push_back(path + ":1: the header holds no match config ('run.match'); "
+    report.problems.push_back(path +
+                              ":1: the header holds no match config ('run.match'); "
                               "its games cannot be played again");
     return report;
   }
@@ -177,8 +191,8 @@ VerifyReport VerifyStream(const std::string& path, const VerifyOptions& options)
   try {
     for (const Json& line : lines) jobs.push_back(JobOf(line, run, base, resolved));
   } catch (const nlohmann::json::exception& e) {  // a header of another build's shape
-    report.problems.push_back(path + ":1: the header cannot define its games again: " +
-                              JsonErrorText(e));
+    report.problems.push_back(
+        path + ":1: the header cannot define its games again: " + JsonErrorText(e));
     return report;
   }
   std::size_t k = 0;
@@ -189,13 +203,15 @@ VerifyReport VerifyStream(const std::string& path, const VerifyOptions& options)
         const Json& stored = lines[k++];
         const Json again = GameJson(job, result);
         const std::string key = FirstDifference(stored, again);
-        const std::string where = fmt::format("{}:{}: game {} played again differs at '{}'",
-                                              path, job.index + 2, job.index, key);
+        const std::string where =
+            fmt::format("{}:{}: game {} played again differs at '{}'", path,
+                        job.index + 2, job.index, key);
         if (key.empty()) {
           // reproduced
         } else if (TimedOut(stored) || TimedOut(again)) {
-          report.notes.push_back(where + ", but a team timed out in it (a time-out "
-                                         "forfeit depends on the machine's speed): not counted");
+          report.notes.push_back(where +
+                                 ", but a team timed out in it (a time-out "
+                                 "forfeit depends on the machine's speed): not counted");
         } else {
           report.problems.push_back(where + ": stored " + ValueAt(stored, key) +
                                     ", played again " + ValueAt(again, key));

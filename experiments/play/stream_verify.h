@@ -26,8 +26,8 @@ struct VerifyReport {
   std::uint64_t seed = 0;              // the seed the games were chosen with
   std::vector<std::int64_t> replayed;  // job numbers played again, ascending
   std::int64_t replays_checked = 0;    // kept replay files read and matched
-  std::vector<std::string> problems;   // each damaged record or mismatch, "FILE:LINE: ..."
-  std::vector<std::string> notes;      // differences not counted (time-out forfeits)
+  std::vector<std::string> problems;  // each damaged record or mismatch, "FILE:LINE: ..."
+  std::vector<std::string> notes;     // differences not counted (time-out forfeits)
   bool ok() const { return problems.empty(); }
 };
 
@@ -37,6 +37,7 @@ VerifyReport VerifyStream(const std::string& path, const VerifyOptions& options)
 
 // `count` distinct numbers from [0, n), ascending, a pure function of `seed` (Floyd's
 // sampling on pitchlab::Rng); every number when count >= n.
-std::vector<std::int64_t> ChooseGames(std::int64_t n, std::int64_t count, std::uint64_t seed);
+std::vector<std::int64_t> ChooseGames(std::int64_t n, std::int64_t count,
+                                      std::uint64_t seed);
 
 }  // namespace pitchlab

@@ -70,7 +70,8 @@ TEST(ReplayDamage, RandomDamageIsDetected) {
   std::cout << "random 1-8 bit damage: " << detected << " of " << kTries << " detected\n";
   EXPECT_EQ(detected, kTries);
   // A byte cut off or added anywhere is detected too.
-  for (std::size_t at : {std::size_t{0}, std::size_t{20}, good.size() / 2, good.size() - 1}) {
+  for (std::size_t at :
+       {std::size_t{0}, std::size_t{20}, good.size() / 2, good.size() - 1}) {
     std::string cut = good;
     cut.erase(at, 1);
     EXPECT_TRUE(Detected(cut)) << "byte " << at << " removed";

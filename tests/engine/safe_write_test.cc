@@ -18,7 +18,6 @@
 #include "engine/base/crc32.h"
 #include "engine/base/folder_lock.h"
 #include "engine/base/text_file.h"
-
 #include "tests/test_dir.h"
 
 namespace pitchlab {
@@ -30,9 +29,7 @@ using testing::Contains;
 
 class SafeFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = testing::FreshTestDir("safe_files");
-  }
+  void SetUp() override { dir_ = testing::FreshTestDir("safe_files"); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   // The names in the folder (temporary files included).
   std::vector<std::string> Names() const {
@@ -113,7 +110,8 @@ TEST_F(SafeFiles, ReplacesRegularFilesOnlyAndNeverWritesThroughALink) {
   ASSERT_EQ(lstat("/dev/null", &st), 0);
   EXPECT_TRUE(S_ISCHR(st.st_mode)) << "/dev/null was replaced";
   // No temporary file is left behind by any of this.
-  EXPECT_EQ(Names(), (std::vector<std::string>{"link.txt", "out.txt", "outside.txt", "sub"}));
+  EXPECT_EQ(Names(),
+            (std::vector<std::string>{"link.txt", "out.txt", "outside.txt", "sub"}));
 }
 
 TEST_F(SafeFiles, AFailedWriteLeavesTheOldFileAndNoTemporaryFile) {
@@ -166,7 +164,8 @@ TEST_F(SafeFiles, ASecondProcessIsRefusedTheFolderNamingTheHolder) {
   std::cout.flush();
   const pid_t holder = fork();
   if (holder == 0) {  // takes the lock, says so, waits to be told to go
-    { const FolderLock lock(folder);
+    {
+      const FolderLock lock(folder);
       char c = 'l';
       if (write(from_child[1], &c, 1) != 1) _exit(3);
       if (read(to_child[0], &c, 1) != 1) _exit(4);
@@ -204,7 +203,7 @@ TEST_F(SafeFiles, ALockLeftByAKilledProcessIsTakenOver) {
             }),
             -SIGKILL);
   EXPECT_TRUE(fs::exists(dir_ / FolderLock::kFileName));  // the file stays behind
-  const FolderLock lock(folder);  // and is simply taken
+  const FolderLock lock(folder);                          // and is simply taken
 }
 
 }  // namespace

@@ -8,8 +8,8 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/resource.h>
-#include <sys/wait.h>
 #include <sys/socket.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -57,7 +57,8 @@ TEST(PageServerLimits, RequestsEndingInBareLineFeedsAreAnswered) {
   std::thread serving([&server] { server.Serve(/*max_answers=*/1); });
   const int fd = Connect(server.port());
   const std::string request = "GET / HTTP/1.0\nHost: 127.0.0.1\n\n";
-  ASSERT_EQ(send(fd, request.data(), request.size(), 0), static_cast<ssize_t>(request.size()));
+  ASSERT_EQ(send(fd, request.data(), request.size(), 0),
+            static_cast<ssize_t>(request.size()));
   const std::string reply = ReadAll(fd, 5000ms);
   EXPECT_EQ(reply.rfind("HTTP/1.0 200 OK\r\n", 0), 0u) << reply;
   EXPECT_NE(reply.find("<p>page</p><closed>"), std::string::npos) << reply;

@@ -20,7 +20,6 @@
 #include "engine/base/text_file.h"
 #include "experiments/play/stream_reader.h"
 #include "tests/experiments/cli_runner.h"
-
 #include "tests/test_dir.h"
 
 namespace pitchlab {
@@ -32,9 +31,7 @@ using testing::Contains;
 
 class ReliabilityCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = testing::FreshTestDir("reliability_cli");
-  }
+  void SetUp() override { dir_ = testing::FreshTestDir("reliability_cli"); }
   std::string P(const std::string& name) const { return (dir_ / name).string(); }
   std::string Config(const std::string& name, const std::string& text) const {
     WriteFileAtomically(P(name + ".toml"), text);
@@ -43,18 +40,20 @@ class ReliabilityCli : public ::testing::Test {
   // Exit code of `pitchlab ARGS` with stdout to `out_to`; its stderr in *err.
   int RunTo(const std::string& args, const std::string& out_to, std::string* err) const {
     const std::string err_file = P("stderr.txt");
-    const std::string cmd = std::string(PITCHLAB_BINARY_DIR) + "/pitchlab " + args + " >" +
-                            out_to + " 2>" + err_file;
+    const std::string cmd = std::string(PITCHLAB_BINARY_DIR) + "/pitchlab " + args +
+                            " >" + out_to + " 2>" + err_file;
     const int status = std::system(cmd.c_str());
     *err = fs::exists(err_file) ? ReadTextFile(err_file, "stderr") : "";
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
   // Expects `pitchlab ARGS` to fail saying every one of `parts`, with no game played.
-  void ExpectRefused(const std::string& args, const std::vector<std::string>& parts) const {
+  void ExpectRefused(const std::string& args,
+                     const std::vector<std::string>& parts) const {
     const auto r = testing::RunPitchlab(args, /*merge_stderr=*/true);
     EXPECT_NE(r.exit_code, 0) << args << "\n" << r.out;
     for (const std::string& part : parts) {
-      EXPECT_TRUE(Contains(r.out, part)) << args << "\nmissing: " << part << "\n" << r.out;
+      EXPECT_TRUE(Contains(r.out, part)) << args << "\nmissing: " << part << "\n"
+                                         << r.out;
     }
     EXPECT_FALSE(fs::exists(P("out/games.jsonl"))) << args;
   }
@@ -71,9 +70,11 @@ TEST_F(ReliabilityCli, ALockedOutputFolderIsRefusedNamingItsHolder) {
     ExpectRefused(kMatch + "--games 2 --out " + P("out"),
                   {"in use by another run", "pid " + std::to_string(getpid()), " host ",
                    " started "});
-    ExpectRefused("tournament --entrants 'chaser;wall' --pairs 1 --minutes 0.05 --quiet "
-                  "--out " + P("out"),
-                  {"in use by another run"});
+    ExpectRefused(
+        "tournament --entrants 'chaser;wall' --pairs 1 --minutes 0.05 --quiet "
+        "--out " +
+            P("out"),
+        {"in use by another run"});
   }
   EXPECT_EQ(testing::RunPitchlab(kMatch + "--games 2 --out " + P("out")).exit_code, 0);
   EXPECT_FALSE(fs::exists(P("out/.lock")));  // released and removed at the end
@@ -110,28 +111,34 @@ TEST_F(ReliabilityCli, TwoRunsAtOnceIntoOneFolderLeaveOneCleanStream) {
 }
 
 TEST_F(ReliabilityCli, EndlessOrHugeInputsAreRefusedAtOnce) {
-  ExpectRefused("run /dev/zero --out " + P("out"), {"/dev/zero", "larger than the limit"});
-  ExpectRefused("match --home 'principle(params=/dev/zero)' --away wall --out " + P("out"),
+  ExpectRefused("run /dev/zero --out " + P("out"),
                 {"/dev/zero", "larger than the limit"});
+  ExpectRefused(
+      "match --home 'principle(params=/dev/zero)' --away wall --out " + P("out"),
+      {"/dev/zero", "larger than the limit"});
   fs::create_directories(P("folder"));
-  ExpectRefused("match --home 'principle(params=" + P("folder") + ")' --away wall --out " +
-                    P("out"),
+  ExpectRefused("match --home 'principle(params=" + P("folder") +
+                    ")' --away wall --out " + P("out"),
                 {"params file", "folder", "directory"});
   ExpectRefused("replay /dev/zero", {"/dev/zero", "bad magic"});
   ExpectRefused("view " + P("folder"), {"folder"});
 }
 
 std::string Sweep(const std::string& param) {
-  return "kind = \"sweep\"\npairs = 1\nminutes = 0.05\n[sweep]\nstrategy = \"principle\"\n"
-         "opponents = [\"wall\"]\n[[sweep.params]]\nname = \"k1\"\n" + param;
+  return "kind = \"sweep\"\npairs = 1\nminutes = 0.05\n[sweep]\nstrategy = "
+         "\"principle\"\n"
+         "opponents = [\"wall\"]\n[[sweep.params]]\nname = \"k1\"\n" +
+         param;
 }
 
 TEST_F(ReliabilityCli, SweepsAreCappedHoweverTheirPointsAreGiven) {
   const std::string out = " --quiet --out " + P("out");
-  ExpectRefused("run " + Config("tiny", Sweep("min = 0.0\nmax = 1.0\nstep = 1e-12\n")) + out,
-                {"tiny.toml", "step", "at most 10000 points"});
-  ExpectRefused("run " + Config("fine", Sweep("min = 0.0\nmax = 1.0\nstep = 1e-4\n")) + out,
-                {"fine.toml", "10001 values"});
+  ExpectRefused(
+      "run " + Config("tiny", Sweep("min = 0.0\nmax = 1.0\nstep = 1e-12\n")) + out,
+      {"tiny.toml", "step", "at most 10000 points"});
+  ExpectRefused(
+      "run " + Config("fine", Sweep("min = 0.0\nmax = 1.0\nstep = 1e-4\n")) + out,
+      {"fine.toml", "10001 values"});
   const std::string lhs =
       "kind = \"sweep\"\npairs = 1\nminutes = 0.05\n[sweep]\nstrategy = \"principle\"\n"
       "opponents = [\"wall\"]\ndesign = \"lhs\"\nsamples = 20000\n[[sweep.params]]\n"
@@ -143,30 +150,36 @@ TEST_F(ReliabilityCli, SweepsAreCappedHoweverTheirPointsAreGiven) {
 }
 
 TEST_F(ReliabilityCli, DuplicateEntrantsAreRefusedBeforeAnyGame) {
-  ExpectRefused("tournament --entrants 'chaser;wall;chaser' --pairs 1 --minutes 0.05 "
-                "--quiet --out " + P("out"),
-                {"entrants 1 and 3", "same team"});
-  const std::string cfg = Config("dup",
-                                 "kind = \"tournament\"\npairs = 1\nminutes = 0.05\n"
-                                 "[tournament]\nentrants = [\"wall\", \"chaser\", \"wall\"]\n");
+  ExpectRefused(
+      "tournament --entrants 'chaser;wall;chaser' --pairs 1 --minutes 0.05 "
+      "--quiet --out " +
+          P("out"),
+      {"entrants 1 and 3", "same team"});
+  const std::string cfg =
+      Config("dup",
+             "kind = \"tournament\"\npairs = 1\nminutes = 0.05\n"
+             "[tournament]\nentrants = [\"wall\", \"chaser\", \"wall\"]\n");
   ExpectRefused("run " + cfg + " --quiet --out " + P("out"), {"dup.toml", "same team"});
 }
 
 TEST_F(ReliabilityCli, BadNumbersAreRefusedWhereverTheyAreGiven) {
-  const std::string cfg = Config("ok", "kind = \"tournament\"\npairs = 1\nminutes = 0.05\n"
-                                       "[tournament]\nentrants = [\"wall\", \"chaser\"]\n");
+  const std::string cfg = Config("ok",
+                                 "kind = \"tournament\"\npairs = 1\nminutes = 0.05\n"
+                                 "[tournament]\nentrants = [\"wall\", \"chaser\"]\n");
   const std::string out = " --quiet --out " + P("out");
   ExpectRefused("run " + cfg + " --minutes nan" + out, {"--minutes", "finite"});
   ExpectRefused("run " + cfg + " --minutes inf" + out, {"--minutes", "finite"});
   ExpectRefused(kMatch + "--seed -1 --out " + P("out"), {"--seed", "-1"});
   ExpectRefused(kMatch + "--minutes nan --out " + P("out"), {"--minutes"});
   // A config value an override replaces is checked all the same.
-  const std::string pairs = Config("pairs", "kind = \"tournament\"\npairs = -1\nminutes = 0.05\n"
-                                            "[tournament]\nentrants = [\"wall\", \"chaser\"]\n");
+  const std::string pairs = Config("pairs",
+                                   "kind = \"tournament\"\npairs = -1\nminutes = 0.05\n"
+                                   "[tournament]\nentrants = [\"wall\", \"chaser\"]\n");
   ExpectRefused("run " + pairs + " --pairs 1" + out, {"pairs.toml", "pairs"});
   const std::string minutes =
-      Config("minutes", "kind = \"tournament\"\npairs = 1\nminutes = \"banana\"\n"
-                        "[tournament]\nentrants = [\"wall\", \"chaser\"]\n");
+      Config("minutes",
+             "kind = \"tournament\"\npairs = 1\nminutes = \"banana\"\n"
+             "[tournament]\nentrants = [\"wall\", \"chaser\"]\n");
   ExpectRefused("run " + minutes + " --minutes 0.05" + out, {"minutes.toml", "minutes"});
 }
 
@@ -176,14 +189,16 @@ TEST_F(ReliabilityCli, OutputThatCannotBeWrittenIsAnError) {
   EXPECT_TRUE(Contains(err, "cannot write to standard output")) << err;
   EXPECT_EQ(RunTo(kMatch + "--games 2 --json", "/dev/full", &err), 1);
   EXPECT_TRUE(Contains(err, "standard output")) << err;
-  EXPECT_EQ(RunTo("tournament --entrants 'chaser;wall' --pairs 1 --minutes 0.05 --quiet --json "
-                  "--out " + P("t"),
-                  "/dev/full", &err),
-            1);
+  EXPECT_EQ(
+      RunTo("tournament --entrants 'chaser;wall' --pairs 1 --minutes 0.05 --quiet --json "
+            "--out " +
+                P("t"),
+            "/dev/full", &err),
+      1);
   EXPECT_TRUE(Contains(err, "standard output")) << err;
-  ASSERT_EQ(RunTo(kMatch + "--games 1 --replay " + P("r.pitchreplay"), "/dev/null",
-                  &err),
-            0) << err;
+  ASSERT_EQ(RunTo(kMatch + "--games 1 --replay " + P("r.pitchreplay"), "/dev/null", &err),
+            0)
+      << err;
   EXPECT_EQ(RunTo("replay " + P("r.pitchreplay"), "/dev/full", &err), 1);
   EXPECT_EQ(RunTo("replay " + P("r.pitchreplay") + " --jsonl -", "/dev/full", &err), 1);
   EXPECT_TRUE(Contains(err, "error")) << err;
@@ -191,21 +206,25 @@ TEST_F(ReliabilityCli, OutputThatCannotBeWrittenIsAnError) {
 
 TEST_F(ReliabilityCli, DevicesAreWrittenIntoNeverReplaced) {
   std::string err;
-  ASSERT_EQ(RunTo(kMatch + "--games 1 --replay " + P("r.pitchreplay"), "/dev/null",
-                  &err),
-            0) << err;
-  EXPECT_EQ(RunTo("view " + P("r.pitchreplay") + " --out /dev/null", "/dev/null", &err), 0) << err;
-  EXPECT_EQ(RunTo("replay " + P("r.pitchreplay") + " --jsonl /dev/null", "/dev/null", &err), 0)
+  ASSERT_EQ(RunTo(kMatch + "--games 1 --replay " + P("r.pitchreplay"), "/dev/null", &err),
+            0)
       << err;
-  EXPECT_EQ(RunTo(kMatch + "--games 1 --replay /dev/null", "/dev/null", &err), 0)
+  EXPECT_EQ(RunTo("view " + P("r.pitchreplay") + " --out /dev/null", "/dev/null", &err),
+            0)
       << err;
+  EXPECT_EQ(
+      RunTo("replay " + P("r.pitchreplay") + " --jsonl /dev/null", "/dev/null", &err), 0)
+      << err;
+  EXPECT_EQ(RunTo(kMatch + "--games 1 --replay /dev/null", "/dev/null", &err), 0) << err;
   struct stat st {};
   ASSERT_EQ(lstat("/dev/null", &st), 0);
   EXPECT_TRUE(S_ISCHR(st.st_mode)) << "/dev/null was replaced";
   // A link in the way of a file the user named is not written through.
   WriteFileAtomically(P("target.html"), "keep");
   fs::create_symlink(P("target.html"), P("link.html"));
-  EXPECT_EQ(RunTo("view " + P("r.pitchreplay") + " --out " + P("link.html"), "/dev/null", &err), 1);
+  EXPECT_EQ(
+      RunTo("view " + P("r.pitchreplay") + " --out " + P("link.html"), "/dev/null", &err),
+      1);
   EXPECT_TRUE(Contains(err, "symbolic link")) << err;
   EXPECT_EQ(ReadTextFile(P("target.html"), "page"), "keep");
 }

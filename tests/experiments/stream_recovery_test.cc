@@ -15,7 +15,6 @@
 #include "experiments/play/stream_reader.h"
 #include "experiments/play/stream_record.h"
 #include "tests/experiments/cli_runner.h"
-
 #include "tests/test_dir.h"
 
 namespace pitchlab {
@@ -58,17 +57,18 @@ TEST(StreamRecord, SealedLinesOpenAndAnyChangeIsCaught) {
 
 class StreamRecovery : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = testing::FreshTestDir("stream_recovery");
-  }
+  void SetUp() override { dir_ = testing::FreshTestDir("stream_recovery"); }
   // Six short games into OUT/games.jsonl (a rerun resumes them).
   testing::CliResult Play(const std::string& out) const {
-    return testing::RunPitchlab("match --home chaser --away wall --games 6 --minutes 0.05 "
-                                "--seed 5 --threads 2 --quiet --out " +
-                                    (dir_ / out).string(),
-                                /*merge_stderr=*/true);
+    return testing::RunPitchlab(
+        "match --home chaser --away wall --games 6 --minutes 0.05 "
+        "--seed 5 --threads 2 --quiet --out " +
+            (dir_ / out).string(),
+        /*merge_stderr=*/true);
   }
-  std::string Stream(const std::string& out) const { return (dir_ / out / "games.jsonl").string(); }
+  std::string Stream(const std::string& out) const {
+    return (dir_ / out / "games.jsonl").string();
+  }
   std::string Read(const std::string& path) const { return ReadTextFile(path, "stream"); }
   void Write(const std::string& path, const std::string& text) const {
     WriteFileAtomically(path, text);
@@ -80,7 +80,7 @@ TEST_F(StreamRecovery, ADamagedMiddleLineKeepsTheLinesBeforeItAndTheRunEndsIdent
   ASSERT_EQ(Play("a").exit_code, 0);
   const std::string good = Read(Stream("a"));
   std::vector<std::string> lines = Lines(good);
-  ASSERT_EQ(lines.size(), 7u);  // header + 6 games
+  ASSERT_EQ(lines.size(), 7u);                      // header + 6 games
   lines[3][lines[3].find("\"score\":[") + 9] ^= 1;  // one bit of game 2's score
   Write(Stream("a"), Join(lines));
   const auto again = Play("a");
@@ -119,7 +119,8 @@ TEST_F(StreamRecovery, ALineThatParsesButFailsItsChecksumIsNeverUsed) {
   EXPECT_TRUE(reader.Next(&game));
   EXPECT_FALSE(reader.Next(&game));
   EXPECT_EQ(reader.games(), 1);
-  EXPECT_TRUE(Contains(reader.problem(), Stream("a") + ":3: bad checksum")) << reader.problem();
+  EXPECT_TRUE(Contains(reader.problem(), Stream("a") + ":3: bad checksum"))
+      << reader.problem();
 }
 
 TEST_F(StreamRecovery, ErrorsInRecordsNameTheFileTheLineAndTheField) {

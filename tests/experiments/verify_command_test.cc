@@ -13,7 +13,6 @@
 #include "experiments/play/stream_record.h"
 #include "experiments/play/stream_verify.h"
 #include "tests/experiments/cli_runner.h"
-
 #include "tests/test_dir.h"
 
 namespace pitchlab {
@@ -41,7 +40,8 @@ class VerifyCommand : public ::testing::Test {
     dir_ = testing::FreshTestDir("verify_command");
     const auto r = testing::RunPitchlab(
         "match --home chaser --away wall --games 6 --minutes 0.05 --seed 3 --quiet "
-        "--keep-replays first:2 --out " + Out() + " --replay-dir " + Out() + "/replays");
+        "--keep-replays first:2 --out " +
+        Out() + " --replay-dir " + Out() + "/replays");
     ASSERT_EQ(r.exit_code, 0) << r.out;
   }
   std::string Out() const { return (dir_ / "out").string(); }
@@ -78,7 +78,8 @@ TEST_F(VerifyCommand, AGameWhoseLineWasRewrittenIsCaughtByPlayingItAgain) {
   WriteFileAtomically(Stream(), text);
   const auto r = Verify(Out() + " --games 6");
   EXPECT_EQ(r.exit_code, 1) << r.out;
-  EXPECT_TRUE(Contains(r.out, "games.jsonl:5: game 3 played again differs at 'hash'")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "games.jsonl:5: game 3 played again differs at 'hash'"))
+      << r.out;
   EXPECT_TRUE(Contains(r.out, "FAILED: 1 problem(s)")) << r.out;
 }
 

@@ -31,7 +31,9 @@ void RunParams(const std::string& input, const std::string& work) {
   ResolveStrategy("principle(params=" + path + ")");
 }
 
-void RunReplay(const std::string& input, const std::string&) { ParseReplay(input, "fuzz.plr"); }
+void RunReplay(const std::string& input, const std::string&) {
+  ParseReplay(input, "fuzz.plr");
+}
 
 std::string ResealReplay(const std::string& input) {
   if (input.size() < 4) return input;
@@ -60,8 +62,8 @@ std::string ResealRecord(const std::string& input) {
 }
 
 std::string ReplaySeed(int ticks) {
-  const std::string path =
-      std::string(PITCHLAB_BINARY_DIR) + "/test_tmp/fuzz_seed_" + std::to_string(ticks) + ".plr";
+  const std::string path = std::string(PITCHLAB_BINARY_DIR) + "/test_tmp/fuzz_seed_" +
+                           std::to_string(ticks) + ".plr";
   std::filesystem::create_directories(std::filesystem::path(path).parent_path());
   WriteReplay(testing::MakeReplay(ticks), path);
   std::string bytes = ReadTextFile(path, "replay");
@@ -71,18 +73,33 @@ std::string ReplaySeed(int ticks) {
 
 // A game line as GameJson writes it (the shape stream_record.h checks).
 std::string RecordSeed() {
-  nlohmann::ordered_json stats = {
-      {"goals", 2}, {"own_goals", 0}, {"disallowed_goals", 0}, {"fouls_total", 1},
-      {"fouls", {{"goal_area_defenders", 1}, {"penalty_area_defenders", 0},
-                 {"goal_area_attackers", 0}, {"goalkeeper_charge", 0}}},
-      {"stalemates", 0}, {"passes", 3}, {"shots", 4}, {"possession", 0.5},
-      {"mode_share", {{"attack", 0.5}}}, {"role_share", {{"keeper", 1.0}}}};
+  nlohmann::ordered_json stats = {{"goals", 2},
+                                  {"own_goals", 0},
+                                  {"disallowed_goals", 0},
+                                  {"fouls_total", 1},
+                                  {"fouls",
+                                   {{"goal_area_defenders", 1},
+                                    {"penalty_area_defenders", 0},
+                                    {"goal_area_attackers", 0},
+                                    {"goalkeeper_charge", 0}}},
+                                  {"stalemates", 0},
+                                  {"passes", 3},
+                                  {"shots", 4},
+                                  {"possession", 0.5},
+                                  {"mode_share", {{"attack", 0.5}}},
+                                  {"role_share", {{"keeper", 1.0}}}};
   nlohmann::ordered_json away = stats;
   away["goals"] = 1;
-  const nlohmann::ordered_json game = {
-      {"job", 0}, {"encounter", 0}, {"pair", 0}, {"side", 0}, {"home", "chaser"},
-      {"away", "wall"}, {"seed", 12345}, {"score", {2, 1}}, {"hash", "0123456789abcdef"},
-      {"stats", {{"home", stats}, {"away", away}}}};
+  const nlohmann::ordered_json game = {{"job", 0},
+                                       {"encounter", 0},
+                                       {"pair", 0},
+                                       {"side", 0},
+                                       {"home", "chaser"},
+                                       {"away", "wall"},
+                                       {"seed", 12345},
+                                       {"score", {2, 1}},
+                                       {"hash", "0123456789abcdef"},
+                                       {"stats", {{"home", stats}, {"away", away}}}};
   return SealRecord(game);
 }
 
@@ -90,18 +107,22 @@ std::string RecordSeed() {
 
 std::vector<Target> Targets() {
   std::vector<std::string> configs;
-  for (const char* name : {"quick_look", "k1_sweep", "round_robin", "paper_replication",
-                           "tune_principle"}) {
+  for (const char* name :
+       {"quick_look", "k1_sweep", "round_robin", "paper_replication", "tune_principle"}) {
     configs.push_back(Source(std::string("experiments/") + name + ".toml"));
   }
   return {
       {"config", configs, RunConfig, nullptr},
       {"spec",
-       {"principle(k1=0.8,swap_margin=0.1)", "chaser", "simurosot_default", "wall(wall_margin=0.1)",
+       {"principle(k1=0.8,swap_margin=0.1)", "chaser", "simurosot_default",
+        "wall(wall_margin=0.1)",
         "principle(params=" + std::string(PITCHLAB_SOURCE_DIR) +
             "/results/tune_principle/best.toml)"},
-       RunSpec, nullptr},
-      {"params", {Source("results/tune_principle/best.toml"), "[params]\nk1 = 0.5\n"}, RunParams,
+       RunSpec,
+       nullptr},
+      {"params",
+       {Source("results/tune_principle/best.toml"), "[params]\nk1 = 0.5\n"},
+       RunParams,
        nullptr},
       {"replay", {ReplaySeed(3), ReplaySeed(20)}, RunReplay, ResealReplay},
       {"record", {RecordSeed()}, RunRecord, ResealRecord},

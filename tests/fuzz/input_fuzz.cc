@@ -36,10 +36,12 @@ extern "C" void OnCrash(int sig) {
 }
 
 // Pieces that reach deeper than random bytes: syntax, extreme and special numbers.
+// clang-format off
 const char* const kTokens[] = {
     "=", "[", "]", "{", "}", "\"", ",", "\n", "(", ")", ".", "-", "nan", "inf", "-inf",
     "-1", "0", "1e308", "1e-12", "99999999999999999999", "0x10", "true", "\"x\"",
     "params=", "[[sweep.params]]", "step = 1e-12", "/dev/zero", "\\u0000", "\xff\xfe"};
+// clang-format on
 
 std::string Mutate(std::string s, Rng& rng) {
   const int edits = 1 + static_cast<int>(rng.Below(4));
@@ -80,15 +82,15 @@ struct Counts {
 };
 
 Counts Fuzz(const Target& t, std::uint64_t index, long iterations, std::uint64_t seed,
-           const std::string& work) {
+            const std::string& work) {
   Counts c;
   for (const std::string& s : t.seeds) t.run(s, work);  // seeds must be valid
   Rng rng(SeedFor(seed, index));  // each target its own stream
   for (long i = 0; i < iterations; ++i) {
     std::string input = Mutate(t.seeds[rng.Below(t.seeds.size())], rng);
     if (t.reseal != nullptr && rng.Below(2) == 0) input = t.reseal(input);
-    std::snprintf(g_where, sizeof g_where, "target %s, iteration %ld, seed %llu", t.name, i,
-                  static_cast<unsigned long long>(seed));
+    std::snprintf(g_where, sizeof g_where, "target %s, iteration %ld, seed %llu", t.name,
+                  i, static_cast<unsigned long long>(seed));
     ++c.tried;
     try {
       t.run(input, work);
@@ -114,9 +116,12 @@ int Main(int argc, char** argv) {
   std::string work = "/tmp/pitchlab_fuzz";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
-    if (flag == "--iterations") iterations = std::atol(argv[i + 1]);
-    else if (flag == "--seed") seed = std::strtoull(argv[i + 1], nullptr, 10);
-    else if (flag == "--work") work = argv[i + 1];
+    if (flag == "--iterations")
+      iterations = std::atol(argv[i + 1]);
+    else if (flag == "--seed")
+      seed = std::strtoull(argv[i + 1], nullptr, 10);
+    else if (flag == "--work")
+      work = argv[i + 1];
     else {
       std::cerr << "usage: input_fuzz [--iterations N] [--seed S] [--work DIR]\n";
       return 2;
