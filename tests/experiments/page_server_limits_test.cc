@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <string>
 #include <thread>
 #include <vector>
@@ -96,7 +97,13 @@ TEST(PageServerLimits, AServerOutOfFileDescriptorsDoesNotSpin) {
   ASSERT_EQ(pipe(port_pipe), 0);
   const pid_t child = fork();
   if (child == 0) {  // the server, with room for only a few connections
-    const rlimit few{12, 12};
+    // Room for what is open already (inherited descriptors, a sanitizer's), the server's
+    // own three and a few connections.
+    rlim_t open_now = 0;
+    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator("/proc/self/fd")) {
+      ++open_now;
+    }
+    const rlimit few{open_now + 6, open_now + 6};
     setrlimit(RLIMIT_NOFILE, &few);
     PageServer server("page", 0, PageServerLimits{10'000ms, 64});
     const int port = server.port();
