@@ -63,8 +63,18 @@ Match::Match(const MatchConfig& config, Team& home, Team& away, std::uint64_t se
         return stats_config;
       }(), {home.Labels(), away.Labels()}),
       ticks_per_half_(config_.TicksPerHalf()) {
-  home.Reset(SeedFor(seed, 2));
-  away.Reset(SeedFor(seed, 3));
+  try {
+    home.Reset(SeedFor(seed, 2));
+  } catch (const TeamFailure& e) {
+    Forfeited(kHome, e);
+  }
+  if (!finished_) {
+    try {
+      away.Reset(SeedFor(seed, 3));
+    } catch (const TeamFailure& e) {
+      Forfeited(kAway, e);
+    }
+  }
   Call kickoff;
   kickoff.restart = RestartKind::kKickOff;
   kickoff.restart_team = kHome;
@@ -85,6 +95,11 @@ Match::Match(const MatchConfig& config, Team& home, Team& away, std::uint64_t se
 }
 
 Match::~Match() = default;
+
+void Match::Forfeited(int team, const TeamFailure& failure) {
+  forfeit_ = Forfeit{team, world_.tick, failure.what()};
+  finished_ = true;
+}
 
 TeamView Match::MakeView(const MatchConfig& config, const WorldState& world, int team) {
   const bool turn = AttackSign(team, world.half) < 0;
@@ -169,7 +184,12 @@ bool Match::Step() {
   std::array<TeamCommand, kTeams> cmds;
   std::array<std::array<WheelCommand, kRobotsPerTeam>, kTeams> wheels;
   for (int t = 0; t < kTeams; ++t) {
-    cmds[t] = teams_[t]->Decide(CameraView(t));
+    try {
+      cmds[t] = teams_[t]->Decide(CameraView(t));
+    } catch (const TeamFailure& e) {
+      Forfeited(t, e);
+      return false;
+    }
     for (int r = 0; r < kRobotsPerTeam; ++r) {
       wheels[t][r] = Sanitize(cmds[t].wheels[r], config_.robot.max_wheel_speed);
     }
@@ -242,6 +262,7 @@ MatchResult Match::Result() const {
   r.stats = stats_.Result();
   r.hash = hash_.value();
   r.ticks = world_.tick;
+  r.forfeit = forfeit_;
   return r;
 }
 

@@ -12,12 +12,13 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <string>
 
+#include "engine/base/rng.h"
 #include "engine/match_config.h"
 #include "engine/match_stats.h"
 #include "engine/referee/referee.h"
 #include "engine/replay.h"
-#include "engine/base/rng.h"
 #include "engine/state_hash.h"
 #include "engine/team.h"
 
@@ -25,13 +26,26 @@ namespace pitchlab {
 
 class PhysicsWorld;
 
-struct MatchResult {
-  std::array<int, kTeams> score{0, 0};
-  MatchStats stats;
-  std::uint64_t hash = 0;
-  std::int64_t ticks = 0;
+// A team that could not go on (it threw TeamFailure, engine/team.h): the match ended
+// there, and whoever tallies it counts a loss for that team whatever the score.
+struct Forfeit {
+  int team = kHome;       // kHome or kAway
+  std::int64_t tick = 0;  // the decision tick it failed at (0: in Reset, before play)
+  std::string reason;     // TeamFailure::what()
 };
 
+struct MatchResult {
+  std::array<int, kTeams> score{0, 0};  // as it stood at the end (or at the forfeit)
+  MatchStats stats;
+  std::uint64_t hash = 0;
+  std::int64_t ticks = 0;  // ticks played
+  std::optional<Forfeit> forfeit;
+};
+
+// A team that throws TeamFailure from Reset or Decide forfeits: the match ends at once
+// (Finished() is true, no further tick is played) and Result().forfeit says who, when
+// and why. Teams are asked in order, home first, so when both would fail at the same
+// tick the home team's failure is the one recorded.
 class Match {
  public:
   // `home` and `away` must outlive the match. Reset(seed) is called on both.
@@ -68,6 +82,8 @@ class Match {
  private:
   TeamView CameraView(int team);
   void ApplyCall(const Call& call);
+  // Records team `team`'s failure at the current tick and ends the match.
+  void Forfeited(int team, const TeamFailure& failure);
 
   MatchConfig config_;
   std::array<Team*, kTeams> teams_;
@@ -85,6 +101,7 @@ class Match {
   bool finished_ = false;
   bool record_replay_ = false;
   int last_substeps_ = 1;
+  std::optional<Forfeit> forfeit_;
   Replay replay_;
 };
 

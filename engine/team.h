@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -64,13 +65,24 @@ struct LabelSet {
   std::vector<std::string> roles;
 };
 
+// Thrown by a team (from Reset or Decide) that cannot go on: a strategy library that
+// crashed, exited, hung past its time limit, could not be loaded or returned commands
+// that are no numbers. The match ends at that tick as a forfeit of that team
+// (engine/match.h, MatchResult::forfeit); what() is the reason, recorded as it is, so
+// it should name what failed and how, in words that do not change from run to run.
+// Any other exception from a team is a bug and ends the program's run.
+class TeamFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class Team {
  public:
   virtual ~Team() = default;
   // Called once before the match (and again to replay it) with the match's seed, so a
-  // randomised team is reproducible.
+  // randomised team is reproducible. May throw TeamFailure.
   virtual void Reset(std::uint64_t seed) = 0;
-  // Called every decision tick.
+  // Called every decision tick. May throw TeamFailure.
   virtual TeamCommand Decide(const TeamView& view) = 0;
   // Names of the labels this team reports; empty when it reports none.
   virtual LabelSet Labels() const { return {}; }

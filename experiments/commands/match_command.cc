@@ -19,6 +19,7 @@
 #include "experiments/play/game_run.h"
 #include "experiments/play/kept_replays.h"
 #include "experiments/play/play_game.h"
+#include "experiments/tournament/forfeit_log.h"
 #include "experiments/tournament/series_summary.h"
 
 namespace pitchlab {
@@ -62,6 +63,7 @@ nlohmann::ordered_json RunHeader(const MatchOptions& o, const std::vector<Entran
 struct Series {
   std::vector<nlohmann::ordered_json> lines;
   std::vector<GameStats> stats;
+  ForfeitLog forfeits;  // entrant 0 = the --home spec (A), 1 = B
 };
 
 void PrintText(const MatchOptions& o, const Series& series, const SeriesSummary& summary,
@@ -77,7 +79,14 @@ void PrintText(const MatchOptions& o, const Series& series, const SeriesSummary&
               << PaperTableText(*paper, o.home + " (ours)", o.away + " (ours)");
   }
   if (o.games == 1) std::cout << "match hash " << series.lines.front()["hash"].get<std::string>() << "\n";
-  if (!o.replay.empty()) std::cout << "replay of game 1 written to " << o.replay << "\n";
+  if (!series.forfeits.empty()) std::cout << series.forfeits.Text({o.home, o.away});
+  if (!o.replay.empty()) {
+    std::cout
+        << (series.lines.front().contains("forfeit")
+                ? "game 1 was forfeited: no replay written (a forfeited game is not "
+                  "played again)\n"
+                : "replay of game 1 written to " + o.replay + "\n");
+  }
   if (kept > 0) {
     std::cout << fmt::format("replays of {} game(s) selected by '{}' written to "
                              "{}/job-<game index from 0>.pitchreplay\n",
@@ -102,10 +111,12 @@ void PrintJson(const MatchOptions& o, const Series& series, const SeriesSummary&
     g["score"] = line["score"];
     g["stats"] = line["stats"];
     g["hash"] = line["hash"];
+    if (line.contains("forfeit")) g["forfeit"] = line["forfeit"];
     games.push_back(g);
   }
   out["games"] = games;
   out["summary"] = SummaryJson(summary);
+  if (!series.forfeits.empty()) out["forfeits"] = series.forfeits.Json({o.home, o.away});
   if (paper) out["paper_comparison"] = PaperTableJson(*paper);
   std::cout << out.dump(2) << "\n";
 }
@@ -125,13 +136,14 @@ int RunMatch(MatchOptions& o) {
   Series series;
   run.Play(schedule, 0, o.games, [&](const Job& job, const nlohmann::ordered_json& line) {
     series.lines.push_back(line);
+    series.forfeits.Add(job, line, job.side, 1 - job.side);
     const auto& stats = line.at("stats");
     series.stats.push_back({TeamStatsFromJson(stats.at(job.side == 0 ? "home" : "away")),
                             TeamStatsFromJson(stats.at(job.side == 0 ? "away" : "home"))});
     return true;
   });
   progress.Finish();
-  if (!o.replay.empty()) {
+  if (!o.replay.empty() && !series.lines.front().contains("forfeit")) {
     WriteReplay(RecordGame(schedule.At(0), GameHash(series.lines.front())), o.replay);
   }
   const SeriesSummary summary = Summarize(series.stats);

@@ -84,6 +84,23 @@ KindOutput RunTournamentKind(const ExperimentConfig& c, const RunOptions& o) {
   }
   md += MarkdownTable({"a", "b", "W-D-L", "score", "Elo", "goal diff / game"}, enc_rows);
   md += "\nCrosstable: crosstable.csv.\n";
+  if (!r.forfeits.empty()) {
+    md +=
+        "\n## Forfeits\n\nA forfeit is a loss for the team that forfeited, whatever the "
+        "score; forfeited games keep no replay.\n\n";
+    std::vector<std::vector<std::string>> forfeit_rows;
+    for (const auto& e : r.summary["forfeits"]) {
+      for (const auto& why : e["reasons"]) {
+        forfeit_rows.push_back(
+            {"`" + e["entrant"].get<std::string>() + "`",
+             std::to_string(why["games"].get<std::int64_t>()),
+             why["reason"].get<std::string>(),
+             fmt::format("job {}, tick {}", why["first_job"].get<std::int64_t>(),
+                         why["first_tick"].get<std::int64_t>())});
+      }
+    }
+    md += MarkdownTable({"entrant", "games", "reason", "first"}, forfeit_rows);
+  }
   return out;
 }
 

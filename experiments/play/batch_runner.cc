@@ -25,6 +25,8 @@ Played Play(Job job, const BatchOptions& options) {
   const std::optional<bool> before = options.keep_replays.SelectsBeforePlay(job.index);
   Played p{std::move(job), {}};
   p.game = PlayGame(p.job, before.value_or(false));
+  // A forfeited game keeps no replay (experiments/play/replay_selection.h).
+  if (p.game.result.forfeit) p.game.replay.reset();
   if (!before.has_value() &&
       options.keep_replays.Selects(p.job.index, FactsOf(p.game.result))) {
     p.game.replay = RecordGame(p.job, p.game.result.hash);

@@ -1,14 +1,14 @@
 #include "experiments/play/game_stream.h"
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
-#include <fmt/format.h>
-
 #include "experiments/metrics/team_stats_json.h"
+#include "strategies/spec.h"
 
 namespace pitchlab {
 namespace {
@@ -19,21 +19,75 @@ nlohmann::ordered_json Header(const nlohmann::ordered_json& run) {
 
 }  // namespace
 
-std::string FirstDifference(const nlohmann::ordered_json& a, const nlohmann::ordered_json& b,
-                            const std::string& prefix) {
+namespace {
+
+struct Difference {
+  std::string path;  // "" when equal
+  const nlohmann::ordered_json* a = nullptr;
+  const nlohmann::ordered_json* b = nullptr;
+};
+
+Difference FirstDiff(const nlohmann::ordered_json& a, const nlohmann::ordered_json& b,
+                     const std::string& prefix) {
+  const auto child = [&](const std::string& key) {
+    return prefix.empty() ? key : prefix + "." + key;
+  };
   if (a.is_object() && b.is_object()) {
     for (auto it = a.begin(); it != a.end(); ++it) {
-      const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
-      if (!b.contains(it.key())) return key;
-      const std::string d = FirstDifference(it.value(), b.at(it.key()), key);
-      if (!d.empty()) return d;
+      if (!b.contains(it.key())) return {child(it.key()), &it.value(), nullptr};
+      Difference d = FirstDiff(it.value(), b.at(it.key()), child(it.key()));
+      if (!d.path.empty()) return d;
     }
     for (auto it = b.begin(); it != b.end(); ++it) {
-      if (!a.contains(it.key())) return prefix.empty() ? it.key() : prefix + "." + it.key();
+      if (!a.contains(it.key())) return {child(it.key()), nullptr, &it.value()};
     }
+    return {};
+  }
+  if (a.is_array() && b.is_array() && a.size() == b.size()) {
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      Difference d = FirstDiff(a[i], b[i], fmt::format("{}[{}]", prefix, i));
+      if (!d.path.empty()) return d;
+    }
+    return {};
+  }
+  if (a == b) return {};
+  return {prefix.empty() ? "(top level)" : prefix, &a, &b};
+}
+
+// For two strategy specs that differ (resolved specs in run headers): the first
+// parameter that differs, in words; a SimuroSot library whose file changed by name.
+std::string SpecDifference(const std::string& was, const std::string& now) {
+  Spec a, b;
+  try {
+    a = ParseSpec(was);
+    b = ParseSpec(now);
+  } catch (const std::invalid_argument&) {
     return "";
   }
-  return a == b ? "" : (prefix.empty() ? "(top level)" : prefix);
+  if (a.name != b.name)
+    return fmt::format("; it was strategy '{}', now '{}'", a.name, b.name);
+  for (const Spec::Arg& arg : a.args) {
+    const Spec::Arg* other = b.Find(arg.key);
+    const std::string now_value = other != nullptr ? other->ValueText() : "(not given)";
+    if (other != nullptr && *other == arg) continue;
+    if (arg.key == "lib_hash") {
+      const Spec::Arg* lib = b.Find("lib");
+      return fmt::format(
+          "; the library file '{}' has changed (its content hash was {}, now "
+          "{})",
+          lib != nullptr ? lib->text : "?", arg.ValueText(), now_value);
+    }
+    return fmt::format("; parameter '{}' of '{}' was {}, now {}", arg.key, a.name,
+                       arg.ValueText(), now_value);
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string FirstDifference(const nlohmann::ordered_json& a,
+                            const nlohmann::ordered_json& b, const std::string& prefix) {
+  return FirstDiff(a, b, prefix).path;
 }
 
 GameStream::GameStream(std::string path, const nlohmann::ordered_json& run)
@@ -79,12 +133,17 @@ void GameStream::ScanExisting(const nlohmann::ordered_json& header) {
       break;  // a torn line: everything from here on is played again
     }
     if (!header_seen) {
-      const std::string diff = FirstDifference(j, header);
-      if (!diff.empty()) {
+      const Difference diff = FirstDiff(j, header, "");
+      if (!diff.path.empty()) {
+        const bool specs = diff.a != nullptr && diff.b != nullptr &&
+                           diff.a->is_string() && diff.b->is_string();
         throw std::runtime_error(fmt::format(
-            "'{}' holds games of a different run ('{}' differs from this run's); refusing "
+            "'{}' holds games of a different run ('{}' differs from this run's{}); "
+            "refusing "
             "to mix them. Use another --out folder, or delete the file to start over",
-            path_, diff));
+            path_, diff.path,
+            specs ? SpecDifference(diff.a->get<std::string>(), diff.b->get<std::string>())
+                  : ""));
       }
       header_seen = true;
       header_bytes_ = static_cast<std::int64_t>(line.size()) + 1;
@@ -141,6 +200,13 @@ nlohmann::ordered_json GameJson(const Job& job, const MatchResult& r) {
   g["score"] = {r.score[0], r.score[1]};
   g["hash"] = fmt::format("{:016x}", r.hash);
   g["stats"] = {{"home", TeamStatsJson(r.stats.team[0])}, {"away", TeamStatsJson(r.stats.team[1])}};
+  // Only when there is one, so the line of every game played to the end is what it
+  // always was (committed results keep reproducing byte for byte).
+  if (r.forfeit) {
+    g["forfeit"] = {{"team", r.forfeit->team == kHome ? "home" : "away"},
+                    {"tick", r.forfeit->tick},
+                    {"reason", r.forfeit->reason}};
+  }
   return g;
 }
 

@@ -4,12 +4,20 @@
 // "run" is everything that defines the run's games (entrants, pairs, seed, match
 // config...). Every further line is one game, in job order (the batch runner writes in
 // order): {"job", "encounter", "pair", "side", "home", "away", "seed", "score",
-// "hash", "stats": {"home", "away"}}.
+// "hash", "stats": {"home", "away"}}, and "forfeit": {"team": "home" | "away", "tick",
+// "reason"} only for a game a team forfeited (experiments/play/game_outcome.h: it is a
+// loss for that team whatever the score).
+//
+// A forfeit for a time-out (a strategy library that did not answer within its time
+// limit, strategies/simurosot/README.md) is the one outcome that depends on the
+// machine's speed and load, so it is the one game line that may differ between
+// machines; a resume takes the stream's line as it is and never plays that game again.
 //
 // Reopening a stream whose header matches resumes it: its complete game lines are read
 // back one by one (ReadExisting; a torn last line, from a kill mid-write, is cut off)
-// and only the missing games are played (experiments/play/game_run.h). A header that differs is refused with a message naming the first key
-// that differs, and the file is left untouched.
+// and only the missing games are played (experiments/play/game_run.h). A header that
+// differs is refused with a message naming the first key that differs, and the file is
+// left untouched.
 #pragma once
 
 #include <cstdint>
@@ -58,7 +66,9 @@ class GameStream {
 // The JSON line of a played game.
 nlohmann::ordered_json GameJson(const Job& job, const MatchResult& result);
 
-// A key path where `a` and `b` first differ ("run.pairs"), or "" when equal.
+// A key path where `a` and `b` first differ ("run.pairs", "run.resolved[2]"), or ""
+// when equal. (A refused resume also says how two differing specs differ: which
+// parameter, or which SimuroSot library file changed.)
 std::string FirstDifference(const nlohmann::ordered_json& a, const nlohmann::ordered_json& b,
                             const std::string& prefix = "");
 

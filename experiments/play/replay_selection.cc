@@ -149,6 +149,7 @@ GameFacts FactsOf(const MatchResult& r) {
   }
   f.goals = r.score[0] + r.score[1];
   f.draw = r.score[0] == r.score[1];
+  f.forfeit = r.forfeit.has_value();
   return f;
 }
 
@@ -164,6 +165,7 @@ GameFacts FactsOf(const nlohmann::ordered_json& game) {
   }
   f.goals = home + away;
   f.draw = home == away;
+  f.forfeit = game.contains("forfeit");
   return f;
 }
 
@@ -224,6 +226,7 @@ bool ReplaySelection::SelectsNothing() const {
 }
 
 bool ReplaySelection::Selects(std::int64_t job_index, const GameFacts& facts) const {
+  if (facts.forfeit) return false;
   return EvalAll(alternatives_, job_index, &facts).value_or(false);
 }
 

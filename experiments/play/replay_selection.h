@@ -19,6 +19,11 @@
 // A selection is a pure function of (job index, outcome), so a run keeps the same
 // replays whatever its thread count, and a game is re-played with recording on only
 // once its outcome says it is wanted (every game is reproducible from its job).
+//
+// A FORFEITED game (experiments/play/game_outcome.h) is never selected, whatever the
+// selection says: a forfeit may come from the wall clock (a time-out) or from a library
+// that does not replay the same way, so playing it again could not be checked against
+// its hash. Summaries list forfeits, and say that they keep no replay.
 #pragma once
 
 #include <cstdint>
@@ -38,11 +43,12 @@ struct GameFacts {
   int fouls = 0;
   int disallowed_goals = 0;
   bool draw = false;
+  bool forfeit = false;  // a team forfeited: never selected
 };
 
 GameFacts FactsOf(const MatchResult& result);
 // From a game line of a stream (experiments/play/game_stream.h): "score" and
-// "stats.{home,away}.{own_goals,fouls_total,disallowed_goals}".
+// "stats.{home,away}.{own_goals,fouls_total,disallowed_goals}" and "forfeit".
 GameFacts FactsOf(const nlohmann::ordered_json& game);
 
 class ReplaySelection {
@@ -71,7 +77,7 @@ class ReplaySelection {
 
   // True when no game can ever be selected (e.g. "" or "none").
   bool SelectsNothing() const;
-  // Whether game `job_index` with outcome `facts` is kept.
+  // Whether game `job_index` with outcome `facts` is kept (never when forfeited).
   bool Selects(std::int64_t job_index, const GameFacts& facts) const;
   // The decision when only the job is known: true/false when the outcome cannot change
   // it (e.g. "first:10"), nullopt when it depends on the outcome. Lets the runner

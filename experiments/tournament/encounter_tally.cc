@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "experiments/play/game_outcome.h"
 #include "experiments/stats/distributions.h"
 
 namespace pitchlab {
@@ -19,10 +20,11 @@ double RunningMean::SampleSd() const {
 }
 
 void EncounterTally::Add(const Job& job, const nlohmann::ordered_json& game) {
-  const int home = game["score"][0].get<int>(), away = game["score"][1].get<int>();
-  const int a_goals = job.side == 0 ? home : away;
-  const int b_goals = job.side == 0 ? away : home;
-  const double points = a_goals > b_goals ? 1.0 : (a_goals == b_goals ? 0.5 : 0.0);
+  // a is at home in side 0.
+  const TeamOutcome a = OutcomeFor(game, job.side == 0 ? 0 : 1);
+  const int a_goals = a.goals, b_goals = a.against;
+  const double points = a.points;
+  if (ForfeitOf(game)) ++(a.forfeited ? forfeits_a_ : forfeits_b_);
   if (points == 1.0) ++games_.wins;
   else if (points == 0.5) ++games_.draws;
   else ++games_.losses;
@@ -85,6 +87,10 @@ nlohmann::ordered_json EncounterJson(const std::string& a, const std::string& b,
     j["goal_diff_ci95"] = {"-inf", "inf"};
   }
   j["pentanomial"] = t.pairs().counts;
+  // Only when some game was forfeited, so summaries without forfeits stay as they were.
+  if (t.forfeits_a() + t.forfeits_b() > 0) {
+    j["forfeits"] = {{"a", t.forfeits_a()}, {"b", t.forfeits_b()}};
+  }
   if (t.games().Games() > 0) {
     const stats::TrinomialSummary tri = stats::Summarize(t.games());
     j["trinomial"] = {{"elo", Finite(tri.elo.elo)},

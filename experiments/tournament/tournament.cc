@@ -99,6 +99,8 @@ TournamentResult RunTournament(const TournamentDef& def) {
       def.progress, "tournament",
       [&](const Job& job, const nlohmann::ordered_json& game) {
         r.tallies[job.encounter].Add(job, game);
+        const EncounterDef& e = r.encounters[static_cast<std::size_t>(job.encounter)];
+        r.forfeits.Add(job, game, job.side == 0 ? e.a : e.b, job.side == 0 ? e.b : e.a);
         return true;
       },
       standings);
@@ -118,6 +120,7 @@ TournamentResult RunTournament(const TournamentDef& def) {
   r.summary["pairs_per_encounter"] = def.pairs;
   r.summary["minutes"] = def.match.half_duration / 30.0;
   r.summary["seed"] = def.seed;
+  if (!r.forfeits.empty()) r.summary["forfeits"] = r.forfeits.Json(r.entrants);
   return r;
 }
 
@@ -203,6 +206,7 @@ std::string TournamentTable(const TournamentResult& r) {
                     (*j)["elo_ci95"][0].get<double>(), (*j)["elo_ci95"][1].get<double>(),
                     (*j)["points"].get<double>(), (*j)["games"].get<std::int64_t>());
   }
+  if (!r.forfeits.empty()) out += "\n" + r.forfeits.Text(r.entrants);
   return out;
 }
 

@@ -16,6 +16,7 @@
 #include "experiments/play/job.h"
 #include "experiments/play/replay_selection.h"
 #include "experiments/tournament/encounter_tally.h"
+#include "experiments/tournament/forfeit_log.h"
 
 namespace pitchlab {
 
@@ -40,7 +41,10 @@ struct TournamentResult {
   std::int64_t games_played = 0;        // this invocation (the rest were resumed)
   std::int64_t games_resumed = 0;
   std::int64_t replays_kept = 0;   // games of the whole run that keep_replays selects
-  nlohmann::ordered_json summary;  // encounters + ratings (as `--json` prints them)
+  ForfeitLog forfeits;             // per entrant, over the whole run
+  // encounters + ratings (as `--json` prints them), and "forfeits" (ForfeitLog::Json)
+  // only when some game was forfeited.
+  nlohmann::ordered_json summary;
 };
 
 // Plays (or resumes) the tournament and writes its files. Throws std::invalid_argument
@@ -48,7 +52,7 @@ struct TournamentResult {
 // without an output folder) before any game.
 TournamentResult RunTournament(const TournamentDef& def);
 
-// The standings and crosstable as text.
+// The standings and crosstable as text, then the forfeits (if any).
 std::string TournamentTable(const TournamentResult& r);
 // The crosstable as CSV: W-D-L of each entrant (row) against each other (column), then
 // its points and games.

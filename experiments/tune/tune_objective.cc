@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "engine/base/rng.h"
+#include "experiments/play/game_outcome.h"
 #include "experiments/play/job.h"
 #include "experiments/stats/elo.h"
 #include "experiments/stats/intervals.h"
@@ -19,10 +20,6 @@ namespace {
 constexpr std::uint64_t kSearchStream = 0x5EA4C4ull;
 constexpr std::uint64_t kReevalStream = 0x4EE7A1ull;
 constexpr std::uint64_t kValidationStream = 0x7A11DAull;
-
-double PointsOf(int own, int other) {
-  return own > other ? 1.0 : (own == other ? 0.5 : 0.0);
-}
 
 }  // namespace
 
@@ -136,14 +133,12 @@ PairTable GamePlayer::Play(const EntrantPtr& subject, const std::vector<EntrantP
   PairTable table(m, std::vector<PairOutcome>(static_cast<std::size_t>(pairs)));
   run_->Play(schedule, 2 * m * first_pair, schedule.size(),
              [&](const Job& job, const nlohmann::ordered_json& game) {
-               const int home = game.at("score").at(0).get<int>();
-               const int away = game.at("score").at(1).get<int>();
-               const int own = job.side == 0 ? home : away;
-               const int other = job.side == 0 ? away : home;
+               // The subject is entrant a: at home in side 0. A forfeit is a loss.
+               const TeamOutcome own = OutcomeFor(game, job.side == 0 ? 0 : 1);
                PairOutcome& o =
                    table[job.encounter][static_cast<std::size_t>(job.pair - first_pair)];
-               (job.side == 0 ? o.first_points : o.second_points) = PointsOf(own, other);
-               o.goal_diff += 0.5 * (own - other);
+               (job.side == 0 ? o.first_points : o.second_points) = own.points;
+               o.goal_diff += 0.5 * (own.goals - own.against);
                seeds_.push_back(job.seed);
                return true;
              });
