@@ -81,6 +81,15 @@ class Resolver {
     ApplyParamsFile(spec, out);                         // layer 2: the parameter file
     ApplyArguments(spec, out);                          // layer 3: explicit arguments
     ResolveNested(spec, depth, out);
+    if (info->derive) {
+      try {
+        info->derive(out);
+      } catch (const std::invalid_argument& e) {
+        Fail(spec.column, e.what());
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error("spec '" + std::string(text_) + "': " + e.what());
+      }
+    }
     out.canonical = CanonicalText(out);
     out.resolved = ResolvedText(out);
     return out;
@@ -237,6 +246,7 @@ StrategyDef WithValues(const StrategyDef& base,
     if (given || before) explicit_params.push_back(p.name);
   }
   out.explicit_params = std::move(explicit_params);
+  if (out.info->derive) out.info->derive(out);
   out.canonical = CanonicalText(out);
   out.resolved = ResolvedText(out);
   return out;

@@ -26,6 +26,14 @@
 namespace pitchlab {
 
 using StrategyFactory = std::function<std::unique_ptr<Strategy>(const ParamValues&)>;
+struct StrategyDef;
+// Completes a definition once its values are resolved (defaults < file < arguments),
+// before its texts are made: may check values against the outside world and set
+// parameters derived from it, e.g. `simurosot` puts its library file's content hash
+// into `lib_hash`, so that the resolved spec -- and so every run header -- changes when
+// the file does. Throws std::invalid_argument (std::runtime_error for an I/O or
+// installation problem); the resolver prefixes the spec.
+using StrategyDeriver = std::function<void(StrategyDef&)>;
 
 struct StrategyInfo {
   std::string name;     // an identifier, e.g. "principle"
@@ -33,6 +41,7 @@ struct StrategyInfo {
   const ParamTable* params =
       nullptr;              // the declared parameters (never null once registered)
   StrategyFactory factory;  // receives every parameter, validated
+  StrategyDeriver derive;   // optional
 };
 
 // Adds a strategy; the macro below calls it. A bad or duplicate name, a missing table
@@ -95,8 +104,11 @@ std::string ResolveSpec(const std::string& spec);
   [[maybe_unused]] static const bool PITCHLAB_REGISTRY_CONCAT(                    \
       pitchlab_strategy_registered_, __LINE__) =                                  \
       ::pitchlab::RegisterStrategy(                                               \
-          ::pitchlab::StrategyInfo{(name), (summary), &(table),                   \
+          ::pitchlab::StrategyInfo{(name),                                        \
+                                   (summary),                                     \
+                                   &(table),                                      \
                                    [](const ::pitchlab::ParamValues& values)      \
                                        -> std::unique_ptr<::pitchlab::Strategy> { \
                                      return std::make_unique<Class>(values);      \
-                                   }})
+                                   },                                             \
+                                   {}})

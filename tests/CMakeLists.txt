@@ -38,11 +38,53 @@ add_library(simurosot_sample_team MODULE ${PROJECT_SOURCE_DIR}/strategies/plugin
 target_include_directories(simurosot_sample_team PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(simurosot_sample_team PROPERTIES PREFIX "" OUTPUT_NAME sample_team
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-if(TARGET strategies_tests)
-  add_dependencies(strategies_tests simurosot_sample_team)
-  target_compile_definitions(strategies_tests PRIVATE
+
+# Test teams for the loader's isolation (tests/strategies/libs/test_team.c): one small
+# library per behaviour, chosen by one constant, in <build>/test_teams/team_<name>.so;
+# and team_not_a_library.so, a text file. Built without sanitizers, so that a crash is
+# the crash it is (a sanitizer would turn a null write into an abort).
+set(PITCHLAB_TEST_TEAMS_DIR ${PROJECT_BINARY_DIR}/test_teams)
+set(test_team_behaviours
+    plain NONE global TEAM_GLOBAL segfault TEAM_SEGFAULT segfault_create TEAM_SEGFAULT_CREATE
+    abort TEAM_ABORT exit TEAM_EXIT stack TEAM_STACK loop TEAM_LOOP slow TEAM_SLOW
+    nan TEAM_NAN no_strategy TEAM_NO_STRATEGY destroy_fclose_null TEAM_DESTROY_FCLOSE_NULL
+    hog TEAM_HOG files TEAM_FILES)
+set(test_team_targets "")
+while(test_team_behaviours)
+  list(POP_FRONT test_team_behaviours name define)
+  add_library(pitchlab_test_team_${name} MODULE
+              ${CMAKE_CURRENT_SOURCE_DIR}/strategies/libs/test_team.c)
+  if(NOT define STREQUAL "NONE")
+    target_compile_definitions(pitchlab_test_team_${name} PRIVATE ${define})
+  endif()
+  list(APPEND test_team_targets pitchlab_test_team_${name})
+endwhile()
+add_library(pitchlab_test_team_throw MODULE
+            ${CMAKE_CURRENT_SOURCE_DIR}/strategies/libs/test_team_throw.cc)
+list(APPEND test_team_targets pitchlab_test_team_throw)
+foreach(target IN LISTS test_team_targets)
+  string(REPLACE "pitchlab_test_team_" "team_" output ${target})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(${target} PRIVATE -fno-sanitize=all)
+  target_link_options(${target} PRIVATE -fno-sanitize=all)
+  set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME ${output}
+                        LIBRARY_OUTPUT_DIRECTORY ${PITCHLAB_TEST_TEAMS_DIR})
+endforeach()
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/strategies/libs/not_a_library.so.txt
+               ${PITCHLAB_TEST_TEAMS_DIR}/team_not_a_library.so COPYONLY)
+if(TARGET isolation_bench)
+  add_dependencies(isolation_bench simurosot_sample_team)
+  target_compile_definitions(isolation_bench PRIVATE
     PITCHLAB_SAMPLE_TEAM_SO="$<TARGET_FILE:simurosot_sample_team>")
 endif()
+foreach(module strategies experiments)
+  if(TARGET ${module}_tests)
+    add_dependencies(${module}_tests ${test_team_targets} simurosot_sample_team)
+    target_compile_definitions(${module}_tests PRIVATE
+      PITCHLAB_TEST_TEAMS_DIR="${PITCHLAB_TEST_TEAMS_DIR}"
+      PITCHLAB_SAMPLE_TEAM_SO="$<TARGET_FILE:simurosot_sample_team>")
+  endif()
+endforeach()
 
 # The include test: every #include of the code stays within its declared layers
 # (cmake/Layers.cmake), and the checker does catch a planted violation.

@@ -8,6 +8,7 @@
 
 #include "experiments/play/batch_runner.h"
 #include "experiments/play/kept_replays.h"
+#include "strategies/scratch_dir.h"
 
 namespace pitchlab {
 
@@ -27,9 +28,18 @@ GameRun::GameRun(const nlohmann::ordered_json& header, GameRunOptions options)
     throw std::runtime_error("cannot create '" + options_.out_dir + "': " + ec.message());
   }
   stream_ = std::make_unique<GameStream>(options_.out_dir + "/games.jsonl", header);
+  // Teams that run foreign code work in folders of their own under OUT/scratch while
+  // this run plays (strategies/scratch_dir.h).
+  previous_scratch_root_ = SetScratchRoot(options_.out_dir + "/scratch");
+  owns_scratch_root_ = true;
 }
 
-GameRun::~GameRun() = default;
+GameRun::~GameRun() {
+  if (!owns_scratch_root_) return;
+  SetScratchRoot(previous_scratch_root_);
+  std::error_code ec;
+  std::filesystem::remove(options_.out_dir + "/scratch", ec);  // only when empty
+}
 
 // Feeds the stored games of jobs [first, ...) to the sink; returns the first job index
 // not taken from the stream.

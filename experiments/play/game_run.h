@@ -12,7 +12,9 @@
 // runner; `sink` sees every game in order, resumed or played, and may stop the run by
 // returning false (an SPRT decided), which is as reproducible as a full run. The games
 // `keep_replays` selects get a replay in the replay folder (resumed ones too, when
-// theirs is missing). The stream is the only file a GameRun writes.
+// theirs is missing). The stream is the only file a GameRun writes; while it plays,
+// teams that run foreign code (SimuroSot libraries) get their scratch folders under
+// OUT/scratch, each removed when its team is done (strategies/scratch_dir.h).
 #pragma once
 
 #include <cstdint>
@@ -77,6 +79,8 @@ class GameRun {
   std::int64_t played_ = 0;
   std::int64_t resumed_ = 0;
   std::int64_t replays_selected_ = 0;
+  std::string previous_scratch_root_;
+  bool owns_scratch_root_ = false;
 };
 
 // What a whole-schedule run did.

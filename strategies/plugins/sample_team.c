@@ -15,8 +15,8 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "strategies/simurosot/simurosot_api.h"
-#include "strategies/simurosot/windows_compat.h"
+#include "strategies/simurosot/sdk/simurosot_api.h"
+#include "strategies/simurosot/sdk/windows.h"
 
 #define TEAM_API __declspec(dllexport)
 
@@ -131,7 +131,7 @@ SIMUROSOT_EXTERN_C TEAM_API void Strategy(Environment* env) {
   TeamData* data = (TeamData*)env->userData;
   int i;
   if (data == NULL) return; /* Create was not called */
-  if (!data->side_known || env->gameState == PLACE_KICK) {
+  if (!data->side_known || env->gameState == SIMUROSOT_PLACE_KICK) {
     data->defends_left = env->home[0].pos.x < kFieldMiddleX;
     data->side_known = 1;
   }
@@ -141,5 +141,5 @@ SIMUROSOT_EXTERN_C TEAM_API void Strategy(Environment* env) {
   env->predictedBall.pos.y = 2.0 * env->currentBall.pos.y - env->lastBall.pos.y;
 
   Goalkeeper(&env->home[0], env, data);
-  for (i = 1; i < PLAYERS_PER_SIDE; ++i) Chaser(&env->home[i], env, data);
+  for (i = 1; i < SIMUROSOT_PLAYERS_PER_SIDE; ++i) Chaser(&env->home[i], env, data);
 }

@@ -20,16 +20,24 @@ double WrapDegrees(double d) {
 }  // namespace
 
 SideRule ParseSideRule(const std::string& text, const std::string& what) {
+  if (text == "colour") return SideRule::kColour;
   if (text == "left") return SideRule::kLeft;
   if (text == "right") return SideRule::kRight;
   if (text == "home") return SideRule::kHome;
   if (text == "away") return SideRule::kAway;
-  throw std::invalid_argument(what + ": side '" + text +
-                              "' is not allowed; allowed: left, right, home, away");
+  throw std::invalid_argument(
+      what + ": side '" + text +
+      "' is not allowed; allowed: colour, left, right, home, away");
 }
 
-FieldSide SideInHalf(SideRule rule, int half) {
+FieldSide SimulatorSide(TeamColour colour) {
+  return colour == TeamColour::kBlue ? FieldSide::kRight : FieldSide::kLeft;
+}
+
+FieldSide SideInHalf(SideRule rule, int half, TeamColour colour) {
   switch (rule) {
+    case SideRule::kColour:
+      return SimulatorSide(colour);
     case SideRule::kLeft:
       return FieldSide::kLeft;
     case SideRule::kRight:
@@ -89,17 +97,18 @@ Bounds GoalBounds() {
 long GameStateCode(GameState state) { return static_cast<long>(state); }
 
 long WhosBallCode(RestartOwner owner, TeamColour us) {
-  const long ours = us == TeamColour::kBlue ? BLUE_BALL : YELLOW_BALL;
-  const long theirs = us == TeamColour::kBlue ? YELLOW_BALL : BLUE_BALL;
+  const long ours = us == TeamColour::kBlue ? SIMUROSOT_BLUE_BALL : SIMUROSOT_YELLOW_BALL;
+  const long theirs =
+      us == TeamColour::kBlue ? SIMUROSOT_YELLOW_BALL : SIMUROSOT_BLUE_BALL;
   switch (owner) {
     case RestartOwner::kAnyone:
-      return ANYONES_BALL;
+      return SIMUROSOT_ANYONES_BALL;
     case RestartOwner::kUs:
       return ours;
     case RestartOwner::kThem:
       return theirs;
   }
-  return ANYONES_BALL;
+  return SIMUROSOT_ANYONES_BALL;
 }
 
 double WheelSpeed(double units, double max_wheel_speed) {

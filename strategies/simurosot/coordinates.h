@@ -21,7 +21,7 @@
 
 #include "engine/team.h"
 #include "engine/vec2.h"
-#include "strategies/simurosot/simurosot_api.h"
+#include "strategies/simurosot/sdk/simurosot_api.h"
 
 namespace pitchlab::simurosot {
 
@@ -34,23 +34,30 @@ inline constexpr double kMaxWheelUnits = 125.0;          // |velocityLeft/Right|
 
 // Which goal the SimuroSot team defends.
 enum class FieldSide { kLeft, kRight };
+
+// Our colour in SimuroSot's whosBall codes. In the simulator the blue team defends the
+// right goal and the yellow team the left one (strategies/simurosot/README.md, Sides
+// and colours).
+enum class TeamColour { kBlue, kYellow };
+// Parses "blue", "yellow"; std::invalid_argument otherwise.
+TeamColour ParseTeamColour(const std::string& text, const std::string& what);
+// The goal the simulator gives a colour: blue right, yellow left.
+FieldSide SimulatorSide(TeamColour colour);
+
 // How the loader picks the side each half (the `side` parameter):
-//   kLeft / kRight: always that goal (the library never sees sides change);
+//   kColour (the default): the simulator's goal for the team's colour (blue right,
+//          yellow left), every half: the library never sees sides change;
+//   kLeft / kRight: always that goal;
 //   kHome: the real world frame of pitchlab's home team: left in the first half,
 //          right in the second (sides change at half time); kAway: the opposite.
 // The view does not say whether a team is home or away, so kHome/kAway give the true
 // absolute field only when the team really plays on that side; either way the field a
 // library sees is consistent (its own goal, its robots, the opponents).
-enum class SideRule { kLeft, kRight, kHome, kAway };
-// Parses "left", "right", "home", "away"; std::invalid_argument naming `what` and the
-// allowed values otherwise.
+enum class SideRule { kColour, kLeft, kRight, kHome, kAway };
+// Parses "colour", "left", "right", "home", "away"; std::invalid_argument naming `what`
+// and the allowed values otherwise.
 SideRule ParseSideRule(const std::string& text, const std::string& what);
-FieldSide SideInHalf(SideRule rule, int half);
-
-// Our colour in SimuroSot's whosBall codes.
-enum class TeamColour { kBlue, kYellow };
-// Parses "blue", "yellow"; std::invalid_argument otherwise.
-TeamColour ParseTeamColour(const std::string& text, const std::string& what);
+FieldSide SideInHalf(SideRule rule, int half, TeamColour colour);
 
 // Half the field's length and width in metres: the SimuroSot inch frame is made for the
 // 2.20 x 1.80 m field (FIRA middle league); other presets are mapped with the same wall

@@ -1,5 +1,5 @@
 // The SimuroSot sample team's motion helpers, re-implemented in its own style: plain
-// functions on the SimuroSot structures (strategies/simurosot/simurosot_api.h), in
+// functions on the SimuroSot structures (strategies/simurosot/sdk/simurosot_api.h), in
 // inches, degrees and wheel units, writing a robot's velocityLeft/velocityRight.
 // Written after reading the simulator's sample Strategy.cpp (SimuroSot v1.5a) as public
 // FIRA team repositories keep it; not copied. Differences from the original, all
@@ -12,7 +12,7 @@
 // turns counter-clockwise, i.e. increases the rotation.
 #pragma once
 
-#include "strategies/simurosot/simurosot_api.h"
+#include "strategies/simurosot/sdk/simurosot_api.h"
 #include "strategies/simurosot_default/sample_params.h"
 
 namespace pitchlab::sample_team {

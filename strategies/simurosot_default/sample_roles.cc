@@ -124,13 +124,13 @@ void HoldLine(Robot* robot, const Environment* env, double line_x, double low,
 int RestartTaker(const Environment* env, long our_colour, const SampleParams& p) {
   if (!p.restart_kicker) return -1;
   switch (env->gameState) {
-    case FREE_BALL:
+    case SIMUROSOT_FREE_BALL:
       return 1;
-    case PLACE_KICK:
-    case PENALTY_KICK:
-    case FREE_KICK:
+    case SIMUROSOT_PLACE_KICK:
+    case SIMUROSOT_PENALTY_KICK:
+    case SIMUROSOT_FREE_KICK:
       return env->whosBall == our_colour ? 1 : -1;
-    case GOAL_KICK:
+    case SIMUROSOT_GOAL_KICK:
       return env->whosBall == our_colour ? 0 : -1;
     default:
       return -1;
@@ -140,8 +140,8 @@ int RestartTaker(const Environment* env, long our_colour, const SampleParams& p)
 void PlayDefaultTeam(Environment* env, long our_colour, const SampleParams& p,
                      int* roles) {
   PredictBall(env);
-  int role[PLAYERS_PER_SIDE];
-  for (int i = 0; i < PLAYERS_PER_SIDE; ++i) role[i] = kRoleOfRobot[i];
+  int role[SIMUROSOT_PLAYERS_PER_SIDE];
+  for (int i = 0; i < SIMUROSOT_PLAYERS_PER_SIDE; ++i) role[i] = kRoleOfRobot[i];
   const double goal_line = SIMUROSOT_FRIGHTX;  // the team defends the right goal
   const int taker = RestartTaker(env, our_colour, p);
   if (taker == 0) {
@@ -163,7 +163,7 @@ void PlayDefaultTeam(Environment* env, long our_colour, const SampleParams& p,
   Attack2(&env->home[3], env, p);
   Attack2(&env->home[4], env, p);
   if (roles != nullptr) {
-    for (int i = 0; i < PLAYERS_PER_SIDE; ++i) roles[i] = role[i];
+    for (int i = 0; i < SIMUROSOT_PLAYERS_PER_SIDE; ++i) roles[i] = role[i];
   }
 }
 

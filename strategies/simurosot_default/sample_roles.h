@@ -26,7 +26,7 @@
 //     referee gives a penalty for a second robot there).
 #pragma once
 
-#include "strategies/simurosot/simurosot_api.h"
+#include "strategies/simurosot/sdk/simurosot_api.h"
 #include "strategies/simurosot_default/sample_params.h"
 
 namespace pitchlab::sample_team {
@@ -75,8 +75,8 @@ int RestartTaker(const Environment* env, long our_colour, const SampleParams& p)
 // line; home[1] and home[2] defenders (bands defender1 and defender2) on the
 // defenders' line; home[3] and home[4] Attack2; the RestartTaker plays Attack2 instead
 // (robot 1 is then labelled attacker; the goalkeeper keeps its label). `our_colour`
-// is BLUE_BALL or YELLOW_BALL. Writes each robot's role (kRole*) into `roles` when it
-// is not null.
+// is SIMUROSOT_BLUE_BALL or SIMUROSOT_YELLOW_BALL. Writes each robot's role (kRole*) into
+// `roles` when it is not null.
 void PlayDefaultTeam(Environment* env, long our_colour, const SampleParams& p,
                      int* roles = nullptr);
 
@@ -84,7 +84,7 @@ void PlayDefaultTeam(Environment* env, long our_colour, const SampleParams& p,
 inline constexpr int kRoleGoalkeeper = 0;
 inline constexpr int kRoleDefender = 1;
 inline constexpr int kRoleAttacker = 2;
-inline constexpr int kRoleOfRobot[PLAYERS_PER_SIDE] = {
+inline constexpr int kRoleOfRobot[SIMUROSOT_PLAYERS_PER_SIDE] = {
     kRoleGoalkeeper, kRoleDefender, kRoleDefender, kRoleAttacker, kRoleAttacker};
 
 }  // namespace pitchlab::sample_team

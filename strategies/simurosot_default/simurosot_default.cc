@@ -39,7 +39,7 @@ class SimuroSotDefault : public Strategy {
     simurosot::FillEnvironment(view, kSide, simurosot::TeamColour::kBlue, last_ball_,
                                &env);
     int roles[kRobotsPerTeam];
-    sample_team::PlayDefaultTeam(&env, BLUE_BALL, params_, roles);
+    sample_team::PlayDefaultTeam(&env, SIMUROSOT_BLUE_BALL, params_, roles);
     last_ball_ = ball;
     last_half_ = view.half;
     has_last_ball_ = true;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "engine/base/suggest.h"
+#include "tests/strategies/simurosot_test_util.h"
 
 namespace pitchlab {
 namespace {
@@ -119,14 +120,20 @@ TEST(RegistryTest, ResolvedSpecHoldsEveryParameterAndResolvesAgainToItself) {
             "random(interval=30,speed_scale=0.5)");
   EXPECT_EQ(ResolveSpec("idle()"), "idle");
   for (const StrategyInfo* info : RegisteredStrategies()) {
-    const std::string resolved = ResolveSpec(info->name);
+    // simurosot needs its library (the file is checked and hashed when resolved).
+    std::string bare = info->name;
+    if (bare == "simurosot") {
+      if (testing::SampleTeamLibrary().empty()) continue;
+      bare = "simurosot(lib=" + FormatSpecScalar(testing::SampleTeamLibrary()) + ")";
+    }
+    const std::string resolved = ResolveSpec(bare);
     const Spec spec = ParseSpec(resolved);
     ASSERT_EQ(spec.args.size(), info->params->size()) << resolved;
     for (std::size_t i = 0; i < spec.args.size(); ++i) {
       EXPECT_EQ(spec.args[i].key, info->params->specs()[i].name) << resolved;
     }
     EXPECT_EQ(ResolveSpec(resolved), resolved);
-    EXPECT_EQ(ResolveStrategy(resolved).values, ResolveStrategy(info->name).values);
+    EXPECT_EQ(ResolveStrategy(resolved).values, ResolveStrategy(bare).values);
   }
 }
 

@@ -102,11 +102,11 @@ TEST(SimuroSotCoordinatesTest, BoundsAreTheInchConstantsTruncated) {
 
 TEST(SimuroSotCoordinatesTest, GameStateAndWhosBallCodes) {
   EXPECT_EQ(simurosot::GameStateCode(GameState::kPlay), 0);
-  EXPECT_EQ(simurosot::GameStateCode(GameState::kFreeBall), FREE_BALL);
-  EXPECT_EQ(simurosot::GameStateCode(GameState::kPlaceKick), PLACE_KICK);
-  EXPECT_EQ(simurosot::GameStateCode(GameState::kPenaltyKick), PENALTY_KICK);
-  EXPECT_EQ(simurosot::GameStateCode(GameState::kFreeKick), FREE_KICK);
-  EXPECT_EQ(simurosot::GameStateCode(GameState::kGoalKick), GOAL_KICK);
+  EXPECT_EQ(simurosot::GameStateCode(GameState::kFreeBall), SIMUROSOT_FREE_BALL);
+  EXPECT_EQ(simurosot::GameStateCode(GameState::kPlaceKick), SIMUROSOT_PLACE_KICK);
+  EXPECT_EQ(simurosot::GameStateCode(GameState::kPenaltyKick), SIMUROSOT_PENALTY_KICK);
+  EXPECT_EQ(simurosot::GameStateCode(GameState::kFreeKick), SIMUROSOT_FREE_KICK);
+  EXPECT_EQ(simurosot::GameStateCode(GameState::kGoalKick), SIMUROSOT_GOAL_KICK);
   EXPECT_EQ(simurosot::WhosBallCode(RestartOwner::kAnyone, TeamColour::kBlue), 0);
   EXPECT_EQ(simurosot::WhosBallCode(RestartOwner::kUs, TeamColour::kBlue), 1);
   EXPECT_EQ(simurosot::WhosBallCode(RestartOwner::kThem, TeamColour::kBlue), 2);
@@ -115,12 +115,21 @@ TEST(SimuroSotCoordinatesTest, GameStateAndWhosBallCodes) {
 }
 
 TEST(SimuroSotCoordinatesTest, SidesPerHalf) {
-  EXPECT_EQ(simurosot::SideInHalf(SideRule::kLeft, 1), FieldSide::kLeft);
-  EXPECT_EQ(simurosot::SideInHalf(SideRule::kRight, 0), FieldSide::kRight);
-  EXPECT_EQ(simurosot::SideInHalf(SideRule::kHome, 0), FieldSide::kLeft);
-  EXPECT_EQ(simurosot::SideInHalf(SideRule::kHome, 1), FieldSide::kRight);
-  EXPECT_EQ(simurosot::SideInHalf(SideRule::kAway, 0), FieldSide::kRight);
-  EXPECT_EQ(simurosot::SideInHalf(SideRule::kAway, 1), FieldSide::kLeft);
+  constexpr auto kBlue = simurosot::TeamColour::kBlue;
+  constexpr auto kYellow = simurosot::TeamColour::kYellow;
+  EXPECT_EQ(simurosot::SideInHalf(SideRule::kLeft, 1, kBlue), FieldSide::kLeft);
+  EXPECT_EQ(simurosot::SideInHalf(SideRule::kRight, 0, kYellow), FieldSide::kRight);
+  EXPECT_EQ(simurosot::SideInHalf(SideRule::kHome, 0, kBlue), FieldSide::kLeft);
+  EXPECT_EQ(simurosot::SideInHalf(SideRule::kHome, 1, kBlue), FieldSide::kRight);
+  EXPECT_EQ(simurosot::SideInHalf(SideRule::kAway, 0, kBlue), FieldSide::kRight);
+  EXPECT_EQ(simurosot::SideInHalf(SideRule::kAway, 1, kBlue), FieldSide::kLeft);
+  // The simulator's convention: blue defends the right goal, yellow the left, in both
+  // halves.
+  for (int half : {0, 1}) {
+    EXPECT_EQ(simurosot::SideInHalf(SideRule::kColour, half, kBlue), FieldSide::kRight);
+    EXPECT_EQ(simurosot::SideInHalf(SideRule::kColour, half, kYellow), FieldSide::kLeft);
+  }
+  EXPECT_EQ(simurosot::ParseSideRule("colour", "t"), SideRule::kColour);
   EXPECT_EQ(simurosot::ParseSideRule("away", "t"), SideRule::kAway);
   EXPECT_THROW(simurosot::ParseSideRule("north", "t"), std::invalid_argument);
   EXPECT_THROW(simurosot::ParseTeamColour("red", "t"), std::invalid_argument);
@@ -170,8 +179,8 @@ TEST(SimuroSotCoordinatesTest, FillEnvironmentWritesTheWorldAndKeepsTheOutputs) 
   EXPECT_DOUBLE_EQ(env.predictedBall.pos.y, 2 * ball.y - 50.0);
   EXPECT_EQ(env.fieldBounds.right, 93);
   EXPECT_EQ(env.goalBounds.top, 49);
-  EXPECT_EQ(env.gameState, GOAL_KICK);
-  EXPECT_EQ(env.whosBall, BLUE_BALL);  // theirs, and we are yellow
+  EXPECT_EQ(env.gameState, SIMUROSOT_GOAL_KICK);
+  EXPECT_EQ(env.whosBall, SIMUROSOT_BLUE_BALL);  // theirs, and we are yellow
   EXPECT_EQ(env.userData, &user_data);
   EXPECT_DOUBLE_EQ(env.home[3].velocityLeft, 17.0);
 }

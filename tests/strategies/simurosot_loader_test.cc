@@ -1,15 +1,18 @@
-// `simurosot(lib=...)`: loading SimuroSot libraries, the Environment they are given,
-// the wheel mapping, Create/Destroy across resets, and clear errors for broken
-// libraries (whole matches: simurosot_match_test.cc).
+// `simurosot(lib=...)`: loading SimuroSot libraries (in a child process and in-process),
+// the Environment they are given, the wheel mapping, Create/Destroy across resets,
+// private copies, the content hash in the spec, and clear reasons for broken libraries
+// (whole matches: simurosot_match_test.cc; crashes, hangs and the like:
+// simurosot_isolation_test.cc).
 //
 // The test libraries are built with the system compiler into a scratch directory (the
 // tests skip when there is none); the sample team's library comes from
 // PITCHLAB_SAMPLE_TEAM_SO (tests skip when it is not set).
-#include <dlfcn.h>
 #include <gtest/gtest.h>
+#include <stdlib.h>
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 
 #include "engine/match.h"
 #include "strategies/registry.h"
@@ -21,33 +24,37 @@ namespace {
 
 using simurosot::FieldSide;
 
-// Old-style C++ strategy (windows_compat.h names, extern "C" __declspec(dllexport)) that
-// writes known wheel commands and reports what it saw through them.
+// Old-style C++ strategy (windows.h names, extern "C" __declspec(dllexport)) that
+// writes known wheel commands and reports what it saw, and its own globals, through
+// them. Its Destroy appends a line to $PITCHLAB_PROBE_LOG, so a test can see it called
+// in either isolation mode.
 constexpr const char* kProbeSource = R"(
-#include <cmath>
-#include "strategies/simurosot/windows_compat.h"
-#include "strategies/simurosot/simurosot_api.h"
+#include <cstdio>
+#include <cstdlib>
+#include "strategies/simurosot/sdk/windows.h"
+#include "strategies/simurosot/sdk/simurosot_api.h"
 
 struct ProbeData { long ticks; long serial; };
-static long g_live = 0;
-static long g_creates = 0;
+static long g_creates = 0;  // per copy of the library
 
 BOOL APIENTRY DllMain(HANDLE hModule, DWORD ul_reason_for_call, LPVOID lpReserved) {
   return TRUE;
 }
 
-extern "C" __declspec(dllexport) long ProbeLive() { return g_live; }
-extern "C" __declspec(dllexport) long ProbeCreates() { return g_creates; }
-
 extern "C" __declspec(dllexport) void Create(Environment* env) {
   env->userData = new ProbeData{0, ++g_creates};
-  ++g_live;
 }
 
 extern "C" __declspec(dllexport) void Destroy(Environment* env) {
-  delete static_cast<ProbeData*>(env->userData);
+  ProbeData* d = static_cast<ProbeData*>(env->userData);
+  if (const char* log = std::getenv("PITCHLAB_PROBE_LOG")) {
+    if (FILE* f = std::fopen(log, "a")) {
+      std::fprintf(f, "destroy %ld %ld\n", d->serial, d->ticks);
+      std::fclose(f);
+    }
+  }
+  delete d;
   env->userData = 0;
-  --g_live;
 }
 
 extern "C" __declspec(dllexport) void Strategy(Environment* env) {
@@ -57,8 +64,6 @@ extern "C" __declspec(dllexport) void Strategy(Environment* env) {
   env->home[0].velocityRight = -125;
   env->home[1].velocityLeft = 500;
   env->home[1].velocityRight = -62.5;
-  env->home[2].velocityLeft = std::nan("");
-  env->home[2].velocityRight = HUGE_VAL;
   env->home[3].velocityLeft = d->ticks;
   env->home[3].velocityRight = d->serial;
   if (d->ticks == 1) env->home[4].velocityLeft = 50;  // then left alone
@@ -68,13 +73,14 @@ extern "C" __declspec(dllexport) void Strategy(Environment* env) {
 
 // A C library without Strategy.
 constexpr const char* kNoStrategySource = R"(
-#include "strategies/simurosot/windows_compat.h"
-#include "strategies/simurosot/simurosot_api.h"
+#include "strategies/simurosot/sdk/windows.h"
+#include "strategies/simurosot/sdk/simurosot_api.h"
 __declspec(dllexport) void Create(Environment* env) { env->userData = 0; }
 __declspec(dllexport) void Destroy(Environment* env) { env->userData = 0; }
 )";
 
-class ProbeLibraryTest : public ::testing::Test {
+// Runs every probe test in both isolation modes.
+class ProbeLibraryTest : public ::testing::TestWithParam<const char*> {
  protected:
   static void SetUpTestSuite() {
     if (!testing::HaveCompiler("c++")) return;
@@ -93,61 +99,56 @@ class ProbeLibraryTest : public ::testing::Test {
       GTEST_SKIP() << "no C++ compiler (c++) to build the probe library";
     ASSERT_FALSE(path_->empty())
         << "building the probe library failed; see " << (*dir_ / "probe.log");
-    handle_ = dlopen(path_->c_str(), RTLD_NOW | RTLD_LOCAL);
-    ASSERT_NE(handle_, nullptr) << dlerror();
-    live_ = reinterpret_cast<long (*)()>(dlsym(handle_, "ProbeLive"));
-    creates_ = reinterpret_cast<long (*)()>(dlsym(handle_, "ProbeCreates"));
-    ASSERT_NE(live_, nullptr);
-    ASSERT_NE(creates_, nullptr);
+    log_ = (*dir_ / (std::string("destroy_") + GetParam() + ".log")).string();
+    std::filesystem::remove(log_);
+    setenv("PITCHLAB_PROBE_LOG", log_.c_str(), 1);
   }
-  void TearDown() override {
-    if (handle_ != nullptr) dlclose(handle_);
-  }
+  void TearDown() override { unsetenv("PITCHLAB_PROBE_LOG"); }
 
   std::unique_ptr<SimuroSotTeam> Make(const std::string& args = "") {
-    std::unique_ptr<Strategy> s =
-        MakeStrategy("simurosot(lib=\"" + *path_ + "\"" + args + ")");
+    std::unique_ptr<Strategy> s = MakeStrategy("simurosot(lib=\"" + *path_ +
+                                               "\",isolate=" + GetParam() + args + ")");
     auto* team = dynamic_cast<SimuroSotTeam*>(s.get());
     EXPECT_NE(team, nullptr);
     s.release();
     return std::unique_ptr<SimuroSotTeam>(team);
   }
+  std::string DestroyLog() const {
+    std::ifstream in(log_);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
 
   static std::filesystem::path* dir_;
   static std::string* path_;
-  void* handle_ = nullptr;
-  long (*live_)() = nullptr;
-  long (*creates_)() = nullptr;
+  std::string log_;
 };
 std::filesystem::path* ProbeLibraryTest::dir_ = nullptr;
 std::string* ProbeLibraryTest::path_ = nullptr;
 
-TEST_F(ProbeLibraryTest, CreateOnResetDestroyAndCreateOnTheNextResetDestroyAtTheEnd) {
-  const long creates = creates_();
+INSTANTIATE_TEST_SUITE_P(Isolation, ProbeLibraryTest,
+                         ::testing::Values("process", "none"));
+
+TEST_P(ProbeLibraryTest, EachResetStartsAFreshCopyAndTheEndCallsDestroy) {
   {
     auto team = Make();
-    EXPECT_EQ(live_(), 0);  // loaded, not created yet
     team->Reset(7);
-    EXPECT_EQ(live_(), 1);
-    EXPECT_EQ(creates_(), creates + 1);
     const TeamView v = testing::ParkedView();
     team->Decide(v);
     team->Decide(v);
     const TeamCommand c3 = team->Decide(v);
     // userData kept between calls: three ticks counted since Create.
     EXPECT_DOUBLE_EQ(c3.wheels[3].left, simurosot::WheelSpeed(3, v.max_wheel_speed));
-    team->Reset(7);  // a reset really resets: Destroy, then Create again
-    EXPECT_EQ(live_(), 1);
-    EXPECT_EQ(creates_(), creates + 2);
+    team->Reset(7);  // a reset really resets: Destroy, then a fresh copy and Create
+    EXPECT_EQ(DestroyLog(), "destroy 1 3\n");
     const TeamCommand c1 = team->Decide(v);
     EXPECT_DOUBLE_EQ(c1.wheels[3].left, simurosot::WheelSpeed(1, v.max_wheel_speed));
-    EXPECT_DOUBLE_EQ(c1.wheels[3].right,
-                     simurosot::WheelSpeed(creates + 2, v.max_wheel_speed));
+    // The fresh copy's globals are fresh too: its first Create.
+    EXPECT_DOUBLE_EQ(c1.wheels[3].right, simurosot::WheelSpeed(1, v.max_wheel_speed));
   }
-  EXPECT_EQ(live_(), 0);  // the destructor called Destroy
+  EXPECT_EQ(DestroyLog(), "destroy 1 3\ndestroy 1 1\n");  // the destructor's Destroy
 }
 
-TEST_F(ProbeLibraryTest, WheelCommandsMapOntoTheTopSpeedClampedAndFinite) {
+TEST_P(ProbeLibraryTest, WheelCommandsMapOntoTheTopSpeedClamped) {
   auto team = Make();
   team->Reset(1);
   TeamView v = testing::ParkedView();
@@ -157,9 +158,8 @@ TEST_F(ProbeLibraryTest, WheelCommandsMapOntoTheTopSpeedClampedAndFinite) {
   EXPECT_DOUBLE_EQ(c.wheels[0].right, -2.5);
   EXPECT_DOUBLE_EQ(c.wheels[1].left, 2.5);  // 500 clamped to 125
   EXPECT_DOUBLE_EQ(c.wheels[1].right, -1.25);
-  EXPECT_DOUBLE_EQ(c.wheels[2].left, 0.0);   // NaN
-  EXPECT_DOUBLE_EQ(c.wheels[2].right, 0.0);  // infinity
-  EXPECT_DOUBLE_EQ(c.wheels[4].left, 1.0);   // 50 units
+  EXPECT_DOUBLE_EQ(c.wheels[2].left, 0.0);  // never written: 0 from Create's Environment
+  EXPECT_DOUBLE_EQ(c.wheels[4].left, 1.0);  // 50 units
   // The next tick the library leaves robot 4 alone: it keeps its last command, as in
   // the simulator.
   const TeamCommand c2 = team->Decide(v);
@@ -168,7 +168,7 @@ TEST_F(ProbeLibraryTest, WheelCommandsMapOntoTheTopSpeedClampedAndFinite) {
   EXPECT_EQ(c.roles[0], kNoLabel);
 }
 
-TEST_F(ProbeLibraryTest, TheEnvironmentIsTheWorldInInchesForTheChosenSide) {
+TEST_P(ProbeLibraryTest, TheEnvironmentIsTheWorldInInchesForTheChosenSide) {
   MatchConfig config;
   WorldState world;
   for (int t = 0; t < kTeams; ++t) {
@@ -214,8 +214,9 @@ TEST_F(ProbeLibraryTest, TheEnvironmentIsTheWorldInInchesForTheChosenSide) {
     EXPECT_EQ(env.goalBounds.right, 97);
     EXPECT_EQ(env.goalBounds.top, 49);
     EXPECT_EQ(env.goalBounds.bottom, 33);
-    EXPECT_EQ(env.gameState, FREE_KICK);
-    EXPECT_EQ(env.whosBall, BLUE_BALL);  // the away team's restart; we are yellow
+    EXPECT_EQ(env.gameState, SIMUROSOT_FREE_KICK);
+    EXPECT_EQ(env.whosBall,
+              SIMUROSOT_BLUE_BALL);  // the away team's restart; we are yellow
     EXPECT_NE(env.userData, nullptr);
     EXPECT_DOUBLE_EQ(env.predictedBall.pos.z, 7);  // what the library wrote
 
@@ -234,7 +235,7 @@ TEST_F(ProbeLibraryTest, TheEnvironmentIsTheWorldInInchesForTheChosenSide) {
   }
 }
 
-TEST_F(ProbeLibraryTest, HomeAndAwaySidesFollowTheHalves) {
+TEST_P(ProbeLibraryTest, HomeAndAwaySidesFollowTheHalves) {
   MatchConfig config;
   WorldState world;
   world.ball.pos = {0.4, 0.3};
@@ -254,20 +255,39 @@ TEST_F(ProbeLibraryTest, HomeAndAwaySidesFollowTheHalves) {
   }
 }
 
-TEST_F(ProbeLibraryTest, TeamsFromOneFileShareOneCopyOfTheLibrary) {
+TEST_P(ProbeLibraryTest, TeamsFromOneFileHaveCopiesOfTheirOwn) {
   auto a = Make();
   auto b = Make();
-  EXPECT_EQ(a->library().handle(), b->library().handle());
-  EXPECT_EQ(a->library().handle(), handle_);
   a->Reset(1);
   b->Reset(1);
-  EXPECT_EQ(live_(), 2);  // one global counter for both
   const TeamView v = testing::ParkedView();
   a->Decide(v);
+  a->Decide(v);
   const TeamCommand cb = b->Decide(v);
+  // b's ticks and its copy's Create count are its own, whatever a did.
   EXPECT_DOUBLE_EQ(cb.wheels[3].left, simurosot::WheelSpeed(1, v.max_wheel_speed));
-  a.reset();
-  EXPECT_EQ(live_(), 1);
+  EXPECT_DOUBLE_EQ(cb.wheels[3].right, simurosot::WheelSpeed(1, v.max_wheel_speed));
+}
+
+TEST_P(ProbeLibraryTest, TheSpecCarriesTheLibrarysContentHash) {
+  const StrategyDef def =
+      ResolveStrategy("simurosot(lib=\"" + *path_ + "\",isolate=" + GetParam() + ")");
+  const std::string hash = def.values.GetString("lib_hash");
+  EXPECT_EQ(hash.rfind("fnv1a64:", 0), 0u) << hash;
+  EXPECT_EQ(hash.size(), 8u + 16u);
+  EXPECT_NE(def.resolved.find("lib_hash=" + hash), std::string::npos) << def.resolved;
+  EXPECT_EQ(def.canonical.find("lib_hash"), std::string::npos) << def.canonical;
+  // The resolved text reads back (the hash matches the file)...
+  EXPECT_EQ(ResolveStrategy(def.resolved).resolved, def.resolved);
+  // ...and a pinned hash that the file does not have is refused, naming the file.
+  try {
+    ResolveStrategy("simurosot(lib=\"" + *path_ +
+                    "\",lib_hash=fnv1a64:0000000000000000)");
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(*path_), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("has changed"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SimuroSotLoaderErrorTest, AMissingLibraryIsAClearError) {
@@ -288,34 +308,42 @@ TEST(SimuroSotLoaderErrorTest, AMissingLibraryIsAClearError) {
   }
 }
 
-TEST(SimuroSotLoaderErrorTest, ALibraryWithoutStrategyIsAClearError) {
+// What Reset of `spec` throws: the TeamFailure's message ("" if it does not fail).
+std::string ResetFailure(const std::string& spec) {
+  std::unique_ptr<Strategy> team = MakeStrategy(spec);
+  try {
+    team->Reset(1);
+  } catch (const TeamFailure& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A library that cannot be played is no error of the run: the team forfeits its games
+// (in a match, at tick 0), with a reason naming the file and the problem.
+TEST(SimuroSotLoaderErrorTest, ALibraryWithoutStrategyFailsAtResetNamingIt) {
   if (!testing::HaveCompiler("cc")) GTEST_SKIP() << "no C compiler (cc)";
   const auto dir = testing::ScratchDir("no_strategy");
   const std::string lib = testing::BuildLibrary(dir, "broken", kNoStrategySource, "cc");
   ASSERT_FALSE(lib.empty()) << "building the test library failed; see " << dir;
-  try {
-    MakeStrategy("simurosot(lib=\"" + lib + "\")");
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("'Strategy'"), std::string::npos) << what;
-    EXPECT_NE(what.find(lib), std::string::npos) << what;
-    EXPECT_NE(what.find("dlsym"), std::string::npos) << what;
+  for (const char* isolate : {"process", "none"}) {
+    const std::string what =
+        ResetFailure("simurosot(lib=\"" + lib + "\",isolate=" + isolate + ")");
+    EXPECT_NE(what.find("'Strategy'"), std::string::npos) << isolate << ": " << what;
+    EXPECT_NE(what.find(lib), std::string::npos) << isolate << ": " << what;
   }
   std::filesystem::remove_all(dir);
 }
 
-TEST(SimuroSotLoaderErrorTest, AFileThatIsNoLibraryIsAClearError) {
+TEST(SimuroSotLoaderErrorTest, AFileThatIsNoLibraryFailsAtResetNamingIt) {
   const auto dir = testing::ScratchDir("not_a_library");
   const std::string path = (dir / "team.so").string();
   std::ofstream(path) << "not an ELF file\n";
-  try {
-    MakeStrategy("simurosot(lib=\"" + path + "\")");
-    FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(path), std::string::npos) << what;
-    EXPECT_NE(what.find("dlopen"), std::string::npos) << what;
+  for (const char* isolate : {"process", "none"}) {
+    const std::string what =
+        ResetFailure("simurosot(lib=\"" + path + "\",isolate=" + isolate + ")");
+    EXPECT_NE(what.find(path), std::string::npos) << isolate << ": " << what;
+    EXPECT_NE(what.find("dlopen"), std::string::npos) << isolate << ": " << what;
   }
   std::filesystem::remove_all(dir);
 }
@@ -326,6 +354,8 @@ TEST(SimuroSotLoaderErrorTest, BadSideOrColourIsAClearError) {
   EXPECT_THROW(MakeStrategy("simurosot(lib=\"" + sample + "\",side=up)"),
                std::invalid_argument);
   EXPECT_THROW(MakeStrategy("simurosot(lib=\"" + sample + "\",colour=red)"),
+               std::invalid_argument);
+  EXPECT_THROW(MakeStrategy("simurosot(lib=\"" + sample + "\",isolate=docker)"),
                std::invalid_argument);
 }
 

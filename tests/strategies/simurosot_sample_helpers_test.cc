@@ -224,26 +224,26 @@ TEST(SampleRolesTest, Attack2WaitsOutsideTheOwnGoalArea) {
 TEST(SampleRolesTest, RobotOneOrTheGoalkeeperTakesOurRestarts) {
   SampleParams p;
   Environment env = EnvWithBall(50, 40);
-  env.gameState = PLAY_ON;
-  EXPECT_EQ(sample_team::RestartTaker(&env, BLUE_BALL, p), -1);
-  env.gameState = FREE_BALL;
-  env.whosBall = ANYONES_BALL;
-  EXPECT_EQ(sample_team::RestartTaker(&env, BLUE_BALL, p), 1);
-  for (long state : {PLACE_KICK, PENALTY_KICK, FREE_KICK}) {
+  env.gameState = SIMUROSOT_PLAY_ON;
+  EXPECT_EQ(sample_team::RestartTaker(&env, SIMUROSOT_BLUE_BALL, p), -1);
+  env.gameState = SIMUROSOT_FREE_BALL;
+  env.whosBall = SIMUROSOT_ANYONES_BALL;
+  EXPECT_EQ(sample_team::RestartTaker(&env, SIMUROSOT_BLUE_BALL, p), 1);
+  for (long state : {SIMUROSOT_PLACE_KICK, SIMUROSOT_PENALTY_KICK, SIMUROSOT_FREE_KICK}) {
     env.gameState = state;
-    env.whosBall = BLUE_BALL;
-    EXPECT_EQ(sample_team::RestartTaker(&env, BLUE_BALL, p), 1) << state;
-    env.whosBall = YELLOW_BALL;
-    EXPECT_EQ(sample_team::RestartTaker(&env, BLUE_BALL, p), -1) << state;
-    EXPECT_EQ(sample_team::RestartTaker(&env, YELLOW_BALL, p), 1) << state;
+    env.whosBall = SIMUROSOT_BLUE_BALL;
+    EXPECT_EQ(sample_team::RestartTaker(&env, SIMUROSOT_BLUE_BALL, p), 1) << state;
+    env.whosBall = SIMUROSOT_YELLOW_BALL;
+    EXPECT_EQ(sample_team::RestartTaker(&env, SIMUROSOT_BLUE_BALL, p), -1) << state;
+    EXPECT_EQ(sample_team::RestartTaker(&env, SIMUROSOT_YELLOW_BALL, p), 1) << state;
   }
-  env.gameState = GOAL_KICK;  // the goalkeeper's
-  env.whosBall = BLUE_BALL;
-  EXPECT_EQ(sample_team::RestartTaker(&env, BLUE_BALL, p), 0);
-  EXPECT_EQ(sample_team::RestartTaker(&env, YELLOW_BALL, p), -1);
-  env.gameState = PENALTY_KICK;
+  env.gameState = SIMUROSOT_GOAL_KICK;  // the goalkeeper's
+  env.whosBall = SIMUROSOT_BLUE_BALL;
+  EXPECT_EQ(sample_team::RestartTaker(&env, SIMUROSOT_BLUE_BALL, p), 0);
+  EXPECT_EQ(sample_team::RestartTaker(&env, SIMUROSOT_YELLOW_BALL, p), -1);
+  env.gameState = SIMUROSOT_PENALTY_KICK;
   p.restart_kicker = false;
-  EXPECT_EQ(sample_team::RestartTaker(&env, BLUE_BALL, p), -1);
+  EXPECT_EQ(sample_team::RestartTaker(&env, SIMUROSOT_BLUE_BALL, p), -1);
 }
 
 TEST(SampleRolesTest, ShuttleDrivesTowardsTheBallWithinItsBand) {

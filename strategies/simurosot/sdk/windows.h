@@ -1,13 +1,14 @@
 /* The Windows names that old SimuroSot strategies use, for building them as Linux shared
- * libraries. Plain C (also valid C++). Include it where the old code included
- * <windows.h> or "stdafx.h"; on Windows it includes <windows.h> and does nothing else.
+ * libraries: with this folder on the include path, `#include <windows.h>` (and
+ * "stdafx.h", which includes it) finds this file. Plain C (also valid C++). On Windows
+ * it includes the real <windows.h> and does nothing else.
  *
  * What it provides off Windows:
  *   BOOL, TRUE, FALSE, BYTE, WORD, DWORD, UINT, LONG, HANDLE, HMODULE, HINSTANCE, LPVOID,
  *   LPSTR, LPCSTR                         the types, with Windows' sizes
  *   APIENTRY, WINAPI, CALLBACK, __stdcall, __cdecl
  *                                         calling-convention markers (empty on x86-64)
- *   __declspec(dllexport)                 exports the symbol (default visibility);
+ *   __declspec(dllexport)                 exports the symbol (simurosot_declspec.h);
  *   __declspec(dllimport), other uses     nothing
  *   DLL_PROCESS_ATTACH ... DLL_THREAD_DETACH  the DllMain reasons
  *   SIMUROSOT_DECLARE_DLLMAIN             DllMain's prototype, for code that wants it
@@ -16,14 +17,16 @@
  * pitchlab never calls DllMain (Linux has no such hook; the sample strategy's DllMain
  * does nothing); do any set-up in Create.
  */
-#ifndef PITCHLAB_STRATEGIES_SIMUROSOT_WINDOWS_COMPAT_H_
-#define PITCHLAB_STRATEGIES_SIMUROSOT_WINDOWS_COMPAT_H_
+#ifndef PITCHLAB_STRATEGIES_SIMUROSOT_SDK_WINDOWS_H_
+#define PITCHLAB_STRATEGIES_SIMUROSOT_SDK_WINDOWS_H_
 
 #if defined(_WIN32)
 #include <windows.h>
 #else
 
 #include <stdint.h>
+
+#include "simurosot_declspec.h"
 
 typedef int BOOL;
 typedef uint8_t BYTE;
@@ -48,27 +51,6 @@ typedef const char* LPCSTR;
 #define APIENTRY
 #define WINAPI
 #define CALLBACK
-#ifndef __stdcall
-#define __stdcall
-#endif
-#ifndef __cdecl
-#define __cdecl
-#endif
-
-/* __declspec(dllexport) -> SIMUROSOT_DECLSPEC_dllexport -> default visibility. */
-#ifndef __declspec
-#define __declspec(what) SIMUROSOT_DECLSPEC_##what
-#endif
-#if defined(__GNUC__)
-#define SIMUROSOT_DECLSPEC_dllexport __attribute__((visibility("default")))
-#define SIMUROSOT_DECLSPEC_noreturn __attribute__((noreturn))
-#else
-#define SIMUROSOT_DECLSPEC_dllexport
-#define SIMUROSOT_DECLSPEC_noreturn
-#endif
-#define SIMUROSOT_DECLSPEC_dllimport
-#define SIMUROSOT_DECLSPEC_naked
-#define SIMUROSOT_DECLSPEC_selectany
 
 #define DLL_PROCESS_DETACH 0
 #define DLL_PROCESS_ATTACH 1
@@ -85,4 +67,4 @@ typedef const char* LPCSTR;
 
 #endif /* !_WIN32 */
 
-#endif /* PITCHLAB_STRATEGIES_SIMUROSOT_WINDOWS_COMPAT_H_ */
+#endif /* PITCHLAB_STRATEGIES_SIMUROSOT_SDK_WINDOWS_H_ */
