@@ -25,6 +25,7 @@ int RunCli(int argc, char** argv) {
   add(AddTuneCommand);
   add(AddRunCommand);
   add(AddViewCommand);
+  add(AddSimuroSotCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

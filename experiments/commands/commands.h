@@ -20,5 +20,6 @@ CommandRunner AddTuneCommand(CLI::App& app);
 CommandRunner AddRunCommand(CLI::App& app);
 CommandRunner AddViewCommand(CLI::App& app);
 CommandRunner AddConditionsCommand(CLI::App& app);
+CommandRunner AddSimuroSotCommand(CLI::App& app);
 
 }  // namespace pitchlab

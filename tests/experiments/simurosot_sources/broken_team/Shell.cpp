@@ -1,0 +1,3 @@
+#include "..\StrategyShell\RobotSoccer.h"
+
+int ShellVersion() { return 1; }

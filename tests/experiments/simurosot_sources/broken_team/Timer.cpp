@@ -1,0 +1,6 @@
+#include "stdafx.h"
+
+long Now()
+{
+	return (long)GetTickCount();
+}
