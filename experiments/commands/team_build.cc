@@ -221,6 +221,59 @@ std::vector<std::string> CheckExports(const fs::path& lib, const fs::path& src,
   return problems;
 }
 
+// Compiles every source into `build` and, when all compiled, links the library and
+// checks its exports; the sources that did not compile and the problems found.
+void CompileAndLink(const TeamBuildOptions& o, const std::vector<Source>& sources,
+                    const fs::path& src, const fs::path& build,
+                    const std::vector<std::string>& includes,
+                    std::vector<std::string>* failed, std::vector<std::string>* problems,
+                    std::string* log) {
+  const auto explain = [&](const std::string& out) {
+    for (std::string& p : ExplainBuildErrors(out, src.string())) {
+      problems->push_back(std::move(p));
+    }
+  };
+  std::vector<std::string> objects;
+  bool any_cxx = false;
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    const Source& s = sources[i];
+    any_cxx = any_cxx || s.cxx;
+    std::vector<std::string> args{s.cxx ? o.cxx : o.cc,
+                                  "-c",
+                                  "-fPIC",
+                                  "-O2",
+                                  "-w",
+                                  "-ffp-contract=off",
+                                  "-fno-fast-math",
+                                  "-DSTRATEGY_EXPORTS"};
+    if (s.cxx) args.insert(args.end(), {"-std=" + o.cxx_std, "-fpermissive"});
+    args.insert(args.end(), includes.begin(), includes.end());
+    args.insert(args.end(), o.extra_flags.begin(), o.extra_flags.end());
+    const std::string object = (build / fmt::format("{}.o", i)).string();
+    args.insert(args.end(), {s.path.string(), "-o", object});
+    std::string out;
+    if (Run(args, &out, log) == 0) {
+      objects.push_back(object);
+    } else {
+      failed->push_back(fs::relative(s.path, src).string());
+      explain(out);
+    }
+  }
+  if (!failed->empty()) return;
+  std::vector<std::string> args{any_cxx ? o.cxx : o.cc, "-shared", "-o", o.output};
+  args.insert(args.end(), objects.begin(), objects.end());
+  args.insert(args.end(), {"-Wl,--no-undefined", "-lm", "-lpthread", "-ldl"});
+  std::string out;
+  if (Run(args, &out, log) != 0) {
+    const std::size_t before = problems->size();
+    explain(out);
+    if (problems->size() == before) problems->push_back("linking failed:\n" + out);
+    return;
+  }
+  for (std::string& p : CheckExports(o.output, src, log))
+    problems->push_back(std::move(p));
+}
+
 }  // namespace
 
 TeamBuildResult BuildTeam(const TeamBuildOptions& o) {
@@ -250,50 +303,8 @@ TeamBuildResult BuildTeam(const TeamBuildOptions& o) {
   std::string log;
   std::vector<std::string> problems = CheckOwnLayouts(o, src, includes, build, &log);
 
-  std::vector<std::string> objects, failed;
-  bool any_cxx = false;
-  for (std::size_t i = 0; i < sources.size(); ++i) {
-    const Source& s = sources[i];
-    any_cxx = any_cxx || s.cxx;
-    std::vector<std::string> args{s.cxx ? o.cxx : o.cc,
-                                  "-c",
-                                  "-fPIC",
-                                  "-O2",
-                                  "-w",
-                                  "-ffp-contract=off",
-                                  "-fno-fast-math",
-                                  "-DSTRATEGY_EXPORTS"};
-    if (s.cxx) {
-      args.push_back("-std=" + o.cxx_std);
-      args.push_back("-fpermissive");
-    }
-    args.insert(args.end(), includes.begin(), includes.end());
-    args.insert(args.end(), o.extra_flags.begin(), o.extra_flags.end());
-    const std::string object = (build / fmt::format("{}.o", i)).string();
-    args.insert(args.end(), {s.path.string(), "-o", object});
-    std::string out;
-    if (Run(args, &out, &log) == 0) {
-      objects.push_back(object);
-    } else {
-      failed.push_back(fs::relative(s.path, src).string());
-      for (std::string& p : ExplainBuildErrors(out, src.string()))
-        problems.push_back(std::move(p));
-    }
-  }
-  if (failed.empty()) {
-    std::vector<std::string> args{any_cxx ? o.cxx : o.cc, "-shared", "-o", o.output};
-    args.insert(args.end(), objects.begin(), objects.end());
-    args.insert(args.end(), {"-Wl,--no-undefined", "-lm", "-lpthread", "-ldl"});
-    std::string out;
-    if (Run(args, &out, &log) != 0) {
-      for (std::string& p : ExplainBuildErrors(out, src.string()))
-        problems.push_back(std::move(p));
-      if (problems.empty()) problems.push_back("linking failed:\n" + out);
-    } else {
-      for (std::string& p : CheckExports(o.output, src, &log))
-        problems.push_back(std::move(p));
-    }
-  }
+  std::vector<std::string> failed;
+  CompileAndLink(o, sources, src, build, includes, &failed, &problems, &log);
   WriteFileAtomically(r.log_path, log);
   if (!o.keep_build_dir) fs::remove_all(build, ec);
 

@@ -10,6 +10,28 @@
 #include "experiments/tournament/tournament.h"
 
 namespace pitchlab {
+namespace {
+
+// The forfeits section of summary.md ("" without forfeits).
+std::string ForfeitsMarkdown(const TournamentResult& r) {
+  if (r.forfeits.empty()) return "";
+  std::string md =
+      "\n## Forfeits\n\nA forfeit is a loss for the team that forfeited, whatever the "
+      "score; forfeited games keep no replay.\n\n";
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& e : r.summary["forfeits"]) {
+    for (const auto& why : e["reasons"]) {
+      rows.push_back({"`" + e["entrant"].get<std::string>() + "`",
+                      std::to_string(why["games"].get<std::int64_t>()),
+                      why["reason"].get<std::string>(),
+                      fmt::format("job {}, tick {}", why["first_job"].get<std::int64_t>(),
+                                  why["first_tick"].get<std::int64_t>())});
+    }
+  }
+  return md + MarkdownTable({"entrant", "games", "reason", "first"}, rows);
+}
+
+}  // namespace
 
 KindOutput RunTournamentKind(const ExperimentConfig& c, const RunOptions& o) {
   TournamentDef def;
@@ -84,23 +106,7 @@ KindOutput RunTournamentKind(const ExperimentConfig& c, const RunOptions& o) {
   }
   md += MarkdownTable({"a", "b", "W-D-L", "score", "Elo", "goal diff / game"}, enc_rows);
   md += "\nCrosstable: crosstable.csv.\n";
-  if (!r.forfeits.empty()) {
-    md +=
-        "\n## Forfeits\n\nA forfeit is a loss for the team that forfeited, whatever the "
-        "score; forfeited games keep no replay.\n\n";
-    std::vector<std::vector<std::string>> forfeit_rows;
-    for (const auto& e : r.summary["forfeits"]) {
-      for (const auto& why : e["reasons"]) {
-        forfeit_rows.push_back(
-            {"`" + e["entrant"].get<std::string>() + "`",
-             std::to_string(why["games"].get<std::int64_t>()),
-             why["reason"].get<std::string>(),
-             fmt::format("job {}, tick {}", why["first_job"].get<std::int64_t>(),
-                         why["first_tick"].get<std::int64_t>())});
-      }
-    }
-    md += MarkdownTable({"entrant", "games", "reason", "first"}, forfeit_rows);
-  }
+  md += ForfeitsMarkdown(r);
   return out;
 }
 
