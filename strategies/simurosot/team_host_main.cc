@@ -98,8 +98,9 @@ int main(int argc, char** argv) {
   const pid_t parent = static_cast<pid_t>(std::atoll(argv[4]));
   Limit(RLIMIT_CORE, 0);  // a crashing library leaves no core file behind
 #if !defined(__SANITIZE_ADDRESS__)
-  // (AddressSanitizer reserves terabytes of address space: no limit under it.)
   if (memory_mb > 0) Limit(RLIMIT_AS, static_cast<rlim_t>(memory_mb) << 20);
+#else
+  (void)memory_mb;  // AddressSanitizer reserves terabytes of address space: no limit
 #endif
   close_range(host::kSocketFd + 1, ~0U, 0);
   // The parent may die without closing the socket first (kill -9 while the library
