@@ -246,7 +246,12 @@ void CompileAndLink(const TeamBuildOptions& o, const std::vector<Source>& source
                                   "-ffp-contract=off",
                                   "-fno-fast-math",
                                   "-DSTRATEGY_EXPORTS"};
-    if (s.cxx) args.insert(args.end(), {"-std=" + o.cxx_std, "-fpermissive"});
+    // -fno-gnu-unique: g++ gives statics of inline functions and templates
+    // STB_GNU_UNIQUE binding, which the dynamic loader shares between every copy of the
+    // library in a process; without it, isolate=none copies would share that state.
+    if (s.cxx) {
+      args.insert(args.end(), {"-std=" + o.cxx_std, "-fpermissive", "-fno-gnu-unique"});
+    }
     args.insert(args.end(), includes.begin(), includes.end());
     args.insert(args.end(), o.extra_flags.begin(), o.extra_flags.end());
     const std::string object = (build / fmt::format("{}.o", i)).string();

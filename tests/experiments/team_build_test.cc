@@ -52,6 +52,25 @@ TEST(TeamBuild, AnOldStyleTeamBuildsUnchangedAndPlays) {
   std::filesystem::remove_all(dir);
 }
 
+// Two teams of one library file in one process (isolate=none) each have their own
+// statics, also those of inline functions (built with -fno-gnu-unique).
+TEST(TeamBuild, InlineFunctionStaticsStayPrivateToEachCopyInOneProcess) {
+  const std::string dir = OutDir("inline_static");
+  const std::string lib = dir + "/team.so";
+  const testing::CliResult r = Build("inline_static_team", lib);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+
+  MatchConfig config;
+  config.half_duration = 1.0;
+  const std::string spec = "simurosot(lib=\"" + lib + "\",isolate=none)";
+  const std::unique_ptr<Strategy> home = MakeStrategy(spec);
+  const std::unique_ptr<Strategy> away = MakeStrategy(spec);
+  Match match(config, *home, *away, 1);
+  const MatchResult result = match.Run();
+  EXPECT_FALSE(result.forfeit.has_value()) << result.forfeit->reason;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(TeamBuild, KnownOldCompilerProblemsAreExplainedWithFileAndLine) {
   const std::string dir = OutDir("broken");
   const std::string lib = dir + "/team.so";
