@@ -7,6 +7,12 @@ namespace pitchlab {
 TeamCommand AuditedTeam::Decide(const TeamView& view) {
   const TeamCommand c = inner_->Decide(view);
   ++ticks_;
+  for (int i = 0; i < kRobotsPerTeam; ++i) {
+    const double step = has_last_ ? Distance(view.us[i].pos, last_pos_[i]) : 0.0;
+    if (step < kJump) distance_[i] += step;
+    last_pos_[i] = view.us[i].pos;
+  }
+  has_last_ = true;
   const LabelSet labels = inner_->Labels();
   for (int i = 0; i < kRobotsPerTeam; ++i) {
     for (const double w : {c.wheels[i].left, c.wheels[i].right}) {

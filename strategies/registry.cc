@@ -76,6 +76,16 @@ class Resolver {
                             JoinNames(names) + SuggestionSuffix(spec.name, names));
     }
     StrategyDef out;
+    if (info->specialise) {
+      try {
+        out.specialised = info->specialise(*info, spec);
+      } catch (const std::invalid_argument& e) {
+        Fail(spec.column, e.what());
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error("spec '" + std::string(text_) + "': " + e.what());
+      }
+      if (out.specialised != nullptr) info = out.specialised.get();
+    }
     out.info = info;
     out.values = info->params->Defaults(info->name);  // layer 1: the defaults
     ApplyParamsFile(spec, out);                         // layer 2: the parameter file

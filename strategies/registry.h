@@ -34,6 +34,13 @@ struct StrategyDef;
 // the file does. Throws std::invalid_argument (std::runtime_error for an I/O or
 // installation problem); the resolver prefixes the spec.
 using StrategyDeriver = std::function<void(StrategyDef&)>;
+struct StrategyInfo;
+// For a strategy whose parameters depend on its spec -- `plugin(lib=...)` and
+// `simurosot(lib=...)` take the table the library declares -- makes the StrategyInfo
+// that spec is resolved against (the same name; its own table, factory and deriver),
+// before any value is read; nullptr keeps the registered one. Throws as a deriver does.
+using StrategySpecialiser =
+    std::function<std::shared_ptr<const StrategyInfo>(const StrategyInfo&, const Spec&)>;
 
 struct StrategyInfo {
   std::string name;     // an identifier, e.g. "principle"
@@ -42,6 +49,7 @@ struct StrategyInfo {
       nullptr;              // the declared parameters (never null once registered)
   StrategyFactory factory;  // receives every parameter, validated
   StrategyDeriver derive;   // optional
+  StrategySpecialiser specialise;  // optional
 };
 
 // Adds a strategy; the macro below calls it. A bad or duplicate name, a missing table
@@ -60,7 +68,8 @@ const StrategyInfo* FindStrategy(std::string_view name);
 // (a sweep point, a tuning candidate) are made from typed values by WithValues, never
 // through spec text.
 struct StrategyDef {
-  const StrategyInfo* info = nullptr;
+  const StrategyInfo* info = nullptr;  // the registered one, or `specialised`
+  std::shared_ptr<const StrategyInfo> specialised;  // what a specialiser made (or null)
   ParamValues values;  // every declared parameter, in declaration order
   std::string params_file;  // the params= file the spec named ("" = none)
   // The parameters set explicitly (spec arguments or WithValues), declaration order.
@@ -111,4 +120,5 @@ std::string ResolveSpec(const std::string& spec);
                                        -> std::unique_ptr<::pitchlab::Strategy> { \
                                      return std::make_unique<Class>(values);      \
                                    },                                             \
+                                   {},                                            \
                                    {}})

@@ -39,6 +39,14 @@ target_include_directories(simurosot_sample_team PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(simurosot_sample_team PROPERTIES PREFIX "" OUTPUT_NAME sample_team
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
+# The worked example of strategies/examples/ (a C++ team against the SDK), built in the
+# tree too, so that the unit tests play a plugin (the out-of-tree build: below).
+add_library(example_keeper_striker MODULE
+            ${PROJECT_SOURCE_DIR}/strategies/examples/keeper_striker/keeper_striker.cc)
+target_link_libraries(example_keeper_striker PRIVATE pitchlab::sdk)
+set_target_properties(example_keeper_striker PROPERTIES PREFIX "" OUTPUT_NAME keeper_striker
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
 # Test teams for the loader's isolation (tests/strategies/libs/test_team.c): one small
 # library per behaviour, chosen by one constant, in <build>/test_teams/team_<name>.so;
 # and team_not_a_library.so, a text file. Built without sanitizers, so that a crash is
@@ -79,12 +87,25 @@ if(TARGET isolation_bench)
 endif()
 foreach(module strategies experiments)
   if(TARGET ${module}_tests)
-    add_dependencies(${module}_tests ${test_team_targets} simurosot_sample_team)
+    add_dependencies(${module}_tests ${test_team_targets} simurosot_sample_team
+                     example_keeper_striker)
     target_compile_definitions(${module}_tests PRIVATE
       PITCHLAB_TEST_TEAMS_DIR="${PITCHLAB_TEST_TEAMS_DIR}"
+      PITCHLAB_EXAMPLE_PLUGIN_SO="$<TARGET_FILE:example_keeper_striker>"
       PITCHLAB_SAMPLE_TEAM_SO="$<TARGET_FILE:simurosot_sample_team>")
   endif()
 endforeach()
+
+# The SDK as a user meets it: install this build into a temporary prefix, build the
+# example team out of tree against it (find_package(pitchlab)), then check, play and
+# tune the .so with the installed pitchlab (tests/sdk/out_of_tree.cmake).
+add_test(NAME sdk_out_of_tree
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/strategies/examples/keeper_striker
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sdk_out_of_tree
+                 -DGENERATOR=${CMAKE_GENERATOR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.cmake)
+set_tests_properties(sdk_out_of_tree PROPERTIES TIMEOUT 120 LABELS sdk)
 
 # The include test: every #include of the code stays within its declared layers
 # (cmake/Layers.cmake), and the checker does catch a planted violation.

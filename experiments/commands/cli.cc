@@ -26,6 +26,7 @@ int RunCli(int argc, char** argv) {
   add(AddRunCommand);
   add(AddViewCommand);
   add(AddSimuroSotCommand);
+  add(AddCheckCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -21,5 +21,6 @@ CommandRunner AddRunCommand(CLI::App& app);
 CommandRunner AddViewCommand(CLI::App& app);
 CommandRunner AddConditionsCommand(CLI::App& app);
 CommandRunner AddSimuroSotCommand(CLI::App& app);
+CommandRunner AddCheckCommand(CLI::App& app);
 
 }  // namespace pitchlab

@@ -1,7 +1,10 @@
-// `pitchlab strategies [--json]`: every registered strategy with its parameter table.
+// `pitchlab strategies [--json] [--lib team.so]`: every registered strategy with its
+// parameter table, or the one that plays a team library, with the table it declares.
 #include <iostream>
 #include <memory>
+#include <string>
 #include <variant>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -9,6 +12,7 @@
 #include "engine/base/number_format.h"
 #include "experiments/commands/commands.h"
 #include "strategies/registry.h"
+#include "strategies/simurosot/library_strategy.h"
 
 namespace pitchlab {
 namespace {
@@ -17,9 +21,9 @@ nlohmann::ordered_json ValueJson(const ParamValue& v) {
   return std::visit([](const auto& x) { return nlohmann::ordered_json(x); }, v);
 }
 
-nlohmann::ordered_json StrategiesJson() {
+nlohmann::ordered_json StrategiesJson(const std::vector<const StrategyInfo*>& infos) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (const StrategyInfo* info : RegisteredStrategies()) {
+  for (const StrategyInfo* info : infos) {
     nlohmann::ordered_json params = nlohmann::ordered_json::array();
     for (const ParamSpec& p : *info->params) {
       nlohmann::ordered_json j;
@@ -38,12 +42,18 @@ nlohmann::ordered_json StrategiesJson() {
   return list;
 }
 
-int RunStrategies(bool json) {
+int RunStrategies(bool json, const std::string& lib) {
+  std::vector<const StrategyInfo*> infos = RegisteredStrategies();
+  StrategyDef library;  // holds the library's table while it is printed
+  if (!lib.empty()) {
+    library = ResolveStrategy(simurosot::SpecForLibrary(lib));
+    infos = {library.info};
+  }
   if (json) {
-    std::cout << StrategiesJson().dump(2) << "\n";
+    std::cout << StrategiesJson(infos).dump(2) << "\n";
     return 0;
   }
-  for (const StrategyInfo* info : RegisteredStrategies()) {
+  for (const StrategyInfo* info : infos) {
     std::cout << fmt::format("{} — {}\n", info->name, info->summary);
     if (info->params->empty()) {
       std::cout << "    (no parameters)\n\n";
@@ -67,10 +77,14 @@ int RunStrategies(bool json) {
 
 CommandRunner AddStrategiesCommand(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
+  auto lib = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand(
       "strategies", "List every registered strategy with its parameter table");
   cmd->add_flag("--json", *json, "Print the list as JSON");
-  return [json] { return RunStrategies(*json); };
+  cmd->add_option("--lib", *lib,
+                  "A team library (.so): list only the strategy that plays it, with the "
+                  "parameters the library declares");
+  return [json, lib] { return RunStrategies(*json, *lib); };
 }
 
 }  // namespace pitchlab

@@ -12,6 +12,7 @@
 #include "experiments/tune/tune.h"
 #include "experiments/tune/tune_space.h"
 #include "strategies/params.h"
+#include "strategies/spec.h"
 
 namespace pitchlab {
 namespace {
@@ -43,14 +44,15 @@ int RunTuneCommand(TuneOptions& o) {
   d.pairs_per_candidate = c.pairs;
   c.match = MatchWithFlags(c.match, o.match, &c.minutes, o.minutes_given);
   d.match = c.match;
-  if (o.run.out_dir.empty()) o.run.out_dir = "results/tune/" + d.strategy;
+  if (o.run.out_dir.empty()) o.run.out_dir = "results/tune/" + ParseSpec(d.strategy).name;
   return RunConfigCommand(c, o.run);
 }
 
 // What to tune and against whom.
 void AddSubjectOptions(CLI::App* cmd, TuneOptions* o) {
   TuneDef& d = o->config.tune;
-  cmd->add_option("--strategy", d.strategy, "Strategy to tune (a registry name)")
+  cmd->add_option("--strategy", d.strategy, "Strategy to tune: a registry name, or a spec such as "
+                  "plugin(lib=team.so) for a library's own parameters")
       ->capture_default_str();
   cmd->add_option(
          "--tune", o->tune,

@@ -195,7 +195,9 @@ void ReadSweep(const TomlSection& s, ExperimentConfig& c) {
             tables.size()));
   }
   const Spec base = ParseSpec(w.strategy);
-  const StrategyInfo* info = FindStrategy(base.name);
+  // The resolved table: a library's strategy sweeps the parameters its library declares.
+  const StrategyDef resolved = ResolveStrategy(w.strategy);
+  const StrategyInfo* info = resolved.info;
   for (std::size_t i = 0; i < tables.size(); ++i) {
     SweepParam p;
     ReadSweepParam(

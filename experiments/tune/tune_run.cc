@@ -278,7 +278,7 @@ TuneResult TuneLoop::Run(GameRun* run, Progress* progress) {
     ValidationPlan plan;
     plan.best = best_entrant;
     plan.start = start_;
-    plan.defaults = MakeEntrant(ts_.strategy);
+    plan.defaults = MakeEntrant(ts_.defaults);
     plan.best_params = best;
     plan.start_params = ts_.start;
     plan.opponents = opponents_;

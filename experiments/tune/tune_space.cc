@@ -246,12 +246,14 @@ void SetStart(const TuneDef& def, TuneSpace& ts) {
 
 }  // namespace
 
+// `def.strategy` is a registry name or a spec (a library's strategy needs its lib=, and
+// its table is the library's: the resolved definition's, not the registered one).
 TuneSpace BuildTuneSpace(const TuneDef& def) {
-  const StrategyInfo& info = FindTunedStrategy(def.strategy);
+  FindTunedStrategy(ParseSpec(def.strategy).name);
   TuneSpace ts;
-  ts.strategy = info.name;
-  ts.table = info.params;
-  ts.defaults = ResolveStrategy(info.name);
+  ts.defaults = ResolveStrategy(def.strategy);
+  ts.strategy = ts.defaults.info->name;
+  ts.table = ts.defaults.info->params;
   AddDimensions(def, AddFixed(def, ts), ts);
   SetStart(def, ts);
   return ts;

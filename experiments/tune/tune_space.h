@@ -18,7 +18,7 @@ namespace pitchlab {
 
 struct TuneSpace {
   std::string strategy;                 // registry name
-  const ParamTable* table = nullptr;    // its declared parameters
+  const ParamTable* table = nullptr;    // its declared parameters (defaults.info's)
   StrategyDef defaults;                 // the strategy at its defaults, resolved once
   SearchSpace space;                    // one dimension per tuned parameter
   std::vector<const ParamSpec*> specs;  // the tuned parameters, in space order

@@ -14,6 +14,7 @@
  */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "strategies/simurosot/sdk/simurosot_api.h"
 #include "strategies/simurosot/sdk/windows.h"
@@ -23,11 +24,14 @@
 static const double kPi = 3.14159265358979323846;
 static const double kFieldMiddleX = (SIMUROSOT_FLEFTX + SIMUROSOT_FRIGHTX) / 2.0;
 static const double kGoalMiddleY = (SIMUROSOT_GTOPY + SIMUROSOT_GBOTY) / 2.0;
-static const double kKeeperLine = 3.0; /* goalkeeper in front of its goal line (in) */
-static const double kBehindBall = 4.0; /* chasers line up this far behind it (in) */
-static const double kPushAngle = 25.0; /* lined up within this: push (deg) */
-static const double kMaxSpeed = 110.0; /* wheel units */
-static const double kTurnGain = 1.2;   /* wheel units per degree */
+/* The team's thresholds, declared to pitchlab below (SimuroSotParams), so that they
+ * can be set, listed, tuned and swept: simurosot(lib=sample_team.so,behind_ball=6).
+ * Each team has its own copy of the library, so these globals are its own. */
+static double kKeeperLine = 3.0; /* goalkeeper in front of its goal line (in) */
+static double kBehindBall = 4.0; /* chasers line up this far behind it (in) */
+static double kPushAngle = 25.0; /* lined up within this: push (deg) */
+static double kMaxSpeed = 110.0; /* wheel units */
+static double kTurnGain = 1.2;   /* wheel units per degree */
 
 typedef struct {
   int side_known;   /* set on the first Strategy call, renewed at place kicks */
@@ -142,4 +146,45 @@ SIMUROSOT_EXTERN_C TEAM_API void Strategy(Environment* env) {
 
   Goalkeeper(&env->home[0], env, data);
   for (i = 1; i < SIMUROSOT_PLAYERS_PER_SIDE; ++i) Chaser(&env->home[i], env, data);
+}
+
+/* What pitchlab may set, list and tune (strategies/simurosot/README.md, Parameters and
+ * labels): the thresholds above, at their defaults. */
+static const SimuroSotParam kParams[] = {
+    {"keeper_line", "double", 3.0, 0.5, 6.0, "in", "goalkeeper's line, in front of its goal line", 1},
+    {"behind_ball", "double", 4.0, 1.0, 12.0, "in", "how far behind the ball chasers line up", 1},
+    {"push_angle", "double", 25.0, 5.0, 60.0, "deg", "lined up within this angle: push", 1},
+    {"max_speed", "double", 110.0, 30.0, 125.0, "wheel", "chasers' wheel command", 1},
+    {"turn_gain", "double", 1.2, 0.2, 5.0, "wheel/deg", "turn command per degree of error", 1},
+    {NULL, NULL, 0, 0, 0, NULL, NULL, 0}};
+static double* const kValues[] = {&kKeeperLine, &kBehindBall, &kPushAngle, &kMaxSpeed,
+                                  &kTurnGain};
+
+SIMUROSOT_EXTERN_C TEAM_API const SimuroSotParam* SimuroSotParams(void) { return kParams; }
+
+SIMUROSOT_EXTERN_C TEAM_API int SimuroSotSetParam(const char* name, double value) {
+  int i;
+  for (i = 0; kParams[i].name != NULL; ++i) {
+    if (strcmp(kParams[i].name, name) == 0) {
+      *kValues[i] = value;
+      return 0;
+    }
+  }
+  return 1;
+}
+
+/* Labels for replays and statistics: no tactic, two roles. */
+static const char* const kRoleNames[] = {"keeper", "chaser", NULL};
+static const SimuroSotLabelNames kLabelNames = {NULL, kRoleNames};
+
+SIMUROSOT_EXTERN_C TEAM_API const SimuroSotLabelNames* SimuroSotLabels(void) {
+  return &kLabelNames;
+}
+
+SIMUROSOT_EXTERN_C TEAM_API void SimuroSotCurrentLabels(const Environment* env, int* mode,
+                                                        int roles[SIMUROSOT_PLAYERS_PER_SIDE]) {
+  int i;
+  (void)env;
+  *mode = -1;
+  for (i = 0; i < SIMUROSOT_PLAYERS_PER_SIDE; ++i) roles[i] = i == 0 ? 0 : 1;
 }

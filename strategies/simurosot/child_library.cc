@@ -94,13 +94,14 @@ class ChildLibrary : public TeamLibrary {
   explicit ChildLibrary(const LibraryOptions& options);
   ~ChildLibrary() override;
 
-  Environment& env() override { return block_->env; }
-  void Create() override {
-    Call(host::kCreate, "Create", kCreateAllowance * options_.call_timeout,
-         " (with starting its process and loading the library)");
-  }
-  void Strategy() override {
-    Call(host::kStrategy, "Strategy", options_.call_timeout, "");
+  host::Block& block() override { return *block_; }
+  // The first call (describe or Create) also waits for the process to start and load
+  // the library.
+  void Call(host::Command command) override {
+    const bool first = command == host::kCreate || command == host::kDescribe;
+    Call(command, host::CommandName(command),
+         (first ? kCreateAllowance : 1.0) * options_.call_timeout,
+         first ? " (with starting its process and loading the library)" : "");
   }
   void Destroy() override {
     try {
@@ -162,9 +163,8 @@ void ChildLibrary::MapBlock() {
   if (p == MAP_FAILED)
     throw std::runtime_error(std::string("mmap: ") + std::strerror(errno));
   block_ = static_cast<host::Block*>(p);
+  *block_ = host::Block{};
   block_->magic = host::kMagic;
-  block_->message[0] = '\0';
-  block_->env = Environment{};
 }
 
 void ChildLibrary::Spawn() {

@@ -9,9 +9,10 @@
 // It limits its address space to MEMORY_LIMIT_MB megabytes (0: no limit), allows no
 // core dump, closes every other inherited fd, changes into WORK_DIR, maps the block,
 // loads LIBRARY (dlopen RTLD_NOW | RTLD_LOCAL, then the three entry points) and serves
-// calls: pitchlab writes the Environment into the block and sends one byte, a Command;
-// the host calls that entry point on the block's Environment and answers one byte, a
-// Status, with a message in the block when it is not kOk. End of file on the socket
+// calls: pitchlab writes the call's input into the block (the Environment, a plugin's
+// view, values or seed) and sends one byte, a Command; the host serves it
+// (library_entry.h, the same code as isolate=none) and answers one byte, a Status,
+// with a message in the block when it is not kOk. End of file on the socket
 // ends the host (exit 0); so does the parent's death (a watchdog thread notices).
 //
 // A library that crashes, exits or hangs takes only its host down; the parent sees the
@@ -21,11 +22,24 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "strategies/plugin_abi.h"
 #include "strategies/simurosot/sdk/simurosot_api.h"
 
 namespace pitchlab::simurosot::host {
 
-enum Command : unsigned char { kCreate = 'C', kStrategy = 'S', kDestroy = 'D' };
+// kDescribe: the library's description into `text` (library_description.h).
+// kCreate: SimuroSot: the values in `text` through SimuroSotSetParam, then Create(env);
+//          plugin: a team made from the values in `text`.
+// kStrategy: SimuroSot Strategy(env), then its labels into `command` (if it has some).
+// kReset, kDecide: a plugin's reset(seed) and decide(view) -> command.
+enum Command : unsigned char {
+  kDescribe = 'd',
+  kCreate = 'C',
+  kStrategy = 'S',
+  kReset = 'R',
+  kDecide = 'P',
+  kDestroy = 'D'
+};
 enum Status : unsigned char {
   kOk = 'k',
   kLoadFailed = 'L',  // the library could not be loaded (message: why)
@@ -36,12 +50,29 @@ inline constexpr int kBlockFd = 3;
 inline constexpr int kSocketFd = 4;
 inline constexpr std::uint32_t kMagic = 0x31485450;  // "PTH1"
 inline constexpr std::size_t kMessageSize = 1024;
+inline constexpr std::size_t kTextSize = 1 << 16;  // a description or a values list
 
 struct Block {
   std::uint32_t magic;
   std::uint32_t reserved;
   char message[kMessageSize];  // NUL-terminated
   Environment env;
+  std::uint64_t seed;
+  PluginView view;
+  TeamCommand command;
+  char text[kTextSize];  // NUL-terminated
 };
+
+// The call's name in messages ("Strategy: killed by signal SIGSEGV ...").
+inline const char* CommandName(unsigned char command) {
+  switch (command) {
+    case kDescribe: return "describe";
+    case kCreate: return "Create";
+    case kStrategy: return "Strategy";
+    case kReset: return "Reset";
+    case kDecide: return "Decide";
+    default: return "Destroy";
+  }
+}
 
 }  // namespace pitchlab::simurosot::host

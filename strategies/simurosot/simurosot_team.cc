@@ -6,36 +6,22 @@
 #include <stdexcept>
 
 #include "strategies/registry.h"
-#include "strategies/simurosot/library_file.h"
+#include "strategies/simurosot/library_strategy.h"
 
 namespace pitchlab {
 
 namespace {
 constexpr const char* kName = "simurosot";
 
-bool ParseIsolate(const std::string& text) {  // true: in-process
-  if (text == "process") return false;
-  if (text == "none") return true;
-  throw std::invalid_argument(std::string(kName) + ": isolate '" + text +
-                              "' is not allowed; allowed: process, none");
-}
-
-// Checks what can be checked before any game and fills in `lib_hash`: a spec that pins
-// a hash (a resolved spec read back, or a user's) must match the file as it is now.
 void DeriveSimuroSot(StrategyDef& def) {
-  const std::string path = simurosot::LibraryPath(def.values.GetString("lib"), kName);
   simurosot::ParseSideRule(def.values.GetString("side"), kName);
   simurosot::ParseTeamColour(def.values.GetString("colour"), kName);
-  if (!ParseIsolate(def.values.GetString("isolate"))) simurosot::TeamHostPath();
-  const std::string hash = simurosot::LibraryContentHash(path);
-  const bool pinned = std::find(def.explicit_params.begin(), def.explicit_params.end(),
-                                "lib_hash") != def.explicit_params.end();
-  if (pinned && def.values.GetString("lib_hash") != hash) {
-    throw std::invalid_argument(std::string(kName) + ": the library '" + path +
-                                "' has changed: its content hash is " + hash +
-                                ", the spec expects " + def.values.GetString("lib_hash"));
-  }
-  def.values.Set("lib_hash", hash);
+  simurosot::DeriveLibraryFile(def, kName);
+}
+
+std::unique_ptr<Strategy> MakeSimuroSot(
+    const ParamValues& values, std::shared_ptr<const simurosot::LibraryDescription> d) {
+  return std::make_unique<SimuroSotTeam>(values, std::move(d));
 }
 
 // "home[2].velocityLeft = nan" for the first wheel command that is no finite number.
@@ -58,12 +44,7 @@ std::string NonFiniteWheel(const Environment& env) {
 const ParamTable& SimuroSotParams() {
   static const ParamTable table =
       ParamTable()
-          .String("lib", "",
-                  "path of the SimuroSot strategy library (.so exporting Create, "
-                  "Strategy, Destroy); required")
-          .String("lib_hash", "",
-                  "content hash of lib (fnv1a64:16 hex digits), filled in when the spec "
-                  "is resolved; give it to insist on that exact file")
+          .Include(simurosot::LibraryFileParams())
           .String("side", "colour",
                   "goal the library defends in SimuroSot's absolute frame: colour (the "
                   "simulator's: right for blue, left for yellow), left, right, home "
@@ -71,30 +52,19 @@ const ParamTable& SimuroSotParams() {
           .String("colour", "blue",
                   "our colour: whosBall codes (blue = 1, yellow = 2) and, with "
                   "side=colour, our goal; blue or yellow")
-          .String("isolate", "process",
-                  "process: the library runs in a helper process of its own (crashes, "
-                  "hangs and exits forfeit the game); none: in pitchlab's process "
-                  "(faster; a crash ends the run)")
-          .Double("call_timeout", 1.0, 0.001, 3600.0, "s",
-                  "time limit per Strategy/Destroy call with isolate=process (loading "
-                  "and Create: 10 times as long); over it, the game is forfeited")
-          .Fixed()
-          .Int("memory_limit", 1024, 0, 1 << 20, "MB",
-               "address-space limit of the library's process with isolate=process (0: "
-               "none)")
-          .Fixed();
+          .Include(simurosot::IsolationParams());
   return table;
 }
 
-SimuroSotTeam::SimuroSotTeam(const ParamValues& values)
+SimuroSotTeam::SimuroSotTeam(const ParamValues& values,
+                             std::shared_ptr<const simurosot::LibraryDescription> d)
     : Strategy(values),
-      in_process_(ParseIsolate(values.GetString("isolate"))),
+      description_(d != nullptr ? std::move(d)
+                                : std::make_shared<const simurosot::LibraryDescription>()),
+      options_(simurosot::ReadLibraryOptions(values, kName)),
+      in_process_(simurosot::ReadInProcess(values, kName)),
       side_(simurosot::ParseSideRule(values.GetString("side"), kName)),
-      colour_(simurosot::ParseTeamColour(values.GetString("colour"), kName)) {
-  options_.path = simurosot::LibraryPath(values.GetString("lib"), kName);
-  options_.call_timeout = values.GetDouble("call_timeout");
-  options_.memory_limit_mb = values.GetInt("memory_limit");
-}
+      colour_(simurosot::ParseTeamColour(values.GetString("colour"), kName)) {}
 
 SimuroSotTeam::~SimuroSotTeam() { DestroyIfCreated(); }
 
@@ -108,14 +78,7 @@ void SimuroSotTeam::Reset(std::uint64_t /*seed*/) {
   DestroyIfCreated();
   has_last_ball_ = false;
   calls_ = 0;
-  library_ = in_process_ ? simurosot::LoadInProcess(options_)
-                         : simurosot::StartInChild(options_);
-  try {
-    library_->Create();
-  } catch (const TeamFailure&) {
-    library_.reset();
-    throw;
-  }
+  library_ = simurosot::StartLibrary(options_, in_process_, *description_, params());
   created_ = true;
 }
 
@@ -130,7 +93,7 @@ TeamCommand SimuroSotTeam::Decide(const TeamView& view) {
   Environment& env = library_->env();
   simurosot::FillEnvironment(view, side, colour_, last_ball_, &env);
   try {
-    library_->Strategy();
+    library_->Call(simurosot::host::kStrategy);
   } catch (const TeamFailure&) {
     created_ = false;  // the instance is dead: no Destroy
     library_.reset();
@@ -147,7 +110,10 @@ TeamCommand SimuroSotTeam::Decide(const TeamView& view) {
     throw TeamFailure("Strategy wrote a wheel command that is not a finite number (" +
                       bad + ", call " + std::to_string(calls_) + ")");
   }
-  return simurosot::CommandFromEnvironment(env, view.max_wheel_speed);
+  TeamCommand command = simurosot::CommandFromEnvironment(env, view.max_wheel_speed);
+  command.mode = library_->block().command.mode;  // the library's labels, if any
+  command.roles = library_->block().command.roles;
+  return command;
 }
 
 [[maybe_unused]] static const bool kRegistered = RegisterStrategy(StrategyInfo{
@@ -155,9 +121,11 @@ TeamCommand SimuroSotTeam::Decide(const TeamView& view) {
     "a team played by a FIRA SimuroSot strategy library (lib=path/to/team.so; "
     "Create/Strategy/Destroy, inches and degrees), in a process of its own by default",
     &SimuroSotParams(),
-    [](const ParamValues& values) -> std::unique_ptr<Strategy> {
-      return std::make_unique<SimuroSotTeam>(values);
-    },
-    DeriveSimuroSot});
+    [](const ParamValues& values) { return MakeSimuroSot(values, nullptr); },
+    DeriveSimuroSot,
+    [](const StrategyInfo& base, const Spec& spec) {
+      return simurosot::SpecialiseForLibrary(base, spec, simurosot::LibraryKind::kSimuroSot,
+                                             MakeSimuroSot);
+    }});
 
 }  // namespace pitchlab

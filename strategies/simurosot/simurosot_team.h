@@ -33,8 +33,12 @@
 //                         like the simulator, pitchlab only reads them, so a robot the
 //                         library does not command keeps its last command.
 // Wheel commands: velocityLeft/Right in -125 ... 125 (finite values beyond are
-// clamped) map linearly onto -max_wheel_speed ... max_wheel_speed of the view. It
-// reports no labels.
+// clamped) map linearly onto -max_wheel_speed ... max_wheel_speed of the view.
+//
+// A library may declare parameters (a C table and a setter) and labels (sdk/
+// simurosot_api.h): they are read when the spec is resolved (library_strategy.h), so
+// `simurosot(lib=team.so,line=20)` is checked against the library's table, and the
+// values are set before each Create; its labels reach replays and statistics.
 #pragma once
 
 #include <cstdint>
@@ -42,6 +46,7 @@
 #include <string>
 
 #include "strategies/simurosot/coordinates.h"
+#include "strategies/simurosot/library_description.h"
 #include "strategies/simurosot/team_library.h"
 #include "strategies/strategy.h"
 
@@ -51,11 +56,14 @@ const ParamTable& SimuroSotParams();
 
 class SimuroSotTeam : public Strategy {
  public:
-  explicit SimuroSotTeam(const ParamValues& values);
+  // `description`: what the library declared (null: nothing).
+  SimuroSotTeam(const ParamValues& values,
+                std::shared_ptr<const simurosot::LibraryDescription> description);
   ~SimuroSotTeam() override;
 
   void Reset(std::uint64_t seed) override;
   TeamCommand Decide(const TeamView& view) override;
+  LabelSet Labels() const override { return description_->labels; }
 
   // The Environment as the library left it after its last call (for tests and tools;
   // only between a successful Reset and a failure).
@@ -64,6 +72,7 @@ class SimuroSotTeam : public Strategy {
  private:
   void DestroyIfCreated();
 
+  std::shared_ptr<const simurosot::LibraryDescription> description_;
   simurosot::LibraryOptions options_;
   bool in_process_ = false;
   simurosot::SideRule side_;

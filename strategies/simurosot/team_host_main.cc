@@ -6,7 +6,6 @@
 // Built as its own small executable beside `pitchlab` (strategies/CMakeLists.txt),
 // linked with nothing of pitchlab but that header, so its memory limit is spent on the
 // library, not on pitchlab.
-#include <dlfcn.h>
 #include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
@@ -19,64 +18,15 @@
 #include <string>
 #include <thread>
 
-#include "strategies/simurosot/exception_message.h"
 #include "strategies/simurosot/host_protocol.h"
+#include "strategies/simurosot/library_entry.h"
 
 namespace {
 
 namespace host = pitchlab::simurosot::host;
 
-struct EntryPoints {
-  SimuroSotCreateFn create = nullptr;
-  SimuroSotStrategyFn strategy = nullptr;
-  SimuroSotDestroyFn destroy = nullptr;
-};
-
 void SetMessage(host::Block* block, const std::string& text) {
   std::snprintf(block->message, host::kMessageSize, "%s", text.c_str());
-}
-
-// Loads the library; "" on success, else why not.
-std::string Load(const char* path, EntryPoints* fns) {
-  dlerror();
-  void* handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) {
-    const char* e = dlerror();
-    return std::string("cannot load the library '") + path +
-           "': dlopen: " + (e != nullptr ? e : "no error reported");
-  }
-  const char* names[] = {SIMUROSOT_CREATE_SYMBOL, SIMUROSOT_STRATEGY_SYMBOL,
-                         SIMUROSOT_DESTROY_SYMBOL};
-  void* found[3] = {};
-  for (int i = 0; i < 3; ++i) {
-    found[i] = dlsym(handle, names[i]);
-    if (found[i] == nullptr) {
-      return std::string("the library '") + path + "' has no symbol '" + names[i] +
-             "'; a SimuroSot library exports Create, Strategy and Destroy with C "
-             "linkage (extern \"C\")";
-    }
-  }
-  fns->create = reinterpret_cast<SimuroSotCreateFn>(found[0]);
-  fns->strategy = reinterpret_cast<SimuroSotStrategyFn>(found[1]);
-  fns->destroy = reinterpret_cast<SimuroSotDestroyFn>(found[2]);
-  return "";
-}
-
-// Calls one entry point; the status to answer.
-unsigned char Serve(unsigned char command, const EntryPoints& fns, host::Block* block) {
-  const char* call = command == host::kCreate     ? "Create"
-                     : command == host::kStrategy ? "Strategy"
-                                                  : "Destroy";
-  SimuroSotCreateFn fn = command == host::kCreate     ? fns.create
-                         : command == host::kStrategy ? fns.strategy
-                                                      : fns.destroy;
-  try {
-    fn(&block->env);
-  } catch (...) {
-    SetMessage(block, pitchlab::simurosot::CurrentExceptionMessage(call));
-    return host::kThrew;
-  }
-  return host::kOk;
 }
 
 void Limit(int resource, rlim_t value) {
@@ -117,13 +67,13 @@ int main(int argc, char** argv) {
   auto* block = static_cast<host::Block*>(mapped);
   if (block->magic != host::kMagic) return 4;
 
-  EntryPoints fns;
+  pitchlab::simurosot::LibraryEntry lib;
   std::string load_error;
   if (chdir(argv[2]) != 0) {
     load_error = std::string("cannot enter the team's scratch folder '") + argv[2] +
                  "': " + std::strerror(errno);
   } else {
-    load_error = Load(library, &fns);
+    load_error = pitchlab::simurosot::OpenLibrary(library, library, &lib);
   }
   for (;;) {
     unsigned char command = 0;
@@ -133,9 +83,8 @@ int main(int argc, char** argv) {
     if (!load_error.empty()) {
       SetMessage(block, load_error);
       status = host::kLoadFailed;
-    } else if (command == host::kCreate || command == host::kStrategy ||
-               command == host::kDestroy) {
-      status = Serve(command, fns, block);
+    } else {
+      status = pitchlab::simurosot::ServeCommand(command, lib, block);
     }
     if (send(host::kSocketFd, &status, 1, MSG_NOSIGNAL) != 1) break;
   }

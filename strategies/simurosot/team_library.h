@@ -1,5 +1,6 @@
-// One team's private instance of a SimuroSot strategy library (strategies/simurosot/
-// sdk/simurosot_api.h): the Environment it is called with and its three entry points.
+// One team's private instance of a foreign team library -- a SimuroSot library
+// (strategies/simurosot/sdk/simurosot_api.h) or a native C++ plugin (strategies/
+// plugin_abi.h): the block its calls read and write (host_protocol.h) and the calls.
 // Every instance has its own copy of the library -- its own globals and statics --
 // whatever the number of teams made from one file or of threads, so a team plays the
 // same whether it is alone, meets a team of the same file, or plays beside other games.
@@ -28,7 +29,7 @@
 #include <string>
 
 #include "engine/team.h"
-#include "strategies/simurosot/sdk/simurosot_api.h"
+#include "strategies/simurosot/host_protocol.h"
 
 namespace pitchlab::simurosot {
 
@@ -38,19 +39,20 @@ struct LibraryOptions {
   std::int64_t memory_limit_mb = 1024;  // (MB) address space of the child; 0: none
 };
 
-// How long loading the library and Create may take: kCreateAllowance x call_timeout
-// (starting a process and loading a large library take longer than a call).
+// How long loading the library, describe and Create may take: kCreateAllowance x
+// call_timeout (starting a process and loading a large library take longer than a call).
 inline constexpr double kCreateAllowance = 10.0;
 
 class TeamLibrary {
  public:
   virtual ~TeamLibrary() = default;
-  // The Environment the entry points are called with (zeroed at first; the same object
-  // for every call, as in the simulator).
-  virtual Environment& env() = 0;
-  // Each throws TeamFailure when the library fails; the instance is dead afterwards.
-  virtual void Create() = 0;
-  virtual void Strategy() = 0;
+  // What the calls read and write: the Environment (zeroed at first; the same object
+  // for every call, as in the simulator), a plugin's view, command, values and seed.
+  virtual host::Block& block() = 0;
+  Environment& env() { return block().env; }
+  // Serves `command` (host_protocol.h); throws TeamFailure when the library fails,
+  // and the instance is dead afterwards. Not for kDestroy.
+  virtual void Call(host::Command command) = 0;
   // Never throws: a Destroy that fails (after the game's last tick) changes nothing.
   virtual void Destroy() = 0;
 };

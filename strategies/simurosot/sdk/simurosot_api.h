@@ -126,6 +126,45 @@ typedef void (*SimuroSotDestroyFn)(Environment* env);
 #define SIMUROSOT_STRATEGY_SYMBOL "Strategy"
 #define SIMUROSOT_DESTROY_SYMBOL "Destroy"
 
+/* Optional exports: parameters pitchlab can set, list, tune and sweep, and labels
+ * (tactic, roles) for replays and statistics (strategies/simurosot/README.md,
+ * Parameters and labels). A library without them plays as before.
+ *
+ *   const SimuroSotParam* SimuroSotParams(void)
+ *       the table, ended by an entry whose name is NULL;
+ *   int SimuroSotSetParam(const char* name, double value)
+ *       called once per declared parameter, after loading and before Create, with the
+ *       spec's value (bool: 0 or 1); return 0, or non-zero to refuse (a forfeit);
+ *   const SimuroSotLabelNames* SimuroSotLabels(void)
+ *       the names of the modes (tactics) and roles the library reports;
+ *   void SimuroSotCurrentLabels(const Environment* env, int* mode, int roles[5])
+ *       after each Strategy call: indices into those names, -1 for none. */
+typedef struct {
+  const char* name;     /* [A-Za-z_][A-Za-z0-9_]*, not one of simurosot's own */
+  const char* type;     /* "double", "int" or "bool" */
+  double default_value; /* within [min, max] */
+  double min, max;      /* inclusive bounds (ignored for bool) */
+  const char* unit;     /* e.g. "in", "deg", "wheel"; "" when dimensionless */
+  const char* help;     /* one line */
+  int tunable;          /* non-zero: `pitchlab tune` may search it */
+} SimuroSotParam;
+
+typedef struct {
+  const char* const* modes; /* NULL-terminated, or NULL for none */
+  const char* const* roles;
+} SimuroSotLabelNames;
+
+typedef const SimuroSotParam* (*SimuroSotParamsFn)(void);
+typedef int (*SimuroSotSetParamFn)(const char* name, double value);
+typedef const SimuroSotLabelNames* (*SimuroSotLabelsFn)(void);
+typedef void (*SimuroSotCurrentLabelsFn)(const Environment* env, int* mode,
+                                         int roles[SIMUROSOT_PLAYERS_PER_SIDE]);
+
+#define SIMUROSOT_PARAMS_SYMBOL "SimuroSotParams"
+#define SIMUROSOT_SET_PARAM_SYMBOL "SimuroSotSetParam"
+#define SIMUROSOT_LABELS_SYMBOL "SimuroSotLabels"
+#define SIMUROSOT_CURRENT_LABELS_SYMBOL "SimuroSotCurrentLabels"
+
 #include "simurosot_layout_check.h"
 
 #endif /* PITCHLAB_STRATEGIES_SIMUROSOT_SDK_SIMUROSOT_API_H_ */

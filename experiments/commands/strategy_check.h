@@ -1,0 +1,43 @@
+// `pitchlab check --strategy SPEC`: the conformance checks every built-in team passes
+// (tests/strategies/conformance_*_test.cc), run on any spec -- a user's plugin or
+// SimuroSot library above all -- plus a short match report that flags what looks wrong
+// beside a built-in reference team playing the same games.
+//
+// Fails (exit 1): a command not finite or beyond the view's wheel-speed limit, a label
+// outside the team's declared names, declared label names empty or repeated, the same
+// seed playing a different game, a forfeit. Warns: fouls per game far above the
+// reference's (over kFoulFactor times it and kFoulMargin more), a robot that moves less
+// than kStillDistance in all the games, a team that never reports a label it declares.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pitchlab {
+
+struct CheckOptions {
+  std::string spec;
+  std::string opponent = "chaser";
+  std::string reference = "principle";  // the built-in team it is compared with
+  int games = 4;                        // alternately at home and away
+  double minutes = 2.0;                 // per game
+  std::uint64_t seed = 1;
+};
+
+inline constexpr double kFoulFactor = 3.0;
+inline constexpr double kFoulMargin = 3.0;     // (fouls per game)
+inline constexpr double kStillDistance = 0.5;  // (m over all the games)
+
+struct CheckReport {
+  std::string text;  // the whole report, as printed
+  std::vector<std::string> failures;
+  std::vector<std::string> warnings;
+  double fouls_per_game = 0.0;
+  double reference_fouls_per_game = 0.0;
+};
+
+// Throws std::invalid_argument for a spec that does not resolve.
+CheckReport CheckStrategy(const CheckOptions& options);
+
+}  // namespace pitchlab

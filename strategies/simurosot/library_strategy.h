@@ -1,0 +1,60 @@
+// What the two strategies played by a foreign library -- `simurosot(lib=...)` and
+// `plugin(lib=...)` -- share: the parameters naming the file and how it is isolated,
+// their checks when a spec is resolved, and the library's own parameter table and
+// labels, read from the library (library_description.h) when the spec is resolved, so
+// that its parameters are validated, listed, tuned and swept like a built-in team's.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "strategies/registry.h"
+#include "strategies/simurosot/library_description.h"
+#include "strategies/simurosot/team_library.h"
+
+namespace pitchlab::simurosot {
+
+// lib, lib_hash (the file and its content hash).
+const ParamTable& LibraryFileParams();
+// isolate, call_timeout, memory_limit (strategies/simurosot/README.md, Isolation).
+const ParamTable& IsolationParams();
+
+// The options of an instance, from the values of those parameters (`owner` prefixes
+// messages). Throws std::invalid_argument for a bad isolate or lib.
+LibraryOptions ReadLibraryOptions(const ParamValues& values, const std::string& owner);
+bool ReadInProcess(const ParamValues& values, const std::string& owner);
+
+// The resolve-time checks (the file exists, the host is installed when needed) and
+// `lib_hash`: a spec that pins a hash must match the file as it is now.
+void DeriveLibraryFile(StrategyDef& def, const std::string& owner);
+
+// Asks a private instance of the library (in a child process unless `in_process`) for
+// its description. Throws std::invalid_argument naming the file when it cannot be
+// loaded, fails, or says something malformed.
+LibraryDescription DescribeLibrary(const std::string& path, bool in_process);
+
+// The spec that plays the library file `lib`: "plugin(lib=PATH)" or
+// "simurosot(lib=PATH)", whichever kind it is (`pitchlab strategies --lib`, `check`).
+std::string SpecForLibrary(const std::string& lib);
+
+using LibraryTeamFactory = std::function<std::unique_ptr<Strategy>(
+    const ParamValues&, std::shared_ptr<const LibraryDescription>)>;
+
+// The StrategyInfo for the library a spec names (`lib=`): `base` with its table
+// followed by the library's own parameters and a factory that hands the teams the
+// description; nullptr when the spec names no library (the base's checks then say
+// what is missing). `expected` is the kind `base` plays: a library of the other kind
+// is refused with a message saying which strategy plays it.
+std::shared_ptr<const StrategyInfo> SpecialiseForLibrary(const StrategyInfo& base,
+                                                         const Spec& spec,
+                                                         LibraryKind expected,
+                                                         LibraryTeamFactory make);
+
+// A fresh instance of the library with the library's own parameters of `values` set
+// and Create called. Throws TeamFailure as the library's calls do.
+std::unique_ptr<TeamLibrary> StartLibrary(const LibraryOptions& options, bool in_process,
+                                          const LibraryDescription& description,
+                                          const ParamValues& values);
+
+}  // namespace pitchlab::simurosot
