@@ -70,6 +70,24 @@ endwhile()
 add_library(pitchlab_test_team_throw MODULE
             ${CMAKE_CURRENT_SOURCE_DIR}/strategies/libs/test_team_throw.cc)
 list(APPEND test_team_targets pitchlab_test_team_throw)
+# C++ plugins that fail (tests/strategies/libs/test_plugin.cc): plugin_<name>.so.
+set(test_plugin_targets "")
+foreach(behaviour plain NONE segfault PLUGIN_SEGFAULT throw PLUGIN_THROW loop PLUGIN_LOOP)
+  if(behaviour MATCHES "^[a-z]")
+    set(name ${behaviour})
+    continue()
+  endif()
+  add_library(pitchlab_test_plugin_${name} MODULE
+              ${CMAKE_CURRENT_SOURCE_DIR}/strategies/libs/test_plugin.cc)
+  target_link_libraries(pitchlab_test_plugin_${name} PRIVATE pitchlab::sdk)
+  if(NOT behaviour STREQUAL "NONE")
+    target_compile_definitions(pitchlab_test_plugin_${name} PRIVATE ${behaviour})
+  endif()
+  set_target_properties(pitchlab_test_plugin_${name} PROPERTIES PREFIX ""
+                        OUTPUT_NAME plugin_${name}
+                        LIBRARY_OUTPUT_DIRECTORY ${PITCHLAB_TEST_TEAMS_DIR})
+  list(APPEND test_plugin_targets pitchlab_test_plugin_${name})
+endforeach()
 foreach(target IN LISTS test_team_targets)
   string(REPLACE "pitchlab_test_team_" "team_" output ${target})
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -87,8 +105,8 @@ if(TARGET isolation_bench)
 endif()
 foreach(module strategies experiments)
   if(TARGET ${module}_tests)
-    add_dependencies(${module}_tests ${test_team_targets} simurosot_sample_team
-                     example_keeper_striker)
+    add_dependencies(${module}_tests ${test_team_targets} ${test_plugin_targets}
+                     simurosot_sample_team example_keeper_striker)
     target_compile_definitions(${module}_tests PRIVATE
       PITCHLAB_TEST_TEAMS_DIR="${PITCHLAB_TEST_TEAMS_DIR}"
       PITCHLAB_EXAMPLE_PLUGIN_SO="$<TARGET_FILE:example_keeper_striker>"

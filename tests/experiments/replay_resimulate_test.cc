@@ -54,7 +54,7 @@ Replay ThroughDisk(const Replay& replay, const std::string& name) {
 TEST(Resimulate, EveryStrategyReplaysIdenticallyFromItsHeader) {
   int checked = 0;
   for (const StrategyInfo* info : RegisteredStrategies()) {
-    if (info->name == "simurosot") continue;  // needs a strategy library
+    if (info->name == "simurosot" || info->name == "plugin") continue;  // need a library
     for (const bool at_home : {true, false}) {
       const std::string a = at_home ? info->name : "chaser";
       const std::string b = at_home ? "chaser" : info->name;

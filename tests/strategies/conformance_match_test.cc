@@ -20,6 +20,7 @@ namespace pitchlab {
 namespace {
 
 std::string SpecFor(const std::string& name) {
+  if (name == "plugin") return "plugin(lib=" + FormatSpecScalar(PITCHLAB_EXAMPLE_PLUGIN_SO) + ")";
   if (name != "simurosot") return name;
   const std::string lib = testing::SampleTeamLibrary();
   return lib.empty() ? "" : "simurosot(lib=" + FormatSpecScalar(lib) + ")";

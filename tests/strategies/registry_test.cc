@@ -126,11 +126,14 @@ TEST(RegistryTest, ResolvedSpecHoldsEveryParameterAndResolvesAgainToItself) {
       if (testing::SampleTeamLibrary().empty()) continue;
       bare = "simurosot(lib=" + FormatSpecScalar(testing::SampleTeamLibrary()) + ")";
     }
+    if (bare == "plugin") bare = "plugin(lib=" + FormatSpecScalar(PITCHLAB_EXAMPLE_PLUGIN_SO) + ")";
     const std::string resolved = ResolveSpec(bare);
     const Spec spec = ParseSpec(resolved);
-    ASSERT_EQ(spec.args.size(), info->params->size()) << resolved;
+    // A library's strategy has the library's table too (the resolved definition's).
+    const ParamTable& table = *ResolveStrategy(bare).info->params;
+    ASSERT_EQ(spec.args.size(), table.size()) << resolved;
     for (std::size_t i = 0; i < spec.args.size(); ++i) {
-      EXPECT_EQ(spec.args[i].key, info->params->specs()[i].name) << resolved;
+      EXPECT_EQ(spec.args[i].key, table.specs()[i].name) << resolved;
     }
     EXPECT_EQ(ResolveSpec(resolved), resolved);
     EXPECT_EQ(ResolveStrategy(resolved).values, ResolveStrategy(bare).values);
