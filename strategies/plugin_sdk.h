@@ -47,18 +47,18 @@ struct Instance {
 
 inline constexpr const char* kOwner = "plugin";
 
-template <class Team>
+template <class T>
 long Describe(const char* summary, const ParamTable& table, char* out, long size) {
-  const Team probe(table.Defaults(kOwner));
+  const T probe(table.Defaults(kOwner));
   const std::string text = simurosot::DescribeTable(summary, table, probe.Labels());
   std::snprintf(out, static_cast<std::size_t>(size), "%s", text.c_str());
   return static_cast<long>(text.size());
 }
 
-template <class Team>
+template <class T>
 void* Create(const ParamTable& table, const char* values) {
   auto instance = std::make_unique<Instance>();
-  instance->team = std::make_unique<Team>(simurosot::ReadValuesText(kOwner, table, values));
+  instance->team = std::make_unique<T>(simurosot::ReadValuesText(kOwner, table, values));
   return instance.release();
 }
 

@@ -5,6 +5,7 @@
 #include <array>
 #include <memory>
 #include <set>
+#include <stdexcept>
 
 #include "engine/match.h"
 #include "strategies/audited_team.h"
