@@ -10,7 +10,8 @@
 //   robot 2  striker   the same, from further behind, when the ball is in their half;
 //                      a defender otherwise
 //   robots 3, 4  defenders  between the ball and our goal, `defend_depth` from it,
-//                      outside our goal area (two defenders inside it are a foul)
+//                      outside our penalty area (fouls: two of us in the goal area,
+//                      four in the penalty area); no striker enters our goal area
 // Mode: "defend" while the ball is in our half, else "attack".
 #include <algorithm>
 #include <cmath>
@@ -106,18 +107,33 @@ class KeeperStriker : public pitchlab::Strategy {
   void Strike(const TeamView& v, int i, double behind, TeamCommand* c) const {
     const Vec2 goal{v.field->HalfLength(), 0.0};
     const Vec2 to_goal = (goal - v.ball.pos).Normalized();
-    const Vec2 spot = v.ball.pos - to_goal * behind;
+    const Vec2 rel = v.us[i].pos - v.ball.pos;
+    const double along = rel.x * to_goal.x + rel.y * to_goal.y;  // > 0: goal side of it
+    const double across = -rel.x * to_goal.y + rel.y * to_goal.x;
+    Vec2 spot = v.ball.pos - to_goal * behind;
+    if (along > -0.02) {  // on the wrong side: go round the ball, not through it
+      const double side = across >= 0 ? 1.0 : -1.0;
+      spot = spot + Vec2{-to_goal.y, to_goal.x} * (side * (behind + 0.08));
+    }
     const bool lined_up = pitchlab::Distance(v.us[i].pos, spot) < 0.6 * behind + 0.03;
-    Drive(v, i, lined_up ? v.ball.pos + to_goal * 0.1 : spot, speed_, c);
+    Drive(v, i, OutsideOwnGoalArea(v, lined_up ? v.ball.pos + to_goal * 0.1 : spot), speed_, c);
     c->roles[i] = kStriker;
   }
 
-  // Between the ball and our goal, outside our goal area, `dy` to the side.
+  // Our goal area is the keeper's: a second robot in it is a foul (a penalty kick).
+  static Vec2 OutsideOwnGoalArea(const TeamView& v, Vec2 p) {
+    const double edge = -v.field->HalfLength() + v.field->goal_area_depth + v.robot_size;
+    if (p.x < edge && std::abs(p.y) < v.field->goal_area_width / 2 + v.robot_size) p.x = edge;
+    return p;
+  }
+
+  // Between the ball and our goal, outside our penalty area (more than three of us in
+  // it is a foul), `dy` to the side.
   void Defend(const TeamView& v, int i, double dy, TeamCommand* c) const {
     const double half = v.field->HalfLength();
     const Vec2 own{-half, 0.0};
     const Vec2 spot = own + (v.ball.pos - own).Normalized() * defend_depth_;
-    const double min_x = -half + v.field->goal_area_depth + v.robot_size;
+    const double min_x = -half + v.field->penalty_area_depth + v.robot_size;
     Drive(v, i, {std::max(spot.x, min_x), spot.y + dy}, speed_, c);
     c->roles[i] = kDefender;
   }
@@ -128,5 +144,5 @@ class KeeperStriker : public pitchlab::Strategy {
 }  // namespace
 
 PITCHLAB_EXPORT_TEAM(KeeperStriker, "keeper_striker: a keeper, strikers that line up "
-                     "behind the ball, defenders outside the goal area (strategies/examples)",
+                     "behind the ball, defenders outside the penalty area (strategies/examples)",
                      KeeperStrikerParams())
