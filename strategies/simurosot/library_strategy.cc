@@ -83,23 +83,23 @@ void DeriveLibraryFile(StrategyDef& def, const std::string& owner) {
 LibraryDescription DescribeLibrary(const std::string& path, bool in_process) {
   LibraryOptions options;
   options.path = path;
-  try {
-    std::unique_ptr<TeamLibrary> lib = in_process ? LoadInProcess(options) : StartInChild(options);
-    lib->Call(host::kDescribe);
-    host::Block& b = lib->block();
-    b.text[host::kTextSize - 1] = '\0';
-    const std::string text = b.text;  // no Destroy: nothing was created
-    return ReadLibraryDescription(text, path);
-  } catch (const TeamFailure& e) {
-    throw std::invalid_argument("cannot read what the library '" + path +
-                                "' declares: " + e.what());
-  }
+  std::unique_ptr<TeamLibrary> lib = in_process ? LoadInProcess(options) : StartInChild(options);
+  lib->Call(host::kDescribe);
+  host::Block& b = lib->block();
+  b.text[host::kTextSize - 1] = '\0';
+  const std::string text = b.text;  // no Destroy: nothing was created
+  return ReadLibraryDescription(text, path);
 }
 
 std::string SpecForLibrary(const std::string& lib) {
   const std::string path = LibraryPath(lib, "--lib");
-  return std::string(KindName(DescribeLibrary(path, false).kind)) +
-         "(lib=" + FormatSpecScalar(path) + ")";
+  try {
+    return std::string(KindName(DescribeLibrary(path, false).kind)) +
+           "(lib=" + FormatSpecScalar(path) + ")";
+  } catch (const TeamFailure& e) {
+    throw std::invalid_argument("--lib: cannot read what the library '" + path +
+                                "' declares: " + e.what());
+  }
 }
 
 std::shared_ptr<const StrategyInfo> SpecialiseForLibrary(const StrategyInfo& base,
@@ -109,8 +109,15 @@ std::shared_ptr<const StrategyInfo> SpecialiseForLibrary(const StrategyInfo& bas
   const std::string lib = ArgText(spec, "lib");
   if (lib.empty()) return nullptr;
   const std::string path = LibraryPath(lib, base.name);
-  auto d = std::make_shared<const LibraryDescription>(
-      DescribeLibrary(path, ArgText(spec, "isolate") == "none"));
+  std::shared_ptr<const LibraryDescription> d;
+  try {
+    d = std::make_shared<const LibraryDescription>(
+        DescribeLibrary(path, ArgText(spec, "isolate") == "none"));
+  } catch (const TeamFailure&) {
+    // A library that cannot be loaded (or dies telling) is a team that forfeits its
+    // games, at tick 0 with the same reason, like one that fails in Create.
+    return nullptr;
+  }
   if (d->kind != expected) {
     throw std::invalid_argument(base.name + ": the library '" + path + "' is a " +
                                 KindName(d->kind) + " library; play it as " +

@@ -30,8 +30,8 @@ bool ReadInProcess(const ParamValues& values, const std::string& owner);
 void DeriveLibraryFile(StrategyDef& def, const std::string& owner);
 
 // Asks a private instance of the library (in a child process unless `in_process`) for
-// its description. Throws std::invalid_argument naming the file when it cannot be
-// loaded, fails, or says something malformed.
+// its description. Throws TeamFailure when it cannot be loaded or fails, and
+// std::invalid_argument naming the file when what it says is malformed.
 LibraryDescription DescribeLibrary(const std::string& path, bool in_process);
 
 // The spec that plays the library file `lib`: "plugin(lib=PATH)" or
@@ -44,7 +44,7 @@ using LibraryTeamFactory = std::function<std::unique_ptr<Strategy>(
 // The StrategyInfo for the library a spec names (`lib=`): `base` with its table
 // followed by the library's own parameters and a factory that hands the teams the
 // description; nullptr when the spec names no library (the base's checks then say
-// what is missing). `expected` is the kind `base` plays: a library of the other kind
+// what is missing) or one that cannot be loaded (its teams forfeit at tick 0). `expected` is the kind `base` plays: a library of the other kind
 // is refused with a message saying which strategy plays it.
 std::shared_ptr<const StrategyInfo> SpecialiseForLibrary(const StrategyInfo& base,
                                                          const Spec& spec,

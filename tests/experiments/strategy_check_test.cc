@@ -63,11 +63,11 @@ TEST(StrategyCheckTest, ALibrarysParametersAreTunable) {
 }
 
 TEST(StrategyCheckTest, StrategiesLibListsTheLibrarysTable) {
-  const CliResult r = RunPitchlab("strategies --lib " + std::string(PITCHLAB_EXAMPLE_PLUGIN_SO));
+  const testing::CliResult r = testing::RunPitchlab("strategies --lib " + std::string(PITCHLAB_EXAMPLE_PLUGIN_SO));
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("plugin — keeper_striker"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("defend_depth"), std::string::npos) << r.out;
-  const CliResult c = RunPitchlab("check --strategy idle --games 1 --minutes 0.1");
+  const testing::CliResult c = testing::RunPitchlab("check --strategy idle --games 1 --minutes 0.1");
   EXPECT_EQ(c.exit_code, 0) << c.out;
 }
 

@@ -33,7 +33,7 @@ step("check" "result: passed" ${pitchlab} check --strategy "plugin(lib=${lib})" 
 step("match" "plugin" ${pitchlab} match --home "plugin(lib=${lib},speed=2)" --away chaser
      --games 2 --minutes 0.5)
 step("tune" "" ${pitchlab} tune --strategy "plugin(lib=${lib})" --tune speed,approach
-     --against chaser --budget-games 8 --pairs-per-candidate 1 --validation-pairs 0
+     --against chaser --budget-games 24 --pairs-per-candidate 1 --validation-pairs 0
      --minutes 0.25 --threads 2 --quiet --out ${WORK_DIR}/tune)
 if(NOT EXISTS ${WORK_DIR}/tune/best.toml)
   message(FATAL_ERROR "tune wrote no best.toml in ${WORK_DIR}/tune")

@@ -130,7 +130,8 @@ TEST(RegistryTest, ResolvedSpecHoldsEveryParameterAndResolvesAgainToItself) {
     const std::string resolved = ResolveSpec(bare);
     const Spec spec = ParseSpec(resolved);
     // A library's strategy has the library's table too (the resolved definition's).
-    const ParamTable& table = *ResolveStrategy(bare).info->params;
+    const StrategyDef def = ResolveStrategy(bare);  // holds a library's table
+    const ParamTable& table = *def.info->params;
     ASSERT_EQ(spec.args.size(), table.size()) << resolved;
     for (std::size_t i = 0; i < spec.args.size(); ++i) {
       EXPECT_EQ(spec.args[i].key, table.specs()[i].name) << resolved;

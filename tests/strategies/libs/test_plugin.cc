@@ -27,8 +27,8 @@ class FailingTeam : public pitchlab::Strategy {
 #elif defined(PLUGIN_THROW)
       throw std::runtime_error("tick 30 is one too many");
 #elif defined(PLUGIN_LOOP)
-      for (volatile int i = 0;; i = i + 1) {
-      }
+      [[maybe_unused]] volatile int spin = 0;
+      for (;;) spin = 1;
 #endif
     }
     pitchlab::TeamCommand c;
