@@ -7,6 +7,7 @@
 #include "experiments/report/markdown.h"
 #include "experiments/kinds/experiment_runner.h"
 #include "strategies/params.h"
+#include "strategies/spec.h"
 
 namespace pitchlab {
 namespace {
@@ -17,6 +18,17 @@ std::string Num(const nlohmann::ordered_json& j) {
 
 std::string Interval(const nlohmann::ordered_json& ci) {
   return "[" + Num(ci.at(0)) + ", " + Num(ci.at(1)) + "]";
+}
+
+// The tuned spec loading the best values: `params=` first, the spec's own arguments
+// (a library's lib=) kept: "plugin(params=OUT/best.toml,lib=team.so)".
+std::string UseSpec(const std::string& strategy, const std::string& out_dir) {
+  Spec spec = ParseSpec(strategy);
+  Spec::Arg file;
+  file.key = "params";
+  file.text = out_dir + "/best.toml";
+  spec.args.insert(spec.args.begin(), file);
+  return spec.ToString();
 }
 
 std::string ValidationText(const nlohmann::ordered_json& v) {
@@ -82,13 +94,13 @@ KindOutput RunTuneKind(const ExperimentConfig& c, const RunOptions& o) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& [name, v] : r.best) rows.push_back({name, FormatDouble(v)});
   md += MarkdownTable({"parameter", "best"}, rows);
-  md += "\nLoad it as `" + def.strategy + "(params=" + o.out_dir + "/best.toml)`.\n\n";
+  md += "\nLoad it as `" + UseSpec(def.strategy, o.out_dir) + "`.\n\n";
   if (!r.validation.is_null()) {
     md += "## Validation (fresh seeds)\n\n```json\n" + r.validation.dump(2) + "\n```\n\n";
   }
   md += "![convergence](convergence.svg)\n\nTrace: trace.csv / trace.jsonl.\n";
   out.text = Text(def, r);
-  out.text += "use: " + def.strategy + "(params=" + o.out_dir + "/best.toml)\n";
+  out.text += "use: " + UseSpec(def.strategy, o.out_dir) + "\n";
   return out;
 }
 
