@@ -72,7 +72,7 @@ add_library(pitchlab_test_team_throw MODULE
 list(APPEND test_team_targets pitchlab_test_team_throw)
 # C++ plugins that fail (tests/strategies/libs/test_plugin.cc): plugin_<name>.so.
 set(test_plugin_targets "")
-foreach(behaviour plain NONE segfault PLUGIN_SEGFAULT throw PLUGIN_THROW loop PLUGIN_LOOP)
+foreach(behaviour plain NONE segfault PLUGIN_SEGFAULT throw PLUGIN_THROW loop PLUGIN_LOOP nan PLUGIN_NAN)
   if(behaviour MATCHES "^[a-z]")
     set(name ${behaviour})
     continue()

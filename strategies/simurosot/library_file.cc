@@ -10,20 +10,32 @@
 #include "engine/base/fnv1a.h"
 
 namespace pitchlab::simurosot {
+namespace {
+
+// What lib= must name, in the words of the strategy that asked.
+std::string WhatLibIs(const std::string& what) {
+  if (what == "plugin") {
+    return "a team built against pitchlab's SDK (a .so made with PITCHLAB_EXPORT_TEAM)";
+  }
+  if (what == "simurosot") {
+    return "a SimuroSot strategy library (.so exporting Create, Strategy, Destroy)";
+  }
+  return "a team library: a SimuroSot strategy library or a pitchlab plugin (.so)";
+}
+
+}  // namespace
 
 std::string LibraryPath(const std::string& lib, const std::string& what) {
   if (lib.empty()) {
-    throw std::invalid_argument(what +
-                                ": no library given; set lib=PATH to a SimuroSot "
-                                "strategy library (.so exporting Create, Strategy, "
-                                "Destroy)");
+    throw std::invalid_argument(what + ": no library given; set lib=PATH to " +
+                                WhatLibIs(what));
   }
   std::error_code ec;
   const std::filesystem::path abs = std::filesystem::absolute(lib, ec);
   if (ec || !std::filesystem::is_regular_file(abs, ec)) {
     throw std::invalid_argument(what + ": library '" + lib +
-                                "' does not exist or is not a file (lib=PATH must name "
-                                "a SimuroSot strategy library, e.g. team.so)");
+                                "' does not exist or is not a file (lib=PATH must name " +
+                                WhatLibIs(what) + ")");
   }
   return abs.lexically_normal().string();
 }

@@ -11,6 +11,9 @@
 // with isolate=none a private dlopen'ed copy per team (its globals its own, but a crash
 // ends the run). The view it gets and the command it returns are the built-in teams'
 // (engine/team.h); the engine clamps commands as for every team.
+#include <fmt/format.h>
+
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -39,6 +42,7 @@ class PluginTeam : public Strategy {
     if (library_ != nullptr) library_->Destroy();
     library_.reset();
     field_ = nullptr;
+    calls_ = 0;
     std::unique_ptr<simurosot::TeamLibrary> lib =
         simurosot::StartLibrary(options_, in_process_, *description_, params());
     lib->block().seed = seed;
@@ -61,6 +65,17 @@ class PluginTeam : public Strategy {
       library_.reset();  // the instance is dead: no Destroy
       throw;
     }
+    ++calls_;
+    // A NaN or an infinity is no command: clamping it would make up a decision the
+    // plugin never made (as for a SimuroSot library, simurosot_team.cc).
+    for (std::size_t i = 0; i < b.command.wheels.size(); ++i) {
+      const WheelCommand& w = b.command.wheels[i];
+      if (std::isfinite(w.left) && std::isfinite(w.right)) continue;
+      throw TeamFailure(fmt::format(
+          "Decide returned a wheel command that is not a finite number (wheels[{}] = "
+          "{{{}, {}}}, call {})",
+          i, w.left, w.right, calls_));
+    }
     return b.command;
   }
 
@@ -72,6 +87,7 @@ class PluginTeam : public Strategy {
   bool in_process_ = false;
   std::unique_ptr<simurosot::TeamLibrary> library_;
   const FieldGeometry* field_ = nullptr;  // the field last converted into the block
+  long calls_ = 0;                         // Decide calls since Reset
 };
 
 std::unique_ptr<Strategy> MakePlugin(const ParamValues& values,

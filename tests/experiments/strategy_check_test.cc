@@ -5,8 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
+#include "engine/base/text_file.h"
 #include "experiments/tune/tune_space.h"
 #include "strategies/spec.h"
 #include "tests/experiments/cli_runner.h"
@@ -69,6 +72,28 @@ TEST(StrategyCheckTest, StrategiesLibListsTheLibrarysTable) {
   EXPECT_NE(r.out.find("defend_depth"), std::string::npos) << r.out;
   const testing::CliResult c = testing::RunPitchlab("check --strategy idle --games 1 --minutes 0.1");
   EXPECT_EQ(c.exit_code, 0) << c.out;
+}
+
+// A sweep over a parameter the library declares: one point per value, each point's
+// games played by the plugin with that value.
+TEST(StrategyCheckTest, ALibrarysParametersAreSweepable) {
+  const std::filesystem::path dir =
+      std::filesystem::path(PITCHLAB_BINARY_DIR) / "test_tmp" / "plugin_sweep";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string cfg = (dir / "sweep.toml").string();
+  std::ofstream(cfg) << "kind = \"sweep\"\nseed = 3\npairs = 1\nminutes = 0.1\n"
+                     << "[sweep]\nstrategy = '" << Example() << "'\n"
+                     << "opponents = [\"idle\"]\n"
+                     << "[[sweep.params]]\nname = \"speed\"\nmin = 0.5\nmax = 1.5\n"
+                     << "count = 2\n";
+  const testing::CliResult r = testing::RunPitchlab(
+      "run " + cfg + " --quiet --out " + (dir / "out").string(), true);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const std::string games = ReadTextFile((dir / "out" / "games.jsonl").string(), "test");
+  EXPECT_NE(games.find("speed=0.5"), std::string::npos) << games;
+  EXPECT_NE(games.find("speed=1.5"), std::string::npos) << games;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

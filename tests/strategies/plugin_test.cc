@@ -106,7 +106,12 @@ TEST(PluginTest, APluginThatFailsForfeitsItsGame) {
   for (const Case& c : {Case{"segfault", "Decide: killed by signal SIGSEGV", ""},
                         Case{"throw", "Decide threw std::runtime_error: tick 30", ""},
                         Case{"throw", "Decide threw std::runtime_error: tick 30", "none"},
-                        Case{"loop", "Decide: no answer within 0.2 s", ""}}) {
+                        Case{"loop", "Decide: no answer within 0.2 s", ""},
+                        Case{"nan",
+                             "Decide returned a wheel command that is not a finite "
+                             "number (wheels[2] = {0.5, nan}, call 31)",
+                             ""},
+                        Case{"nan", "not a finite number", "none"}}) {
     std::string spec = FailingPlugin(c.name);
     spec.pop_back();
     spec += std::string(*c.isolate ? ",isolate=none" : "") +

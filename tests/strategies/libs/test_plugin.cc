@@ -1,6 +1,7 @@
 // A C++ plugin (strategies/plugin_sdk.h) that fails on purpose, for the plugin loader's
 // isolation tests: built once per behaviour (tests/CMakeLists.txt), chosen by one
 // constant. Until it fails it drives every robot forward at `speed`.
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <stdexcept>
@@ -33,6 +34,9 @@ class FailingTeam : public pitchlab::Strategy {
     }
     pitchlab::TeamCommand c;
     for (auto& w : c.wheels) w = {speed_, speed_};
+#if defined(PLUGIN_NAN)
+    if (view.tick == 30) c.wheels[2].right = std::nan("");
+#endif
     return c;
   }
 
