@@ -243,6 +243,9 @@ void CompileAndLink(const TeamBuildOptions& o, const std::vector<Source>& source
                                   "-fPIC",
                                   "-O2",
                                   "-w",
+                                  // columns in bytes, not with tabs expanded to 8: the
+                                  // explanations index the line's text by them
+                                  "-fdiagnostics-column-unit=byte",
                                   "-ffp-contract=off",
                                   "-fno-fast-math",
                                   "-DSTRATEGY_EXPORTS"};

@@ -1,7 +1,7 @@
 #include "stdafx.h"
 #include "Strategy.h"
 
-static record=2;
+	static record=2; // indented with a tab, as VC6 sources are
 
 int Nearest(Environment* env)
 {
