@@ -8,16 +8,19 @@ namespace {
 struct TeamData {
   long calls = 0;
 };
+
+// A static, not `new`: a library that failed gets no Destroy (team_library.h), so what
+// Create allocated would be left to LeakSanitizer in the in-process tests; every team
+// has its own copy of the library, so this static is its own.
+TeamData g_data;
 }  // namespace
 
 extern "C" SIMUROSOT_EXPORT void Create(Environment* env) {
-  env->userData = new TeamData;
+  g_data = TeamData{};
+  env->userData = &g_data;
 }
 
-extern "C" SIMUROSOT_EXPORT void Destroy(Environment* env) {
-  delete static_cast<TeamData*>(env->userData);
-  env->userData = nullptr;
-}
+extern "C" SIMUROSOT_EXPORT void Destroy(Environment* env) { env->userData = nullptr; }
 
 extern "C" SIMUROSOT_EXPORT void Strategy(Environment* env) {
   TeamData* data = static_cast<TeamData*>(env->userData);
