@@ -18,16 +18,13 @@
 #include "experiments/play/job.h"
 #include "experiments/play/play_game.h"
 #include "tests/experiments/cli_runner.h"
+#include "tests/strategies/test_team_libs.h"
 
 namespace pitchlab {
 namespace {
 
-std::string TeamLib(const std::string& name) {
-  return std::string(PITCHLAB_TEST_TEAMS_DIR) + "/team_" + name + ".so";
-}
-std::string Spec(const std::string& lib, const std::string& args = "") {
-  return "simurosot(lib=\"" + lib + "\"" + args + ")";
-}
+using testing::Spec;
+using testing::TeamLib;
 
 // Per process: ctest runs each test in a process of its own, two at a time.
 std::string FreshDir(const std::string& name) {

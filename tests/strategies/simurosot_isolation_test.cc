@@ -14,17 +14,13 @@
 #include "strategies/registry.h"
 #include "strategies/scratch_dir.h"
 #include "tests/strategies/simurosot_test_util.h"
+#include "tests/strategies/test_team_libs.h"
 
 namespace pitchlab {
 namespace {
 
-std::string TeamLib(const std::string& name) {
-  return std::string(PITCHLAB_TEST_TEAMS_DIR) + "/team_" + name + ".so";
-}
-
-std::string Spec(const std::string& lib, const std::string& args = "") {
-  return "simurosot(lib=\"" + lib + "\"" + args + ")";
-}
+using testing::Spec;
+using testing::TeamLib;
 
 MatchResult Play(const std::string& home, const std::string& away, std::uint64_t seed = 3,
                  double half_duration = 2.0) {
