@@ -76,11 +76,30 @@ class Resolver {
                             JoinNames(names) + SuggestionSuffix(spec.name, names));
     }
     StrategyDef out;
+    if (info->specialise) {
+      try {
+        out.specialised = info->specialise(*info, spec);
+      } catch (const std::invalid_argument& e) {
+        Fail(spec.column, e.what());
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error("spec '" + std::string(text_) + "': " + e.what());
+      }
+      if (out.specialised != nullptr) info = out.specialised.get();
+    }
     out.info = info;
     out.values = info->params->Defaults(info->name);  // layer 1: the defaults
     ApplyParamsFile(spec, out);                         // layer 2: the parameter file
     ApplyArguments(spec, out);                          // layer 3: explicit arguments
     ResolveNested(spec, depth, out);
+    if (info->derive) {
+      try {
+        info->derive(out);
+      } catch (const std::invalid_argument& e) {
+        Fail(spec.column, e.what());
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error("spec '" + std::string(text_) + "': " + e.what());
+      }
+    }
     out.canonical = CanonicalText(out);
     out.resolved = ResolvedText(out);
     return out;
@@ -237,6 +256,7 @@ StrategyDef WithValues(const StrategyDef& base,
     if (given || before) explicit_params.push_back(p.name);
   }
   out.explicit_params = std::move(explicit_params);
+  if (out.info->derive) out.info->derive(out);
   out.canonical = CanonicalText(out);
   out.resolved = ResolvedText(out);
   return out;

@@ -26,6 +26,21 @@
 namespace pitchlab {
 
 using StrategyFactory = std::function<std::unique_ptr<Strategy>(const ParamValues&)>;
+struct StrategyDef;
+// Completes a definition once its values are resolved (defaults < file < arguments),
+// before its texts are made: may check values against the outside world and set
+// parameters derived from it, e.g. `simurosot` puts its library file's content hash
+// into `lib_hash`, so that the resolved spec -- and so every run header -- changes when
+// the file does. Throws std::invalid_argument (std::runtime_error for an I/O or
+// installation problem); the resolver prefixes the spec.
+using StrategyDeriver = std::function<void(StrategyDef&)>;
+struct StrategyInfo;
+// For a strategy whose parameters depend on its spec -- `plugin(lib=...)` and
+// `simurosot(lib=...)` take the table the library declares -- makes the StrategyInfo
+// that spec is resolved against (the same name; its own table, factory and deriver),
+// before any value is read; nullptr keeps the registered one. Throws as a deriver does.
+using StrategySpecialiser =
+    std::function<std::shared_ptr<const StrategyInfo>(const StrategyInfo&, const Spec&)>;
 
 struct StrategyInfo {
   std::string name;     // an identifier, e.g. "principle"
@@ -33,6 +48,8 @@ struct StrategyInfo {
   const ParamTable* params =
       nullptr;              // the declared parameters (never null once registered)
   StrategyFactory factory;  // receives every parameter, validated
+  StrategyDeriver derive;   // optional
+  StrategySpecialiser specialise;  // optional
 };
 
 // Adds a strategy; the macro below calls it. A bad or duplicate name, a missing table
@@ -51,7 +68,8 @@ const StrategyInfo* FindStrategy(std::string_view name);
 // (a sweep point, a tuning candidate) are made from typed values by WithValues, never
 // through spec text.
 struct StrategyDef {
-  const StrategyInfo* info = nullptr;
+  const StrategyInfo* info = nullptr;  // the registered one, or `specialised`
+  std::shared_ptr<const StrategyInfo> specialised;  // what a specialiser made (or null)
   ParamValues values;  // every declared parameter, in declaration order
   std::string params_file;  // the params= file the spec named ("" = none)
   // The parameters set explicitly (spec arguments or WithValues), declaration order.
@@ -95,8 +113,12 @@ std::string ResolveSpec(const std::string& spec);
   [[maybe_unused]] static const bool PITCHLAB_REGISTRY_CONCAT(                    \
       pitchlab_strategy_registered_, __LINE__) =                                  \
       ::pitchlab::RegisterStrategy(                                               \
-          ::pitchlab::StrategyInfo{(name), (summary), &(table),                   \
+          ::pitchlab::StrategyInfo{(name),                                        \
+                                   (summary),                                     \
+                                   &(table),                                      \
                                    [](const ::pitchlab::ParamValues& values)      \
                                        -> std::unique_ptr<::pitchlab::Strategy> { \
                                      return std::make_unique<Class>(values);      \
-                                   }})
+                                   },                                             \
+                                   {},                                            \
+                                   {}})

@@ -26,6 +26,8 @@ int RunCli(int argc, char** argv) {
   add(AddTuneCommand);
   add(AddRunCommand);
   add(AddViewCommand);
+  add(AddSimuroSotCommand);
+  add(AddCheckCommand);
   add(AddVerifyCommand);
   try {
     app.parse(argc, argv);

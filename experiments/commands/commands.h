@@ -20,6 +20,8 @@ CommandRunner AddTuneCommand(CLI::App& app);
 CommandRunner AddRunCommand(CLI::App& app);
 CommandRunner AddViewCommand(CLI::App& app);
 CommandRunner AddConditionsCommand(CLI::App& app);
+CommandRunner AddSimuroSotCommand(CLI::App& app);
+CommandRunner AddCheckCommand(CLI::App& app);
 CommandRunner AddVerifyCommand(CLI::App& app);
 
 }  // namespace pitchlab

@@ -12,6 +12,7 @@
 #include "engine/base/text_file.h"
 #include "experiments/play/batch_runner.h"
 #include "experiments/play/kept_replays.h"
+#include "strategies/scratch_dir.h"
 
 namespace pitchlab {
 
@@ -44,9 +45,18 @@ GameRun::GameRun(const nlohmann::ordered_json& header, GameRunOptions options)
   if (!stream_->recovery().empty()) {
     std::cerr << "pitchlab: warning: " << stream_->recovery() << "\n";
   }
+  // Teams that run foreign code work in folders of their own under OUT/scratch while
+  // this run plays (strategies/scratch_dir.h).
+  previous_scratch_root_ = SetScratchRoot(options_.out_dir + "/scratch");
+  owns_scratch_root_ = true;
 }
 
-GameRun::~GameRun() = default;
+GameRun::~GameRun() {
+  if (!owns_scratch_root_) return;
+  SetScratchRoot(previous_scratch_root_);
+  std::error_code ec;
+  std::filesystem::remove(options_.out_dir + "/scratch", ec);  // only when empty
+}
 
 // The stream's lines are checked already (stream_reader.h); this checks that the game
 // is the one the schedule asks for here.

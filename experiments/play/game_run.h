@@ -14,7 +14,10 @@
 // `keep_replays` selects get a replay in the replay folder (resumed ones too, when
 // theirs is missing). The stream is the only file a GameRun writes; while it runs, it
 // holds the output folder's lock (engine/base/folder_lock.h), so a second run into the
-// same folder is refused. Lines cut off a damaged stream are reported on stderr.
+// same folder is refused, and lines cut off a damaged stream are reported on stderr;
+// while it plays, teams that run foreign code (SimuroSot libraries) get their scratch
+// folders under OUT/scratch, each removed when its team is done
+// (strategies/scratch_dir.h).
 #pragma once
 
 #include <cstdint>
@@ -83,6 +86,8 @@ class GameRun {
   std::int64_t played_ = 0;
   std::int64_t resumed_ = 0;
   std::int64_t replays_selected_ = 0;
+  std::string previous_scratch_root_;
+  bool owns_scratch_root_ = false;
 };
 
 // What a whole-schedule run did.

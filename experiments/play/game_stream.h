@@ -4,8 +4,16 @@
 // "run" is everything that defines the run's games (entrants, pairs, seed, match
 // config...). Every further line is one game, in job order (the batch runner writes in
 // order): {"job", "encounter", "pair", "side", "home", "away", "seed", "score",
-// "hash", "stats": {"home", "away"}}. Every line, the header too, ends with its
+// "hash", "stats": {"home", "away"}}, and "forfeit": {"team": "home" | "away", "tick",
+// "reason"} only for a game a team forfeited (experiments/play/game_outcome.h: it is a
+// loss for that team whatever the score). Every line, the header too, ends with its
 // checksum, "crc" (stream_record.h), so any change to a line is detected.
+//
+// A forfeit for a time-out (a strategy library that did not answer within its time
+// limit, strategies/simurosot/README.md) is the one outcome that depends on the
+// machine's speed and load, so it is the one game line that may differ between
+// machines; a resume takes the stream's line as it is and never plays that game again
+// (and `pitchlab verify` notes such a difference without counting it).
 //
 // Reopening a stream whose header matches resumes it: its game lines are read back and
 // checked one by one (stream_reader.h: checksum, every field, the job numbers) and only
@@ -14,10 +22,11 @@
 // recovery() says so ("FILE:LINE: bad checksum ...; the 49 games before it are kept,
 // the rest are played again"); what was cut off is first copied to
 // games.jsonl.cut-at-line-N (nothing once written is lost), unless it is only a torn
-// last line (a kill mid-write, the usual case). A header that differs
-// is refused with a message naming the first key that differs, and so is a version-1
-// stream (no checksums); the file is then left untouched. A file holding nothing but
-// the start of this run's header (a disk full while creating it) is started over.
+// last line (a kill mid-write, the usual case). A header that differs is refused with a
+// message naming the first key that differs (and, for two specs, the parameter or the
+// library file that changed), and so is a version-1 stream (no checksums); the file is
+// then left untouched. A file holding nothing but the start of this run's header (a
+// disk full while creating it) is started over.
 #pragma once
 
 #include <cstdint>
@@ -73,7 +82,9 @@ class GameStream {
 // The JSON line of a played game.
 nlohmann::ordered_json GameJson(const Job& job, const MatchResult& result);
 
-// A key path where `a` and `b` first differ ("run.pairs"), or "" when equal.
+// A key path where `a` and `b` first differ ("run.pairs", "run.resolved[2]"), or ""
+// when equal. (A refused resume also says how two differing specs differ: which
+// parameter, or which SimuroSot library file changed.)
 std::string FirstDifference(const nlohmann::ordered_json& a, const nlohmann::ordered_json& b,
                             const std::string& prefix = "");
 

@@ -1,0 +1,3 @@
+/* The other spelling of stdafx.h (team sources use both; Linux file names are
+ * case-sensitive). */
+#include "stdafx.h"
