@@ -83,6 +83,9 @@ foreach(behaviour plain NONE segfault PLUGIN_SEGFAULT throw PLUGIN_THROW loop PL
   if(NOT behaviour STREQUAL "NONE")
     target_compile_definitions(pitchlab_test_plugin_${name} PRIVATE ${behaviour})
   endif()
+  # Without sanitizers, so that a crash is the crash it is (as the test teams below).
+  target_compile_options(pitchlab_test_plugin_${name} PRIVATE -fno-sanitize=all)
+  target_link_options(pitchlab_test_plugin_${name} PRIVATE -fno-sanitize=all)
   set_target_properties(pitchlab_test_plugin_${name} PROPERTIES PREFIX ""
                         OUTPUT_NAME plugin_${name}
                         LIBRARY_OUTPUT_DIRECTORY ${PITCHLAB_TEST_TEAMS_DIR})

@@ -32,7 +32,15 @@ class InProcessLibrary : public TeamLibrary {
     if (!why.empty()) throw TeamFailure(why);
     *block_ = host::Block{};
   }
-  ~InProcessLibrary() override { CloseLibrary(&lib_); }
+  ~InProcessLibrary() override {
+    // A plugin's team object survives a failed call intact (its C++ exception unwound
+    // cleanly): delete it before unloading the copy, or every such forfeit leaks it. A
+    // SimuroSot library that failed gets no Destroy (team_library.h).
+    if (lib_.plugin && lib_.team != nullptr) {
+      ServeCommand(host::kDestroy, lib_, block_.get());
+    }
+    CloseLibrary(&lib_);
+  }
 
   host::Block& block() override { return *block_; }
   void Call(host::Command command) override {
