@@ -214,8 +214,15 @@ double PhysicsWorld::SafeSubstep(double h_nominal) const {
   const double ball_r = config_.ball.radius;
   const Vec2 bp = FromB2(ball_->GetPosition());
   const Vec2 bv = FromB2(ball_->GetLinearVelocity());
-  auto consider = [&](Vec2 pa, Vec2 va, double ra, Vec2 pb, Vec2 vb, double rb, double spin) {
+  // `bound` >= the pair's closing speed (the sum of both speeds and the spin term): a
+  // pair farther apart than it can close plus the limit is skipped without a square
+  // root. The 1e-6 margin makes this prefilter skip only pairs the exact test below
+  // skips too, so the sub-steps are what they would be without it.
+  auto consider = [&](Vec2 pa, Vec2 va, double ra, Vec2 pb, Vec2 vb, double rb, double spin,
+                      double bound) {
     const Vec2 d = pb - pa;
+    const double reach = (ra + rb + bound * h_nominal + limit) * (1.0 + 1e-6);
+    if (d.Dot(d) > reach * reach) return;
     const double dist = d.Norm();
     if (dist <= 0.0) return;
     const double closing = -(vb - va).Dot(d) / dist + spin;  // approach speed (m/s)
@@ -225,22 +232,24 @@ double PhysicsWorld::SafeSubstep(double h_nominal) const {
     max_closing = std::max(max_closing, closing);
   };
   std::array<Vec2, kTeams * kRobotsPerTeam> rpos, rvel;
-  std::array<double, kTeams * kRobotsPerTeam> rspin;
+  std::array<double, kTeams * kRobotsPerTeam> rspin, rspeed;
   for (int i = 0; i < kTeams * kRobotsPerTeam; ++i) {
     const b2Body* body = robots_[i / kRobotsPerTeam][i % kRobotsPerTeam];
     rpos[i] = FromB2(body->GetPosition());
     rvel[i] = FromB2(body->GetLinearVelocity());
     rspin[i] = std::abs(body->GetAngularVelocity()) * robot_bound_radius_;
+    rspeed[i] = rvel[i].Norm();
   }
+  const double speed = bv.Norm();
   for (int i = 0; i < kTeams * kRobotsPerTeam; ++i) {
-    consider(bp, bv, ball_r, rpos[i], rvel[i], robot_bound_radius_, rspin[i]);
+    consider(bp, bv, ball_r, rpos[i], rvel[i], robot_bound_radius_, rspin[i],
+             speed + rspeed[i] + rspin[i]);
     for (int j = i + 1; j < kTeams * kRobotsPerTeam; ++j) {
       consider(rpos[i], rvel[i], robot_bound_radius_, rpos[j], rvel[j], robot_bound_radius_,
-               rspin[i] + rspin[j]);
+               rspin[i] + rspin[j], rspeed[i] + rspeed[j] + rspin[i] + rspin[j]);
     }
   }
   // Ball against the walls and posts: its speed is the approach bound.
-  const double speed = bv.Norm();
   if (speed * h_nominal > limit) {
     double wall_gap = 1e9;
     for (const WallSegment& s : walls_) wall_gap = std::min(wall_gap, PointSegmentDistance(bp, s));

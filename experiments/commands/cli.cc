@@ -29,6 +29,7 @@ int RunCli(int argc, char** argv) {
   add(AddSimuroSotCommand);
   add(AddCheckCommand);
   add(AddVerifyCommand);
+  add(AddBenchCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -23,5 +23,6 @@ CommandRunner AddConditionsCommand(CLI::App& app);
 CommandRunner AddSimuroSotCommand(CLI::App& app);
 CommandRunner AddCheckCommand(CLI::App& app);
 CommandRunner AddVerifyCommand(CLI::App& app);
+CommandRunner AddBenchCommand(CLI::App& app);
 
 }  // namespace pitchlab

@@ -22,12 +22,37 @@ double BallStopTime(const BallState& ball, double deceleration) {
   return speed / deceleration;
 }
 
+namespace {
+
+// PredictBall for many times of one ball: its speed and stop time are worked out once.
+class BallPath {
+ public:
+  BallPath(const BallState& ball, double deceleration)
+      : ball_(ball),
+        deceleration_(deceleration),
+        speed_(ball.vel.Norm()),
+        stop_(speed_ == 0.0          ? 0.0
+              : deceleration <= 0.0 ? std::numeric_limits<double>::infinity()
+                                    : speed_ / deceleration) {}
+  Vec2 At(double t) const {
+    if (speed_ == 0.0 || t <= 0.0) return ball_.pos;
+    const double tt = std::min(t, stop_);
+    const double travelled = speed_ * tt - 0.5 * deceleration_ * tt * tt;
+    return ball_.pos + ball_.vel * (travelled / speed_);
+  }
+  // From this time on the ball lies still (0 for a ball at rest; infinite without
+  // deceleration).
+  double StillFrom() const { return stop_; }
+
+ private:
+  const BallState& ball_;
+  double deceleration_, speed_, stop_;
+};
+
+}  // namespace
+
 Vec2 PredictBall(const BallState& ball, double t, double deceleration) {
-  const double speed = ball.vel.Norm();
-  if (speed == 0.0 || t <= 0.0) return ball.pos;
-  const double tt = std::min(t, BallStopTime(ball, deceleration));
-  const double travelled = speed * tt - 0.5 * deceleration * tt * tt;
-  return ball.pos + ball.vel * (travelled / speed);
+  return BallPath(ball, deceleration).At(t);
 }
 
 double BallYAtLine(const TeamView& view, double line_x, const SkillParams& p) {
@@ -53,12 +78,27 @@ Interception PredictInterception(const TeamView& view, int robot, const SkillPar
   const double margin = view.ball_radius;
   const double step = view.dt > 0.0 ? view.dt : 1.0 / 60.0;
   const int steps = static_cast<int>(std::ceil(p.intercept_horizon / step));
+  const BallPath path(view.ball, p.ball_deceleration);
+  // Reached at sample k when the robot covers the gap by then (k * step: the sample's
+  // time, computed the same way everywhere below).
+  auto reached = [&](double gap, int k) { return gap <= p.intercept_speed * (k * step); };
   Vec2 point = view.ball.pos;
   for (int k = 0; k <= steps; ++k) {
     const double t = k * step;
-    point =
-        ClampToField(*view.field, PredictBall(view.ball, t, p.ball_deceleration), margin);
-    if (Distance(self, point) - contact <= p.intercept_speed * t) return {point, t, true};
+    point = ClampToField(*view.field, path.At(t), margin);
+    const double gap = Distance(self, point) - contact;
+    if (reached(gap, k)) return {point, t, true};
+    if (t >= path.StillFrom() && p.intercept_speed > 0.0) {
+      // The ball lies still from here on, so the first later sample that is reached
+      // follows from the gap: estimate it, then settle it with the same test.
+      const double estimate = std::ceil(gap / (p.intercept_speed * step));
+      int first = !(estimate <= steps) ? steps + 1  // also a NaN gap
+                                          : std::max(k + 1, static_cast<int>(estimate));
+      while (first > k + 1 && reached(gap, first - 1)) --first;
+      while (first <= steps && !reached(gap, first)) ++first;
+      if (first <= steps) return {point, first * step, true};
+      break;
+    }
   }
   return {point, steps * step, false};
 }

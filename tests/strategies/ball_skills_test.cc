@@ -4,9 +4,11 @@
 
 #include <cmath>
 
+#include "engine/base/rng.h"
 #include "strategies/registry.h"
 #include "strategies/skills/ball.h"
 #include "strategies/skills/drive.h"
+#include "strategies/skills/field.h"
 #include "strategies/skills/skill_params.h"
 #include "tests/strategies/test_views.h"
 
@@ -157,6 +159,54 @@ TEST(InterceptTest, AimsAheadOfAMovingBall) {
   v.ball.vel = {1.0, 0.0};
   const WheelCommand c = InterceptBall(v, kRobot, p);
   EXPECT_NE(c.left, c.right);
+}
+
+
+// The interception search as first written: every sample up to the horizon, the ball's
+// position from PredictBall. PredictInterception skips the samples after the ball has
+// stopped; it must give exactly this, bit for bit.
+Interception InterceptionBySampling(const TeamView& view, int robot, const SkillParams& p) {
+  const Vec2 self = view.us[robot].pos;
+  const double contact = 0.5 * view.robot_size + view.ball_radius;
+  const double step = view.dt > 0.0 ? view.dt : 1.0 / 60.0;
+  const int steps = static_cast<int>(std::ceil(p.intercept_horizon / step));
+  Vec2 point = view.ball.pos;
+  for (int k = 0; k <= steps; ++k) {
+    const double t = k * step;
+    point = ClampToField(*view.field, PredictBall(view.ball, t, p.ball_deceleration),
+                         view.ball_radius);
+    if (Distance(self, point) - contact <= p.intercept_speed * t) return {point, t, true};
+  }
+  return {point, steps * step, false};
+}
+
+TEST(InterceptTest, SameAsSamplingEveryStepOverManyPositions) {
+  Rng rng(99);
+  int reachable = 0, unreachable = 0, still = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    SkillParams p;
+    p.intercept_speed = rng.Uniform(0.1, 3.0);
+    p.intercept_horizon = rng.Uniform(0.1, 5.0);
+    p.ball_deceleration = trial % 7 == 0 ? 0.0 : rng.Uniform(0.0, 3.0);
+    TeamView v = MakeView();
+    ClearOthers(v, kRobot);
+    v.ball.pos = {rng.Uniform(-1.1, 1.1), rng.Uniform(-0.9, 0.9)};
+    const double speed = trial % 5 == 0 ? 0.0 : rng.Uniform(0.0, 3.0);
+    const double angle = rng.Uniform(-kPi, kPi);
+    v.ball.vel = {speed * std::cos(angle), speed * std::sin(angle)};
+    Place(v, kRobot, {rng.Uniform(-1.1, 1.1), rng.Uniform(-0.9, 0.9)}, 0.0);
+    const Interception want = InterceptionBySampling(v, kRobot, p);
+    const Interception got = PredictInterception(v, kRobot, p);
+    ASSERT_EQ(got.reachable, want.reachable) << "trial " << trial;
+    ASSERT_EQ(got.time, want.time) << "trial " << trial;
+    ASSERT_EQ(got.point, want.point) << "trial " << trial;
+    (want.reachable ? reachable : unreachable) += 1;
+    if (speed == 0.0 || p.ball_deceleration > 0.0) ++still;
+  }
+  // The positions cover both outcomes and balls that stop within the horizon.
+  EXPECT_GT(reachable, 1000);
+  EXPECT_GT(unreachable, 1000);
+  EXPECT_GT(still, 1000);
 }
 
 }  // namespace
