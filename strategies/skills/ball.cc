@@ -43,6 +43,7 @@ class BallPath {
   // From this time on the ball lies still (0 for a ball at rest; infinite without
   // deceleration).
   double StillFrom() const { return stop_; }
+  double speed() const { return speed_; }
 
  private:
   const BallState& ball_;
@@ -98,6 +99,20 @@ Interception PredictInterception(const TeamView& view, int robot, const SkillPar
       while (first <= steps && !reached(gap, first)) ++first;
       if (first <= steps) return {point, first * step, true};
       break;
+    }
+    // Between samples the (clamped) ball moves at most speed * step (it never speeds
+    // up while it decelerates) and the robot's
+    // reach grows by intercept_speed * step, so the shortfall shrinks by at most their
+    // sum per sample: samples that cannot close it are skipped. One sample of margin
+    // (a millimetre or more) keeps every skipped sample far from the test's rounding,
+    // so the answer is the one sampling every step gives.
+    const double per_sample = (path.speed() + p.intercept_speed) * step;
+    const double shortfall = gap - p.intercept_speed * t;
+    if (k + 1 < steps && p.ball_deceleration >= 0.0 && per_sample > 0.0 &&
+        shortfall > 2.0 * per_sample) {
+      const double skip = std::floor(shortfall / per_sample) - 1.0;  // >= 1
+      // Samples k + 1 ... k + skip fall short; the last sample is always tried.
+      k = static_cast<int>(std::min(k + skip, static_cast<double>(steps - 1)));
     }
   }
   return {point, steps * step, false};
