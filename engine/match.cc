@@ -179,14 +179,25 @@ void Match::ApplyCall(const Call& call) {
   referee_.Reset();
 }
 
+const TeamView& Match::NextView(int team) {
+  if (!next_views_) {
+    // Home first, as Step asks them: the camera noise is drawn in the same order.
+    TeamView home = CameraView(kHome);
+    next_views_.emplace(std::array<TeamView, kTeams>{home, CameraView(kAway)});
+  }
+  return (*next_views_)[team];
+}
+
 bool Match::Step() {
   if (finished_) return false;
+  last_call_.reset();
   std::array<TeamCommand, kTeams> cmds;
   std::array<std::array<WheelCommand, kRobotsPerTeam>, kTeams> wheels;
   for (int t = 0; t < kTeams; ++t) {
     try {
-      cmds[t] = teams_[t]->Decide(CameraView(t));
+      cmds[t] = teams_[t]->Decide(next_views_ ? (*next_views_)[t] : CameraView(t));
     } catch (const TeamFailure& e) {
+      next_views_.reset();
       Forfeited(t, e);
       return false;
     }
@@ -194,6 +205,7 @@ bool Match::Step() {
       wheels[t][r] = Sanitize(cmds[t].wheels[r], config_.robot.max_wheel_speed);
     }
   }
+  next_views_.reset();
   StepContacts contacts;
   last_substeps_ = physics_->Step(wheels, contacts);
   const Vec2 ball_prev = world_.ball.pos;
@@ -227,6 +239,12 @@ bool Match::Step() {
     time_call.kind = full_end ? CallKind::kFullTime : CallKind::kHalfTime;
     const Call* recorded = call ? &*call : ((half_end || full_end) ? &time_call : nullptr);
     replay_.ticks.push_back(MakeTickRecord(world_, cmds, recorded));
+  }
+  if (call) {
+    last_call_ = call;
+  } else if (half_end || full_end) {
+    last_call_.emplace();
+    last_call_->kind = full_end ? CallKind::kFullTime : CallKind::kHalfTime;
   }
   if (call) ApplyCall(*call);
   if (full_end) {
@@ -275,6 +293,7 @@ Replay Match::TakeReplay() {
 }
 
 void Match::SetWorldState(const WorldState& state) {
+  next_views_.reset();
   world_ = state;
   physics_->SetState(world_);
 }

@@ -79,6 +79,16 @@ class Match {
   // Sub-steps used by the last tick (adaptive, >= config.substeps).
   int last_substeps() const { return last_substeps_; }
 
+  // The view team `team` gets at the coming tick, camera noise and latency included:
+  // the first call of a tick computes both teams' views (home first, drawing the camera
+  // noise in the order Step would), and Step hands the teams those same views, so
+  // looking at a view changes nothing. For a team driven from outside (the Python
+  // environment: observe, then decide). Valid until the next Step.
+  const TeamView& NextView(int team);
+  // The referee's call of the last tick (goal, foul, stalemate, half or full time), or
+  // none. Reset by every Step.
+  const std::optional<Call>& last_call() const { return last_call_; }
+
  private:
   TeamView CameraView(int team);
   void ApplyCall(const Call& call);
@@ -102,6 +112,8 @@ class Match {
   bool record_replay_ = false;
   int last_substeps_ = 1;
   std::optional<Forfeit> forfeit_;
+  std::optional<std::array<TeamView, kTeams>> next_views_;  // NextView's, for Step
+  std::optional<Call> last_call_;
   Replay replay_;
 };
 
