@@ -17,6 +17,7 @@ option(PITCHLAB_WERROR "Treat warnings as errors (CI)" OFF)
 option(PITCHLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PITCHLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PITCHLAB_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(PITCHLAB_BUILD_PYTHON "Build the Python module when pybind11 and Python are found" ON)
 
 # Determinism contract: no FMA contraction, no fast-math, no -march=native anywhere in
 # our code. Box2D itself comes prebuilt from Debian, so golden hashes are stored per
@@ -33,12 +34,16 @@ if(PITCHLAB_SANITIZE)
 endif()
 
 include(cmake/Dependencies.cmake)
+include(cmake/Python.cmake)  # before any target: the module needs PIC everywhere
 include(cmake/Layers.cmake)
 
 add_subdirectory(engine)
 add_subdirectory(strategies)
 add_subdirectory(optimizer)
 add_subdirectory(experiments)
+if(PITCHLAB_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The declared layers, for the include test (tests/layers/).
 pitchlab_write_layers(${PROJECT_BINARY_DIR}/layers.txt)
