@@ -153,3 +153,25 @@ add_subdirectory(layers)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/CMakeLists.txt)
   add_subdirectory(viewer)
 endif()
+
+# The Python package's tests (tests/python/, pytest), one ctest per file, against the
+# module in the build tree. Only where the module is built (not under the sanitizers:
+# cmake/Python.cmake) and pytest is installed (Debian python3-pytest).
+if(PITCHLAB_PYTHON)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest"
+                  RESULT_VARIABLE pytest_missing OUTPUT_QUIET ERROR_QUIET)
+  if(pytest_missing)
+    message(STATUS "pitchlab: Python tests not registered (apt-get install python3-pytest)")
+  else()
+    file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+    foreach(test_file IN LISTS python_tests)
+      get_filename_component(test_name ${test_file} NAME_WE)
+      add_test(NAME python_${test_name}
+               COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+               WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+      set_tests_properties(python_${test_name} PROPERTIES
+        LABELS python TIMEOUT 300
+        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+    endforeach()
+  endif()
+endif()

@@ -1,0 +1,110 @@
+# pitchlab.Env: gymnasium's protocol, a random-policy episode, and determinism against
+# the C++ engine (driven with a built-in team's commands, the Env plays that team's
+# game: the same hash and score as the runner's PlayGame).
+import numpy as np
+import pytest
+
+import pitchlab
+
+
+def test_spaces_reset_step_close():
+    env = pitchlab.Env(opponent="chaser", seconds=1)
+    assert env.observation_space.shape == (pitchlab.OBS_SIZE,) == (70,)
+    assert env.action_space.shape == (5, 2)
+    assert float(env.action_space.high.max()) == 1.0
+    obs, info = env.reset(seed=5)
+    assert obs.dtype == np.float32 and obs.shape == (70,)
+    assert info["seed"] == 5 and info["team_seed"] == pitchlab.seed_for(5, 2)
+    out = env.step(np.zeros((5, 2)))
+    assert len(out) == 5
+    obs2, reward, terminated, truncated, info = out
+    assert isinstance(reward, float) and not terminated and not truncated
+    assert info["score"] == (0, 0) and isinstance(info["calls"], list)
+    # The observation is the driven team's view: its own robots first.
+    np.testing.assert_array_equal(obs2, env.view.observation)
+    np.testing.assert_allclose(obs2[4:6], env.view.us[0, :2], atol=1e-6)
+    env.close()
+
+
+def test_bad_arguments_are_explained():
+    with pytest.raises(ValueError, match="control"):
+        pitchlab.Env(control="both")
+    with pytest.raises(ValueError, match="nosuch"):
+        pitchlab.Env(opponent="nosuch")
+    with pytest.raises(ValueError, match="half_duration|camera"):
+        pitchlab.Env(match={"camera.position_noise": -1})
+    env = pitchlab.Env(opponent="idle", seconds=1)
+    with pytest.raises(RuntimeError, match="reset"):
+        env.step(np.zeros(10))
+    env.reset(seed=1)
+    with pytest.raises(ValueError, match="10 values"):
+        env.step(np.zeros(3))
+
+
+def test_random_policy_episode():
+    env = pitchlab.Env(opponent="simurosot_default", seconds=2,
+                       reward={"goal": 1, "concede": -1, "ball_progress": 0.1,
+                               "approach": 0.05, "energy": 0.001})
+    env.action_space.seed(3)
+    obs, _ = env.reset(seed=11)
+    steps, total, terminated = 0, 0.0, False
+    while not terminated:
+        obs, r, terminated, truncated, info = env.step(env.action_space.sample())
+        assert np.isfinite(r) and not truncated
+        total += r
+        steps += 1
+    assert steps == 120  # 2 s at 60 decisions per second
+    assert info["result"]["ticks"] == 120
+    assert info["calls"] and info["calls"][-1]["kind"] == "full_time"
+    assert np.isfinite(total)
+
+
+def test_max_steps_truncates():
+    env = pitchlab.Env(opponent="idle", seconds=2, max_steps=10)
+    env.reset(seed=1)
+    for _ in range(9):
+        assert not env.step(np.zeros(10))[3]
+    assert env.step(np.zeros(10))[3]
+
+
+def drive(strategy_spec, opponent, seed, control="home", **kw):
+    """Plays `strategy_spec` through the Env: its commands, decided on env.view."""
+    env = pitchlab.Env(opponent=opponent, control=control, action_units="m/s", **kw)
+    team = pitchlab.Strategy(strategy_spec)
+    _, info = env.reset(seed=seed)
+    team.reset(info["team_seed"])
+    terminated = False
+    while not terminated:
+        _, _, terminated, _, info = env.step(team.decide(env.view, normalised=False))
+    return info["result"]
+
+
+@pytest.mark.parametrize("control", ["home", "away"])
+def test_same_hash_as_the_cpp_match(control):
+    seed = 13643275168281164826  # a uint64 beyond int64
+    got = drive("principle", "simurosot_default", seed, control=control, seconds=6)
+    home, away = (("principle", "simurosot_default") if control == "home"
+                  else ("simurosot_default", "principle"))
+    want = pitchlab.play_match(home, away, seed=seed, seconds=6)
+    assert got["hash"] == want["hash"]
+    assert list(got["score"]) == want["score"]
+    assert got["ticks"] == 360
+
+
+def test_same_hash_with_camera_noise_and_latency():
+    # The camera's noise is drawn as the match draws it: observing changes nothing.
+    match = {"camera.position_noise": 0.003, "camera.heading_noise": 0.02,
+             "camera.latency_ticks": 2}
+    got = drive("chaser", "principle", 7, seconds=3, match=match)
+    want = pitchlab.play_match("chaser", "principle", seed=7, seconds=3, match=match)
+    assert got["hash"] == want["hash"]
+
+
+def test_reset_without_seed_continues_the_seeded_episodes():
+    env = pitchlab.Env(opponent="chaser", seconds=1)
+    env.reset(seed=9)
+    _, info = env.reset()
+    assert info["seed"] == pitchlab.seed_for(9, 1)
+    a, _ = pitchlab.Env(opponent="chaser", seconds=1).reset(seed=info["seed"])
+    b, _ = env.reset(seed=info["seed"])
+    np.testing.assert_array_equal(a, b)
