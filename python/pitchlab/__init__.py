@@ -2,8 +2,27 @@
 in Python (Team, register_team), runs (run, tournament, tune) and their games as pandas
 DataFrames (read_games). The layouts and measured speeds are in python/README.md."""
 
-from . import _pitchlab as _core
-from ._pitchlab import Strategy, View, seed_for
+import os as _os
+
+
+def _find_team_host():
+    """SimuroSot libraries run in pitchlab-team-host, which the loader looks for beside
+    the running program -- here python3 -- unless PITCHLAB_TEAM_HOST names it: name the
+    one beside this package (the build tree's, or the installed one in <prefix>/bin)."""
+    if _os.environ.get("PITCHLAB_TEAM_HOST"):
+        return
+    here = _os.path.dirname(_os.path.abspath(__file__))
+    for rel in ("../../pitchlab-team-host", "../../../../bin/pitchlab-team-host"):
+        path = _os.path.normpath(_os.path.join(here, rel))
+        if _os.access(path, _os.X_OK):
+            _os.environ["PITCHLAB_TEAM_HOST"] = path
+            return
+
+
+_find_team_host()
+
+from . import _pitchlab as _core  # noqa: E402
+from ._pitchlab import Strategy, View, seed_for  # noqa: E402
 from .env import Env, VectorEnv
 from .runs import RunResult, play_match, read_games, run, tournament, tune
 from .spaces import Box

@@ -78,3 +78,16 @@ def test_python_team_as_the_envs_opponent():
 def test_an_exception_in_decide_reaches_python():
     with pytest.raises(RuntimeError, match="py_broken.*decide.*no such robot"):
         pitchlab.play_match("py_broken", "idle", seed=1, seconds=1)
+
+
+def test_a_simurosot_library_runs_in_its_host_from_python():
+    # The loader looks for pitchlab-team-host beside the program (python3 here); the
+    # package names the build tree's (PITCHLAB_TEAM_HOST) when it is imported.
+    import os
+    build = os.path.normpath(os.path.join(os.path.dirname(pitchlab.__file__), "..", ".."))
+    lib = os.path.join(build, "sample_team.so")
+    if not os.path.exists(lib):
+        pytest.skip("no sample_team.so in the build tree")
+    assert os.environ["PITCHLAB_TEAM_HOST"].endswith("pitchlab-team-host")
+    game = pitchlab.play_match(f'simurosot(lib="{lib}")', "idle", seed=1, seconds=1)
+    assert "forfeit" not in game
