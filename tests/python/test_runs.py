@@ -59,3 +59,10 @@ def test_tune_from_python(tmp_path):
                       population=2)
     assert r.kind == "tune" and r.games_played > 0
     assert "tune" in r.summary
+
+
+def test_read_games_without_pandas_says_what_to_install(monkeypatch, source_dir):
+    import sys
+    monkeypatch.setitem(sys.modules, "pandas", None)  # `import pandas` now fails
+    with pytest.raises(ImportError, match="python3-pandas"):
+        pitchlab.read_games(source_dir / "results" / "k1_sweep")
