@@ -75,16 +75,16 @@ void GameRun::CheckStoredGame(const Job& job, const nlohmann::ordered_json& game
   }
 }
 
-// Feeds the stored games of jobs [first, ...) to the sink; returns the first job index
-// not taken from the stream.
-std::int64_t GameRun::TakeStored(const Schedule& schedule, std::int64_t first,
-                                 std::int64_t last, const GameSink& sink, bool* stopped) {
+// Feeds the stored games of jobs job_at(0), ... to the sink; returns the first job not
+// taken from the stream.
+std::int64_t GameRun::TakeStored(const std::function<Job(std::int64_t)>& job_at,
+                                 std::int64_t count, const GameSink& sink, bool* stopped) {
   MissingReplays missing(options_.keep_replays, options_.replay_dir);
   const bool keep = !options_.keep_replays.SelectsNothing();
-  std::int64_t j = first;
+  std::int64_t j = 0;
   nlohmann::ordered_json game;
-  for (; j < last && stream_ != nullptr && stream_->ReadExisting(&game); ++j) {
-    Job job = schedule.At(j);
+  for (; j < count && stream_ != nullptr && stream_->ReadExisting(&game); ++j) {
+    Job job = job_at(j);
     job.index = next_;
     CheckStoredGame(job, game);
     ++next_;
@@ -105,20 +105,35 @@ std::int64_t GameRun::TakeStored(const Schedule& schedule, std::int64_t first,
 
 bool GameRun::Play(const Schedule& schedule, std::int64_t first, std::int64_t last,
                    const GameSink& sink) {
-  if (first < 0 || last > schedule.size() || first > last) {
-    throw std::out_of_range(fmt::format("GameRun: jobs [{}, {}) of a schedule of {}", first,
-                                        last, schedule.size()));
+  return Play(std::vector<Part>{{&schedule, first, last}}, sink);
+}
+
+bool GameRun::Play(const std::vector<Part>& parts, const GameSink& sink) {
+  // Job i of the list: part `p` holds jobs [starts[p], starts[p + 1]).
+  std::vector<std::int64_t> starts{0};
+  for (const Part& part : parts) {
+    if (part.first < 0 || part.last > part.schedule->size() || part.first > part.last) {
+      throw std::out_of_range(fmt::format("GameRun: jobs [{}, {}) of a schedule of {}",
+                                          part.first, part.last, part.schedule->size()));
+    }
+    starts.push_back(starts.back() + part.last - part.first);
   }
+  const std::int64_t count = starts.back();
+  auto job_at = [&](std::int64_t i) {
+    const std::size_t p = static_cast<std::size_t>(
+        std::upper_bound(starts.begin(), starts.end(), i) - starts.begin() - 1);
+    return parts[p].schedule->At(parts[p].first + i - starts[p]);
+  };
   bool stopped = false;
-  const std::int64_t begin = TakeStored(schedule, first, last, sink, &stopped);
-  if (stopped || begin == last) return !stopped;
+  const std::int64_t begin = TakeStored(job_at, count, sink, &stopped);
+  if (stopped || begin == count) return !stopped;
 
   const std::int64_t number0 = next_;
   BatchOptions batch{options_.threads, options_.keep_replays, options_.replay_dir};
   RunBatch(
-      last - begin,
+      count - begin,
       [&](std::int64_t k) {
-        Job job = schedule.At(begin + k);
+        Job job = job_at(begin + k);
         job.index = number0 + k;
         return job;
       },

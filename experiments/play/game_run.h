@@ -25,6 +25,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "experiments/play/game_stream.h"
 #include "experiments/play/job.h"
@@ -57,6 +58,15 @@ class GameRun {
   bool Play(const Schedule& schedule, const GameSink& sink) {
     return Play(schedule, 0, schedule.size(), sink);
   }
+  // Plays the jobs of every part in turn as ONE job list (a tuning generation: each
+  // candidate's games), numbered on from the run's next stream number, so the batch
+  // runner keeps every thread and rank busy across the parts' boundaries; the stream and
+  // the sink see exactly what Play called once per part would give them.
+  struct Part {
+    const Schedule* schedule;
+    std::int64_t first, last;
+  };
+  bool Play(const std::vector<Part>& parts, const GameSink& sink);
   // Tells `progress` of every game played from now on (not of resumed ones), with
   // `status` as its status text when given.
   void ShowProgress(Progress* progress, Progress::StatusFn status = {}) {
@@ -74,8 +84,8 @@ class GameRun {
 
  private:
   void CheckStoredGame(const Job& job, const nlohmann::ordered_json& game) const;
-  std::int64_t TakeStored(const Schedule& schedule, std::int64_t first, std::int64_t last,
-                          const GameSink& sink, bool* stopped);
+  std::int64_t TakeStored(const std::function<Job(std::int64_t)>& job_at,
+                          std::int64_t count, const GameSink& sink, bool* stopped);
 
   GameRunOptions options_;
   Progress* progress_ = nullptr;

@@ -123,26 +123,43 @@ ObjectiveEstimate EstimateObjective(TuneObjective objective, const PairTable& ta
 PairTable GamePlayer::Play(const EntrantPtr& subject, const std::vector<EntrantPtr>& opponents,
                            std::uint64_t seed_set, std::int64_t first_pair,
                            std::int64_t pairs) {
+  return PlayEach({subject}, opponents, seed_set, first_pair, pairs)[0];
+}
+
+std::vector<PairTable> GamePlayer::PlayEach(const std::vector<EntrantPtr>& subjects,
+                                            const std::vector<EntrantPtr>& opponents,
+                                            std::uint64_t seed_set, std::int64_t first_pair,
+                                            std::int64_t pairs) {
   const int m = static_cast<int>(opponents.size());
   if (m < 1 || pairs < 1 || first_pair < 0) {
     throw std::invalid_argument("tune: Play needs an opponent and pairs >= 1");
   }
-  std::vector<EntrantPtr> entrants{subject};
-  entrants.insert(entrants.end(), opponents.begin(), opponents.end());
-  const Schedule schedule(entrants, Gauntlet(m + 1, 1), first_pair + pairs, seed_set, match_);
-  PairTable table(m, std::vector<PairOutcome>(static_cast<std::size_t>(pairs)));
-  run_->Play(schedule, 2 * m * first_pair, schedule.size(),
-             [&](const Job& job, const nlohmann::ordered_json& game) {
-               // The subject is entrant a: at home in side 0. A forfeit is a loss.
-               const TeamOutcome own = OutcomeFor(game, job.side == 0 ? 0 : 1);
-               PairOutcome& o =
-                   table[job.encounter][static_cast<std::size_t>(job.pair - first_pair)];
-               (job.side == 0 ? o.first_points : o.second_points) = own.points;
-               o.goal_diff += 0.5 * (own.goals - own.against);
-               seeds_.push_back(job.seed);
-               return true;
-             });
-  return table;
+  // Each subject's gauntlet, as it alone would play it: its games are jobs
+  // [2 m first_pair, 2 m (first_pair + pairs)) of its schedule.
+  std::vector<Schedule> schedules;
+  schedules.reserve(subjects.size());
+  std::vector<GameRun::Part> parts;
+  for (const EntrantPtr& subject : subjects) {
+    std::vector<EntrantPtr> entrants{subject};
+    entrants.insert(entrants.end(), opponents.begin(), opponents.end());
+    schedules.emplace_back(entrants, Gauntlet(m + 1, 1), first_pair + pairs, seed_set, match_);
+    parts.push_back({&schedules.back(), 2 * m * first_pair, schedules.back().size()});
+  }
+  std::vector<PairTable> tables(
+      subjects.size(), PairTable(m, std::vector<PairOutcome>(static_cast<std::size_t>(pairs))));
+  const std::int64_t per_subject = 2 * m * pairs;
+  std::int64_t seen = 0;  // games reported so far, in job order
+  run_->Play(parts, [&](const Job& job, const nlohmann::ordered_json& game) {
+    PairTable& table = tables[static_cast<std::size_t>(seen++ / per_subject)];
+    // The subject is entrant a: at home in side 0. A forfeit is a loss.
+    const TeamOutcome own = OutcomeFor(game, job.side == 0 ? 0 : 1);
+    PairOutcome& o = table[job.encounter][static_cast<std::size_t>(job.pair - first_pair)];
+    (job.side == 0 ? o.first_points : o.second_points) = own.points;
+    o.goal_diff += 0.5 * (own.goals - own.against);
+    seeds_.push_back(job.seed);
+    return true;
+  });
+  return tables;
 }
 
 }  // namespace pitchlab

@@ -80,6 +80,15 @@ class GamePlayer {
   // pair-major (pair k against every opponent, then pair k + 1).
   PairTable Play(const EntrantPtr& subject, const std::vector<EntrantPtr>& opponents,
                  std::uint64_t seed_set, std::int64_t first_pair, std::int64_t pairs);
+  // The same for several subjects on the same seeds as ONE job list (a generation's
+  // candidates, experiments/play/game_run.h GameRun::Play(parts)): subject s's games
+  // follow subject s - 1's, numbered and seeded exactly as Play once per subject, in
+  // turn, would; so no thread or rank idles at the end of each subject's games.
+  // result[s] is subject s's table.
+  std::vector<PairTable> PlayEach(const std::vector<EntrantPtr>& subjects,
+                                  const std::vector<EntrantPtr>& opponents,
+                                  std::uint64_t seed_set, std::int64_t first_pair,
+                                  std::int64_t pairs);
 
   std::int64_t next_job() const { return run_->games(); }  // games asked for so far
   std::int64_t played() const { return run_->played(); }   // games played (not resumed)

@@ -138,7 +138,8 @@ void TuneLoop::Trace(const char* kind, std::int64_t generation, const Candidate&
   trace_.push_back(t);
 }
 
-// Every candidate of the batch on the same seed set; with racing, in rounds, the
+// Every candidate of the batch on the same seed set, all of them as one job list; with
+// racing, in rounds (one job list each: a round's games decide who plays the next), the
 // clearly worse ones stop early.
 std::vector<ObjectiveEstimate> TuneLoop::EvaluateBatch(const std::vector<Candidate>& batch,
                                                        std::uint64_t seeds,
@@ -150,8 +151,14 @@ std::vector<ObjectiveEstimate> TuneLoop::EvaluateBatch(const std::vector<Candida
   const std::int64_t round = def_.racing ? def_.race_round_pairs : pairs;
   for (std::int64_t first = 0; first < pairs; first += round) {
     const std::int64_t n = std::min(round, pairs - first);
+    std::vector<EntrantPtr> playing;
     for (std::size_t c = 0; c < batch.size(); ++c) {
-      if (alive[c]) AppendPairs(&tables[c], player_->Play(subjects[c], opponents_, seeds, first, n));
+      if (alive[c]) playing.push_back(subjects[c]);
+    }
+    const std::vector<PairTable> played =
+        player_->PlayEach(playing, opponents_, seeds, first, n);
+    for (std::size_t c = 0, s = 0; c < batch.size(); ++c) {
+      if (alive[c]) AppendPairs(&tables[c], played[s++]);
     }
     if (!def_.racing || first + n >= pairs) continue;
     // Race on the pairs played so far (values minimized, as the optimizer sees them).

@@ -64,8 +64,11 @@ void AddTrace(std::vector<TraceEntry>* trace, const std::string& subject,
 nlohmann::ordered_json RunValidation(const ValidationPlan& plan, GamePlayer* player,
                                      std::vector<TraceEntry>* trace) {
   const std::uint64_t seeds = ValidationSeedSet(plan.run_seed, 0);
-  const PairTable best = player->Play(plan.best, plan.opponents, seeds, 0, plan.pairs);
-  const PairTable start = player->Play(plan.start, plan.opponents, seeds, 0, plan.pairs);
+  // The best and the start on the same fresh seeds, as one job list.
+  const std::vector<PairTable> tables =
+      player->PlayEach({plan.best, plan.start}, plan.opponents, seeds, 0, plan.pairs);
+  const PairTable& best = tables[0];
+  const PairTable& start = tables[1];
 
   nlohmann::ordered_json out;
   out["pairs"] = plan.pairs;

@@ -14,6 +14,7 @@
 #include "engine/base/text_file.h"
 #include "experiments/stats/elo.h"
 #include "experiments/tune/tune.h"
+#include "experiments/play/game_run.h"
 #include "experiments/tune/tune_objective.h"
 
 namespace pitchlab {
@@ -191,6 +192,58 @@ TEST(TuneRunTest, ThreadCountChangesNothing) {
   RunAndWrite(d2);
   for (const char* f : kFiles)
     EXPECT_EQ(ReadFile(a + "/" + f), ReadFile(b + "/" + f)) << f;
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+// A generation's candidates go to the runner as one job list (GamePlayer::PlayEach):
+// every game is numbered, seeded and recorded exactly as one Play per candidate, in
+// turn, gave them, so a tuning run's outputs are unchanged.
+TEST(TuneRunTest, OneJobListForManySubjectsIsTheStreamOfOnePlayEach) {
+  const std::string a = TempDir("list"), b = TempDir("each");
+  const auto match = std::make_shared<const MatchConfig>(SmallDef("").match);
+  const std::vector<EntrantPtr> subjects =
+      MakeEntrants({"principle(k1=0.2)", "principle(k1=0.6)", "chaser"});
+  const std::vector<EntrantPtr> opponents = MakeEntrants({"simurosot_default", "wall"});
+  const nlohmann::ordered_json header = {{"type", "pitchlab_test"}};
+  auto same = [](const std::vector<PairTable>& x, const std::vector<PairTable>& y) {
+    if (x.size() != y.size()) return false;
+    for (std::size_t s = 0; s < x.size(); ++s) {
+      for (std::size_t e = 0; e < x[s].size(); ++e) {
+        for (std::size_t p = 0; p < x[s][e].size(); ++p) {
+          const PairOutcome &u = x[s][e][p], &v = y[s][e][p];
+          if (u.first_points != v.first_points || u.second_points != v.second_points ||
+              u.goal_diff != v.goal_diff)
+            return false;
+        }
+      }
+    }
+    return true;
+  };
+  std::vector<PairTable> list, each;
+  std::vector<std::uint64_t> list_seeds, each_seeds;
+  {
+    GameRunOptions o;
+    o.out_dir = a;
+    o.threads = 2;
+    GameRun run(header, o);
+    GamePlayer player(&run, match);
+    list = player.PlayEach(subjects, opponents, 11, 1, 2);
+    list_seeds = player.seeds();
+  }
+  {
+    GameRunOptions o;
+    o.out_dir = b;
+    o.threads = 2;
+    GameRun run(header, o);
+    GamePlayer player(&run, match);
+    for (const EntrantPtr& s : subjects) each.push_back(player.Play(s, opponents, 11, 1, 2));
+    each_seeds = player.seeds();
+  }
+  EXPECT_EQ(ReadFile(a + "/games.jsonl"), ReadFile(b + "/games.jsonl"));
+  EXPECT_EQ(list_seeds, each_seeds);
+  EXPECT_EQ(list_seeds.size(), 3u * 2 * 2 * 2);  // subjects x opponents x pairs x sides
+  EXPECT_TRUE(same(list, each));
   fs::remove_all(a);
   fs::remove_all(b);
 }
