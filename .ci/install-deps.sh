@@ -10,6 +10,8 @@ packages=(
   libbox2d-dev libeigen3-dev libnlopt-cxx-dev libtbb-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # MPI: `mpirun -np N pitchlab ...` across ranks (experiments/cluster/).
+  libopenmpi-dev openmpi-bin
   # The replay viewer's browser test (tests/viewer): headless chromium.
   chromium
 )

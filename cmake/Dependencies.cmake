@@ -18,6 +18,24 @@ pitchlab_require(CLI11 libcli11-dev)              # the pitchlab command line
 pitchlab_require(fmt libfmt-dev)                  # formatted tables and messages
 pitchlab_require(tomlplusplus libtomlplusplus-dev) # experiment configs, parameter files
 
+# Open MPI (Debian 'libopenmpi-dev', 'openmpi-bin'), optional: `mpirun -np N pitchlab ...`
+# spreads a run's games over ranks (experiments/cluster/). On when found; without it the
+# build runs on one machine, as `pitchlab --version` says.
+option(PITCHLAB_MPI "Run games across MPI ranks when launched by mpirun/srun" ON)
+set(PITCHLAB_HAVE_MPI OFF)
+if(PITCHLAB_MPI)
+  find_package(MPI QUIET COMPONENTS C)
+  if(MPI_C_FOUND)
+    set(PITCHLAB_HAVE_MPI ON)
+  endif()
+endif()
+if(PITCHLAB_HAVE_MPI)
+  message(STATUS "pitchlab: MPI ${MPI_C_VERSION} found: runs spread over mpirun/srun ranks")
+else()
+  message(STATUS "pitchlab: built without MPI (PITCHLAB_MPI=${PITCHLAB_MPI}; Debian "
+                 "package libopenmpi-dev): runs use one machine")
+endif()
+
 # NLopt's C++ API (nlopt.hpp) lives in the nlopt_cxx flavour of the package.
 find_package(NLopt CONFIG QUIET PATHS /usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx
              /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx NO_DEFAULT_PATH)

@@ -3,8 +3,8 @@
 #   stats, plot, report (base) ; metrics (engine) ; play (strategies, metrics)
 #   tournament (play, stats) ; paper (metrics, stats, report) ; tune (tournament,
 #   optimizer, plot) ; config (tune) ; kinds (config, paper, report, plot) ;
-#   viewer (engine) ; cli (kinds, viewer)
+#   viewer (engine) ; cluster (play: MPI ranks) ; cli (kinds, viewer, cluster)
 foreach(part stats metrics play plot report tournament paper tune config kinds viewer
-        commands)
+        cluster commands)
   add_subdirectory(${part})
 endforeach()

@@ -1,6 +1,6 @@
 # cli: the `pitchlab` command line, one file per command, on top of everything.
 pitchlab_layer(pitchlab_cli DIRS experiments/commands EXCLUDE "/main\\.cc$"
-               LAYERS pitchlab_kinds pitchlab_viewer LIBS CLI11::CLI11 fmt::fmt)
+               LAYERS pitchlab_kinds pitchlab_viewer pitchlab_cluster LIBS CLI11::CLI11 fmt::fmt)
 
 # The SimuroSot sources kit (strategies/simurosot/sdk/) embedded for `pitchlab simurosot
 # build`, as the generated header pitchlab_sdk_assets.h in the build tree.
@@ -14,6 +14,7 @@ add_custom_command(
   DEPENDS ${PITCHLAB_SDK_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_sdk.cmake
   COMMENT "Embedding the SimuroSot sources kit")
 target_sources(pitchlab_cli PRIVATE ${PITCHLAB_SDK_HEADER})
+target_compile_definitions(pitchlab_cli PRIVATE PITCHLAB_VERSION="${PROJECT_VERSION}")
 target_include_directories(pitchlab_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 add_executable(pitchlab ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)

@@ -1,15 +1,21 @@
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 
 #include "engine/base/text_file.h"
+#include "experiments/cluster/cluster.h"
 #include "experiments/commands/commands.h"
 #include "experiments/commands/config_command.h"
 
 namespace pitchlab {
 
-int RunCli(int argc, char** argv) {
+namespace {
+
+int RunCommand(int argc, char** argv) {
   SetInvocation(argc, argv);
   CLI::App app{"pitchlab: plays, tests and tunes centralized robot-soccer strategies"};
+  app.set_version_flag("--version",
+                       std::string("pitchlab " PITCHLAB_VERSION "\n") + ClusterVersionText());
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, CommandRunner>> commands;
   auto add = [&](CommandRunner (*adder)(CLI::App&)) {
@@ -57,6 +63,22 @@ int RunCli(int argc, char** argv) {
     std::cerr << "pitchlab: error: " << e.what() << "\n";
     return 1;
   }
+}
+
+}  // namespace
+
+// Under mpirun or srun (experiments/cluster/cluster.h) rank 0 runs the command and the
+// other ranks serve its games; otherwise nothing differs from a plain run.
+int RunCli(int argc, char** argv) {
+  std::optional<ClusterSession> cluster;
+  try {
+    cluster.emplace();
+  } catch (const std::exception& e) {
+    std::cerr << "pitchlab: error: " << e.what() << "\n";
+    return 1;
+  }
+  if (cluster->rank() > 0) return cluster->Serve();
+  return RunCommand(argc, argv);
 }
 
 }  // namespace pitchlab

@@ -9,6 +9,7 @@
 
 #include "experiments/play/kept_replays.h"
 #include "experiments/play/play_game.h"
+#include "experiments/play/remote_play.h"
 
 namespace pitchlab {
 namespace {
@@ -18,23 +19,29 @@ struct Played {
   PlayedGame game;
 };
 
-// Plays one job, with its replay when selected: recorded in this play when the job
-// alone decides it, else played again with recording on once the outcome selects it
-// (the other games pay nothing for recording).
-Played Play(Job job, const BatchOptions& options) {
-  const std::optional<bool> before = options.keep_replays.SelectsBeforePlay(job.index);
-  Played p{std::move(job), {}};
-  p.game = PlayGame(p.job, before.value_or(false));
-  // A forfeited game keeps no replay (experiments/play/replay_selection.h).
-  if (p.game.result.forfeit) p.game.replay.reset();
-  if (!before.has_value() &&
-      options.keep_replays.Selects(p.job.index, FactsOf(p.game.result))) {
-    p.game.replay = RecordGame(p.job, p.game.result.hash);
-  }
-  return p;
-}
+RemotePlayer* remote_player = nullptr;
 
 }  // namespace
+
+RemotePlayer* SetRemotePlayer(RemotePlayer* player) {
+  RemotePlayer* previous = remote_player;
+  remote_player = player;
+  return previous;
+}
+
+// A job alone may decide that its replay is kept (recorded in this play); else its
+// outcome may, and it is played again with recording on (the other games pay nothing
+// for recording).
+PlayedGame PlayJob(const Job& job, const BatchOptions& options) {
+  const std::optional<bool> before = options.keep_replays.SelectsBeforePlay(job.index);
+  PlayedGame game = PlayGame(job, before.value_or(false));
+  // A forfeited game keeps no replay (experiments/play/replay_selection.h).
+  if (game.result.forfeit) game.replay.reset();
+  if (!before.has_value() && options.keep_replays.Selects(job.index, FactsOf(game.result))) {
+    game.replay = RecordGame(job, game.result.hash);
+  }
+  return game;
+}
 
 std::int64_t RunBatch(std::int64_t count, const std::function<Job(std::int64_t)>& job_at,
                       const BatchOptions& options, const PlayedSink& sink) {
@@ -42,6 +49,7 @@ std::int64_t RunBatch(std::int64_t count, const std::function<Job(std::int64_t)>
     throw std::invalid_argument("batch: keep_replays '" + options.keep_replays.text() +
                                 "' needs a replay folder (replay_dir is empty)");
   }
+  if (remote_player != nullptr) return remote_player->Run(count, job_at, options, sink);
   const int threads =
       options.threads > 0 ? options.threads : tbb::info::default_concurrency();
   std::int64_t next = 0;
@@ -57,7 +65,8 @@ std::int64_t RunBatch(std::int64_t count, const std::function<Job(std::int64_t)>
   };
   auto play = [&](Job job) -> Played {
     if (stop.load()) return {std::move(job), {}};
-    return Play(std::move(job), options);
+    PlayedGame game = PlayJob(job, options);
+    return {std::move(job), std::move(game)};
   };
   // In job order. A kept replay is written here, not by the worker, so that a run
   // stopped by its sink (an SPRT decided) keeps no replay of a game it did not report.

@@ -14,6 +14,7 @@
 
 #include "engine/match.h"
 #include "experiments/play/job.h"
+#include "experiments/play/play_game.h"
 #include "experiments/play/replay_selection.h"
 
 namespace pitchlab {
@@ -32,8 +33,15 @@ struct BatchOptions {
 // reproducible as a full one).
 using PlayedSink = std::function<bool(const Job& job, const MatchResult& result)>;
 
-// Plays job_at(0), ..., job_at(count - 1) and returns how many it reported.
+// Plays job_at(0), ..., job_at(count - 1) and returns how many it reported. When a
+// RemotePlayer is installed (remote_play.h: an MPI run), it plays them instead, over
+// every rank, with the same contract.
 std::int64_t RunBatch(std::int64_t count, const std::function<Job(std::int64_t)>& job_at,
                       const BatchOptions& options, const PlayedSink& sink);
+
+// One job as the play stage plays it: with its replay when `options` selects it (recorded
+// in this play when the job alone decides, else played again once its outcome does).
+// A forfeited game keeps no replay.
+PlayedGame PlayJob(const Job& job, const BatchOptions& options);
 
 }  // namespace pitchlab
