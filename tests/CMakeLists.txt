@@ -129,6 +129,7 @@ add_test(NAME sdk_out_of_tree
 set_tests_properties(sdk_out_of_tree PROPERTIES TIMEOUT 120 LABELS sdk)
 
 add_subdirectory(fuzz)
+add_subdirectory(cluster)
 
 # Every committed result whose games are committed is verified as fishtest verifies its
 # workers: every line's checksum and fields, and 2 games (chosen from the run's seed)
