@@ -48,7 +48,7 @@ std::string ClusterVersionText() {
 namespace pitchlab {
 namespace {
 
-enum Tag : int { kJobs = 1, kResults = 2, kCancel = 3, kShutdown = 4 };
+enum Tag : int { kJobs = 1, kResults = 2, kCancel = 3, kShutdown = 4, kBye = 5 };
 
 // How long a coordinating thread sleeps between looks at its messages: briefly after
 // something happened, up to 4 ms while nothing does, so that it costs its rank almost
@@ -163,7 +163,9 @@ class ClusterPlayer : public RemotePlayer {
   std::uint64_t run_ = 0;
   std::int64_t received_ = 0;
   std::vector<std::int64_t> games_by_rank_ = std::vector<std::int64_t>(size_, 0);
-  double cpu_ = 0, wall_ = 0;
+  // CPU time of the coordinating thread: all of it, and the part spent on work (messages,
+  // the sink) rather than on looking for messages while there were none.
+  double cpu_ = 0, busy_cpu_ = 0, wall_ = 0;
 };
 
 std::int64_t ClusterPlayer::Run(std::int64_t count,
@@ -332,10 +334,13 @@ std::int64_t ClusterPlayer::Run(std::int64_t count,
   Backoff backoff;
   try {
     for (;;) {
+      const double t0 = ThreadCpuSeconds();
       outbox_.Reap();
+      const std::int64_t sent = outbox_.messages();
       bool busy = receive();
       dispatch();
-      busy = report() || busy;
+      busy = report() || busy || outbox_.messages() != sent;
+      if (busy) busy_cpu_ += ThreadCpuSeconds() - t0;
       std::unique_lock<std::mutex> lock(mu);
       if (error || stop || reported == count) break;
       if (busy || done.find(reported) != done.end()) {
@@ -369,8 +374,21 @@ std::int64_t ClusterPlayer::Run(std::int64_t count,
   return reported;
 }
 
+// Every rank is told to stop, and what each still sends (results of a stopped run) is
+// received until its goodbye -- MPI keeps a sender's messages in order -- so no rank
+// waits at exit for a send that nobody receives.
 void ClusterPlayer::Shutdown() {
   for (int w = 1; w < size_; ++w) outbox_.Send(w, kShutdown, std::string());
+  Backoff backoff;
+  for (int byes = 0; byes < size_ - 1;) {
+    outbox_.Reap();
+    if (auto m = Receive(MPI_ANY_SOURCE)) {
+      if (m->first.MPI_TAG == kBye) ++byes;
+      backoff.Reset();
+    } else {
+      std::this_thread::sleep_for(backoff.Next());
+    }
+  }
   outbox_.WaitAll();
 }
 
@@ -383,8 +401,9 @@ void ClusterPlayer::PrintStats() const {
   }
   std::cerr << fmt::format(
       "pitchlab: cluster: ranks {} games {} by_rank [{}] messages_sent {} "
-      "messages_received {} rank0_coordinator_cpu_s {:.4f} wall_s {:.3f}\n",
-      size_, games, by_rank, outbox_.messages(), received_, cpu_, wall_);
+      "messages_received {} rank0_coordinator_cpu_s {:.4f} rank0_busy_cpu_s {:.4f} "
+      "wall_s {:.3f}\n",
+      size_, games, by_rank, outbox_.messages(), received_, cpu_, busy_cpu_, wall_);
 }
 
 // A rank >= 1: receives batches of jobs, plays them on its threads, sends the results.
@@ -470,6 +489,7 @@ int Worker::Serve() {
         }
         wake_.notify_all();
         for (std::thread& t : players_) t.join();
+        outbox.Send(0, kBye, std::string());  // after everything this rank sent
         outbox.WaitAll();
         return 0;
       }

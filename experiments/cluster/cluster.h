@@ -17,7 +17,9 @@
 // sets OMPI_COMM_WORLD_SIZE, PMIX_RANK or PMI_RANK): a plain run, a test and every
 // child process behave exactly as without MPI. On one rank nothing changes either.
 // PITCHLAB_MPI_STATS=1 makes rank 0 print, at the end, the games each rank played,
-// the messages exchanged and rank 0's own CPU time spent coordinating.
+// the messages exchanged and the CPU time of rank 0's coordinating thread: all of it,
+// and the part spent on work (messages, the in-order sink, the stream) rather than on
+// idle looks for messages.
 #pragma once
 
 #include <memory>

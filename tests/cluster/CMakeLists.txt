@@ -8,8 +8,15 @@ if(NOT PITCHLAB_HAVE_MPI OR NOT MPIEXEC_EXECUTABLE)
   return()
 endif()
 set(script ${CMAKE_CURRENT_SOURCE_DIR}/mpi_identity.sh)
+# Under the sanitizers: Open MPI's leaks are suppressed by library name, which needs full
+# stacks (the slow unwinder: Open MPI is built without frame pointers) and its plugins
+# kept loaded until exit (else their frames are "<unknown module>"). Checked with an
+# ASan-built MPI program: reports without these settings, none with them.
 set(env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mpi.supp:print_suppressions=0"
-        "OMPI_MCA_rmaps_base_oversubscribe=1")
+        "OMPI_MCA_mca_base_component_disable_dlclose=1")
+if(PITCHLAB_SANITIZE)
+  list(APPEND env "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0")
+endif()
 foreach(case tournament sweep tune kill_resume)
   foreach(np 2 3)
     if(case STREQUAL "kill_resume" AND np EQUAL 2)
