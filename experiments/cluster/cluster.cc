@@ -20,11 +20,11 @@ std::string ClusterVersionText() {
 
 #include <fmt/format.h>
 #include <mpi.h>
-#include <sys/resource.h>
 #include <tbb/info.h>
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <condition_variable>
 #include <cstdlib>
 #include <deque>
@@ -82,11 +82,12 @@ void Check(int code, const char* what) {
   throw std::runtime_error(fmt::format("MPI: {} failed: {}", what, std::string(text, n)));
 }
 
+// This thread's CPU time, to the nanosecond (getrusage counts in scheduler ticks, too
+// coarse for the microseconds a message takes).
 double ThreadCpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_THREAD, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 // Sends without blocking, keeping each message's bytes until MPI is done with them (a

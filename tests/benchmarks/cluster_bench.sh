@@ -65,10 +65,11 @@ BEGIN {
     printf "  batch %2d: rank 0 saturates at %.0f cores; at %d x %d = %d cores it is %.1f%% busy\n", b, tgame / c0, nodes, cores, P, 100 * P / tgame * c0
   }
   need = cfix * P / tgame
-  if (need >= 0.1) {
-    printf "at %d cores the per-game sink work alone keeps rank 0 %.0f%% busy: no batch size helps; longer games or fewer games per second do\n", P, 100 * need
+  printf "at %d cores the per-game work (sink, stream) alone keeps rank 0 %.0f%% busy; it is the bottleneck from %.0f cores on, whatever the batch\n", P, 100 * need, (cfix > 0 ? tgame / cfix : 1e12)
+  if (need >= 0.5) {
+    printf "no batch size keeps rank 0 half idle at %d cores: longer games or fewer games per second do\n", P
   } else {
-    bmin = 2 * cmsg / (0.1 * tgame / P - cfix)
-    printf "batch >= %.1f keeps rank 0 under 10%% busy at %d cores (the default batch is one game per worker thread: %d at %d threads a node)\n", bmin, P, cores, cores
+    bmin = 2 * cmsg / (0.5 * tgame / P - cfix)
+    printf "batch >= %.1f keeps rank 0 at most half busy at %d cores (the default batch is one game per worker thread: %d at %d threads a node, %.0f%% busy)\n", bmin, P, cores, cores, 100 * P / tgame * (cfix + cmsg * 2 / cores)
   }
 }'
