@@ -12,6 +12,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # The Python module (python/) and its tests: for Debian's /usr/bin/python3.
   python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest python3-pandas
+  # MPI: `mpirun -np N pitchlab ...` across ranks (experiments/cluster/).
+  libopenmpi-dev openmpi-bin
   # The replay viewer's browser test (tests/viewer): headless chromium.
   chromium
 )
