@@ -223,12 +223,57 @@
   }, true);
   window.addEventListener("resize", resize);
 
+  // A link to a moment: "#t=74.6" (match time in seconds) or "#tick=N" (the recorded
+  // tick number), also as "?t=" / "?tick=" in the query; the first tick at or after it.
+  function momentIndex(text) {
+    const params = new URLSearchParams(text.replace(/^[#?]/, ""));
+    let i = -1;
+    if (params.has("tick")) {
+      const t = Number(params.get("tick"));
+      if (Number.isFinite(t)) i = data.tick.findIndex((k) => k >= t);
+    } else if (params.has("t")) {
+      const t = Number(params.get("t"));
+      if (Number.isFinite(t)) i = data.time.findIndex((k) => k >= t - 1e-9);
+    } else {
+      return null;
+    }
+    return i < 0 ? n - 1 : i;
+  }
+  function startIndex() {
+    const fromHash = momentIndex(location.hash);
+    if (fromHash !== null) return fromHash;
+    const fromQuery = momentIndex(location.search);
+    return fromQuery !== null ? fromQuery : 0;
+  }
+  // The page's address at the shown moment: the same page, "#tick=N".
+  function link() {
+    const base = location.href.replace(/#.*$/, "").replace(/[?&]tick=[^&#]*|[?&]t=[^&#]*/g, "");
+    return base + "#tick=" + data.tick[index];
+  }
+  $("btn-link").addEventListener("click", () => {
+    const url = link();
+    const out = $("link-readout");
+    out.value = url;
+    out.hidden = false;
+    out.select();
+    const done = (ok) => { $("btn-link").textContent = ok ? "link copied" : "copy link"; };
+    if (navigator.clipboard && navigator.clipboard.writeText) {
+      navigator.clipboard.writeText(url).then(() => done(true), () => done(false));
+    } else {
+      done(false);
+    }
+  });
+  window.addEventListener("hashchange", () => {
+    const i = momentIndex(location.hash);
+    if (i !== null) { pause(); seek(i); }
+  });
+
   if (n === 0) {
     fail("This replay has no ticks.");
     return;
   }
   resize();
-  seek(0);
+  seek(startIndex());
 
   // For scripts and tests: the state the page shows, and the same actions as the
   // controls.
@@ -239,6 +284,7 @@
     state: () => ({ index, tick: data.tick[index], time: data.time[index],
                     score: shownScore(index), playing, speed }),
     seek: (i) => { pause(); seek(i); },
+    link,
     play,
     pause,
   };

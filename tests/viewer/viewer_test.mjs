@@ -241,7 +241,36 @@ try {
         green(px(centreX - 0.1 * box.width, box.y + 0.3 * box.height)) &&
             green(px(centreX + 0.1 * box.width, box.y + 0.3 * box.height)));
   console.log("screenshot: " + shotFile);
+
+  // "copy link" gives the address of the moment shown: "#tick=N".
+  await page.click("#btn-link");
+  const copied = await page.inputValue("#link-readout");
+  check("copy link names the shown tick",
+        copied === pathToFileURL(htmlFile).href + "#tick=" + goalTick.tick, copied);
   await page.close();
+
+  // A link to a moment opens there: #tick=N, #t=SECONDS and ?tick=N (a shared link, a
+  // headless screenshot of a goal).
+  const opened = async (suffix) => {
+    const p = await browser.newPage({ viewport: { width: 1280, height: 860 } });
+    await p.goto(pathToFileURL(htmlFile).href + suffix);
+    await p.waitForFunction(() => window.pitchlabViewer && window.pitchlabViewer.ready,
+                            null, { timeout: 10000 });
+    const r = await shown(p);
+    await p.close();
+    return r;
+  };
+  s = await opened("#tick=" + goalTick.tick);
+  check("#tick=N opens at that tick",
+        s.readout.startsWith("tick " + goalTick.tick + " ") &&
+            s.home === String(expected[0]) && s.away === String(expected[1]),
+        JSON.stringify(s));
+  s = await opened("#t=" + goalTick.time);
+  check("#t=SECONDS opens at that moment", s.clock === clockText(goalTick.time),
+        JSON.stringify(s));
+  s = await opened("?tick=" + goalTick.tick);
+  check("?tick=N opens at that tick", s.readout.startsWith("tick " + goalTick.tick + " "),
+        JSON.stringify(s));
 
   // The same page served by `pitchlab view --serve` on a free localhost port.
   const server = spawn(opts.pitchlab, ["view", replayFile, "--serve", "--port", "0"],
