@@ -41,7 +41,13 @@ GameRun::GameRun(const nlohmann::ordered_json& header, GameRunOptions options)
     }
     RemoveStaleTempFiles(options_.replay_dir);  // ours alone: the folder is locked
   }
-  stream_ = std::make_unique<GameStream>(options_.out_dir + "/games.jsonl", header);
+  stream_ = std::make_unique<GameStream>(options_.out_dir + "/games.jsonl", header,
+                                         options_.growable);
+  if (!stream_->extended().empty()) {
+    std::cerr << "pitchlab: extending the run in '" << options_.out_dir << "' ("
+              << stream_->extended() << "): its " << stream_->existing_games()
+              << " games are kept, only the new ones are played\n";
+  }
   if (!stream_->recovery().empty()) {
     std::cerr << "pitchlab: warning: " << stream_->recovery() << "\n";
   }

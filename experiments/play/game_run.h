@@ -25,6 +25,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "experiments/play/game_stream.h"
 #include "experiments/play/job.h"
@@ -40,6 +41,9 @@ struct GameRunOptions {
   std::string replay_dir;  // kept replays; "" = out_dir + "/replays"
   ReplaySelection keep_replays;
   int threads = 0;  // 0 = all cores
+  // Keys of the header's "run" that may grow on a rerun (the pairs of a pair-major
+  // schedule): the run is then extended, playing only the new games (game_stream.h).
+  std::vector<std::string> growable;
 };
 
 // Called in job order with each game's line (game_stream.h); false stops the run.

@@ -112,8 +112,9 @@ bool HoldsOnlyStartOf(const std::string& path, const std::string& header_line) {
 
 }  // namespace
 
-GameStream::GameStream(std::string path, const nlohmann::ordered_json& run)
-    : path_(std::move(path)) {
+GameStream::GameStream(std::string path, const nlohmann::ordered_json& run,
+                       std::vector<std::string> growable)
+    : path_(std::move(path)), growable_(std::move(growable)) {
   const nlohmann::ordered_json header = Header(run);
   const std::string header_line = SealRecord(header) + "\n";
   struct stat st {};
@@ -155,15 +156,40 @@ void GameStream::Resume(const nlohmann::ordered_json& header) {
         "run's header; refusing to touch it (delete it to start over)",
         path_));
   }
+  // A run made larger: every difference is a growable key that grew.
+  nlohmann::ordered_json grown = reader.header();
+  std::string grew;
+  if (grown.contains("run") && grown["run"].is_object()) {
+    for (const std::string& key : growable_) {
+      nlohmann::ordered_json& was = grown["run"][key];
+      const nlohmann::ordered_json& now = header.at("run").value(key, nlohmann::ordered_json());
+      if (was.is_number_integer() && now.is_number_integer() &&
+          was.get<std::int64_t>() < now.get<std::int64_t>()) {
+        grew += fmt::format("{}{} {} -> {}", grew.empty() ? "" : ", ", key, was.dump(),
+                            now.dump());
+        was = now;
+      }
+    }
+  }
+  const bool extends = !grew.empty() && FirstDiff(grown, header, "").path.empty();
   const Difference diff = FirstDiff(reader.header(), header, "");
-  if (!diff.path.empty()) {
+  if (!diff.path.empty() && !extends) {
     const bool specs = diff.a != nullptr && diff.b != nullptr && diff.a->is_string() &&
                        diff.b->is_string();
+    std::string hint;
+    for (const std::string& key : growable_) {
+      if (diff.path == "run." + key) {
+        hint = fmt::format(" (a run is extended with more {0}, never cut to fewer: it has "
+                           "{1}, this run asks for {2})",
+                           key, diff.a->dump(), diff.b->dump());
+      }
+    }
     throw std::runtime_error(fmt::format(
-        "'{}' holds games of a different run ('{}' differs from this run's{}); refusing "
+        "'{}' holds games of a different run ('{}' differs from this run's{}{}); refusing "
         "to mix them. Use another --out folder, or delete the file to start over",
         path_, diff.path,
-        specs ? SpecDifference(diff.a->get<std::string>(), diff.b->get<std::string>()) : ""));
+        specs ? SpecDifference(diff.a->get<std::string>(), diff.b->get<std::string>()) : "",
+        hint));
   }
   nlohmann::ordered_json game;
   while (reader.Next(&game)) ++existing_;
@@ -180,7 +206,28 @@ void GameStream::Resume(const nlohmann::ordered_json& header) {
     }
     SyncFile(fd_, path_);
   }
+  if (extends) {
+    Extend(header, reader.good_bytes());
+    extended_ = grew;
+  }
   reader_ = std::make_unique<StreamReader>(path_);
+}
+
+// Replaces the header line by `header`'s, keeping the good game lines byte for byte:
+// the file becomes what a fresh run of the larger config writes up to its last game.
+void GameStream::Extend(const nlohmann::ordered_json& header, std::int64_t good_bytes) {
+  const std::string content =
+      ReadTextFile(path_, "game stream", static_cast<std::size_t>(good_bytes) + 1);
+  const std::size_t eol = content.find('\n');
+  if (eol == std::string::npos) {
+    throw std::runtime_error("'" + path_ + "': cannot extend: no complete header line");
+  }
+  const std::string games =
+      content.substr(eol + 1, static_cast<std::size_t>(good_bytes) - (eol + 1));
+  WriteFileAtomically(path_, SealRecord(header) + "\n" + games);
+  close(fd_);  // the old file's; the new one takes its place
+  fd_ = -1;
+  fd_ = OpenRegularForAppend(path_);
 }
 
 GameStream::~GameStream() {

@@ -27,11 +27,19 @@
 // library file that changed), and so is a version-1 stream (no checksums); the file is
 // then left untouched. A file holding nothing but the start of this run's header (a
 // disk full while creating it) is started over.
+//
+// Extending a run: a header that differs only in `growable` keys of "run" (the pairs of
+// a pair-major schedule, whose earlier games keep their job numbers and seeds) that
+// have grown is the same run made larger. Its game lines are kept, its header line is
+// replaced by this run's (the file is rewritten atomically), and only the missing games
+// are played: the stream then holds exactly what a fresh run of the larger config
+// writes. A growable key that shrank is refused like any other difference.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -48,7 +56,8 @@ class GameStream {
   // header (else std::runtime_error naming the first key that differs), its games are
   // checked, its bad end is cut off, and its games are read back in order by
   // ReadExisting.
-  GameStream(std::string path, const nlohmann::ordered_json& run);
+  GameStream(std::string path, const nlohmann::ordered_json& run,
+             std::vector<std::string> growable = {});
   ~GameStream();
   GameStream(const GameStream&) = delete;
   GameStream& operator=(const GameStream&) = delete;
@@ -57,6 +66,8 @@ class GameStream {
   std::int64_t existing_games() const { return existing_; }
   // What was cut off the end of the file when it was opened, "" when nothing was.
   const std::string& recovery() const { return recovery_; }
+  // What the run was extended from ("pairs 2 -> 4"), "" when it was not.
+  const std::string& extended() const { return extended_; }
   // The next of those games (without its "crc"), in file order; false when every one
   // has been read.
   bool ReadExisting(nlohmann::ordered_json* game);
@@ -69,6 +80,7 @@ class GameStream {
 
  private:
   void Resume(const nlohmann::ordered_json& header);
+  void Extend(const nlohmann::ordered_json& header, std::int64_t good_bytes);
   std::string KeepCutOff(std::int64_t offset, std::int64_t line) const;
 
   std::string path_;
@@ -76,6 +88,8 @@ class GameStream {
   std::int64_t existing_ = 0;
   std::int64_t read_ = 0;
   std::string recovery_;
+  std::string extended_;
+  std::vector<std::string> growable_;
   std::unique_ptr<StreamReader> reader_;
 };
 
