@@ -1,5 +1,6 @@
 // `pitchlab tune`: tunes a strategy's declared parameters by playing matches
 // (experiments/tune/tune.h). Rerun the same command to resume an interrupted run.
+#include <charconv>
 #include <fmt/format.h>
 
 #include <iostream>
@@ -151,8 +152,20 @@ CommandRunner AddTuneCommand(CLI::App& app) {
                   "Output folder (default results/tune/<strategy>); games.jsonl in it is "
                   "the checkpoint");
   cmd->add_option("--validation-pairs", d.validation_pairs,
-                  "Pairs per validation encounter on fresh seeds (0 = no validation)")
-      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000}))
+                  "Pairs per validation encounter on fresh seeds (0 = no validation, else "
+                  "2 or more: an interval needs two pairs)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            std::int64_t v = 0;
+            const char* end = text.data() + text.size();
+            const auto [ptr, ec] = std::from_chars(text.data(), end, v, 10);
+            if (text.empty() || ec != std::errc() || ptr != end || !(v == 0 || (v >= 2 && v <= 1000000))) {
+              return "must be 0 (no validation) or a whole number from 2 to 1000000, got '" +
+                     text + "'";
+            }
+            return "";
+          },
+          "0 or [2 - 1000000]"))
       ->capture_default_str();
   cmd->add_option("--sprt-elo1", d.sprt_elo1,
                   "Validation SPRT of best vs defaults: H1 Elo (H0 is 0)")

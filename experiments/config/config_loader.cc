@@ -266,9 +266,81 @@ ExperimentConfig ParseExperimentConfig(const std::string& text, const std::strin
   toml::table root;
   try {
     root = toml::parse(text, path);
+// Applies one `--set KEY=VALUE` to the parsed file (experiment_config.h); returns KEY.
+std::string ApplySet(const std::string& assignment, toml::table& root) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw std::invalid_argument("--set " + assignment +
+                                ": must be KEY=VALUE (a dotted config key, e.g. "
+                                "tune.budget_games=200 or seed=5)");
+  }
+  const std::string key = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot == std::string::npos ? dot : dot - start));
+    if (parts.back().empty()) {
+      throw std::invalid_argument("--set " + assignment + ": empty part in key '" + key + "'");
+    }
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  const std::string source = "--set " + key;
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value, source);
+  } catch (const toml::parse_error&) {
+    parsed = toml::parse("v = " + TomlString(value), source);  // plain text: a string
+  }
+  toml::table* t = &root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    toml::node* n = t->get(parts[i]);
+    if (n == nullptr) {
+      t->insert(parts[i], toml::table{});
+      n = t->get(parts[i]);
+    }
+    if (!n->is_table()) {
+      throw std::invalid_argument(
+          "--set " + assignment + ": '" + parts[i] + "' of key '" + key +
+          "' is not a table in the config (it holds " + TomlTypeDescription(*n) + ")");
+    }
+    t = n->as_table();
+  }
+  // Moved, not copied: a copy would lose the source ("--set KEY") that errors name.
+  t->insert_or_assign(parts.back(), std::move(*parsed.get("v")));
+  return key;
+}
+
+// Quick look (`--pairs` smaller than the file's): a tuning run's budgets shrink with
+// the pairs, unless --set gave them (experiment_config.h).
+void ScaleTuneBudgets(std::int64_t file_pairs, const ConfigOverrides& o,
+                      const std::vector<std::string>& set_keys, TuneDef& d) {
+  if (o.pairs <= 0 || o.pairs >= file_pairs) return;
+  const auto given = [&](const char* key) {
+    return std::find(set_keys.begin(), set_keys.end(), key) != set_keys.end();
+  };
+  const auto scaled = [&](std::int64_t v) {
+    if (v <= 0) return v;
+    return std::max<std::int64_t>(1, (v * o.pairs + file_pairs / 2) / file_pairs);
+  };
+  if (!given("tune.budget_games")) d.budget_games = std::max<std::int64_t>(2, scaled(d.budget_games));
+  if (!given("tune.reeval_pairs")) d.reeval_pairs = scaled(d.reeval_pairs);
+  if (!given("tune.validation_pairs") && d.validation_pairs > 0) {
+    d.validation_pairs = std::max<std::int64_t>(2, scaled(d.validation_pairs));  // >= 2
+  }
+  if (!given("tune.race_round_pairs")) d.race_round_pairs = scaled(d.race_round_pairs);
+}
+
   } catch (const toml::parse_error& e) {
     throw std::invalid_argument(TomlWhere(path, e.source()) +
                                 ": invalid TOML: " + std::string(e.description()));
+  }
+  if (!overrides.set.empty()) {
+    // The file as it is must be valid: a broken config is broken whatever --set says.
+    ConfigOverrides without = overrides;
+    without.set.clear();
+    ParseExperimentConfig(text, path, without);
   }
   ExperimentConfig c;
   c.path = path;
@@ -281,6 +353,12 @@ ExperimentConfig ParseExperimentConfig(const std::string& text, const std::strin
       throw std::invalid_argument(top.At("keep_replays") +
                                   "keep_replays is for kinds series, tournament and sweep");
     }
+  const std::int64_t file_pairs = [&] {
+    const toml::node* n = root.get("pairs");
+    return n != nullptr && n->is_integer() ? n->as_integer()->get() : std::int64_t{10};
+  }();
+  std::vector<std::string> set_keys;
+  for (const std::string& a : overrides.set) set_keys.push_back(ApplySet(a, root));
     const std::string text = top.String("keep_replays", "");
     try {
       c.keep_replays = ReplaySelection::Parse(text);
@@ -320,6 +398,7 @@ ExperimentConfig ParseExperimentConfig(const std::string& text, const std::strin
   return c;
 }
 
+      ScaleTuneBudgets(file_pairs, overrides, set_keys, c.tune);
 ExperimentConfig LoadExperimentConfig(const std::string& path,
                                       const ConfigOverrides& overrides) {
   return ParseExperimentConfig(ReadTextFile(path, "experiment config", kMaxConfigBytes), path,

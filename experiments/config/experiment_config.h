@@ -125,10 +125,24 @@ struct ExperimentConfig {
 // Overrides from the command line: sizes (negative / zero = keep the file's value) and
 // match conditions as KEY=VALUE (`pitchlab run --match`), applied over the file's
 // [match] values and validated the same way.
+//
+// `set` holds `pitchlab run --set KEY=VALUE` (and --seed N as "seed=N"): any key of the
+// file by its dotted path ("seed", "tune.budget_games", "tournament.entrants",
+// "match.camera.position_noise"), VALUE a TOML value (`3`, `0.5`, `true`, `["a", "b"]`,
+// `"text"`; text that is not a TOML value is taken as a string, so `series.home=chaser`
+// works). Each replaces (or adds) that key before the config is read, so it is checked
+// as the file's keys are, its errors naming "--set KEY". The file is checked without
+// them first.
+//
+// `pairs` is the quick-look knob: besides the config's pairs it scales a tuning run's
+// budget_games, reeval_pairs and validation_pairs by the same factor (new pairs / the
+// file's pairs, when smaller; at least one generation and one validation pair), unless
+// --set gives them.
 struct ConfigOverrides {
   std::int64_t pairs = 0;
   double minutes = 0.0;
   std::vector<std::string> match;
+  std::vector<std::string> set;
 };
 
 // The largest config file read (a config is a few kB; this stops /dev/zero at once).

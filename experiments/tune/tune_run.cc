@@ -115,6 +115,16 @@ class TuneLoop {
 std::unique_ptr<Optimizer> TuneLoop::MakeTheOptimizer() const {
   OptimizerOptions oo;
   oo.dimension = static_cast<int>(ts_.space.size());
+  if (def_.budget_games < 2 * candidate_games_) {
+    // Else the optimizer would say "population size must be >= 2", which names neither
+    // the budget nor what it must be.
+    throw std::invalid_argument(fmt::format(
+        "budget_games: {} games do not pay for the two candidates a search needs at the "
+        "least ({} games each: {} pairs x 2 games x {} opponent(s)); give at least {}, or "
+        "lower pairs_per_candidate",
+        def_.budget_games, candidate_games_, def_.pairs_per_candidate, opponents_.size(),
+        2 * candidate_games_));
+  }
   oo.budget = std::max<std::int64_t>(1, def_.budget_games / candidate_games_);
   oo.seed = SeedFor(def_.seed, 0x0F7ull);
   oo.initial = ts_.space.Encode(ts_.start);
