@@ -23,7 +23,7 @@ nlohmann::ordered_json SprtJson(const SprtSection& s, const stats::SprtResult& r
           {"llr", r.llr},
           {"lower_bound", r.lower_bound},
           {"upper_bound", r.upper_bound},
-          {"result", stats::ToString(r.status)}};
+          {"result", stats::DecisionName(r.status)}};
 }
 
 std::string Markdown(const ExperimentConfig& c, const EncounterTally& tally,
@@ -61,9 +61,7 @@ std::string Text(const SprtSection& s, const EncounterTally& tally,
       "LLR {:.3f} (bounds {:.3f}, {:.3f}); W-D-L {}-{}-{}; pentanomial [{}, {}, {}, {}, {}]\n",
       r.llr, r.lower_bound, r.upper_bound, tally.games().wins, tally.games().draws,
       tally.games().losses, p.counts[0], p.counts[1], p.counts[2], p.counts[3], p.counts[4]);
-  if (summary.contains("elo")) {
-    out += fmt::format("Elo {} {}\n", summary["elo"].dump(), summary["elo_ci95"].dump());
-  }
+  if (summary.contains("elo")) out += "Elo " + WithIntervalOf(summary, "elo") + "\n";
   return out;
 }
 

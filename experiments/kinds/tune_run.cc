@@ -50,6 +50,38 @@ std::string ValidationText(const nlohmann::ordered_json& v) {
   return out;
 }
 
+// The validation in summary.md: a table per part (validation.json holds every number).
+std::string ValidationMarkdown(const nlohmann::ordered_json& v) {
+  std::string md = fmt::format(
+      "## Validation (fresh seeds, {} pairs per encounter)\n\nObjective {} of the best "
+      "and of the start point against each opponent, and their difference (paired, 95% "
+      "interval); improved = the interval is above 0.\n\n",
+      v["pairs"].get<std::int64_t>(), v.value("objective", std::string()));
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& a : v["against"]) {
+    const auto& d = a["difference"];
+    rows.push_back({"`" + a["opponent"].get<std::string>() + "`",
+                    Rounded(a.value("weight", 1.0), 3),
+                    WithInterval(a["best"]["value"], a["best"]["ci95"]),
+                    WithInterval(a["start"]["value"], a["start"]["ci95"]),
+                    WithInterval(d), d.value("improved", false) ? "yes" : "no"});
+  }
+  md += MarkdownTable({"opponent", "weight", "best", "start", "difference", "improved"}, rows);
+  const auto& h = v["head_to_head"];
+  const auto& sprt = h["sprt"];
+  md += "\nHead to head, best against `" + h["opponent"].get<std::string>() + "`:\n\n";
+  std::string penta;
+  for (const auto& c : h["pentanomial"]) penta += (penta.empty() ? "" : ", ") + c.dump();
+  md += MarkdownTable(
+      {"pairs", "pentanomial", "score", "Elo", "LOS", "SPRT"},
+      {{std::to_string(h["pairs"].get<std::int64_t>()), "[" + penta + "]",
+        WithIntervalOf(h, "score"), WithIntervalOf(h, "elo"), Fixed2(h["los"]),
+        fmt::format("[{}, {}]: {} (LLR {})", Rounded(sprt["elo0"].get<double>()),
+                    Rounded(sprt["elo1"].get<double>()), sprt["status"].get<std::string>(),
+                    Fixed2(sprt["llr"]))}});
+  return md + "\n";
+}
+
 // The console report of `pitchlab tune`.
 std::string Text(const TuneDef& d, const TuneResult& r) {
   std::string out = fmt::format(
@@ -92,11 +124,12 @@ KindOutput RunTuneKind(const ExperimentConfig& c, const RunOptions& o) {
                     Fixed2(r.best_hi));
   md += "Best spec: `" + r.best_spec + "`\n\nStart spec: `" + r.start_spec + "`\n\n";
   std::vector<std::vector<std::string>> rows;
-  for (const auto& [name, v] : r.best) rows.push_back({name, FormatDouble(v)});
+  for (const auto& [name, v] : r.best) rows.push_back({name, Rounded(v)});
   md += MarkdownTable({"parameter", "best"}, rows);
+  md += "\nExact values: best.toml.\n";
   md += "\nLoad it as `" + UseSpec(def.strategy, o.out_dir) + "`.\n\n";
   if (!r.validation.is_null()) {
-    md += "## Validation (fresh seeds)\n\n```json\n" + r.validation.dump(2) + "\n```\n\n";
+    md += ValidationMarkdown(r.validation);
   }
   md += "![convergence](convergence.svg)\n\nTrace: trace.csv / trace.jsonl.\n";
   out.text = Text(def, r);

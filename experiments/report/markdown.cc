@@ -58,7 +58,26 @@ std::string WithInterval(const nlohmann::ordered_json& m) {
 
 std::string WithIntervalOf(const nlohmann::ordered_json& obj, const std::string& key) {
   if (!obj.contains(key)) return "n/a";
+  const nlohmann::ordered_json bound = obj.value(key + "_bound", nlohmann::ordered_json());
+  if (bound.is_object() && bound.value("elo", nlohmann::ordered_json()).is_number()) {
+    const double b = bound["elo"].get<double>();
+    return fmt::format("{} {:+.0f} (one-sided {:.0f}%)",
+                       bound.value("side", std::string(">=")) == ">=" ? "≥" : "≤", b,
+                       100.0 * bound.value("level", 0.95));
+  }
   return WithInterval(obj[key], obj.value(key + "_ci95", nlohmann::ordered_json()));
+}
+
+}  // namespace pitchlab
+
+namespace pitchlab {
+
+std::string Rounded(double v, int significant) {
+  if (!std::isfinite(v)) return "n/a";
+  if (v == 0.0) return "0";
+  std::string out = fmt::format("{:.{}g}", v, significant);
+  if (out.find('e') != std::string::npos) return out;
+  return out == "-0" ? "0" : out;
 }
 
 }  // namespace pitchlab

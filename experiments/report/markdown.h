@@ -18,7 +18,13 @@ std::string Fixed2(const nlohmann::ordered_json& v);
 std::string WithInterval(const nlohmann::ordered_json& mean_ci);
 std::string WithInterval(const nlohmann::ordered_json& value,
                          const nlohmann::ordered_json& ci);
-// WithInterval(obj[key], obj[key + "_ci95"]), "n/a" when the key is absent.
+// WithInterval(obj[key], obj[key + "_ci95"]), "n/a" when the key is absent; when obj
+// holds key + "_bound" (a perfect score's one-sided Elo bound, encounter_tally.h), that
+// bound: "≥ +137 (one-sided 95%)".
 std::string WithIntervalOf(const nlohmann::ordered_json& obj, const std::string& key);
+
+// `v` to `significant` significant digits for reading ("0.7836", "1.323"); the exact
+// value stays in the data files.
+std::string Rounded(double v, int significant = 4);
 
 }  // namespace pitchlab

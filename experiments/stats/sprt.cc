@@ -46,6 +46,10 @@ const char* ToString(SprtStatus status) {
   return "?";
 }
 
+const char* DecisionName(SprtStatus status) {
+  return status == SprtStatus::kContinue ? "undecided" : ToString(status);
+}
+
 Sprt::Sprt(const SprtConfig& config) : config_(config) {
   ValidateSprtConfig(config);
   lower_ = std::log(config.beta / (1.0 - config.alpha));

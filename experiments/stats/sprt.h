@@ -39,6 +39,9 @@ enum class SprtStatus { kContinue, kAcceptH0, kAcceptH1 };
 
 // "continue", "H0" or "H1".
 const char* ToString(SprtStatus status);
+// What a finished test reports, in text and JSON alike: "undecided" (kContinue: the
+// most pairs were played without a decision), "H0" or "H1".
+const char* DecisionName(SprtStatus status);
 
 struct SprtResult {
   double llr = 0.0;

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/base/json_number.h"
 #include "experiments/play/game_outcome.h"
+#include "experiments/stats/elo.h"
 #include "experiments/stats/distributions.h"
 
 namespace pitchlab {
@@ -41,18 +43,24 @@ void EncounterTally::Add(const Job& job, const nlohmann::ordered_json& game) {
 
 namespace {
 
-nlohmann::ordered_json IntervalJson(stats::Interval i) {
-  auto finite = [](double v) -> nlohmann::ordered_json {
-    if (std::isfinite(v)) return v;
-    return v > 0 ? "inf" : "-inf";
-  };
-  return {finite(i.lo), finite(i.hi)};
+// Non-finite numbers are null in JSON (engine/base/json_number.h); an interval from one
+// pair (no variance to speak of) is [null, null]: unbounded.
+nlohmann::ordered_json IntervalJson(stats::Interval i, bool known = true) {
+  if (!known) return {nullptr, nullptr};
+  return {JsonNumber(i.lo), JsonNumber(i.hi)};
 }
 
-nlohmann::ordered_json Finite(double v) {
-  if (std::isfinite(v)) return v;
-  if (std::isnan(v)) return nullptr;
-  return v > 0 ? "inf" : "-inf";
+// A perfect (or null) score has no finite Elo: what the games do show is a one-sided
+// bound, from the exact (Clopper-Pearson) 95% bound on the score of n games all won
+// (lost): score >= 0.05^(1/n).
+nlohmann::ordered_json EloBoundJson(const stats::Trinomial& g) {
+  const std::int64_t n = g.Games();
+  if (n == 0 || (g.wins != n && g.losses != n)) return nullptr;
+  const double elo = stats::ScoreToElo(std::pow(0.05, 1.0 / static_cast<double>(n)));
+  return {{"side", g.wins == n ? ">=" : "<="},
+          {"elo", g.wins == n ? elo : -elo},
+          {"level", 0.95},
+          {"method", "one-sided exact bound on the score of games all won (lost)"}};
 }
 
 }  // namespace
@@ -70,12 +78,16 @@ nlohmann::ordered_json EncounterJson(const std::string& a, const std::string& b,
   if (t.pairs().Pairs() > 0) {
     const stats::PentanomialSummary p = stats::Summarize(t.pairs());
     j["score"] = p.elo.score;
-    j["score_ci95"] = IntervalJson(p.elo.score_ci95);
-    j["elo"] = Finite(p.elo.elo);
-    j["elo_ci95"] = IntervalJson(p.elo.elo_ci95);
-    j["los"] = p.elo.los;
-    j["nelo"] = Finite(p.elo.nelo);
-    j["nelo_ci95"] = IntervalJson(p.elo.nelo_ci95);
+    const bool spread = t.pairs().Pairs() >= 2;
+    j["score_ci95"] = IntervalJson(p.elo.score_ci95, spread);
+    j["elo"] = JsonNumber(p.elo.elo);
+    j["elo_ci95"] = IntervalJson(p.elo.elo_ci95, spread);
+    if (const nlohmann::ordered_json b = EloBoundJson(t.games()); !b.is_null()) {
+      j["elo_bound"] = b;
+    }
+    j["los"] = JsonNumber(p.elo.los);
+    j["nelo"] = JsonNumber(p.elo.nelo);
+    j["nelo_ci95"] = IntervalJson(p.elo.nelo_ci95, spread);
   }
   const RunningMean& gd = t.goal_diff();
   j["goal_diff"] = gd.mean;
@@ -84,7 +96,7 @@ nlohmann::ordered_json EncounterJson(const std::string& a, const std::string& b,
                         gd.SampleSd() / std::sqrt(static_cast<double>(gd.n));
     j["goal_diff_ci95"] = {gd.mean - half, gd.mean + half};
   } else {
-    j["goal_diff_ci95"] = {"-inf", "inf"};
+    j["goal_diff_ci95"] = {nullptr, nullptr};  // unbounded
   }
   j["pentanomial"] = t.pairs().counts;
   // Only when some game was forfeited, so summaries without forfeits stay as they were.
@@ -93,9 +105,9 @@ nlohmann::ordered_json EncounterJson(const std::string& a, const std::string& b,
   }
   if (t.games().Games() > 0) {
     const stats::TrinomialSummary tri = stats::Summarize(t.games());
-    j["trinomial"] = {{"elo", Finite(tri.elo.elo)},
+    j["trinomial"] = {{"elo", JsonNumber(tri.elo.elo)},
                       {"elo_ci95", IntervalJson(tri.elo.elo_ci95)},
-                      {"los", tri.elo.los},
+                      {"los", JsonNumber(tri.elo.los)},
                       {"draw_ratio", tri.draw_ratio}};
   }
   return j;

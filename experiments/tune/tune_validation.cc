@@ -124,7 +124,7 @@ nlohmann::ordered_json RunValidation(const ValidationPlan& plan, GamePlayer* pla
         {"llr", JsonNumber(sr.llr)},
         {"lower_bound", JsonNumber(sr.lower_bound)},
         {"upper_bound", JsonNumber(sr.upper_bound)},
-        {"status", stats::ToString(sr.status)}}}};
+        {"status", stats::DecisionName(sr.status)}}}};
   return out;
 }
 
