@@ -12,6 +12,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # The replay viewer's browser test (tests/viewer): headless chromium.
   chromium
+  # rsvg-convert: the PNG beside every SVG plot of a run (experiments/report/png_export.h).
+  librsvg2-bin
 )
 # Node.js and npm for that test. A machine may already have a Node.js of its own (e.g.
 # NodeSource's, which bundles npm and conflicts with Debian's npm package): install

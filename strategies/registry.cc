@@ -1,5 +1,7 @@
 #include "strategies/registry.h"
 
+#include "strategies/display_name.h"
+
 #include <algorithm>
 #include <map>
 #include <stdexcept>
@@ -130,6 +132,13 @@ class Resolver {
     const std::string& owner = out.info->name;
     for (const Spec::Arg& arg : spec.args) {
       if (arg.key == kParamsFileKey) continue;
+      if (arg.key == kDisplayNameKey) {  // a label, not a parameter (display_name.h)
+        if (arg.nested || arg.text.empty()) {
+          Fail(arg.value_column, "'name' must be a short text (what tables show), e.g. "
+                                 "name=paper");
+        }
+        continue;
+      }
       const ParamSpec* p = table.Find(arg.key);
       if (p == nullptr) Fail(arg.key_column, UnknownParamMessage(owner, table, arg.key));
       if (arg.nested && p->type != ParamType::kStrategy) {

@@ -18,6 +18,7 @@
 #include "experiments/stats/sprt.h"
 #include "experiments/tune/tune_space.h"
 #include "optimizer/optimizer.h"
+#include "strategies/display_name.h"
 #include "strategies/registry.h"
 #include "strategies/spec.h"
 #include "engine/base/suggest.h"
@@ -63,6 +64,16 @@ void ReadTournament(const TomlSection& s, ExperimentConfig& c) {
   t.entrants = CheckedSpecs(s, "entrants", 2);
   if (const std::string e = DuplicateEntrantError(MakeEntrants(t.entrants)); !e.empty()) {
     throw std::invalid_argument(s.At("entrants") + e);
+  }
+  for (std::size_t i = 0; i < t.entrants.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (DisplayName(t.entrants[i]) == DisplayName(t.entrants[j])) {
+        throw std::invalid_argument(s.At("entrants") + "entrants " + std::to_string(j + 1) +
+                                    " and " + std::to_string(i + 1) + " have the same name '" +
+                                    DisplayName(t.entrants[i]) +
+                                    "'; every entrant's name= must differ");
+      }
+    }
   }
   t.gauntlet = s.Bool("gauntlet", false);
   t.candidates = static_cast<int>(
@@ -255,17 +266,6 @@ std::string ReadKind(const TomlSection& top, const std::string& path, Experiment
   return kind;
 }
 
-}  // namespace
-
-ExperimentConfig ParseExperimentConfig(const std::string& text, const std::string& path,
-                                       const ConfigOverrides& overrides) {
-  if (!(overrides.minutes == 0.0 || (overrides.minutes >= 0.01 && overrides.minutes <= 120.0))) {
-    throw std::invalid_argument("--minutes: must be a finite number in [0.01, 120], got " +
-                                FormatDouble(overrides.minutes));
-  }
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
 // Applies one `--set KEY=VALUE` to the parsed file (experiment_config.h); returns KEY.
 std::string ApplySet(const std::string& assignment, toml::table& root) {
   const std::size_t eq = assignment.find('=');
@@ -332,16 +332,33 @@ void ScaleTuneBudgets(std::int64_t file_pairs, const ConfigOverrides& o,
   if (!given("tune.race_round_pairs")) d.race_round_pairs = scaled(d.race_round_pairs);
 }
 
-  } catch (const toml::parse_error& e) {
-    throw std::invalid_argument(TomlWhere(path, e.source()) +
-                                ": invalid TOML: " + std::string(e.description()));
-  }
+}  // namespace
+
+ExperimentConfig ParseExperimentConfig(const std::string& text, const std::string& path,
+                                       const ConfigOverrides& overrides) {
   if (!overrides.set.empty()) {
     // The file as it is must be valid: a broken config is broken whatever --set says.
     ConfigOverrides without = overrides;
     without.set.clear();
     ParseExperimentConfig(text, path, without);
   }
+  if (!(overrides.minutes == 0.0 || (overrides.minutes >= 0.01 && overrides.minutes <= 120.0))) {
+    throw std::invalid_argument("--minutes: must be a finite number in [0.01, 120], got " +
+                                FormatDouble(overrides.minutes));
+  }
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    throw std::invalid_argument(TomlWhere(path, e.source()) +
+                                ": invalid TOML: " + std::string(e.description()));
+  }
+  const std::int64_t file_pairs = [&] {
+    const toml::node* n = root.get("pairs");
+    return n != nullptr && n->is_integer() ? n->as_integer()->get() : std::int64_t{10};
+  }();
+  std::vector<std::string> set_keys;
+  for (const std::string& a : overrides.set) set_keys.push_back(ApplySet(a, root));
   ExperimentConfig c;
   c.path = path;
   c.name = std::filesystem::path(path).stem().string();
@@ -353,12 +370,6 @@ void ScaleTuneBudgets(std::int64_t file_pairs, const ConfigOverrides& o,
       throw std::invalid_argument(top.At("keep_replays") +
                                   "keep_replays is for kinds series, tournament and sweep");
     }
-  const std::int64_t file_pairs = [&] {
-    const toml::node* n = root.get("pairs");
-    return n != nullptr && n->is_integer() ? n->as_integer()->get() : std::int64_t{10};
-  }();
-  std::vector<std::string> set_keys;
-  for (const std::string& a : overrides.set) set_keys.push_back(ApplySet(a, root));
     const std::string text = top.String("keep_replays", "");
     try {
       c.keep_replays = ReplaySelection::Parse(text);
@@ -387,6 +398,7 @@ void ScaleTuneBudgets(std::int64_t file_pairs, const ConfigOverrides& o,
       break;
     case ExperimentKind::kTune:
       ReadTune(s, c);
+      ScaleTuneBudgets(file_pairs, overrides, set_keys, c.tune);
       break;
     case ExperimentKind::kSprt:
       ReadSprt(s, c);
@@ -398,7 +410,6 @@ void ScaleTuneBudgets(std::int64_t file_pairs, const ConfigOverrides& o,
   return c;
 }
 
-      ScaleTuneBudgets(file_pairs, overrides, set_keys, c.tune);
 ExperimentConfig LoadExperimentConfig(const std::string& path,
                                       const ConfigOverrides& overrides) {
   return ParseExperimentConfig(ReadTextFile(path, "experiment config", kMaxConfigBytes), path,

@@ -5,11 +5,14 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <iostream>
 #include <thread>
 
 #include "engine/base/folder_lock.h"
 #include "engine/base/text_file.h"
+#include "experiments/kinds/games_csv.h"
 #include "experiments/report/manifest.h"
+#include "experiments/report/png_export.h"
 
 namespace pitchlab {
 namespace {
@@ -98,6 +101,31 @@ ManifestInput Manifest(const ExperimentConfig& config, const RunOptions& options
   return m;
 }
 
+// NAME.png beside every NAME.svg of the run (experiments/report/png_export.h); without
+// rsvg-convert, one note and the SVGs alone.
+void WritePngs(const std::string& dir,
+               const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::string> svgs;
+  for (const auto& [name, text] : files) {
+    if (name.ends_with(".svg")) svgs.push_back(name);
+  }
+  if (svgs.empty()) return;
+  const std::string tool = FindRsvgConvert();
+  if (tool.empty()) {
+    std::cerr << "pitchlab: note: rsvg-convert is not installed (Debian package "
+                 "librsvg2-bin), so the plots are SVG only; install it for a PNG beside "
+                 "each\n";
+    return;
+  }
+  for (const std::string& svg : svgs) {
+    const std::string png = svg.substr(0, svg.size() - 4) + ".png";
+    const std::string why = SvgToPng(tool, dir + "/" + svg, dir + "/" + png);
+    if (!why.empty()) {
+      std::cerr << "pitchlab: warning: no " << png << ": " << why << " (the SVG is kept)\n";
+    }
+  }
+}
+
 }  // namespace
 
 RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& options) {
@@ -124,8 +152,11 @@ RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& optio
     WriteFileAtomically(options.out_dir + "/" + name, text);
   };
   for (const auto& [name, text] : k.files) write(name, text);
+  const std::string stream = options.out_dir + "/games.jsonl";
+  if (std::filesystem::exists(stream)) write("games.csv", GamesCsv(stream));
   write("summary.json", r.summary.dump(2) + "\n");
   write("summary.md", r.markdown);
+  WritePngs(options.out_dir, k.files);
   r.files = FolderFiles(options.out_dir);
   r.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

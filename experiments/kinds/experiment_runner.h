@@ -3,10 +3,12 @@
 //   manifest.json  provenance: git state, config hash, resolved config, seeds,
 //                  dependency versions, threads, machine, wall time (NOT reproducible)
 //   games.jsonl    every game in job order: the data and the checkpoint (resume)
+//   games.csv      the same games as a flat table, one row per game (games_csv.h)
 //   summary.json   every statistic with its 95% interval (byte-identical on rerun)
 //   summary.md     the same as tables
 //   points.csv / points.jsonl (sweeps), crosstable.csv (tournaments), the tuning files
-//   *.svg          plots
+//   *.svg          plots, each with a *.png beside it when rsvg-convert is installed
+//                  (experiments/report/png_export.h)
 // Everything except manifest.json is a pure function of the resolved config: the same
 // bytes for any thread count, on a rerun, and after an interrupted run is resumed.
 #pragma once

@@ -7,6 +7,7 @@
 #include "experiments/tournament/encounter_stats.h"
 #include "experiments/kinds/experiment_runner.h"
 #include "experiments/play/game_run.h"
+#include "strategies/display_name.h"
 
 namespace pitchlab {
 namespace {
@@ -44,7 +45,7 @@ KindOutput RunSeriesKind(const ExperimentConfig& c, const RunOptions& o) {
                           std::make_shared<const MatchConfig>(c.match));
   nlohmann::ordered_json run;
   run["kind"] = "series";
-  run["entrants"] = {s.home, s.away};
+  run["entrants"] = {entrants[0]->spec, entrants[1]->spec};  // without name=
   run["resolved"] = {entrants[0]->def->resolved, entrants[1]->def->resolved};
   run["pairs"] = c.pairs;
   run["seed"] = c.seed;
@@ -76,11 +77,14 @@ KindOutput RunSeriesKind(const ExperimentConfig& c, const RunOptions& o) {
   }
 
   std::string& md = out.markdown;
+  const std::string home = DisplayName(s.home), away = DisplayName(s.away);
   md += fmt::format(
       "Series: `{}` (home spec) vs `{}`, {} pairs of {:g}-minute games, seed {}.\n\n",
       s.home, s.away, c.pairs, c.minutes, c.seed);
+  // The first prefix_pairs pairs are a part of the run only when they are fewer.
+  const bool prefix_apart = s.prefix_pairs > 0 && s.prefix_pairs < c.pairs;
   if (s.compare_paper) {
-    if (s.prefix_pairs > 0) {
+    if (prefix_apart) {
       md += fmt::format("## The paper's size: the first {} pairs ({} games)\n\n{}\n\n",
                         s.prefix_pairs, 2 * s.prefix_pairs, Record(pre));
       md += PaperTableMarkdown(PaperRowsOfEncounter(pre), "home", "default team") + "\n";
@@ -95,10 +99,14 @@ KindOutput RunSeriesKind(const ExperimentConfig& c, const RunOptions& o) {
         "pairs.\n\n";
   }
   md += "## Every statistic (all pairs)\n\n" + Record(enc) + "\n\n" +
-        StatsTable(enc, s.home, s.away);
-  if (s.prefix_pairs > 0) {
+        StatsTable(enc, home, away);
+  if (prefix_apart) {
     md += fmt::format("\n## Every statistic (first {} pairs)\n\n", s.prefix_pairs) +
-          StatsTable(pre, s.home, s.away);
+          StatsTable(pre, home, away);
+  } else if (s.prefix_pairs > 0) {
+    md += fmt::format("\nThe first {} pairs (prefix_pairs) are all of this run's pairs: "
+                      "their tables would be the ones above.\n",
+                      s.prefix_pairs);
   }
   return out;
 }

@@ -75,11 +75,12 @@ KindOutput RunTournamentKind(const ExperimentConfig& c, const RunOptions& o) {
     return v.is_number() ? v.get<double>() : NAN;
   };
   for (const auto& j : ratings) {
+    const std::string label = j.value("name", j["spec"].get<std::string>());
     chart.items.push_back(
-        {j["spec"].get<std::string>(), num(j["elo"]),
+        {label, num(j["elo"]),
          j["elo_ci95"][0].is_number() ? num(j["elo_ci95"][0]) : -INFINITY,
          j["elo_ci95"][1].is_number() ? num(j["elo_ci95"][1]) : INFINITY});
-    rows.push_back({std::to_string(rank++), "`" + j["spec"].get<std::string>() + "`",
+    rows.push_back({std::to_string(rank++), "`" + label + "`",
                     WithIntervalOf(j, "elo"), Fixed2(j["points"]),
                     std::to_string(j["games"].get<std::int64_t>())});
   }
@@ -94,11 +95,28 @@ KindOutput RunTournamentKind(const ExperimentConfig& c, const RunOptions& o) {
   md += "## Ratings (maximum-likelihood Elo, anchored on `" +
         r.summary["anchor"].get<std::string>() + "` = 0)\n\n";
   md += MarkdownTable({"rank", "entrant", "Elo [95% CI]", "points", "games"}, rows);
+  std::string legend;
+  for (const auto& j : ratings) {
+    if (j.contains("name")) {
+      legend += "- `" + j["name"].get<std::string>() + "` = `" + j["spec"].get<std::string>() + "`\n";
+    }
+  }
+  if (!legend.empty()) md += "\nNames:\n\n" + legend;
+  if (!ratings.empty() && ratings.front().contains("prior_draws")) {
+    const std::string note = fmt::format(
+        "Note: a perfect score has no finite maximum-likelihood rating, so these ratings "
+        "add {} virtual draw(s) to every encounter (BayesElo's prior, prior_draws in "
+        "summary.json); the points and games columns are the real ones.\n",
+        Rounded(ratings.front()["prior_draws"].get<double>()));
+    md += "\n" + note;
+    out.text += note;
+  }
   md += "\n![ratings](ratings.svg)\n\n## Encounters (from the first entrant's side)\n\n";
   std::vector<std::vector<std::string>> enc_rows;
   for (const auto& e : r.summary["encounters"]) {
     enc_rows.push_back(
-        {"`" + e.value("a", std::string()) + "`", "`" + e.value("b", std::string()) + "`",
+        {"`" + e.value("a_name", e.value("a", std::string())) + "`",
+         "`" + e.value("b_name", e.value("b", std::string())) + "`",
          fmt::format("{}-{}-{}", e["wins"].get<std::int64_t>(),
                      e["draws"].get<std::int64_t>(), e["losses"].get<std::int64_t>()),
          WithIntervalOf(e, "score"), WithIntervalOf(e, "elo"),

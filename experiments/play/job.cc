@@ -1,5 +1,7 @@
 #include "experiments/play/job.h"
 
+#include "strategies/display_name.h"
+
 #include <fmt/format.h>
 
 #include <stdexcept>
@@ -9,7 +11,8 @@
 namespace pitchlab {
 
 EntrantPtr MakeEntrant(const std::string& spec) {
-  return std::make_shared<const Entrant>(Entrant{spec, DefineStrategy(spec)});
+  // A name= is a label (strategies/display_name.h): the game records the spec without it.
+  return std::make_shared<const Entrant>(Entrant{WithoutDisplayName(spec), DefineStrategy(spec)});
 }
 
 EntrantPtr MakeEntrant(StrategyDef def) {

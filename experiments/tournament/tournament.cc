@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "engine/base/csv.h"
+#include "strategies/display_name.h"
 #include "engine/match_config_json.h"
 #include "experiments/play/game_run.h"
 #include "experiments/stats/ratings.h"
@@ -37,6 +38,7 @@ nlohmann::ordered_json RatingsJson(const TournamentResult& r, const std::string&
   for (std::size_t i = 0; i < fit.ratings.size(); ++i) {
     nlohmann::ordered_json j;
     j["spec"] = r.entrants[i];
+    if (r.names[i] != r.entrants[i]) j["name"] = r.names[i];
     j["elo"] = fit.ratings[i].elo;
     j["elo_ci95"] = {fit.ratings[i].elo_ci95.lo, fit.ratings[i].elo_ci95.hi};
     j["points"] = fit.ratings[i].points;
@@ -71,7 +73,9 @@ nlohmann::ordered_json RunJson(const TournamentDef& def,
   for (const EntrantPtr& e : entrants) resolved.push_back(e->def->resolved);
   nlohmann::ordered_json run;
   run["kind"] = def.gauntlet ? "gauntlet" : "round_robin";
-  run["entrants"] = def.entrants;
+  nlohmann::ordered_json specs = nlohmann::ordered_json::array();
+  for (const EntrantPtr& e : entrants) specs.push_back(e->spec);  // without name=
+  run["entrants"] = specs;
   run["resolved"] = resolved;
   run["candidates"] = def.gauntlet ? def.candidates : 0;
   run["pairs"] = def.pairs;
@@ -89,14 +93,17 @@ TournamentResult RunTournament(const TournamentDef& def) {
     throw std::invalid_argument("tournament: " + e);  // before any game
   }
   TournamentResult r;
-  r.entrants = def.entrants;
+  for (std::size_t i = 0; i < entrants.size(); ++i) {
+    r.entrants.push_back(entrants[i]->spec);  // the game's spec, without name=
+    r.names.push_back(DisplayName(def.entrants[i]));
+  }
   r.encounters = def.gauntlet ? Gauntlet(static_cast<int>(def.entrants.size()), def.candidates)
                               : RoundRobin(static_cast<int>(def.entrants.size()));
   r.tallies.resize(r.encounters.size());
   const Schedule schedule(entrants, r.encounters, def.pairs, def.seed,
                           std::make_shared<const MatchConfig>(def.match));
 
-  auto standings = [&] { return StandingsText(r.entrants, r.encounters, r.tallies); };
+  auto standings = [&] { return StandingsText(r.names, r.encounters, r.tallies); };
   const GamesPlayed g = PlaySchedule(
       schedule, RunJson(def, entrants), {def.out_dir, "", def.keep_replays, def.threads, {"pairs"}},
       def.progress, "tournament",
@@ -113,10 +120,23 @@ TournamentResult RunTournament(const TournamentDef& def) {
 
   nlohmann::ordered_json encounters = nlohmann::ordered_json::array();
   for (std::size_t e = 0; e < r.encounters.size(); ++e) {
-    encounters.push_back(EncounterJson(def.entrants[r.encounters[e].a],
-                                       def.entrants[r.encounters[e].b], r.tallies[e]));
+    const int a = r.encounters[e].a, b = r.encounters[e].b;
+    nlohmann::ordered_json j = EncounterJson(r.entrants[a], r.entrants[b], r.tallies[e]);
+    if (r.names[a] != r.entrants[a] || r.names[b] != r.entrants[b]) {
+      nlohmann::ordered_json named;  // the names right after the specs
+      for (auto it = j.begin(); it != j.end(); ++it) {
+        named[it.key()] = it.value();
+        if (it.key() == "b") {
+          named["a_name"] = r.names[a];
+          named["b_name"] = r.names[b];
+        }
+      }
+      j = named;
+    }
+    encounters.push_back(j);
   }
-  const std::string anchor = def.anchor.empty() ? def.entrants.back() : def.anchor;
+  const std::string anchor =
+      WithoutDisplayName(def.anchor.empty() ? def.entrants.back() : def.anchor);
   r.summary["encounters"] = encounters;
   r.summary["ratings"] = RatingsJson(r, anchor);
   r.summary["anchor"] = anchor;
@@ -150,24 +170,16 @@ stats::Trinomial Versus(const TournamentResult& r, int i, int j, bool* played) {
 
 std::string CrosstableCsv(const TournamentResult& r) {
   const int n = static_cast<int>(r.entrants.size());
-  std::string out = "entrant";
-  for (int j = 0; j < n; ++j) {
-    out += ',';
-    out += CsvField(r.entrants[j]);
-  }
-  out += ",points,games\n";
+  std::string out = "entrant,opponent,wins,draws,losses,points,games\n";
   for (int i = 0; i < n; ++i) {
-    out += CsvField(r.entrants[i]);
-    double points = 0;
-    std::int64_t games = 0;
     for (int j = 0; j < n; ++j) {
       bool played = false;
       const stats::Trinomial t = i == j ? stats::Trinomial{} : Versus(r, i, j, &played);
-      out += played ? fmt::format(",{}-{}-{}", t.wins, t.draws, t.losses) : ",";
-      points += t.wins + 0.5 * t.draws;
-      games += t.Games();
+      if (!played) continue;
+      out += CsvField(r.names[i]) + ',' + CsvField(r.names[j]) +
+             fmt::format(",{},{},{},{},{}\n", t.wins, t.draws, t.losses,
+                         CsvNumber(t.wins + 0.5 * t.draws), t.Games());
     }
-    out += fmt::format(",{},{}\n", points, games);
   }
   return out;
 }
@@ -176,7 +188,9 @@ std::string TournamentTable(const TournamentResult& r) {
   const int n = static_cast<int>(r.entrants.size());
   std::string out = "Crosstable (W-D-L of the row entrant; points)\n";
   for (int i = 0; i < n; ++i) {
-    out += fmt::format("  [{}] {}\n", i + 1, r.entrants[i]);
+    out += fmt::format("  [{}] {}\n", i + 1,
+                       r.names[i] == r.entrants[i] ? r.entrants[i]
+                                                   : r.names[i] + " = " + r.entrants[i]);
   }
   out += fmt::format("  {:>5}", "");
   for (int j = 0; j < n; ++j) out += fmt::format(" {:>14}", fmt::format("[{}]", j + 1));

@@ -36,6 +36,9 @@ struct TournamentDef {
 
 struct TournamentResult {
   std::vector<std::string> entrants;
+  // What tables, plots and the text show for each entrant: its name= (a short name,
+  // strategies/display_name.h), else its spec.
+  std::vector<std::string> names;
   std::vector<EncounterDef> encounters;
   std::vector<EncounterTally> tallies;  // one per encounter
   std::int64_t games_played = 0;        // this invocation (the rest were resumed)
@@ -54,8 +57,8 @@ TournamentResult RunTournament(const TournamentDef& def);
 
 // The standings and crosstable as text, then the forfeits (if any).
 std::string TournamentTable(const TournamentResult& r);
-// The crosstable as CSV: W-D-L of each entrant (row) against each other (column), then
-// its points and games.
+// The crosstable as CSV, one row per entrant and opponent it met, numeric columns:
+// entrant,opponent,wins,draws,losses,points,games (from the entrant's side).
 std::string CrosstableCsv(const TournamentResult& r);
 
 }  // namespace pitchlab

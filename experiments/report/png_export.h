@@ -1,0 +1,20 @@
+// PNG copies of SVG plots, made by Debian's rsvg-convert (package librsvg2-bin), never
+// by a rasteriser of our own: every result folder gets NAME.png beside each NAME.svg
+// when the tool is installed, and only the SVG (with one note on stderr) when it is not.
+// rsvg-convert writes no time stamp into the PNG, so the same SVG gives the same bytes
+// with the same tool version.
+#pragma once
+
+#include <string>
+
+namespace pitchlab {
+
+// The rsvg-convert on PATH ("" when there is none).
+std::string FindRsvgConvert();
+
+// Converts `svg` into `png` (written to a hidden temporary beside it, then renamed, so
+// a failure leaves no half-written PNG) with the tool `tool`. Returns "" on success,
+// else what went wrong ("rsvg-convert exited with status 1 on 'ratings.svg'").
+std::string SvgToPng(const std::string& tool, const std::string& svg, const std::string& png);
+
+}  // namespace pitchlab
