@@ -45,8 +45,9 @@ GameRun::GameRun(const nlohmann::ordered_json& header, GameRunOptions options)
                                          options_.growable);
   if (!stream_->extended().empty()) {
     std::cerr << "pitchlab: extending the run in '" << options_.out_dir << "' ("
-              << stream_->extended() << "): its " << stream_->existing_games()
-              << " games are kept, only the new ones are played\n";
+              << stream_->extended() << "): of its " << stream_->existing_games()
+              << " games, those the larger run asks for are kept and only the others are "
+                 "played\n";
   }
   if (!stream_->recovery().empty()) {
     std::cerr << "pitchlab: warning: " << stream_->recovery() << "\n";
@@ -66,6 +67,17 @@ GameRun::~GameRun() {
 
 // The stream's lines are checked already (stream_reader.h); this checks that the game
 // is the one the schedule asks for here.
+std::string GameRun::StoredGameDifference(const Job& job,
+                                          const nlohmann::ordered_json& game) const {
+  const std::pair<const char*, nlohmann::ordered_json> want[] = {
+      {"encounter", job.encounter}, {"pair", job.pair},           {"side", job.side},
+      {"home", job.home_spec()},    {"away", job.away_spec()}, {"seed", job.seed}};
+  for (const auto& [key, value] : want) {
+    if (game.at(key) != value) return key;
+  }
+  return "";
+}
+
 void GameRun::CheckStoredGame(const Job& job, const nlohmann::ordered_json& game) const {
   const std::pair<const char*, nlohmann::ordered_json> want[] = {
       {"encounter", job.encounter}, {"pair", job.pair},           {"side", job.side},
@@ -92,6 +104,18 @@ std::int64_t GameRun::TakeStored(const Schedule& schedule, std::int64_t first,
   for (; j < last && stream_ != nullptr && stream_->ReadExisting(&game); ++j) {
     Job job = schedule.At(j);
     job.index = next_;
+    if (!stream_->extended().empty()) {
+      if (const std::string field = StoredGameDifference(job, game); !field.empty()) {
+        const std::string kept = stream_->DropFromLastRead();
+        std::cerr << "pitchlab: the extended run asks for other games than the stored ones "
+                     "from game "
+                  << job.index << " on (field '" << field
+                  << "' differs): those are played again"
+                  << (kept.empty() ? std::string() : " (the stored lines are kept in '" + kept + "')")
+                  << "\n";
+        break;
+      }
+    }
     CheckStoredGame(job, game);
     ++next_;
     ++resumed_;

@@ -42,7 +42,11 @@ struct GameRunOptions {
   ReplaySelection keep_replays;
   int threads = 0;  // 0 = all cores
   // Keys of the header's "run" that may grow on a rerun (the pairs of a pair-major
-  // schedule): the run is then extended, playing only the new games (game_stream.h).
+  // schedule, a tuning budget): the run is then extended, playing only the new games
+  // (game_stream.h). In an extended run, the first stored game that is not the game
+  // asked for (a tuning run validated where the larger one searches on) ends the
+  // stored games: the stream is cut there (the cut lines kept beside it) and the rest
+  // is played, so the run still ends as a fresh run of the larger config.
   std::vector<std::string> growable;
 };
 
@@ -77,6 +81,8 @@ class GameRun {
   std::int64_t stored() const { return stream_ ? stream_->existing_games() : 0; }
 
  private:
+  // "" when `game` is the game `job` asks for, else the first field that differs.
+  std::string StoredGameDifference(const Job& job, const nlohmann::ordered_json& game) const;
   void CheckStoredGame(const Job& job, const nlohmann::ordered_json& game) const;
   std::int64_t TakeStored(const Schedule& schedule, std::int64_t first, std::int64_t last,
                           const GameSink& sink, bool* stopped);

@@ -239,12 +239,26 @@ GameStream::~GameStream() {
 
 bool GameStream::ReadExisting(nlohmann::ordered_json* game) {
   if (read_ >= existing_) return false;
+  if (reader_ != nullptr) last_offset_ = reader_->good_bytes();
   if (reader_ == nullptr || !reader_->Next(game)) {
     throw std::runtime_error(fmt::format("'{}': cannot read back game {}: {}", path_, read_,
                                          reader_ ? reader_->problem() : "no reader"));
   }
   ++read_;
   return true;
+}
+
+std::string GameStream::DropFromLastRead() {
+  if (read_ == 0) throw std::logic_error("GameStream::DropFromLastRead before any read");
+  const std::string kept = KeepCutOff(last_offset_, read_ + 1);  // game k is line k + 1
+  if (ftruncate(fd_, static_cast<off_t>(last_offset_)) != 0) {
+    throw std::runtime_error("cannot cut '" + path_ + "': " + std::strerror(errno));
+  }
+  SyncFile(fd_, path_);
+  existing_ = read_ - 1;
+  read_ = existing_;
+  reader_.reset();
+  return kept;
 }
 
 void GameStream::Append(const nlohmann::ordered_json& game) {

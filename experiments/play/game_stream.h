@@ -71,6 +71,11 @@ class GameStream {
   // The next of those games (without its "crc"), in file order; false when every one
   // has been read.
   bool ReadExisting(nlohmann::ordered_json* game);
+  // Cuts the file before the game ReadExisting returned last: an extended run whose
+  // games from there on are not the stored ones (a tuning run given a larger budget
+  // searches on where the smaller one validated). The lines from there on are first
+  // copied to PATH.cut-at-line-N (nothing once written is lost); returns that name.
+  std::string DropFromLastRead();
   // Appends one game line (sealed with its checksum) and hands it to the OS; throws
   // std::runtime_error naming the file when the write fails (disk full).
   void Append(const nlohmann::ordered_json& game);
@@ -87,6 +92,7 @@ class GameStream {
   int fd_ = -1;
   std::int64_t existing_ = 0;
   std::int64_t read_ = 0;
+  std::int64_t last_offset_ = 0;  // where the line ReadExisting returned last starts
   std::string recovery_;
   std::string extended_;
   std::vector<std::string> growable_;

@@ -326,6 +326,10 @@ TuneResult RunTune(const TuneDef& def) {
   GameRunOptions options;
   options.out_dir = def.out_dir;
   options.threads = def.threads;
+  // A larger budget extends a finished run: the search games both budgets play are kept
+  // (game_run.h), and from the first game that differs (the smaller run's validation,
+  // or an algorithm whose schedule depends on its budget) the run plays on.
+  options.growable = {"budget_games"};
   GameRun run(loop.Header(), options);
   run.ShowProgress(&progress);
   TuneResult r = loop.Run(&run, &progress);

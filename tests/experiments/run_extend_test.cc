@@ -55,12 +55,23 @@ class RunExtendTest : public ::testing::Test {
     for (const std::string& f : files) {
       ASSERT_TRUE(fs::exists(ext / f)) << f;
       if (f == "manifest.json") continue;
-      EXPECT_EQ(Read(ext / f), Read(fresh / f)) << f;
+      // A tuning summary names its own folder ("Load it as principle(params=OUT/...)").
+      std::string extended = Read(ext / f);
+      for (std::size_t at; (at = extended.find(ext.string())) != std::string::npos;) {
+        extended.replace(at, ext.string().size(), fresh.string());
+      }
+      EXPECT_EQ(extended, Read(fresh / f)) << f;
     }
     auto manifest = [](const fs::path& p) {
       nlohmann::json m = nlohmann::json::parse(Read(p / "manifest.json"));
       for (const char* k : {"command", "git", "threads", "games", "wall_seconds", "machine"})
         m.erase(k);
+      // The lines an extended run cut off its stream are kept beside it (never lost).
+      nlohmann::json files = nlohmann::json::array();
+      for (const auto& f : m["files"]) {
+        if (f.get<std::string>().rfind("games.jsonl.cut-at-line-", 0) != 0) files.push_back(f);
+      }
+      m["files"] = files;
       return m;
     };
     EXPECT_EQ(manifest(ext), manifest(fresh));
@@ -95,6 +106,21 @@ TEST_F(RunExtendTest, SprtWithLargerMaximumMatchesFreshRun) {
       "kind = \"sprt\"\nseed = 1\npairs = 1\nminutes = 0.1\n"
       "[sprt]\ncandidate = \"chaser\"\nbaseline = \"idle\"\nelo0 = 0\nelo1 = 400\n",
       "", "--pairs 3");
+}
+
+TEST_F(RunExtendTest, TuningWithLargerBudgetMatchesFreshRun) {
+  // 1 pair x 2 games x 1 opponent per candidate, 3 candidates and the re-evaluations:
+  // the small budget's search is the start of the large one's; its validation is not.
+  ExpectExtensionMatchesFreshRun(
+      "kind = \"tune\"\nseed = 5\npairs = 1\nminutes = 0.1\n"
+      "[tune]\nparams = [\"k1\"]\nopponents = [\"wall\"]\npopulation = 3\n"
+      "budget_games = 20\nvalidation_pairs = 2\n",
+      "", "--set tune.budget_games=40");
+  bool kept = false;
+  for (const auto& e : fs::directory_iterator(dir_ / "extended")) {
+    kept = kept || e.path().filename().string().rfind("games.jsonl.cut-at-line-", 0) == 0;
+  }
+  EXPECT_TRUE(kept) << "the smaller run's validation games are kept beside the stream";
 }
 
 TEST_F(RunExtendTest, SmallerRerunIsRefusedAndLeavesTheStream) {
