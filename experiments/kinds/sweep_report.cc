@@ -10,6 +10,7 @@
 #include "engine/base/number_format.h"
 #include "experiments/plot/heatmap.h"
 #include "experiments/plot/line_chart.h"
+#include "strategies/display_name.h"
 #include "experiments/report/markdown.h"
 
 namespace pitchlab {
@@ -77,7 +78,7 @@ LineChart ChartOf(const SweepTable& t, const Headline& h, std::size_t k, bool lh
   const int n_points = static_cast<int>(t.points.size());
   for (std::size_t q = 0; q < w.opponents.size(); ++q) {
     Series s;
-    s.name = "vs " + w.opponents[q];
+    s.name = "vs " + DisplayName(w.opponents[q]);  // name= gives a long spec a short one
     std::vector<int> order(n_points);
     for (int p = 0; p < n_points; ++p) order[p] = p;
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {

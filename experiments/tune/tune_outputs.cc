@@ -56,8 +56,10 @@ std::string ConvergenceSvg(const std::vector<ConvergencePoint>& points,
   chart.title = "Tuning " + strategy + ": " + objective + " by games played";
   chart.x_label = "games played by the search";
   chart.y_label = objective + " (higher is better)";
-  Series rec{"recommended (pooled re-evaluated mean, 95% interval)", {}, {}, {}, {}};
-  Series batch{"best search value of the batch (one sample)", {}, {}, {}, {}};
+  // Legend texts fit the legend's 24 characters (tune.h says what each curve is:
+  // "recommended" is the pooled re-evaluated mean, the batch's best is one sample).
+  Series rec{"recommended, 95% band", {}, {}, {}, {}};
+  Series batch{"best of the batch", {}, {}, {}, {}};
   for (const ConvergencePoint& p : points) {
     const double x = static_cast<double>(p.games);
     rec.x.push_back(x);

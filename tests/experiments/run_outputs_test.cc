@@ -205,6 +205,15 @@ TEST_F(RunOutputsTest, NamesLabelEntrantsWithoutChangingTheGames) {
   EXPECT_NE(md.find("- `still` = `idle`"), std::string::npos) << md;
   EXPECT_NE(Read(dir_ / "b" / "ratings.svg").find("data-label=\"runner\""), std::string::npos);
   EXPECT_NE(Read(dir_ / "b" / "crosstable.csv").find("runner,wall,"), std::string::npos);
+  // A sweep's plots name an opponent by its name= too; its games record the spec.
+  const std::string sweep = Config(
+      "sweep", "kind = \"sweep\"\npairs = 1\nminutes = 0.1\n[sweep]\nstrategy = \"principle\"\n"
+               "opponents = [\"wall(name=w)\"]\n[[sweep.params]]\nname = \"k1\"\nmin = 0.0\n"
+               "max = 1.0\ncount = 2\n");
+  const auto sw = testing::RunPitchlab("run " + sweep + " --quiet --out " + (dir_ / "s").string());
+  ASSERT_EQ(sw.exit_code, 0) << sw.out;
+  EXPECT_NE(Read(dir_ / "s" / "goal_diff.svg").find("vs w<"), std::string::npos);
+  EXPECT_EQ(Read(dir_ / "s" / "games.jsonl").find("name=w"), std::string::npos);
   // Two entrants with one name are refused before any game.
   const std::string twice = Config(
       "twice", "kind = \"tournament\"\n[tournament]\nentrants = [\"chaser(name=x)\", "
