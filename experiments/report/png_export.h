@@ -2,7 +2,7 @@
 // by a rasteriser of our own: every result folder gets NAME.png beside each NAME.svg
 // when the tool is installed, and only the SVG (with one note on stderr) when it is not.
 // rsvg-convert writes no time stamp into the PNG, so the same SVG gives the same bytes
-// with the same tool version.
+// with the same tool version and fonts (its text is drawn with the system's fonts).
 #pragma once
 
 #include <string>

@@ -109,7 +109,7 @@ TEST(Tournament, AStreamOfADifferentRunIsRefusedAndLeftAlone) {
   RunTournament(SmallTournament(dir, 2));
   const std::string before = Slurp(dir + "/games.jsonl");
   TournamentDef other = SmallTournament(dir, 2);
-  other.pairs = 3;
+  other.pairs = 1;  // more pairs would extend the run (run_extend_test.cc); fewer never
   try {
     RunTournament(other);
     FAIL() << "expected a refusal";
