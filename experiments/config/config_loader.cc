@@ -19,18 +19,65 @@
 #include "experiments/tune/tune_space.h"
 #include "optimizer/optimizer.h"
 #include "strategies/display_name.h"
+#include "strategies/params.h"
 #include "strategies/registry.h"
 #include "strategies/spec.h"
 #include "engine/base/suggest.h"
 
 namespace pitchlab {
 
+namespace {
+
+void ParamsFiles(const Spec& spec, std::vector<std::string>* out) {
+  for (const Spec::Arg& a : spec.args) {
+    if (a.nested) {
+      ParamsFiles(*a.nested, out);
+    } else if (a.key == kParamsFileKey) {
+      out->push_back(a.text);
+    }
+  }
+}
+
+// For a spec whose params= file cannot be read: where a relative path was looked for
+// (the current directory: a game records its spec as written, so a path is never
+// rewritten against the config's folder) and where the file is, if it is beside the
+// config or above it (run from there).
+std::string ParamsFileHint(const std::string& config, const std::string& spec) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  try {
+    ParamsFiles(ParseSpec(spec), &files);
+  } catch (const std::invalid_argument&) {
+    return "";
+  }
+  std::error_code ec;
+  for (const std::string& f : files) {
+    const fs::path p(f);
+    if (p.is_absolute() || fs::exists(p, ec)) continue;
+    std::string hint = "; a relative path in a config is read from the current directory, "
+                       "so this was '" + (fs::current_path(ec) / p).lexically_normal().string() +
+                       "'";
+    fs::path dir = fs::absolute(fs::path(config), ec).parent_path();
+    for (int up = 0; up < 4 && !dir.empty(); ++up, dir = dir.parent_path()) {
+      if (fs::exists(dir / p, ec)) {
+        hint += "; it is '" + (dir / p).string() + "': run from '" + dir.string() + "'";
+        break;
+      }
+      if (dir == dir.parent_path()) break;
+    }
+    return hint;
+  }
+  return "";
+}
+
+}  // namespace
+
 std::string CheckedSpec(const TomlSection& s, const std::string& key,
                         const std::string& spec) {
   try {
     ResolveSpec(spec);
   } catch (const std::exception& e) {
-    throw std::invalid_argument(s.At(key) + e.what());
+    throw std::invalid_argument(s.At(key) + e.what() + ParamsFileHint(s.file(), spec));
   }
   return spec;
 }
