@@ -135,6 +135,19 @@ TEST_F(RunOutputsTest, PerfectScoreGivesOneSidedBoundAndNullNotInf) {
   EXPECT_NE(md.find("≥ -19 (one-sided 95%)"), std::string::npos) << md;
 }
 
+TEST_F(RunOutputsTest, PrefixOfAllPairsIsNotRepeated) {
+  const std::string cfg = Config(
+      "p", "kind = \"series\"\npairs = 1\nminutes = 0.1\n[series]\nhome = \"chaser\"\n"
+           "away = \"wall\"\nprefix_pairs = 1\ncompare_paper = true\n");
+  const auto r = testing::RunPitchlab("run " + cfg + " --quiet --out " + (dir_ / "o").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const std::string md = Read(dir_ / "o" / "summary.md");
+  EXPECT_EQ(md.find("## The paper's size"), std::string::npos) << md;
+  EXPECT_EQ(md.find("(first 1 pairs)"), std::string::npos) << md;
+  EXPECT_NE(md.find("are all of this run's pairs"), std::string::npos) << md;
+  EXPECT_NE(md.find("## All 1 pairs"), std::string::npos) << md;
+}
+
 TEST_F(RunOutputsTest, SprtJsonSaysUndecidedAsItsTextDoes) {
   const std::string cfg = Config(
       "p", "kind = \"sprt\"\nseed = 1\npairs = 1\nminutes = 0.1\n"
@@ -169,6 +182,10 @@ TEST_F(RunOutputsTest, TuningSummaryIsMarkdownNotRawJson) {
   EXPECT_NE(md.find("| pairs | pentanomial | score | Elo | LOS | SPRT |"), std::string::npos)
       << md;
   EXPECT_TRUE(fs::exists(dir_ / "o" / "games.csv"));
+  // The convergence legend is whole, not cut at its 24 characters.
+  const std::string svg = Read(dir_ / "o" / "convergence.svg");
+  EXPECT_NE(svg.find(">recommended, 95% band<"), std::string::npos);
+  EXPECT_NE(svg.find(">best of the batch<"), std::string::npos);
   const auto v = nlohmann::json::parse(Read(dir_ / "o" / "validation.json"));
   EXPECT_NE(v["head_to_head"]["sprt"]["status"], "continue");
 }
