@@ -18,18 +18,66 @@
 #include "experiments/stats/sprt.h"
 #include "experiments/tune/tune_space.h"
 #include "optimizer/optimizer.h"
+#include "strategies/display_name.h"
+#include "strategies/params.h"
 #include "strategies/registry.h"
 #include "strategies/spec.h"
 #include "engine/base/suggest.h"
 
 namespace pitchlab {
 
+namespace {
+
+void ParamsFiles(const Spec& spec, std::vector<std::string>* out) {
+  for (const Spec::Arg& a : spec.args) {
+    if (a.nested) {
+      ParamsFiles(*a.nested, out);
+    } else if (a.key == kParamsFileKey) {
+      out->push_back(a.text);
+    }
+  }
+}
+
+// For a spec whose params= file cannot be read: where a relative path was looked for
+// (the current directory: a game records its spec as written, so a path is never
+// rewritten against the config's folder) and where the file is, if it is beside the
+// config or above it (run from there).
+std::string ParamsFileHint(const std::string& config, const std::string& spec) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  try {
+    ParamsFiles(ParseSpec(spec), &files);
+  } catch (const std::invalid_argument&) {
+    return "";
+  }
+  std::error_code ec;
+  for (const std::string& f : files) {
+    const fs::path p(f);
+    if (p.is_absolute() || fs::exists(p, ec)) continue;
+    std::string hint = "; a relative path in a config is read from the current directory, "
+                       "so this was '" + (fs::current_path(ec) / p).lexically_normal().string() +
+                       "'";
+    fs::path dir = fs::absolute(fs::path(config), ec).parent_path();
+    for (int up = 0; up < 4 && !dir.empty(); ++up, dir = dir.parent_path()) {
+      if (fs::exists(dir / p, ec)) {
+        hint += "; it is '" + (dir / p).string() + "': run from '" + dir.string() + "'";
+        break;
+      }
+      if (dir == dir.parent_path()) break;
+    }
+    return hint;
+  }
+  return "";
+}
+
+}  // namespace
+
 std::string CheckedSpec(const TomlSection& s, const std::string& key,
                         const std::string& spec) {
   try {
     ResolveSpec(spec);
   } catch (const std::exception& e) {
-    throw std::invalid_argument(s.At(key) + e.what());
+    throw std::invalid_argument(s.At(key) + e.what() + ParamsFileHint(s.file(), spec));
   }
   return spec;
 }
@@ -63,6 +111,16 @@ void ReadTournament(const TomlSection& s, ExperimentConfig& c) {
   t.entrants = CheckedSpecs(s, "entrants", 2);
   if (const std::string e = DuplicateEntrantError(MakeEntrants(t.entrants)); !e.empty()) {
     throw std::invalid_argument(s.At("entrants") + e);
+  }
+  for (std::size_t i = 0; i < t.entrants.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (DisplayName(t.entrants[i]) == DisplayName(t.entrants[j])) {
+        throw std::invalid_argument(s.At("entrants") + "entrants " + std::to_string(j + 1) +
+                                    " and " + std::to_string(i + 1) + " have the same name '" +
+                                    DisplayName(t.entrants[i]) +
+                                    "'; every entrant's name= must differ");
+      }
+    }
   }
   t.gauntlet = s.Bool("gauntlet", false);
   t.candidates = static_cast<int>(
@@ -255,10 +313,82 @@ std::string ReadKind(const TomlSection& top, const std::string& path, Experiment
   return kind;
 }
 
+// Applies one `--set KEY=VALUE` to the parsed file (experiment_config.h); returns KEY.
+std::string ApplySet(const std::string& assignment, toml::table& root) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw std::invalid_argument("--set " + assignment +
+                                ": must be KEY=VALUE (a dotted config key, e.g. "
+                                "tune.budget_games=200 or seed=5)");
+  }
+  const std::string key = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot == std::string::npos ? dot : dot - start));
+    if (parts.back().empty()) {
+      throw std::invalid_argument("--set " + assignment + ": empty part in key '" + key + "'");
+    }
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  const std::string source = "--set " + key;
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value, source);
+  } catch (const toml::parse_error&) {
+    parsed = toml::parse("v = " + TomlString(value), source);  // plain text: a string
+  }
+  toml::table* t = &root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    toml::node* n = t->get(parts[i]);
+    if (n == nullptr) {
+      t->insert(parts[i], toml::table{});
+      n = t->get(parts[i]);
+    }
+    if (!n->is_table()) {
+      throw std::invalid_argument(
+          "--set " + assignment + ": '" + parts[i] + "' of key '" + key +
+          "' is not a table in the config (it holds " + TomlTypeDescription(*n) + ")");
+    }
+    t = n->as_table();
+  }
+  // Moved, not copied: a copy would lose the source ("--set KEY") that errors name.
+  t->insert_or_assign(parts.back(), std::move(*parsed.get("v")));
+  return key;
+}
+
+// Quick look (`--pairs` smaller than the file's): a tuning run's budgets shrink with
+// the pairs, unless --set gave them (experiment_config.h).
+void ScaleTuneBudgets(std::int64_t file_pairs, const ConfigOverrides& o,
+                      const std::vector<std::string>& set_keys, TuneDef& d) {
+  if (o.pairs <= 0 || o.pairs >= file_pairs) return;
+  const auto given = [&](const char* key) {
+    return std::find(set_keys.begin(), set_keys.end(), key) != set_keys.end();
+  };
+  const auto scaled = [&](std::int64_t v) {
+    if (v <= 0) return v;
+    return std::max<std::int64_t>(1, (v * o.pairs + file_pairs / 2) / file_pairs);
+  };
+  if (!given("tune.budget_games")) d.budget_games = std::max<std::int64_t>(2, scaled(d.budget_games));
+  if (!given("tune.reeval_pairs")) d.reeval_pairs = scaled(d.reeval_pairs);
+  if (!given("tune.validation_pairs") && d.validation_pairs > 0) {
+    d.validation_pairs = std::max<std::int64_t>(2, scaled(d.validation_pairs));  // >= 2
+  }
+  if (!given("tune.race_round_pairs")) d.race_round_pairs = scaled(d.race_round_pairs);
+}
+
 }  // namespace
 
 ExperimentConfig ParseExperimentConfig(const std::string& text, const std::string& path,
                                        const ConfigOverrides& overrides) {
+  if (!overrides.set.empty()) {
+    // The file as it is must be valid: a broken config is broken whatever --set says.
+    ConfigOverrides without = overrides;
+    without.set.clear();
+    ParseExperimentConfig(text, path, without);
+  }
   if (!(overrides.minutes == 0.0 || (overrides.minutes >= 0.01 && overrides.minutes <= 120.0))) {
     throw std::invalid_argument("--minutes: must be a finite number in [0.01, 120], got " +
                                 FormatDouble(overrides.minutes));
@@ -270,6 +400,12 @@ ExperimentConfig ParseExperimentConfig(const std::string& text, const std::strin
     throw std::invalid_argument(TomlWhere(path, e.source()) +
                                 ": invalid TOML: " + std::string(e.description()));
   }
+  const std::int64_t file_pairs = [&] {
+    const toml::node* n = root.get("pairs");
+    return n != nullptr && n->is_integer() ? n->as_integer()->get() : std::int64_t{10};
+  }();
+  std::vector<std::string> set_keys;
+  for (const std::string& a : overrides.set) set_keys.push_back(ApplySet(a, root));
   ExperimentConfig c;
   c.path = path;
   c.name = std::filesystem::path(path).stem().string();
@@ -309,6 +445,7 @@ ExperimentConfig ParseExperimentConfig(const std::string& text, const std::strin
       break;
     case ExperimentKind::kTune:
       ReadTune(s, c);
+      ScaleTuneBudgets(file_pairs, overrides, set_keys, c.tune);
       break;
     case ExperimentKind::kSprt:
       ReadSprt(s, c);
