@@ -72,13 +72,31 @@ void CmaesOptimizer::Update(const std::vector<std::vector<double>>& /*points*/,
   if (!shift.isZero()) run_->ShiftMean(shift);
 
   if (!run_->stop_reason().empty()) {
-    if (mode_ == Restarts::kNone || restarts_ >= max_restarts_) {
-      finished_ = true;
-    } else {
+    if (MayRestart()) {
       StartNextRun();
+    } else {
+      finished_ = true;
     }
   }
   if (!finished_ && run_->lambda() > remaining_budget()) finished_ = true;
+}
+
+bool CmaesOptimizer::NextRunIsSmall() const {
+  return mode_ == Restarts::kBipop && large_runs_ > 0 && used_small_ < used_large_;
+}
+
+bool CmaesOptimizer::MayRestart() const {
+  switch (mode_) {
+    case Restarts::kNone:
+      return false;
+    case Restarts::kIpop:
+      return restarts_ < max_restarts_;
+    case Restarts::kBipop:
+      // Hansen 2009: max_restarts counts the large-population runs (each doubles the
+      // population); small runs are limited only by their share of the evaluations.
+      return NextRunIsSmall() || large_runs_ < max_restarts_;
+  }
+  return false;
 }
 
 void CmaesOptimizer::StartNextRun() {
@@ -91,8 +109,8 @@ void CmaesOptimizer::StartNextRun() {
     last_large_lambda_ = lambda;
     current_is_small_ = false;
   } else {
-    // BIPOP: the regime that has spent less runs next.
-    if (large_runs_ > 0 && used_small_ < used_large_) {
+    // BIPOP: the regime that has spent fewer evaluations runs next.
+    if (NextRunIsSmall()) {
       const double u = rng_.Uniform();
       const double ratio =
           0.5 * last_large_lambda_ / static_cast<double>(default_lambda_);

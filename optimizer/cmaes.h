@@ -15,6 +15,9 @@
 //           lambda_s = floor(lambda_def (lambda_large / (2 lambda_def))^(U^2)),
 //           sigma_s = sigma0 * 10^(-2U), U uniform in [0,1); the regime that has used
 //           fewer evaluations so far runs next (the first run counts as large).
+//           max_restarts counts the large-population runs only (Hansen's budget rule:
+//           the small regime is limited by its share of the evaluations), so BIPOP
+//           keeps restarting until the large regime has doubled max_restarts times.
 //   A generation (or restart) whose population does not fit in the remaining budget
 //   ends the search, so up to lambda - 1 evaluations of the budget may stay unused.
 //
@@ -26,7 +29,8 @@
 // batch is complete.
 //
 // Algorithm options: restarts=none|ipop|bipop, popsize_factor (>= 1, default 1),
-// ipop_factor (default 2), max_restarts (default 9), tolx (1e-11), tolfun (1e-12).
+// ipop_factor (default 2), max_restarts (default 9: IPOP restarts, or BIPOP's
+// large-population restarts), tolx (1e-11), tolfun (1e-12).
 // options.step is sigma0 (normalized, so 0.3 means 30 % of every range).
 #pragma once
 
@@ -58,6 +62,8 @@ class CmaesOptimizer : public Optimizer {
 
  private:
   enum class Restarts { kNone, kIpop, kBipop };
+  bool NextRunIsSmall() const;  // BIPOP's next run is in the small-population regime
+  bool MayRestart() const;      // a stopped run may be followed by another
   void StartNextRun();
 
   Restarts mode_ = Restarts::kIpop;

@@ -9,6 +9,7 @@
 namespace pitchlab {
 namespace {
 
+using testing::LoopResult;
 using testing::LoopSettings;
 using testing::RunLoop;
 
@@ -169,6 +170,32 @@ TEST(Cmaes, BipopBeatsASingleRunOnRastrigin2D) {
     }
   }
   EXPECT_GT(solved_bipop, solved_single);
+}
+
+// BIPOP's budget rule (Hansen 2009): max_restarts counts the large-population runs, the
+// small-population regime is limited by evaluations. 10-D Rastrigin, budget 200,000,
+// seeds 1..11. When max_restarts counted every run, BIPOP stopped after 37-57k
+// evaluations and solved 1 of 11; IPOP solved 11 of 11 (median 84k evaluations).
+TEST(Cmaes, BipopSpendsItsBudgetOnRastrigin10D) {
+  constexpr std::int64_t kBudget = 200000;
+  int solved = 0;
+  for (std::uint64_t seed = 1; seed <= 11; ++seed) {
+    OptimizerOptions o = Options(10, kBudget, seed, "bipop");
+    o.recommend_min_evaluations = 1;
+    CmaesOptimizer opt(o);
+    const LoopResult r = RunLoop(opt, testing::Rastrigin);
+    const double f = testing::Rastrigin(r.recommendation);
+    const bool ok = f < 1e-6;
+    solved += ok;
+    // Unsolved, it restarts until the budget is spent (up to one population's worth,
+    // which may not fit) or the large regime has doubled max_restarts times.
+    if (!ok) {
+      EXPECT_GT(r.asked, kBudget * 9 / 10) << "seed " << seed << ": f " << f;
+    }
+  }
+  // With the rule: 9 of 11 (the other two end at f = 0.995 after 199,971 and 199,981
+  // evaluations).
+  EXPECT_GE(solved, 7);
 }
 
 TEST(Cmaes, SingleRunStopsByItsCriteria) {
