@@ -10,6 +10,7 @@
 
 #include "engine/base/text_file.h"
 #include "tests/experiments/cli_runner.h"
+#include "tests/test_dir.h"
 
 namespace pitchlab {
 namespace {
@@ -20,16 +21,9 @@ std::string Read(const fs::path& p) { return ReadTextFile(p.string(), "test outp
 
 class RunExtendTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(PITCHLAB_BINARY_DIR) / "test_tmp" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = testing::FreshTestDir("run_extend"); }
   std::string Config(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / (name + ".toml");
-    std::ofstream(p) << text;
-    return p.string();
+    return testing::WriteConfig(dir_, name, text);
   }
   // `small` then `large` into one folder, `large` alone into another; every file equal.
   void ExpectExtensionMatchesFreshRun(const std::string& text, const std::string& small,

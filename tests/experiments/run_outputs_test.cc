@@ -13,6 +13,7 @@
 
 #include "engine/base/text_file.h"
 #include "tests/experiments/cli_runner.h"
+#include "tests/test_dir.h"
 
 namespace pitchlab {
 namespace {
@@ -30,16 +31,9 @@ std::vector<std::string> Lines(const std::string& text) {
 
 class RunOutputsTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(PITCHLAB_BINARY_DIR) / "test_tmp" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = testing::FreshTestDir("run_outputs"); }
   std::string Config(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / (name + ".toml");
-    std::ofstream(p) << text;
-    return p.string();
+    return testing::WriteConfig(dir_, name, text);
   }
   fs::path dir_;
 };
