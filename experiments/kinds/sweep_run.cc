@@ -74,7 +74,7 @@ KindOutput RunSweepKind(const ExperimentConfig& c, const RunOptions& o) {
   std::vector<EncounterStats> stats(schedule.encounters().size());
   KindOutput out;
   const GamesPlayed g = PlaySchedule(
-      schedule, SweepHeader(c, base, points, entrants), {o.out_dir, "", c.keep_replays, o.threads, {"pairs"}},
+      schedule, SweepHeader(c, base, points, entrants), {o.out_dir, "", c.keep_replays, o.threads, {"pairs"}, {"entrants", "resolved"}},
       o.progress, "sweep", [&](const Job& job, const nlohmann::ordered_json& game) {
         stats[job.encounter].Add(job, game);
         return true;

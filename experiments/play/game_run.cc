@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -41,13 +42,35 @@ GameRun::GameRun(const nlohmann::ordered_json& header, GameRunOptions options)
     }
     RemoveStaleTempFiles(options_.replay_dir);  // ours alone: the folder is locked
   }
+  // The stored games of a run extended with entrants get new job numbers: a kept replay
+  // named by an old one would name another game. Each is recorded again under its new
+  // number if still selected.
+  const std::string replay_dir = options_.replay_dir;
+  auto remove_kept_replays = [replay_dir] {
+    std::error_code ignored;
+    for (const auto& entry : std::filesystem::directory_iterator(replay_dir, ignored)) {
+      const std::string name = entry.path().filename().string();
+      if (name.starts_with("job-") && name.ends_with(".pitchreplay")) {
+        std::filesystem::remove(entry.path(), ignored);
+      }
+    }
+  };
   stream_ = std::make_unique<GameStream>(options_.out_dir + "/games.jsonl", header,
-                                         options_.growable);
+                                         options_.growable, options_.appendable,
+                                         remove_kept_replays);
   if (!stream_->extended().empty()) {
-    std::cerr << "pitchlab: extending the run in '" << options_.out_dir << "' ("
-              << stream_->extended() << "): of its " << stream_->existing_games()
-              << " games, those the larger run asks for are kept and only the others are "
-                 "played\n";
+    if (stream_->renumbered()) {
+      std::cerr << "pitchlab: extending the run in '" << options_.out_dir << "' ("
+                << stream_->extended() << "): its " << stream_->reusable()->size()
+                << " games are kept (in games.jsonl.extending until each is written again "
+                   "in the larger run's order) and only the new encounters' games are "
+                   "played\n";
+    } else {
+      std::cerr << "pitchlab: extending the run in '" << options_.out_dir << "' ("
+                << stream_->extended() << "): of its " << stream_->existing_games()
+                << " games, those the larger run asks for are kept and only the others are "
+                   "played\n";
+    }
   }
   if (!stream_->recovery().empty()) {
     std::cerr << "pitchlab: warning: " << stream_->recovery() << "\n";
@@ -117,6 +140,8 @@ std::int64_t GameRun::TakeStored(const std::function<Job(std::int64_t)>& job_at,
       }
     }
     CheckStoredGame(job, game);
+    // A resumed extension: this game is in the stream again, no longer to be taken.
+    if (stream_->reusable() != nullptr) stream_->reusable()->Take(job);
     ++next_;
     ++resumed_;
     if (keep) {
@@ -156,19 +181,69 @@ bool GameRun::Play(const std::vector<Part>& parts, const GameSink& sink) {
   };
   bool stopped = false;
   const std::int64_t begin = TakeStored(job_at, count, sink, &stopped);
-  if (stopped || begin == count) return !stopped;
+  if (stopped || begin == count) {
+    // A kill after the stream took the last stored game, before the side file went.
+    if (stream_ != nullptr && stream_->reusable() != nullptr) {
+      stream_->reusable()->RemoveFileWhenEmpty();
+    }
+    return !stopped;
+  }
+  return PlayRest(job_at, begin, count, sink);
+}
 
+bool GameRun::PlayRest(const std::function<Job(std::int64_t)>& job_at, std::int64_t begin,
+                       std::int64_t count, const GameSink& sink) {
+  ReusableGames* reusable = stream_ != nullptr ? stream_->reusable() : nullptr;
   const std::int64_t number0 = next_;
+  auto numbered = [&](std::int64_t i) {  // job i of the list with its stream number
+    Job job = job_at(i);
+    job.index = number0 + (i - begin);
+    return job;
+  };
+  // The list positions to play: all of them, or those no stored game answers.
+  std::vector<std::int64_t> to_play;
+  if (reusable != nullptr && reusable->size() > 0) {
+    for (std::int64_t i = begin; i < count; ++i) {
+      if (!reusable->Has(numbered(i))) to_play.push_back(i);
+    }
+  }
+  const bool all = reusable == nullptr || reusable->size() == 0;
+  const std::int64_t n_play = all ? count - begin : static_cast<std::int64_t>(to_play.size());
+  auto position = [&](std::int64_t k) { return all ? begin + k : to_play[k]; };
+
+  bool stopped = false;
+  MissingReplays missing(options_.keep_replays, options_.replay_dir);
+  const bool keep = !options_.keep_replays.SelectsNothing();
+  std::int64_t cursor = begin;  // the next list position the sink sees
+  // Writes the stored games of positions [cursor, end) again, in order.
+  auto take_until = [&](std::int64_t end) {
+    for (; cursor < end; ++cursor) {
+      const Job job = numbered(cursor);
+      std::optional<nlohmann::ordered_json> game = reusable->Take(job);
+      if (!game) throw std::logic_error("GameRun: a stored game went missing");
+      stream_->Append(*game);
+      ++next_;
+      ++resumed_;
+      if (keep) {
+        if (options_.keep_replays.Selects(job.index, FactsOf(*game))) ++replays_selected_;
+        missing.Visit(job, *game);
+      }
+      if (!sink(job, *game)) {
+        ++cursor;
+        stopped = true;
+        return false;
+      }
+    }
+    return true;
+  };
+
   BatchOptions batch{options_.threads, options_.keep_replays, options_.replay_dir};
   RunBatch(
-      count - begin,
-      [&](std::int64_t k) {
-        Job job = job_at(begin + k);
-        job.index = number0 + k;
-        return job;
-      },
-      batch,
+      n_play, [&](std::int64_t k) { return numbered(position(k)); }, batch,
       [&](const Job& job, const MatchResult& result) {
+        const std::int64_t pos = begin + (job.index - number0);
+        if (!take_until(pos)) return false;
+        cursor = pos + 1;
         const nlohmann::ordered_json line = GameJson(job, result);
         if (stream_ != nullptr) stream_->Append(line);
         ++next_;
@@ -185,7 +260,10 @@ bool GameRun::Play(const std::vector<Part>& parts, const GameSink& sink) {
         if (!go_on) stopped = true;
         return go_on;
       });
+  if (!stopped && !all) take_until(count);
   if (stream_ != nullptr) stream_->Sync();
+  missing.Write(options_.threads);  // the selected stored games, under their new numbers
+  if (reusable != nullptr) reusable->RemoveFileWhenEmpty();  // after the Sync: all in stream
   return !stopped;
 }
 

@@ -48,6 +48,10 @@ struct GameRunOptions {
   // stored games: the stream is cut there (the cut lines kept beside it) and the rest
   // is played, so the run still ends as a fresh run of the larger config.
   std::vector<std::string> growable;
+  // Lists of the header's "run" that may gain entries at their end on a rerun (a
+  // tournament's entrants and their resolved texts): the stored games are written again
+  // in the larger run's order and only the new encounters are played (game_stream.h).
+  std::vector<std::string> appendable;
 };
 
 // Called in job order with each game's line (game_stream.h); false stops the run.
@@ -86,8 +90,13 @@ class GameRun {
   std::int64_t resumed() const { return resumed_; }   // taken from the stream
   // Games of the run so far (resumed or played) that keep_replays selects.
   std::int64_t replays_selected() const { return replays_selected_; }
-  // Games in the stream when it was opened (0 without a stream).
-  std::int64_t stored() const { return stream_ ? stream_->existing_games() : 0; }
+  // Games in the stream when it was opened, and those of a run being extended with
+  // entrants still to be taken back (0 without a stream).
+  std::int64_t stored() const {
+    if (stream_ == nullptr) return 0;
+    return stream_->existing_games() +
+           (stream_->reusable() != nullptr ? stream_->reusable()->size() : 0);
+  }
 
  private:
   // "" when `game` is the game `job` asks for, else the first field that differs.
@@ -95,6 +104,10 @@ class GameRun {
   void CheckStoredGame(const Job& job, const nlohmann::ordered_json& game) const;
   std::int64_t TakeStored(const std::function<Job(std::int64_t)>& job_at,
                           std::int64_t count, const GameSink& sink, bool* stopped);
+  // Plays jobs [begin, count) of the list, taking the games of a run being extended with
+  // entrants from the stream's side file where they come and playing only the others.
+  bool PlayRest(const std::function<Job(std::int64_t)>& job_at, std::int64_t begin,
+                std::int64_t count, const GameSink& sink);
 
   GameRunOptions options_;
   Progress* progress_ = nullptr;

@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -113,8 +114,12 @@ bool HoldsOnlyStartOf(const std::string& path, const std::string& header_line) {
 }  // namespace
 
 GameStream::GameStream(std::string path, const nlohmann::ordered_json& run,
-                       std::vector<std::string> growable)
-    : path_(std::move(path)), growable_(std::move(growable)) {
+                       std::vector<std::string> growable, std::vector<std::string> appendable,
+                       std::function<void()> before_start_over)
+    : path_(std::move(path)),
+      growable_(std::move(growable)),
+      appendable_(std::move(appendable)),
+      before_start_over_(std::move(before_start_over)) {
   const nlohmann::ordered_json header = Header(run);
   const std::string header_line = SealRecord(header) + "\n";
   struct stat st {};
@@ -156,22 +161,11 @@ void GameStream::Resume(const nlohmann::ordered_json& header) {
         "run's header; refusing to touch it (delete it to start over)",
         path_));
   }
-  // A run made larger: every difference is a growable key that grew.
-  nlohmann::ordered_json grown = reader.header();
+  // A run made larger: every difference is a growable key that grew or an appendable
+  // list that has new entries at its end.
+  bool appended = false;
   std::string grew;
-  if (grown.contains("run") && grown["run"].is_object()) {
-    for (const std::string& key : growable_) {
-      nlohmann::ordered_json& was = grown["run"][key];
-      const nlohmann::ordered_json& now = header.at("run").value(key, nlohmann::ordered_json());
-      if (was.is_number_integer() && now.is_number_integer() &&
-          was.get<std::int64_t>() < now.get<std::int64_t>()) {
-        grew += fmt::format("{}{} {} -> {}", grew.empty() ? "" : ", ", key, was.dump(),
-                            now.dump());
-        was = now;
-      }
-    }
-  }
-  const bool extends = !grew.empty() && FirstDiff(grown, header, "").path.empty();
+  const bool extends = Extends(reader.header(), header, &grew, &appended);
   const Difference diff = FirstDiff(reader.header(), header, "");
   if (!diff.path.empty() && !extends) {
     const bool specs = diff.a != nullptr && diff.b != nullptr && diff.a->is_string() &&
@@ -182,6 +176,13 @@ void GameStream::Resume(const nlohmann::ordered_json& header) {
         hint = fmt::format(" (a run is extended with more {0}, never cut to fewer: it has "
                            "{1}, this run asks for {2})",
                            key, diff.a->dump(), diff.b->dump());
+      }
+    }
+    for (const std::string& key : appendable_) {
+      if (diff.path.starts_with("run." + key)) {
+        hint = fmt::format(" (a run is extended with {0} added at the end of its list; the "
+                           "stored run's {0} must stay first, unchanged and in order)",
+                           key);
       }
     }
     throw std::runtime_error(fmt::format(
@@ -206,11 +207,92 @@ void GameStream::Resume(const nlohmann::ordered_json& header) {
     }
     SyncFile(fd_, path_);
   }
-  if (extends) {
+  const std::string side_file = path_ + ".extending";
+  if (extends && appended) {
+    StartOverKeepingGames(header, reader.header(), reader.good_bytes(), side_file);
+  } else if (extends) {
     Extend(header, reader.good_bytes());
-    extended_ = grew;
+  }
+  if (extends) extended_ = grew;
+  std::error_code ec;
+  if (std::filesystem::exists(side_file, ec)) {
+    reusable_ = std::make_unique<ReusableGames>(side_file);
+    std::string ignored;
+    bool ignored_appended = false;
+    if (!Extends(reusable_->header(), header, &ignored, &ignored_appended)) {
+      throw std::runtime_error(fmt::format(
+          "'{}' holds the games of a run that was being extended to another run than this "
+          "one ('{}' differs); finish that extension first (rerun its config), or move the "
+          "file away to start this run without them",
+          side_file, FirstDiff(reusable_->header(), header, "").path));
+    }
   }
   reader_ = std::make_unique<StreamReader>(path_);
+}
+
+bool GameStream::Extends(const nlohmann::ordered_json& was_header,
+                         const nlohmann::ordered_json& header, std::string* grew,
+                         bool* appended) const {
+  nlohmann::ordered_json grown = was_header;
+  grew->clear();
+  *appended = false;
+  if (!grown.contains("run") || !grown["run"].is_object()) return false;
+  const nlohmann::ordered_json& run = header.at("run");
+  for (const std::string& key : growable_) {
+    nlohmann::ordered_json& was = grown["run"][key];
+    const nlohmann::ordered_json& now = run.value(key, nlohmann::ordered_json());
+    if (was.is_number_integer() && now.is_number_integer() &&
+        was.get<std::int64_t>() < now.get<std::int64_t>()) {
+      *grew += fmt::format("{}{} {} -> {}", grew->empty() ? "" : ", ", key, was.dump(),
+                           now.dump());
+      was = now;
+    }
+  }
+  bool said = false;
+  for (const std::string& key : appendable_) {
+    nlohmann::ordered_json& was = grown["run"][key];
+    const nlohmann::ordered_json& now = run.value(key, nlohmann::ordered_json());
+    if (!was.is_array() || !now.is_array() || was.size() >= now.size()) continue;
+    bool prefix = true;
+    for (std::size_t i = 0; i < was.size() && prefix; ++i) prefix = was[i] == now[i];
+    if (!prefix) continue;
+    if (!said) {  // the parallel lists (entrants, their resolved texts) are said once
+      *grew += fmt::format("{}{} {} -> {}", grew->empty() ? "" : ", ", key, was.size(),
+                           now.size());
+      said = true;
+    }
+    was = now;
+    *appended = true;
+  }
+  return !grew->empty() && FirstDiff(grown, header, "").path.empty();
+}
+
+// The stored games are no prefix of the larger run's stream: they move to `side_file`
+// (written whole before the stream is touched) and the stream starts over with the
+// larger run's header; GameRun writes each stored game again where its turn comes
+// (reusable_games.h). A side file left by a kill between the two writes holds these
+// same games and is written again.
+void GameStream::StartOverKeepingGames(const nlohmann::ordered_json& header,
+                                       const nlohmann::ordered_json& was_header,
+                                       std::int64_t good_bytes, const std::string& side_file) {
+  std::error_code ec;
+  if (std::filesystem::exists(side_file, ec) &&
+      ReusableGames(side_file).header() != was_header) {
+    throw std::runtime_error(fmt::format(
+        "'{}' holds the games of an earlier extension that is not finished; finish it first "
+        "(rerun the config it was extended to), or move the file away",
+        side_file));
+  }
+  WriteFileAtomically(
+      side_file, ReadTextFile(path_, "game stream", static_cast<std::size_t>(good_bytes) + 1)
+                     .substr(0, static_cast<std::size_t>(good_bytes)));
+  if (before_start_over_) before_start_over_();
+  WriteFileAtomically(path_, SealRecord(header) + "\n");
+  close(fd_);  // the old file's; the new one takes its place
+  fd_ = -1;
+  fd_ = OpenRegularForAppend(path_);
+  existing_ = 0;
+  renumbered_ = true;
 }
 
 // Replaces the header line by `header`'s, keeping the good game lines byte for byte:

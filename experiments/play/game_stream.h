@@ -34,9 +34,18 @@
 // replaced by this run's (the file is rewritten atomically), and only the missing games
 // are played: the stream then holds exactly what a fresh run of the larger config
 // writes. A growable key that shrank is refused like any other difference.
+//
+// Extending a run with entrants: an `appendable` list of "run" (the entrants and their
+// resolved texts) whose stored entries are the first ones of this run's is the same run
+// with entrants added at the end. Its games keep their seeds (job.h) but not their
+// places, so they are moved to PATH.extending and the stream starts over with this
+// run's header; GameRun writes each of them again where this run's order reaches it and
+// plays only the new encounters' games (reusable_games.h). An entrant inserted
+// elsewhere, removed or changed is refused like any other difference.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,6 +54,7 @@
 
 #include "engine/match.h"
 #include "experiments/play/job.h"
+#include "experiments/play/reusable_games.h"
 #include "experiments/play/stream_reader.h"
 
 namespace pitchlab {
@@ -56,8 +66,12 @@ class GameStream {
   // header (else std::runtime_error naming the first key that differs), its games are
   // checked, its bad end is cut off, and its games are read back in order by
   // ReadExisting.
+  // `before_start_over` runs when a run extended with entrants has moved its games to the
+  // side file, just before the stream starts over (GameRun removes the kept replays
+  // named by the old job numbers there, so a kill at any point leaves none behind).
   GameStream(std::string path, const nlohmann::ordered_json& run,
-             std::vector<std::string> growable = {});
+             std::vector<std::string> growable = {}, std::vector<std::string> appendable = {},
+             std::function<void()> before_start_over = {});
   ~GameStream();
   GameStream(const GameStream&) = delete;
   GameStream& operator=(const GameStream&) = delete;
@@ -66,8 +80,15 @@ class GameStream {
   std::int64_t existing_games() const { return existing_; }
   // What was cut off the end of the file when it was opened, "" when nothing was.
   const std::string& recovery() const { return recovery_; }
-  // What the run was extended from ("pairs 2 -> 4"), "" when it was not.
+  // What the run was extended from ("pairs 2 -> 4", "entrants 3 -> 4"), "" when it was
+  // not.
   const std::string& extended() const { return extended_; }
+  // The stored games of a run extended with entrants that the stream has not taken back
+  // yet (PATH.extending); null when there are none.
+  ReusableGames* reusable() { return reusable_.get(); }
+  // True when this open moved the stored games aside and started the stream over (their
+  // job numbers, and so the names of their kept replays, are no longer theirs).
+  bool renumbered() const { return renumbered_; }
   // The next of those games (without its "crc"), in file order; false when every one
   // has been read.
   bool ReadExisting(nlohmann::ordered_json* game);
@@ -86,6 +107,13 @@ class GameStream {
  private:
   void Resume(const nlohmann::ordered_json& header);
   void Extend(const nlohmann::ordered_json& header, std::int64_t good_bytes);
+  // True when `header` is `was_header` made larger (growable keys grown, appendable lists
+  // appended to); `grew` says how, `appended` whether a list was appended to.
+  bool Extends(const nlohmann::ordered_json& was_header, const nlohmann::ordered_json& header,
+               std::string* grew, bool* appended) const;
+  void StartOverKeepingGames(const nlohmann::ordered_json& header,
+                             const nlohmann::ordered_json& was_header, std::int64_t good_bytes,
+                             const std::string& side_file);
   std::string KeepCutOff(std::int64_t offset, std::int64_t line) const;
 
   std::string path_;
@@ -96,7 +124,11 @@ class GameStream {
   std::string recovery_;
   std::string extended_;
   std::vector<std::string> growable_;
+  std::vector<std::string> appendable_;
+  std::function<void()> before_start_over_;
   std::unique_ptr<StreamReader> reader_;
+  std::unique_ptr<ReusableGames> reusable_;
+  bool renumbered_ = false;
 };
 
 // The JSON line of a played game.

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <set>
 #include <stdexcept>
 
 #include "engine/base/rng.h"
@@ -64,6 +66,15 @@ std::vector<EncounterDef> Gauntlet(int entrants, int candidates) {
   return out;
 }
 
+std::uint64_t PairIndex(int a, int b, std::int64_t pair) {
+  const std::uint64_t lo = static_cast<std::uint64_t>(std::min(a, b));
+  const std::uint64_t hi = static_cast<std::uint64_t>(std::max(a, b));
+  // A team against itself (the bench's self-pairings) is numbered apart, from 2^31 on.
+  const std::uint64_t encounter =
+      lo == hi ? (std::uint64_t{1} << 31) + lo : hi * (hi - 1) / 2 + lo;
+  return (encounter << 32) | static_cast<std::uint64_t>(pair);
+}
+
 Schedule::Schedule(std::vector<EntrantPtr> entrants, std::vector<EncounterDef> encounters,
                    std::int64_t pairs, std::uint64_t run_seed,
                    std::shared_ptr<const MatchConfig> match)
@@ -78,7 +89,17 @@ Schedule::Schedule(std::vector<EntrantPtr> entrants, std::vector<EncounterDef> e
       throw std::invalid_argument("schedule: encounter names an entrant that does not exist");
     }
   }
+  std::set<std::pair<int, int>> pairs_of_entrants;
+  for (const EncounterDef& e : encounters_) {
+    if (!pairs_of_entrants.emplace(std::min(e.a, e.b), std::max(e.a, e.b)).second) {
+      throw std::invalid_argument(fmt::format(
+          "schedule: two encounters pair entrants {} and {} (they would share seeds)", e.a, e.b));
+    }
+  }
   if (pairs_ < 0) throw std::invalid_argument("schedule: pairs must be >= 0");
+  if (pairs_ > kMaxEncounterPairs) {
+    throw std::invalid_argument(fmt::format("schedule: at most {} pairs per encounter", kMaxEncounterPairs));
+  }
   if (match_ == nullptr) throw std::invalid_argument("schedule: no match config");
 }
 
@@ -87,14 +108,14 @@ Job Schedule::At(std::int64_t index) const {
     throw std::out_of_range("schedule: no job " + std::to_string(index));
   }
   const std::int64_t encounters = static_cast<std::int64_t>(encounters_.size());
-  const std::int64_t pair_index = index / 2;  // = pair * encounters + encounter
+  const std::int64_t pair_index = index / 2;  // = pair * encounters + encounter (order)
   Job j;
   j.index = index;
   j.pair = pair_index / encounters;
   j.encounter = static_cast<int>(pair_index % encounters);
   j.side = static_cast<int>(index % 2);
-  j.seed = SeedFor(run_seed_, static_cast<std::uint64_t>(pair_index));
   const EncounterDef& e = encounters_[static_cast<std::size_t>(j.encounter)];
+  j.seed = SeedFor(run_seed_, PairIndex(e.a, e.b, j.pair));
   j.home = entrants_[static_cast<std::size_t>(j.side == 0 ? e.a : e.b)];
   j.away = entrants_[static_cast<std::size_t>(j.side == 0 ? e.b : e.a)];
   j.match = e.match != nullptr ? e.match : match_;

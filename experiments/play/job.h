@@ -3,9 +3,15 @@
 // function of the run's definition.
 //
 // THE SEED CONTRACT (every command that plays games follows it; README "Determinism"):
-//   Games come in side-swapped pairs. Pair p of encounter e (of E encounters) has the
-//   pair index k = p * E + e and is the two jobs 2k (entrant a at home) and 2k + 1
-//   (entrant b at home), both played with the seed SeedFor(S, k). S is the run seed for
+//   Games come in side-swapped pairs. Pair p of the encounter between entrants a < b
+//   has the pair index k = EncounterNumber(a, b) * 2^32 + p, with EncounterNumber(a, b)
+//   = b(b - 1)/2 + a (the encounters numbered (0,1), (0,2), (1,2), (0,3), ...; an
+//   entrant against itself, as in `pitchlab bench`, is 2^31 + a), and is
+//   two jobs, entrant a at home and entrant b at home, both played with the seed
+//   SeedFor(S, k). A pair's seed depends only on its two entrants' places and its pair
+//   number: never on how many entrants or pairs the run has, so a run extended with
+//   more pairs or with entrants added at the end keeps every game it played (and a
+//   run's first encounter, the only one of a series, has k = p). S is the run seed for
 //   `match`, `tournament`, `test` and the series, tournament and sweep kinds of `run`;
 //   a tuning run draws one S per phase from its run seed (experiments/tune/
 //   tune_objective.h: search generation g, re-evaluation round r, validation), so all
@@ -71,8 +77,16 @@ std::vector<EncounterDef> RoundRobin(int entrants);
 // not a candidate (the pool).
 std::vector<EncounterDef> Gauntlet(int entrants, int candidates);
 
+// The pair index of pair `pair` of the encounter between entrants `a` and `b` (either
+// order): EncounterNumber(min, max) * 2^32 + pair (the seed contract above).
+std::uint64_t PairIndex(int a, int b, std::int64_t pair);
+// The most pairs an encounter may have: pair numbers fill the low 32 bits of PairIndex.
+inline constexpr std::int64_t kMaxEncounterPairs = std::int64_t{1} << 32;
+
 // The jobs of `pairs` pairs per encounter, pair-major (pair 0 of every encounter, then
-// pair 1, ...) so a run cut short still covers every encounter evenly. Jobs are made on
+// pair 1, ...) so a run cut short still covers every encounter evenly. Job 2i + s is
+// side s of the i-th pair in that order; its seed follows the contract above. No two
+// encounters may name the same two entrants (they would share their seeds). Jobs are made on
 // demand (At), so a schedule of any length costs the same memory.
 class Schedule {
  public:

@@ -105,7 +105,7 @@ TournamentResult RunTournament(const TournamentDef& def) {
 
   auto standings = [&] { return StandingsText(r.names, r.encounters, r.tallies); };
   const GamesPlayed g = PlaySchedule(
-      schedule, RunJson(def, entrants), {def.out_dir, "", def.keep_replays, def.threads, {"pairs"}},
+      schedule, RunJson(def, entrants), {def.out_dir, "", def.keep_replays, def.threads, {"pairs"}, {"entrants", "resolved"}},
       def.progress, "tournament",
       [&](const Job& job, const nlohmann::ordered_json& game) {
         r.tallies[job.encounter].Add(job, game);

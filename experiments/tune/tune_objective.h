@@ -2,10 +2,10 @@
 // against weighted opponents on a given seed set, and the game player that feeds those
 // games from the run's stream (resume) or plays them on the batch runner.
 //
-// Seeds. A "seed set" is one 64-bit number S; pair p against opponent e (of M) is played
-// with game seed SeedFor(S, p * M + e) (both games of a pair share it, sides swapped),
-// exactly the seeds of a one-candidate gauntlet Schedule(entrants, Gauntlet(1 + M, 1),
-// pairs, S). Every subject played on the same S meets the same seeds: that is how all
+// Seeds. A "seed set" is one 64-bit number S; pair p against opponent e (1..M) is played
+// with game seed SeedFor(S, PairIndex(0, e, p)) (job.h; both games of a pair share it,
+// sides swapped), exactly the seeds of a one-candidate gauntlet Schedule(entrants,
+// Gauntlet(1 + M, 1), pairs, S). Every subject played on the same S meets the same seeds: that is how all
 // candidates of one Ask batch get common random numbers. Seed sets come from separate
 // streams of the run seed (search generation g, re-evaluation round r, validation), so
 // re-evaluation and validation seeds are fresh.

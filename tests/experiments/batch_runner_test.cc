@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
+#include <tuple>
 #include <fstream>
 #include <sstream>
 
+#include "engine/base/rng.h"
 #include "engine/base/text_file.h"
 #include "experiments/play/job.h"
 #include "experiments/tournament/tournament.h"
@@ -58,6 +61,40 @@ TEST(Schedule, PairsShareASeedAndSwapSides) {
   EXPECT_NE(s.At(0).seed, s.At(2).seed);
   // A pure function of the definition.
   EXPECT_EQ(Schedule(abc, RoundRobin(3), 2, 7, AnyMatch()).At(9).seed, s.At(9).seed);
+}
+
+// The seed contract (job.h): a pair's seed depends on its two entrants' places and its
+// pair number only, so an entrant added at the end keeps every earlier game.
+TEST(Schedule, AnEntrantAddedAtTheEndKeepsEveryGameAndItsSeed) {
+  const std::vector<EntrantPtr> three = MakeEntrants({"chaser", "idle", "wall"});
+  std::vector<EntrantPtr> four = three;
+  four.push_back(MakeEntrant("random"));
+  const Schedule small(three, RoundRobin(3), 2, 7, AnyMatch());
+  const Schedule large(four, RoundRobin(4), 3, 7, AnyMatch());
+  std::map<std::tuple<std::string, std::string, std::uint64_t>, int> large_games;
+  for (std::int64_t i = 0; i < large.size(); ++i) {
+    const Job j = large.At(i);
+    ++large_games[{j.home_spec(), j.away_spec(), j.seed}];
+  }
+  EXPECT_EQ(large_games.size(), static_cast<std::size_t>(large.size()));  // all distinct
+  for (std::int64_t i = 0; i < small.size(); ++i) {
+    const Job j = small.At(i);
+    EXPECT_EQ(large_games.count({j.home_spec(), j.away_spec(), j.seed}), 1u) << i;
+  }
+  // The first encounter's pair index is its pair number: a series, a match and the
+  // first encounter of any run share their seeds.
+  EXPECT_EQ(PairIndex(0, 1, 5), 5u);
+  EXPECT_EQ(PairIndex(1, 0, 5), 5u);
+  EXPECT_EQ(PairIndex(0, 2, 0), std::uint64_t{1} << 32);
+  EXPECT_EQ(PairIndex(1, 2, 3), (std::uint64_t{2} << 32) + 3);
+  EXPECT_EQ(PairIndex(0, 3, 0), std::uint64_t{3} << 32);
+  EXPECT_EQ(small.At(6).seed, SeedFor(7, PairIndex(0, 1, 1)));  // pair 1, encounter (0,1)
+  EXPECT_EQ(small.At(8).seed, SeedFor(7, PairIndex(0, 2, 1)));  // pair 1, encounter (0,2)
+  // Two encounters of the same two entrants would share seeds: refused.
+  EXPECT_THROW(Schedule(three, {{0, 1, nullptr}, {1, 0, nullptr}}, 1, 7, AnyMatch()),
+               std::invalid_argument);
+  // A team against itself (the bench) has a number of its own.
+  EXPECT_EQ(PairIndex(2, 2, 1), ((std::uint64_t{1} << 31) + 2) << 32 | 1);
 }
 
 TEST(Schedule, GauntletPlaysCandidatesAgainstThePool) {
