@@ -131,6 +131,15 @@ ParamTable& ParamTable::Fixed() {
   return *this;
 }
 
+ParamTable& ParamTable::FilePath() {
+  ParamSpec& s = Last("FilePath");
+  if (s.type != ParamType::kString) {
+    throw std::logic_error("parameter " + Quote(s.name) + ": only a string can name a file");
+  }
+  s.file_path = true;
+  return *this;
+}
+
 ParamTable& ParamTable::Tunable() {
   ParamSpec& s = Last("Tunable");
   if (!s.IsNumber() && s.type != ParamType::kBool) {

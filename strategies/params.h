@@ -53,6 +53,10 @@ struct ParamSpec {
   std::string help;  // one line: what the parameter means
   bool tunable = false;
   Scale scale = Scale::kLinear;  // how an optimizer should search [min, max]
+  // A string naming an input file (e.g. `lib`): a relative value is read from the
+  // folder of the config that names the spec, not the current directory (registry.h,
+  // StrategyDef::base_dir). Its value stays as written; only the team gets the path.
+  bool file_path = false;
 
   bool IsNumber() const { return type == ParamType::kDouble || type == ParamType::kInt; }
 };
@@ -79,6 +83,7 @@ class ParamTable {
   ParamTable& Log();      // log scale (needs min > 0)
   ParamTable& Fixed();    // not tunable
   ParamTable& Tunable();  // tunable (numbers are by default; bools may opt in)
+  ParamTable& FilePath();  // a string that names an input file (ParamSpec::file_path)
 
   ParamTable& Add(ParamSpec spec);
   // Appends every parameter of `other` (e.g. SkillParamTable()).

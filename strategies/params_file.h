@@ -2,7 +2,9 @@
 // the tuning run writes. A file is either a flat table of `name = value` lines, or has
 // a `[params]` table holding them (then every other top-level key is ignored, so a
 // tool may keep metadata beside them). Explicit spec arguments override the file. A
-// relative path is relative to the working directory.
+// relative FILE is read from the spec's base folder (registry.h): the folder of the
+// config that names the spec, or the current directory for one given on the command
+// line. The resolver hands this file the path as tried.
 #pragma once
 
 #include <cstddef>

@@ -3,6 +3,7 @@
 #include "strategies/display_name.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <stdexcept>
 
@@ -56,7 +57,8 @@ std::string ResolvedText(const StrategyDef& d) {
   for (const ParamSpec& p : *d.info->params) {
     const ParamValue& v = *d.values.Find(p.name);
     all += (all.empty() ? "" : ",") + p.name + "=" +
-           (p.type == ParamType::kStrategy ? ResolveStrategy(std::get<std::string>(v)).resolved
+           (p.type == ParamType::kStrategy
+                ? ResolveStrategy(std::get<std::string>(v), d.base_dir).resolved
                                            : FormatParamValue(p, v));
   }
   return all.empty() ? d.info->name : d.info->name + "(" + all + ")";
@@ -64,7 +66,8 @@ std::string ResolvedText(const StrategyDef& d) {
 
 class Resolver {
  public:
-  explicit Resolver(std::string_view text) : text_(text) {}
+  Resolver(std::string_view text, const std::string& base_dir)
+      : text_(text), base_dir_(base_dir) {}
 
   StrategyDef Resolve(const Spec& spec, int depth) {
     if (depth > kMaxNesting) {
@@ -80,7 +83,7 @@ class Resolver {
     StrategyDef out;
     if (info->specialise) {
       try {
-        out.specialised = info->specialise(*info, spec);
+        out.specialised = info->specialise(*info, spec, base_dir_);
       } catch (const std::invalid_argument& e) {
         Fail(spec.column, e.what());
       } catch (const std::runtime_error& e) {
@@ -89,6 +92,7 @@ class Resolver {
       if (out.specialised != nullptr) info = out.specialised.get();
     }
     out.info = info;
+    out.base_dir = base_dir_;
     out.values = info->params->Defaults(info->name);  // layer 1: the defaults
     ApplyParamsFile(spec, out);                         // layer 2: the parameter file
     ApplyArguments(spec, out);                          // layer 3: explicit arguments
@@ -113,8 +117,9 @@ class Resolver {
     if (file_arg == nullptr) return;
     if (file_arg->nested) Fail(file_arg->value_column, "'params' must be a file path, not a spec");
     try {
-      for (auto& [name, value] :
-           LoadParamsFile(file_arg->text, out.info->name, *out.info->params)) {
+      // Read from the base folder; the spec keeps the path as written.
+      for (auto& [name, value] : LoadParamsFile(PathInBase(base_dir_, file_arg->text),
+                                                out.info->name, *out.info->params)) {
         out.values.Set(name, std::move(value));
       }
     } catch (const std::invalid_argument& e) {
@@ -181,7 +186,7 @@ class Resolver {
   StrategyDef ResolveText(const std::string& inner, int depth, int column,
                                const std::string& owner, const std::string& param) {
     try {
-      Resolver nested(inner);
+      Resolver nested(inner, base_dir_);
       return nested.Resolve(ParseSpec(inner), depth);
     } catch (const std::invalid_argument& e) {
       Fail(column, "strategy '" + owner + "': parameter '" + param + "': " + e.what());
@@ -194,6 +199,7 @@ class Resolver {
   }
 
   std::string_view text_;
+  const std::string& base_dir_;
 };
 
 }  // namespace
@@ -225,13 +231,38 @@ const StrategyInfo* FindStrategy(std::string_view name) {
   return it == Registry().end() ? nullptr : &it->second;
 }
 
-StrategyDef ResolveStrategy(std::string_view spec) {
+std::string PathInBase(const std::string& base_dir, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (base_dir.empty() || path.empty() || p.is_absolute()) return path;
+  return (std::filesystem::path(base_dir) / p).lexically_normal().string();
+}
+
+std::string BaseDirOf(const std::string& config) {
+  if (config.empty()) return "";
+  return std::filesystem::absolute(std::filesystem::path(config))
+      .lexically_normal()
+      .parent_path()
+      .string();
+}
+
+StrategyDef ResolveStrategy(std::string_view spec, const std::string& base_dir) {
   const Spec parsed = ParseSpec(spec);
-  return Resolver(spec).Resolve(parsed, 0);
+  return Resolver(spec, base_dir).Resolve(parsed, 0);
 }
 
 std::unique_ptr<Strategy> StrategyDef::Make() const {
-  std::unique_ptr<Strategy> s = info->factory(values);
+  const bool has_files = std::any_of(info->params->begin(), info->params->end(),
+                                     [](const ParamSpec& p) { return p.file_path; });
+  std::unique_ptr<Strategy> s;
+  if (has_files && !base_dir.empty()) {  // the team gets the files as read from base_dir
+    ParamValues v = values;
+    for (const ParamSpec& p : *info->params) {
+      if (p.file_path) v.Set(p.name, PathInBase(base_dir, v.GetString(p.name)));
+    }
+    s = info->factory(v);
+  } else {
+    s = info->factory(values);
+  }
   if (s == nullptr) {
     throw std::logic_error("the factory of strategy '" + info->name + "' returned null");
   }
@@ -239,8 +270,8 @@ std::unique_ptr<Strategy> StrategyDef::Make() const {
   return s;
 }
 
-StrategyDefPtr DefineStrategy(std::string_view spec) {
-  return std::make_shared<const StrategyDef>(ResolveStrategy(spec));
+StrategyDefPtr DefineStrategy(std::string_view spec, const std::string& base_dir) {
+  return std::make_shared<const StrategyDef>(ResolveStrategy(spec, base_dir));
 }
 
 StrategyDef WithValues(const StrategyDef& base,
@@ -275,8 +306,8 @@ std::unique_ptr<Strategy> MakeStrategy(const std::string& spec) {
   return ResolveStrategy(spec).Make();
 }
 
-std::string ResolveSpec(const std::string& spec) {
-  return ResolveStrategy(spec).resolved;
+std::string ResolveSpec(const std::string& spec, const std::string& base_dir) {
+  return ResolveStrategy(spec, base_dir).resolved;
 }
 
 }  // namespace pitchlab

@@ -9,6 +9,14 @@
 // std::invalid_argument (std::runtime_error for an unreadable file) that names the
 // spec, the strategy and the parameter and says what is allowed.
 //
+// Paths in a spec (`params=FILE`, and every parameter declared FilePath, e.g. `lib=`)
+// are read relative to the spec's base folder: the folder of the config file that
+// names the spec (experiments/config), or the current directory for a spec given on
+// the command line or through the Python API (base ""). An absolute path is used as
+// it is. The texts of a definition keep each path as written and never contain the
+// base folder, so a run's records do not depend on where it was started; what a file
+// holds enters the resolved text instead (a params file's values, a library's hash).
+//
 // Registration runs during static initialisation, before main; afterwards the registry
 // is read-only, so any thread may create strategies.
 #pragma once
@@ -39,8 +47,9 @@ struct StrategyInfo;
 // `simurosot(lib=...)` take the table the library declares -- makes the StrategyInfo
 // that spec is resolved against (the same name; its own table, factory and deriver),
 // before any value is read; nullptr keeps the registered one. Throws as a deriver does.
-using StrategySpecialiser =
-    std::function<std::shared_ptr<const StrategyInfo>(const StrategyInfo&, const Spec&)>;
+// `base_dir` is the spec's base folder (PathInBase).
+using StrategySpecialiser = std::function<std::shared_ptr<const StrategyInfo>(
+    const StrategyInfo&, const Spec&, const std::string& base_dir)>;
 
 struct StrategyInfo {
   std::string name;     // an identifier, e.g. "principle"
@@ -71,7 +80,10 @@ struct StrategyDef {
   const StrategyInfo* info = nullptr;  // the registered one, or `specialised`
   std::shared_ptr<const StrategyInfo> specialised;  // what a specialiser made (or null)
   ParamValues values;  // every declared parameter, in declaration order
-  std::string params_file;  // the params= file the spec named ("" = none)
+  std::string params_file;  // the params= file the spec named, as written ("" = none)
+  // The folder relative paths in the spec are read from: absolute, or "" for the
+  // current directory. In no text (canonical, resolved): only resolution uses it.
+  std::string base_dir;
   // The parameters set explicitly (spec arguments or WithValues), declaration order.
   std::vector<std::string> explicit_params;
   std::string canonical;  // name, params= file and explicit arguments: Strategy::Name()
@@ -79,15 +91,25 @@ struct StrategyDef {
                           //   self-contained, for manifests; nested specs resolved too
 
   // A new team with these values, named `canonical` (the factory runs; nothing is
-  // parsed). Throws std::logic_error when the factory returns null.
+  // parsed); a FilePath parameter reaches the factory as PathInBase(base_dir, value).
+  // Throws std::logic_error when the factory returns null.
   std::unique_ptr<Strategy> Make() const;
 };
 using StrategyDefPtr = std::shared_ptr<const StrategyDef>;
 
-// Parses and validates `spec` (nested strategies included) without creating anything.
-StrategyDef ResolveStrategy(std::string_view spec);
+// `path` as read from the base folder `base_dir`: unchanged when it is absolute or
+// `base_dir` is "" (the current directory), else base_dir/path, lexically normalised.
+std::string PathInBase(const std::string& base_dir, const std::string& path);
+// The base folder of the specs a config file names: the absolute folder of `config`
+// ("" when `config` is "": no file, the current directory).
+std::string BaseDirOf(const std::string& config);
+
+// Parses and validates `spec` (nested strategies included) without creating anything;
+// its relative paths are read from `base_dir` (PathInBase; "" = the current
+// directory), and so are those of the strategies it nests.
+StrategyDef ResolveStrategy(std::string_view spec, const std::string& base_dir = "");
 // The same, shared (what runs hold: one definition for all the games of an entrant).
-StrategyDefPtr DefineStrategy(std::string_view spec);
+StrategyDefPtr DefineStrategy(std::string_view spec, const std::string& base_dir = "");
 // `base` with `values` set (each checked against the table: type and range; nested
 // strategies cannot be set this way) and marked explicit, its canonical and resolved
 // texts made again. Throws std::invalid_argument naming the strategy and parameter.
@@ -98,8 +120,9 @@ StrategyDef WithValues(const StrategyDef& base,
 // ones, with "did you mean"), an unknown parameter, a wrong type or an out-of-range
 // value.
 std::unique_ptr<Strategy> MakeStrategy(const std::string& spec);
-// ResolveStrategy(spec).resolved, e.g. "chaser(keeper_line=0.05,...,wall_margin=0.08)".
-std::string ResolveSpec(const std::string& spec);
+// ResolveStrategy(spec, base_dir).resolved, e.g.
+// "chaser(keeper_line=0.05,...,wall_margin=0.08)".
+std::string ResolveSpec(const std::string& spec, const std::string& base_dir = "");
 
 }  // namespace pitchlab
 

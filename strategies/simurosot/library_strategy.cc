@@ -26,6 +26,7 @@ const ParamTable& LibraryFileParams() {
       ParamTable()
           .String("lib", "",
                   "path of the team library (.so); required")
+          .FilePath()
           .String("lib_hash", "",
                   "content hash of lib (fnv1a64:16 hex digits), filled in when the spec "
                   "is resolved; give it to insist on that exact file");
@@ -67,7 +68,8 @@ LibraryOptions ReadLibraryOptions(const ParamValues& values, const std::string& 
 }
 
 void DeriveLibraryFile(StrategyDef& def, const std::string& owner) {
-  const std::string path = LibraryPath(def.values.GetString("lib"), owner);
+  const std::string path =
+      LibraryPath(PathInBase(def.base_dir, def.values.GetString("lib")), owner);
   if (!ReadInProcess(def.values, owner)) TeamHostPath();
   const std::string hash = LibraryContentHash(path);
   const bool pinned = std::find(def.explicit_params.begin(), def.explicit_params.end(),
@@ -104,11 +106,12 @@ std::string SpecForLibrary(const std::string& lib) {
 
 std::shared_ptr<const StrategyInfo> SpecialiseForLibrary(const StrategyInfo& base,
                                                          const Spec& spec,
+                                                         const std::string& base_dir,
                                                          LibraryKind expected,
                                                          LibraryTeamFactory make) {
   const std::string lib = ArgText(spec, "lib");
   if (lib.empty()) return nullptr;
-  const std::string path = LibraryPath(lib, base.name);
+  const std::string path = LibraryPath(PathInBase(base_dir, lib), base.name);
   std::shared_ptr<const LibraryDescription> d;
   try {
     d = std::make_shared<const LibraryDescription>(

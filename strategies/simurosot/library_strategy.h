@@ -15,7 +15,8 @@
 
 namespace pitchlab::simurosot {
 
-// lib, lib_hash (the file and its content hash).
+// lib, lib_hash (the file, as written: read from the spec's base folder, registry.h;
+// and its content hash).
 const ParamTable& LibraryFileParams();
 // isolate, call_timeout, memory_limit (strategies/simurosot/README.md, Isolation).
 const ParamTable& IsolationParams();
@@ -25,8 +26,9 @@ const ParamTable& IsolationParams();
 LibraryOptions ReadLibraryOptions(const ParamValues& values, const std::string& owner);
 bool ReadInProcess(const ParamValues& values, const std::string& owner);
 
-// The resolve-time checks (the file exists, the host is installed when needed) and
-// `lib_hash`: a spec that pins a hash must match the file as it is now.
+// The resolve-time checks (the file exists, read from def.base_dir; the host is
+// installed when needed) and `lib_hash`: a spec that pins a hash must match the file as
+// it is now.
 void DeriveLibraryFile(StrategyDef& def, const std::string& owner);
 
 // Asks a private instance of the library (in a child process unless `in_process`) for
@@ -41,13 +43,15 @@ std::string SpecForLibrary(const std::string& lib);
 using LibraryTeamFactory = std::function<std::unique_ptr<Strategy>(
     const ParamValues&, std::shared_ptr<const LibraryDescription>)>;
 
-// The StrategyInfo for the library a spec names (`lib=`): `base` with its table
+// The StrategyInfo for the library a spec names (`lib=`, read from `base_dir`, the
+// spec's base folder): `base` with its table
 // followed by the library's own parameters and a factory that hands the teams the
 // description; nullptr when the spec names no library (the base's checks then say
 // what is missing) or one that cannot be loaded (its teams forfeit at tick 0). `expected` is the kind `base` plays: a library of the other kind
 // is refused with a message saying which strategy plays it.
 std::shared_ptr<const StrategyInfo> SpecialiseForLibrary(const StrategyInfo& base,
                                                          const Spec& spec,
+                                                         const std::string& base_dir,
                                                          LibraryKind expected,
                                                          LibraryTeamFactory make);
 

@@ -108,8 +108,9 @@ const ParamTable& PluginParams() {
     &PluginParams(),
     [](const ParamValues& values) { return MakePlugin(values, nullptr); },
     [](StrategyDef& def) { simurosot::DeriveLibraryFile(def, kName); },
-    [](const StrategyInfo& base, const Spec& spec) {
-      return simurosot::SpecialiseForLibrary(base, spec, simurosot::LibraryKind::kPlugin,
+    [](const StrategyInfo& base, const Spec& spec, const std::string& base_dir) {
+      return simurosot::SpecialiseForLibrary(base, spec, base_dir,
+                                             simurosot::LibraryKind::kPlugin,
                                              MakePlugin);
     }});
 

@@ -123,8 +123,9 @@ TeamCommand SimuroSotTeam::Decide(const TeamView& view) {
     &SimuroSotParams(),
     [](const ParamValues& values) { return MakeSimuroSot(values, nullptr); },
     DeriveSimuroSot,
-    [](const StrategyInfo& base, const Spec& spec) {
-      return simurosot::SpecialiseForLibrary(base, spec, simurosot::LibraryKind::kSimuroSot,
+    [](const StrategyInfo& base, const Spec& spec, const std::string& base_dir) {
+      return simurosot::SpecialiseForLibrary(base, spec, base_dir,
+                                             simurosot::LibraryKind::kSimuroSot,
                                              MakeSimuroSot);
     }});
 
