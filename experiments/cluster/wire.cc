@@ -139,6 +139,9 @@ void WriteJob(WireWriter& w, const Job& job, const std::string& match_json) {
     w.Str(e->spec);
     w.Str(e->def->canonical);
     w.Str(e->def->resolved);
+    // Absolute (or "" = the current directory): a rank started elsewhere reads the
+    // same files. Only resolution uses it; it is in no record.
+    w.Str(e->def->base_dir);
   }
   w.Str(match_json);
 }
@@ -154,21 +157,22 @@ Job JobDecoder::Read(WireReader& r) {
     std::string spec = r.Str();
     std::string canonical = r.Str();
     std::string resolved = r.Str();
-    *e = Entrant(spec, canonical, resolved);
+    std::string base_dir = r.Str();
+    *e = Entrant(spec, canonical, resolved, base_dir);
   }
   job.match = Match(r.Str());
   return job;
 }
 
 EntrantPtr JobDecoder::Entrant(const std::string& spec, const std::string& canonical,
-                               const std::string& resolved) {
-  const std::string key = spec + '\n' + canonical + '\n' + resolved;
+                               const std::string& resolved, const std::string& base_dir) {
+  const std::string key = spec + '\n' + canonical + '\n' + resolved + '\n' + base_dir;
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = entrants_.find(key);
   if (it != entrants_.end()) return it->second;
   StrategyDef def;
   try {
-    def = ResolveStrategy(canonical);
+    def = ResolveStrategy(canonical, base_dir);
   } catch (const std::exception& e) {
     throw std::runtime_error(fmt::format("rank {} cannot resolve '{}': {}", rank_,
                                          canonical, e.what()));

@@ -1,7 +1,8 @@
 // The bytes ranks exchange (experiments/cluster/cluster.h): a job as everything a rank
 // needs to play it without the command that made it -- both entrants' specs with their
-// resolved texts (a receiving rank resolves the spec again and checks it gets the same
-// team), the match config as JSON, the seed -- and a game's MatchResult, every number
+// resolved texts and base folders (a receiving rank resolves the spec again, its
+// relative paths read from the same absolute folder as on rank 0, and checks it gets
+// the same team), the match config as JSON, the seed -- and a game's MatchResult, every number
 // bit for bit. Little-endian fixed-width integers, doubles by their bits, strings with
 // their length: no text formatting, so nothing is rounded on the way.
 #pragma once
@@ -65,7 +66,7 @@ class JobDecoder {
 
  private:
   EntrantPtr Entrant(const std::string& spec, const std::string& canonical,
-                     const std::string& resolved);
+                     const std::string& resolved, const std::string& base_dir);
   std::shared_ptr<const MatchConfig> Match(const std::string& json);
 
   int rank_;

@@ -126,7 +126,8 @@ CommandRunner AddRunCommand(CLI::App& app) {
   cmd->add_option("--set", o->set,
                   "Override any config KEY (dotted, e.g. tune.budget_games=200, "
                   "tournament.entrants='[\"chaser\", \"wall\"]') with a TOML VALUE "
-                  "(repeatable); checked as the file's keys are")
+                  "(repeatable); checked as the file's keys are, a path in it read from the "
+                  "config's folder")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   cmd->add_option("--seed", o->seed, "Override the config's run seed (as --set seed=N)")

@@ -9,9 +9,11 @@
 namespace pitchlab {
 namespace {
 
-nlohmann::ordered_json Resolved(const std::vector<std::string>& specs) {
+// Keyed by the spec as written: the base folder is in no text (registry.h).
+nlohmann::ordered_json Resolved(const std::vector<std::string>& specs,
+                                const std::string& base_dir) {
   nlohmann::ordered_json out = nlohmann::ordered_json::object();
-  for (const std::string& s : specs) out[s] = ResolveSpec(s);
+  for (const std::string& s : specs) out[s] = ResolveSpec(s, base_dir);
   return out;
 }
 
@@ -80,7 +82,7 @@ nlohmann::ordered_json ResolvedConfigJson(const ExperimentConfig& c) {
       specs = {c.sprt.candidate, c.sprt.baseline};
       break;
   }
-  j["resolved"] = Resolved(specs);
+  j["resolved"] = Resolved(specs, c.base_dir);
   return j;
 }
 

@@ -38,11 +38,11 @@ void ParamsFiles(const Spec& spec, std::vector<std::string>* out) {
   }
 }
 
-// For a spec whose params= file cannot be read: where a relative path was looked for
-// (the current directory: a game records its spec as written, so a path is never
-// rewritten against the config's folder) and where the file is, if it is beside the
-// config or above it (run from there).
-std::string ParamsFileHint(const std::string& config, const std::string& spec) {
+// For a spec whose params= file cannot be read (the message names the path as tried):
+// that a relative path is read from the config's folder, and, when the file is found
+// from a folder above it or from the current directory (where a path was read from
+// before), the path to write instead.
+std::string ParamsFileHint(const std::string& base_dir, const std::string& spec) {
   namespace fs = std::filesystem;
   std::vector<std::string> files;
   try {
@@ -53,17 +53,25 @@ std::string ParamsFileHint(const std::string& config, const std::string& spec) {
   std::error_code ec;
   for (const std::string& f : files) {
     const fs::path p(f);
-    if (p.is_absolute() || fs::exists(p, ec)) continue;
-    std::string hint = "; a relative path in a config is read from the current directory, "
-                       "so this was '" + (fs::current_path(ec) / p).lexically_normal().string() +
-                       "'";
-    fs::path dir = fs::absolute(fs::path(config), ec).parent_path();
-    for (int up = 0; up < 4 && !dir.empty(); ++up, dir = dir.parent_path()) {
-      if (fs::exists(dir / p, ec)) {
-        hint += "; it is '" + (dir / p).string() + "': run from '" + dir.string() + "'";
+    if (p.is_absolute() || base_dir.empty() || fs::exists(PathInBase(base_dir, f), ec)) {
+      continue;
+    }
+    std::string hint = "; a relative path in a config is read from the config's folder '" +
+                       base_dir + "'";
+    std::vector<fs::path> places;
+    for (fs::path dir = fs::path(base_dir).parent_path(); places.size() < 4 && !dir.empty();
+         dir = dir.parent_path()) {
+      places.push_back(dir);
+      if (dir == dir.parent_path()) break;
+    }
+    places.push_back(fs::current_path(ec));
+    for (const fs::path& dir : places) {
+      if (!dir.empty() && fs::exists(dir / p, ec)) {
+        const fs::path rel = (dir / p).lexically_normal().lexically_relative(base_dir);
+        hint += "; the file is '" + (dir / p).lexically_normal().string() + "': write " +
+                std::string(kParamsFileKey) + "=" + FormatSpecScalar(rel.string());
         break;
       }
-      if (dir == dir.parent_path()) break;
     }
     return hint;
   }
@@ -73,20 +81,20 @@ std::string ParamsFileHint(const std::string& config, const std::string& spec) {
 }  // namespace
 
 std::string CheckedSpec(const TomlSection& s, const std::string& key,
-                        const std::string& spec) {
+                        const std::string& spec, const std::string& base_dir) {
   try {
-    ResolveSpec(spec);
+    ResolveSpec(spec, base_dir);
   } catch (const std::exception& e) {
-    throw std::invalid_argument(s.At(key) + e.what() + ParamsFileHint(s.file(), spec));
+    throw std::invalid_argument(s.At(key) + e.what() + ParamsFileHint(base_dir, spec));
   }
   return spec;
 }
 
 std::vector<std::string> CheckedSpecs(const TomlSection& s, const std::string& key,
-                                      std::size_t min_size) {
+                                      std::size_t min_size, const std::string& base_dir) {
   std::vector<std::string> specs = s.Strings(key, min_size);
   for (std::size_t i = 0; i < specs.size(); ++i) {
-    CheckedSpec(s, key, specs[i]);
+    CheckedSpec(s, key, specs[i], base_dir);
   }
   return specs;
 }
@@ -98,9 +106,11 @@ constexpr std::int64_t kMaxPairs = 10'000'000;
 void ReadSeries(const TomlSection& s, ExperimentConfig& c) {
   s.CheckNoUnknownKeys({"home", "away", "prefix_pairs", "compare_paper"});
   c.series.home =
-      CheckedSpec(s, "home", s.RequiredString("home", "the home team's strategy spec"));
+      CheckedSpec(s, "home", s.RequiredString("home", "the home team's strategy spec"),
+                  c.base_dir);
   c.series.away =
-      CheckedSpec(s, "away", s.RequiredString("away", "the away team's strategy spec"));
+      CheckedSpec(s, "away", s.RequiredString("away", "the away team's strategy spec"),
+                  c.base_dir);
   c.series.prefix_pairs = s.Int("prefix_pairs", 0, 0, kMaxPairs);
   c.series.compare_paper = s.Bool("compare_paper", false);
 }
@@ -108,8 +118,9 @@ void ReadSeries(const TomlSection& s, ExperimentConfig& c) {
 void ReadTournament(const TomlSection& s, ExperimentConfig& c) {
   s.CheckNoUnknownKeys({"entrants", "gauntlet", "candidates", "anchor"});
   TournamentSection& t = c.tournament;
-  t.entrants = CheckedSpecs(s, "entrants", 2);
-  if (const std::string e = DuplicateEntrantError(MakeEntrants(t.entrants)); !e.empty()) {
+  t.entrants = CheckedSpecs(s, "entrants", 2, c.base_dir);
+  if (const std::string e = DuplicateEntrantError(MakeEntrants(t.entrants, c.base_dir));
+      !e.empty()) {
     throw std::invalid_argument(s.At("entrants") + e);
   }
   for (std::size_t i = 0; i < t.entrants.size(); ++i) {
@@ -185,7 +196,7 @@ void ReadTunedParams(const TomlSection& s, TuneDef& d) {
 
 // tune.opponents with tune.weights (default 1 each).
 void ReadTuneOpponents(const TomlSection& s, TuneDef& d) {
-  const std::vector<std::string> opponents = CheckedSpecs(s, "opponents", 1);
+  const std::vector<std::string> opponents = CheckedSpecs(s, "opponents", 1, d.base_dir);
   const std::vector<double> weights = s.Doubles("weights");
   if (!weights.empty() && weights.size() != opponents.size()) {
     throw std::invalid_argument(s.At("weights") +
@@ -231,6 +242,7 @@ void ReadTune(const TomlSection& s, ExperimentConfig& c) {
                         "race_round_pairs", "race_z", "validation_pairs", "sprt_elo0",
                         "sprt_elo1", "sprt_alpha", "sprt_beta"});
   TuneDef& d = c.tune;
+  d.base_dir = c.base_dir;
   d.strategy = s.String("strategy", "principle");
   ReadTunedParams(s, d);
   d.fixed = Assignments(s, "fixed");
@@ -251,9 +263,11 @@ void ReadSprt(const TomlSection& s, ExperimentConfig& c) {
   s.CheckNoUnknownKeys({"candidate", "baseline", "elo0", "elo1", "alpha", "beta"});
   SprtSection& t = c.sprt;
   t.candidate = CheckedSpec(s, "candidate",
-                            s.RequiredString("candidate", "the candidate's strategy spec"));
+                            s.RequiredString("candidate", "the candidate's strategy spec"),
+                            c.base_dir);
   t.baseline = CheckedSpec(s, "baseline",
-                           s.RequiredString("baseline", "the baseline's strategy spec"));
+                           s.RequiredString("baseline", "the baseline's strategy spec"),
+                           c.base_dir);
   t.elo0 = s.Double("elo0", 0.0, -1000, 1000);
   t.elo1 = s.Double("elo1", 20.0, -1000, 1000);
   t.alpha = s.Double("alpha", 0.05, 1e-6, 0.5);
@@ -408,6 +422,7 @@ ExperimentConfig ParseExperimentConfig(const std::string& text, const std::strin
   for (const std::string& a : overrides.set) set_keys.push_back(ApplySet(a, root));
   ExperimentConfig c;
   c.path = path;
+  c.base_dir = BaseDirOf(path);
   c.name = std::filesystem::path(path).stem().string();
   const TomlSection top(path, root, "");
   const std::string kind = ReadKind(top, path, c);

@@ -13,11 +13,12 @@
 namespace pitchlab {
 
 // A strategy spec read from `key`, checked against the registry now so that a typo
-// stops the run before any game.
+// stops the run before any game; its relative paths are read from `base_dir` (the
+// config's folder, ExperimentConfig::base_dir).
 std::string CheckedSpec(const TomlSection& s, const std::string& key,
-                        const std::string& spec);
+                        const std::string& spec, const std::string& base_dir);
 std::vector<std::string> CheckedSpecs(const TomlSection& s, const std::string& key,
-                                      std::size_t min_size);
+                                      std::size_t min_size, const std::string& base_dir);
 
 // Reads the top level's `minutes` and [match] table (nested tables and dotted keys
 // flattened to the table's keys), applies `overrides` over them and sets c.minutes and

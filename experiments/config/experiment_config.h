@@ -103,6 +103,11 @@ struct SprtSection {
 
 struct ExperimentConfig {
   std::string path;     // the file it was read from ("" when a command made it)
+  // The folder every relative input path in the config's specs (params=, lib=) is read
+  // from: the absolute folder of `path` ("" when a command made it: the current
+  // directory). --set values replace keys of the file, so theirs too. In no record:
+  // specs keep their paths as written (strategies/registry.h).
+  std::string base_dir;
   std::string name;     // its stem: the default output folder is results/NAME
   std::string command;  // the command line that made it, when a command did
   ExperimentKind kind = ExperimentKind::kSeries;
@@ -131,8 +136,9 @@ struct ExperimentConfig {
 // "match.camera.position_noise"), VALUE a TOML value (`3`, `0.5`, `true`, `["a", "b"]`,
 // `"text"`; text that is not a TOML value is taken as a string, so `series.home=chaser`
 // works). Each replaces (or adds) that key before the config is read, so it is checked
-// as the file's keys are, its errors naming "--set KEY". The file is checked without
-// them first.
+// as the file's keys are, its errors naming "--set KEY", and a path in it is read from
+// the config's folder like the file's (so the recorded command means the same run
+// wherever it is started). The file is checked without them first.
 //
 // `pairs` is the quick-look knob: besides the config's pairs it scales a tuning run's
 // budget_games, reeval_pairs and validation_pairs by the same factor (new pairs / the

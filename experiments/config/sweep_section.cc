@@ -180,8 +180,9 @@ void ReadSweep(const TomlSection& s, ExperimentConfig& c) {
   s.CheckNoUnknownKeys({"strategy", "opponents", "design", "samples", "params"});
   SweepSection& w = c.sweep;
   w.strategy = CheckedSpec(s, "strategy",
-                           s.RequiredString("strategy", "the swept strategy's spec"));
-  w.opponents = CheckedSpecs(s, "opponents", 1);
+                           s.RequiredString("strategy", "the swept strategy's spec"),
+                           c.base_dir);
+  w.opponents = CheckedSpecs(s, "opponents", 1, c.base_dir);
   w.design = s.Choice("design", "grid", {"grid", "lhs"});
   const bool lhs = w.design == "lhs";
   w.samples =
@@ -205,7 +206,7 @@ void ReadSweep(const TomlSection& s, ExperimentConfig& c) {
   }
   const Spec base = ParseSpec(w.strategy);
   // The resolved table: a library's strategy sweeps the parameters its library declares.
-  const StrategyDef resolved = ResolveStrategy(w.strategy);
+  const StrategyDef resolved = ResolveStrategy(w.strategy, c.base_dir);
   const StrategyInfo* info = resolved.info;
   for (std::size_t i = 0; i < tables.size(); ++i) {
     SweepParam p;

@@ -40,7 +40,7 @@ std::string Record(const nlohmann::ordered_json& enc) {
 
 KindOutput RunSeriesKind(const ExperimentConfig& c, const RunOptions& o) {
   const SeriesSection& s = c.series;
-  const std::vector<EntrantPtr> entrants = MakeEntrants({s.home, s.away});
+  const std::vector<EntrantPtr> entrants = MakeEntrants({s.home, s.away}, c.base_dir);
   const Schedule schedule(entrants, RoundRobin(2), c.pairs, c.seed,
                           std::make_shared<const MatchConfig>(c.match));
   nlohmann::ordered_json run;

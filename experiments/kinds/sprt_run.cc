@@ -71,7 +71,7 @@ KindOutput RunSprtKind(const ExperimentConfig& c, const RunOptions& o) {
   const SprtSection& s = c.sprt;
   const stats::SprtConfig config{s.elo0, s.elo1, s.alpha, s.beta};
   stats::ValidateSprtConfig(config);
-  const std::vector<EntrantPtr> entrants = MakeEntrants({s.candidate, s.baseline});
+  const std::vector<EntrantPtr> entrants = MakeEntrants({s.candidate, s.baseline}, c.base_dir);
   const Schedule schedule(entrants, RoundRobin(2), c.pairs, c.seed,
                           std::make_shared<const MatchConfig>(c.match));
   nlohmann::ordered_json run;

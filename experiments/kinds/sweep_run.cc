@@ -58,13 +58,13 @@ nlohmann::ordered_json SweepHeader(const ExperimentConfig& c, const StrategyDef&
 
 KindOutput RunSweepKind(const ExperimentConfig& c, const RunOptions& o) {
   const SweepSection& w = c.sweep;
-  const StrategyDef base = ResolveStrategy(w.strategy);
+  const StrategyDef base = ResolveStrategy(w.strategy, c.base_dir);
   const std::vector<SweepPoint> points = SweepPoints(w, base, c.match, c.seed);
   const int n_points = static_cast<int>(points.size());
   const int n_opp = static_cast<int>(w.opponents.size());
   std::vector<EntrantPtr> entrants;
   for (const SweepPoint& p : points) entrants.push_back(p.entrant);
-  for (const EntrantPtr& e : MakeEntrants(w.opponents)) entrants.push_back(e);
+  for (const EntrantPtr& e : MakeEntrants(w.opponents, c.base_dir)) entrants.push_back(e);
   // A point that sets match conditions plays every encounter under its own config.
   std::vector<EncounterDef> encounters = Gauntlet(n_points + n_opp, n_points);
   for (EncounterDef& e : encounters) e.match = points[e.a].match;

@@ -36,6 +36,7 @@ std::string ForfeitsMarkdown(const TournamentResult& r) {
 KindOutput RunTournamentKind(const ExperimentConfig& c, const RunOptions& o) {
   TournamentDef def;
   def.entrants = c.tournament.entrants;
+  def.base_dir = c.base_dir;
   def.pairs = c.pairs;
   def.seed = c.seed;
   def.gauntlet = c.tournament.gauntlet;

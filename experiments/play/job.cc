@@ -10,9 +10,10 @@
 
 namespace pitchlab {
 
-EntrantPtr MakeEntrant(const std::string& spec) {
+EntrantPtr MakeEntrant(const std::string& spec, const std::string& base_dir) {
   // A name= is a label (strategies/display_name.h): the game records the spec without it.
-  return std::make_shared<const Entrant>(Entrant{WithoutDisplayName(spec), DefineStrategy(spec)});
+  return std::make_shared<const Entrant>(
+      Entrant{WithoutDisplayName(spec), DefineStrategy(spec, base_dir)});
 }
 
 EntrantPtr MakeEntrant(StrategyDef def) {
@@ -21,10 +22,11 @@ EntrantPtr MakeEntrant(StrategyDef def) {
       Entrant{std::move(spec), std::make_shared<const StrategyDef>(std::move(def))});
 }
 
-std::vector<EntrantPtr> MakeEntrants(const std::vector<std::string>& specs) {
+std::vector<EntrantPtr> MakeEntrants(const std::vector<std::string>& specs,
+                                     const std::string& base_dir) {
   std::vector<EntrantPtr> out;
   out.reserve(specs.size());
-  for (const std::string& s : specs) out.push_back(MakeEntrant(s));
+  for (const std::string& s : specs) out.push_back(MakeEntrant(s, base_dir));
   return out;
 }
 

@@ -26,20 +26,23 @@
 
 namespace pitchlab {
 
-// An entrant of a run: its spec as the run names it (what game lines record) and its
-// definition, resolved once for every game it plays.
+// An entrant of a run: its spec as the run names it (what game lines record: paths as
+// written) and its definition, resolved once for every game it plays (its paths read
+// from def->base_dir, the folder of the config that names it).
 struct Entrant {
   std::string spec;
   StrategyDefPtr def;
 };
 using EntrantPtr = std::shared_ptr<const Entrant>;
 
-// Resolves `spec` once (throws std::invalid_argument as ResolveStrategy does).
-EntrantPtr MakeEntrant(const std::string& spec);
+// Resolves `spec` once, its relative paths read from `base_dir` ("" = the current
+// directory; registry.h). Throws std::invalid_argument as ResolveStrategy does.
+EntrantPtr MakeEntrant(const std::string& spec, const std::string& base_dir = "");
 // An entrant from a definition built without text (a sweep point, a tuning candidate):
 // named by its canonical spec.
 EntrantPtr MakeEntrant(StrategyDef def);
-std::vector<EntrantPtr> MakeEntrants(const std::vector<std::string>& specs);
+std::vector<EntrantPtr> MakeEntrants(const std::vector<std::string>& specs,
+                                     const std::string& base_dir = "");
 // "" when no two entrants are the same team, else what is wrong: "entrants 1 and 3
 // ('chaser' and 'chaser(wall_margin=0.08)') are the same team; every entrant must
 // differ" (1-based). Checked before any game: a duplicate would only fail at the end.

@@ -88,7 +88,7 @@ nlohmann::ordered_json RunJson(const TournamentDef& def,
 
 TournamentResult RunTournament(const TournamentDef& def) {
   CheckDef(def);
-  const std::vector<EntrantPtr> entrants = MakeEntrants(def.entrants);
+  const std::vector<EntrantPtr> entrants = MakeEntrants(def.entrants, def.base_dir);
   if (const std::string e = DuplicateEntrantError(entrants); !e.empty()) {
     throw std::invalid_argument("tournament: " + e);  // before any game
   }

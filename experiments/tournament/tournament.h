@@ -22,6 +22,9 @@ namespace pitchlab {
 
 struct TournamentDef {
   std::vector<std::string> entrants;  // strategy specs
+  // The folder their relative paths are read from (the config's, absolute; "" = the
+  // current directory: strategies/registry.h).
+  std::string base_dir;
   std::int64_t pairs = 10;
   std::uint64_t seed = 1;
   bool gauntlet = false;

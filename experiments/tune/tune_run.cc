@@ -68,7 +68,7 @@ class TuneLoop {
   explicit TuneLoop(const TuneDef& def)
       : def_(def), objective_(ParseTuneObjective(def.objective)), ts_(BuildTuneSpace(def)) {
     for (const TuneOpponent& o : def.opponents) {
-      opponents_.push_back(MakeEntrant(o.spec));
+      opponents_.push_back(MakeEntrant(o.spec, def.base_dir));
       weights_.push_back(o.weight);
     }
     start_ = MakeEntrant(ts_.DefFor(ts_.start));

@@ -251,7 +251,7 @@ void SetStart(const TuneDef& def, TuneSpace& ts) {
 TuneSpace BuildTuneSpace(const TuneDef& def) {
   FindTunedStrategy(ParseSpec(def.strategy).name);
   TuneSpace ts;
-  ts.defaults = ResolveStrategy(def.strategy);
+  ts.defaults = ResolveStrategy(def.strategy, def.base_dir);
   ts.strategy = ts.defaults.info->name;
   ts.table = ts.defaults.info->params;
   AddDimensions(def, AddFixed(def, ts), ts);

@@ -14,9 +14,12 @@ struct CliResult {
   std::string out;  // stdout, and stderr too when asked
 };
 
-// `args` is appended to the binary's path as shell words (quote them yourself).
-inline CliResult RunPitchlab(const std::string& args, bool merge_stderr = false) {
-  const std::string cmd = std::string(PITCHLAB_BINARY_DIR) + "/pitchlab " + args +
+// `args` is appended to the binary's path as shell words (quote them yourself); the
+// command runs in `cwd` ("" = the test's current directory; no quotes in it).
+inline CliResult RunPitchlab(const std::string& args, bool merge_stderr = false,
+                             const std::string& cwd = "") {
+  const std::string cmd = (cwd.empty() ? "" : "cd '" + cwd + "' && ") +
+                          std::string(PITCHLAB_BINARY_DIR) + "/pitchlab " + args +
                           (merge_stderr ? " 2>&1" : " 2>/dev/null");
   CliResult r;
   FILE* pipe = popen(cmd.c_str(), "r");

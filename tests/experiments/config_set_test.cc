@@ -157,27 +157,6 @@ TEST(ConfigSet, SeedsRunOneFolderPerSeedAndACombinedSummary) {
   EXPECT_NE(dup.out.find("seed 4 is given twice"), std::string::npos) << dup.out;
 }
 
-TEST(ConfigPaths, AParamsFileNotFoundSaysWhereItWasLookedForAndWhereItIs) {
-  const fs::path dir = fs::path(PITCHLAB_BINARY_DIR) / "test_tmp" / "ConfigPaths";
-  fs::remove_all(dir);
-  fs::create_directories(dir / "sub");
-  fs::create_directories(dir / "p");
-  std::ofstream(dir / "p" / "best.toml") << "k1 = 0.8\n";
-  const fs::path cfg = dir / "sub" / "cfg.toml";
-  std::ofstream(cfg) << "kind = \"tournament\"\n[tournament]\n"
-                        "entrants = [\"principle(params=p/best.toml)\", \"wall\"]\n";
-  const auto r = testing::RunPitchlab("run " + cfg.string() + " --out " + (dir / "o").string(), true);
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.out.find(cfg.string() + ":3:"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("a relative path in a config is read from the current directory"),
-            std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("it is '" + (dir / "p" / "best.toml").string() + "': run from '" +
-                       dir.string() + "'"),
-            std::string::npos)
-      << r.out;
-}
-
 TEST(TuneMessages, TooSmallBudgetAndOneValidationPairAreExplained) {
   const std::string out =
       (fs::path(PITCHLAB_BINARY_DIR) / "test_tmp" / "TuneMessages").string();
