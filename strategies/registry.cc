@@ -59,7 +59,7 @@ std::string ResolvedText(const StrategyDef& d) {
     all += (all.empty() ? "" : ",") + p.name + "=" +
            (p.type == ParamType::kStrategy
                 ? ResolveStrategy(std::get<std::string>(v), d.base_dir).resolved
-                                           : FormatParamValue(p, v));
+                : FormatParamValue(p, v));
   }
   return all.empty() ? d.info->name : d.info->name + "(" + all + ")";
 }

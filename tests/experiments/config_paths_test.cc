@@ -42,7 +42,8 @@ TEST(ConfigPaths, AParamsFileBesideTheConfigIsReadWhereverTheRunStarts) {
   const fs::path dir = SeriesBesideItsParams();
   const std::string cfg = (dir / "cfg" / "series.toml").string();
   const auto a = testing::RunPitchlab(
-      "run " + cfg + " --quiet --threads 1 --out " + (dir / "a").string(), true, dir.string());
+      "run " + cfg + " --quiet --threads 1 --out " + (dir / "a").string(), true,
+      dir.string());
   ASSERT_EQ(a.exit_code, 0) << a.out;
   const auto b = testing::RunPitchlab(
       "run " + cfg + " --quiet --threads 1 --out " + (dir / "b").string(), true, "/");
@@ -93,12 +94,14 @@ TEST(ConfigPaths, AnAbsolutePathInAConfigIsUsedAsItIs) {
   const auto r = testing::RunPitchlab(
       "run " + cfg + " --quiet --out " + (dir / "out").string(), true, "/");
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_TRUE(Contains(Read(dir / "out" / "games.jsonl"), "chaser(params=" + params.string()));
+  EXPECT_TRUE(
+      Contains(Read(dir / "out" / "games.jsonl"), "chaser(params=" + params.string()));
 }
 
 TEST(ConfigPaths, ACommandLineSpecIsReadFromTheCurrentDirectory) {
   const fs::path dir = SeriesBesideItsParams();
-  const std::string args = "match --home 'chaser(params=p.toml)' --away wall --minutes 0.05";
+  const std::string args =
+      "match --home 'chaser(params=p.toml)' --away wall --minutes 0.05";
   const auto here = testing::RunPitchlab(args, true, (dir / "cfg").string());
   EXPECT_EQ(here.exit_code, 0) << here.out;
   const auto above = testing::RunPitchlab(args, true, dir.string());
@@ -115,7 +118,8 @@ TEST(ConfigPaths, ASetValueIsReadFromTheConfigsFolderLikeTheKeyItReplaces) {
           (dir / "ok").string(),
       true, "/");
   ASSERT_EQ(ok.exit_code, 0) << ok.out;
-  EXPECT_TRUE(Contains(Read(dir / "ok" / "games.jsonl"), "chaser(params=p.toml,kick_speed=1.5)"));
+  EXPECT_TRUE(
+      Contains(Read(dir / "ok" / "games.jsonl"), "chaser(params=p.toml,kick_speed=1.5)"));
 }
 
 TEST(ConfigPaths, AParamsFileNotFoundIsNamedAsTriedWithThePathToWrite) {
@@ -123,17 +127,20 @@ TEST(ConfigPaths, AParamsFileNotFoundIsNamedAsTriedWithThePathToWrite) {
   fs::create_directories(dir / "sub");
   fs::create_directories(dir / "p");
   std::ofstream(dir / "p" / "best.toml") << "k1 = 0.8\n";
-  const std::string cfg = testing::WriteConfig(
-      dir / "sub", "cfg",
-      "kind = \"tournament\"\n[tournament]\n"
-      "entrants = [\"principle(params=p/best.toml)\", \"wall\"]\n");
-  const auto r = testing::RunPitchlab("run " + cfg + " --out " + (dir / "o").string(), true, "/");
+  const std::string cfg =
+      testing::WriteConfig(dir / "sub", "cfg",
+                           "kind = \"tournament\"\n[tournament]\n"
+                           "entrants = [\"principle(params=p/best.toml)\", \"wall\"]\n");
+  const auto r =
+      testing::RunPitchlab("run " + cfg + " --out " + (dir / "o").string(), true, "/");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(Contains(r.out, cfg + ":3:")) << r.out;
-  EXPECT_TRUE(Contains(r.out, "cannot read params file '" + (dir / "sub" / "p" / "best.toml").string() + "'"))
+  EXPECT_TRUE(Contains(r.out, "cannot read params file '" +
+                                  (dir / "sub" / "p" / "best.toml").string() + "'"))
       << r.out;
-  EXPECT_TRUE(Contains(r.out, "a relative path in a config is read from the config's folder '" +
-                                  (dir / "sub").string() + "'"))
+  EXPECT_TRUE(
+      Contains(r.out, "a relative path in a config is read from the config's folder '" +
+                          (dir / "sub").string() + "'"))
       << r.out;
   EXPECT_TRUE(Contains(r.out, "the file is '" + (dir / "p" / "best.toml").string() +
                                   "': write params=../p/best.toml"))
@@ -152,8 +159,10 @@ TEST(ConfigPaths, EveryCommittedConfigLoadsFromAnotherDirectory) {
     EXPECT_NO_THROW(LoadExperimentConfig(entry.path().string())) << entry.path();
   }
   EXPECT_GE(configs, 5);
-  const ExperimentConfig rr = LoadExperimentConfig((experiments / "round_robin.toml").string());
-  EXPECT_EQ(rr.tournament.entrants.at(1), "principle(params=../results/tune_principle/best.toml)");
+  const ExperimentConfig rr =
+      LoadExperimentConfig((experiments / "round_robin.toml").string());
+  EXPECT_EQ(rr.tournament.entrants.at(1),
+            "principle(params=../results/tune_principle/best.toml)");
 }
 
 }  // namespace

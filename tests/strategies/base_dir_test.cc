@@ -54,7 +54,8 @@ TEST(BaseDirTest, AParamsFileIsReadFromTheBaseFolderAndWrittenAsGiven) {
   EXPECT_EQ(d.Make()->Name(), "chaser(params=p.toml)");
   // The resolved text is the file's content, the same as with the absolute path, and
   // names no folder.
-  EXPECT_EQ(d.resolved, ResolveStrategy("chaser(params=" + (dir / "p.toml").string() + ")").resolved);
+  EXPECT_EQ(d.resolved,
+            ResolveStrategy("chaser(params=" + (dir / "p.toml").string() + ")").resolved);
   EXPECT_FALSE(Contains(d.resolved, dir.string())) << d.resolved;
   EXPECT_TRUE(Contains(d.resolved, "keeper_line=0.08,")) << d.resolved;
   // A definition made from it by values keeps its base (a sweep point, a candidate).
@@ -75,8 +76,8 @@ TEST(BaseDirTest, WithoutABaseARelativePathIsReadFromTheCurrentDirectory) {
 
 TEST(BaseDirTest, AnAbsolutePathIgnoresTheBase) {
   const fs::path dir = FolderWithParams();
-  const StrategyDef d =
-      ResolveStrategy("chaser(params=" + (dir / "p.toml").string() + ")", "/no/such/folder");
+  const StrategyDef d = ResolveStrategy(
+      "chaser(params=" + (dir / "p.toml").string() + ")", "/no/such/folder");
   EXPECT_EQ(d.values.GetDouble("keeper_line"), 0.08);
 }
 
@@ -110,7 +111,7 @@ TEST(BaseDirTest, ALibraryIsReadFromTheBaseFolderAndPlaysTheSameGame) {
   EXPECT_TRUE(Contains(rel.resolved, "lib=team.so,")) << rel.resolved;
   EXPECT_FALSE(Contains(rel.resolved, dir.string())) << rel.resolved;
   EXPECT_EQ(rel.values.GetString("lib_hash"), abs.values.GetString("lib_hash"));
-  EXPECT_EQ(rel.values.GetString("lib"), "team.so");  // as written
+  EXPECT_EQ(rel.values.GetString("lib"), "team.so");       // as written
   EXPECT_NE(rel.info->params->Find("approach"), nullptr);  // the library's own table
 
   MatchConfig config;
