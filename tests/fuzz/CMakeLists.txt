@@ -10,6 +10,5 @@ target_include_directories(input_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(input_fuzz PRIVATE PITCHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                               PITCHLAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_test(NAME fuzz_inputs
-         COMMAND input_fuzz --iterations 1500 --seed 1 --work ${PROJECT_BINARY_DIR}/test_tmp/fuzz
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})  # configs name params files from there
+         COMMAND input_fuzz --iterations 1500 --seed 1 --work ${PROJECT_BINARY_DIR}/test_tmp/fuzz)
 set_tests_properties(fuzz_inputs PROPERTIES LABELS fuzz TIMEOUT 120)

@@ -19,8 +19,10 @@ std::string Source(const std::string& relative) {
   return ReadTextFile(std::string(PITCHLAB_SOURCE_DIR) + "/" + relative, "fuzz seed");
 }
 
+// Read as a config in experiments/, beside the seeds: their paths are relative to it.
 void RunConfig(const std::string& input, const std::string&) {
-  ParseExperimentConfig(input, "fuzz.toml", {});
+  ParseExperimentConfig(input,
+                        std::string(PITCHLAB_SOURCE_DIR) + "/experiments/fuzz.toml", {});
 }
 
 void RunSpec(const std::string& input, const std::string&) { ResolveStrategy(input); }
