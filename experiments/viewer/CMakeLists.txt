@@ -1,6 +1,7 @@
-# viewer: the replay viewer page and its localhost server. Knows the engine only.
-pitchlab_layer(pitchlab_viewer DIRS experiments/viewer LAYERS pitchlab_engine
-               LIBS fmt::fmt nlohmann_json::nlohmann_json)
+# viewer: the replay viewer page, its localhost server and clip export. Knows the engine,
+# and report for driving Debian's tools (rsvg-convert, ffmpeg: report/external_tool.h).
+pitchlab_layer(pitchlab_viewer DIRS experiments/viewer LAYERS pitchlab_engine pitchlab_report
+               LIBS fmt::fmt nlohmann_json::nlohmann_json TBB::tbb)
 
 # The page (viewer.html, viewer.css and the scripts, in the order viewer.html loads them)
 # embedded into the binary as a generated header, pitchlab_viewer_assets.h in the build
