@@ -18,6 +18,9 @@ packages=(
   chromium
   # rsvg-convert: the PNG beside every SVG plot of a run (experiments/report/png_export.h).
   librsvg2-bin
+  # ffmpeg (and its ffprobe): `pitchlab view REPLAY --mp4/--gif` clips
+  # (experiments/viewer/clip_export.h) and their end-to-end test.
+  ffmpeg
 )
 # Node.js and npm for that test. A machine may already have a Node.js of its own (e.g.
 # NodeSource's, which bundles npm and conflicts with Debian's npm package): install
