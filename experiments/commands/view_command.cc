@@ -78,7 +78,8 @@ CommandRunner AddViewCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("view",
                                      "Watch a replay in the browser: write a "
                                      "self-contained HTML page (prints its path), "
-                                     "or serve it on localhost (prints the URL)");
+                                     "or serve it on localhost (prints the URL); or "
+                                     "export MP4/GIF clips (--mp4, --gif)");
   // No CLI::ExistingFile check: ReadReplay's error names the file and says what is wrong.
   cmd->add_option("replay", o->replay, "Replay file written by 'pitchlab match --replay'")
       ->required();
