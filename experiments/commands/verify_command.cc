@@ -26,6 +26,22 @@ struct VerifyCommandOptions {
   int threads = 0;
 };
 
+// Where the run read its specs' relative paths from: the manifest's "specs_folder"
+// (the config's folder, relative to the run's), "" (the current directory) without one.
+std::string SpecsFolder(const std::string& dir) {
+  const std::string path = dir + "/manifest.json";
+  if (!std::filesystem::exists(path)) return "";
+  const auto m = nlohmann::json::parse(ReadTextFile(path, "manifest"), nullptr, false);
+  if (m.is_discarded() || !m.is_object() || !m.contains("specs_folder") ||
+      !m["specs_folder"].is_string()) {
+    return "";
+  }
+  std::error_code ec;
+  return (std::filesystem::absolute(dir, ec) / m["specs_folder"].get<std::string>())
+      .lexically_normal()
+      .string();
+}
+
 // The manifest's game count against the stream's (a manifest is written when a run is
 // complete, so the two agree for every finished run).
 void CheckManifest(const std::string& dir, VerifyReport* report) {
@@ -69,7 +85,10 @@ int RunVerify(const VerifyCommandOptions& o) {
   VerifyOptions options;
   options.games = o.games;
   options.threads = o.threads;
-  if (is_dir) options.replay_dir = o.dir + "/replays";
+  if (is_dir) {
+    options.replay_dir = o.dir + "/replays";
+    options.specs_dir = SpecsFolder(o.dir);
+  }
   if (!o.seed.empty()) options.seed = std::stoull(o.seed);
   VerifyReport report = VerifyStream(stream, options);
   if (is_dir) CheckManifest(dir, &report);

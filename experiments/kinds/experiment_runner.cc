@@ -94,6 +94,8 @@ ManifestInput Manifest(const ExperimentConfig& config, const RunOptions& options
   m.games_played = r.games_played;
   m.games_resumed = r.games_resumed;
   m.files = r.files;
+  m.specs_dir = config.path.empty() ? "" : config.base_dir;
+  m.out_dir = options.out_dir;
   m.command = config.path.empty()
                   ? config.command
                   : fmt::format("pitchlab run {} --out {} --threads {}", config.path,

@@ -75,7 +75,7 @@ std::shared_ptr<const MatchConfig> EncounterMatch(const Json& run,
 
 // The job that wrote `line`, rebuilt from it.
 Job JobOf(const Json& line, const Json& run, const MatchConfig& base,
-          const std::map<std::string, std::string>& resolved) {
+          const std::map<std::string, std::string>& resolved, const std::string& specs_dir) {
   Job job;
   job.index = line.at("job").get<std::int64_t>();
   job.encounter = line.at("encounter").get<int>();
@@ -84,7 +84,8 @@ Job JobOf(const Json& line, const Json& run, const MatchConfig& base,
   job.seed = line.at("seed").get<std::uint64_t>();
   auto entrant = [&](const std::string& spec) {
     const auto it = resolved.find(spec);
-    const StrategyDefPtr def = DefineStrategy(it != resolved.end() ? it->second : spec);
+    const StrategyDefPtr def =
+        DefineStrategy(it != resolved.end() ? it->second : spec, specs_dir);
     return std::make_shared<const Entrant>(Entrant{spec, def});
   };
   job.home = entrant(line.at("home").get<std::string>());
@@ -189,7 +190,7 @@ VerifyReport VerifyStream(const std::string& path, const VerifyOptions& options)
   const std::vector<Json> lines = ReadChosen(path, chosen);
   std::vector<Job> jobs;
   try {
-    for (const Json& line : lines) jobs.push_back(JobOf(line, run, base, resolved));
+    for (const Json& line : lines) jobs.push_back(JobOf(line, run, base, resolved, options.specs_dir));
   } catch (const nlohmann::json::exception& e) {  // a header of another build's shape
     report.problems.push_back(
         path + ":1: the header cannot define its games again: " + JsonErrorText(e));

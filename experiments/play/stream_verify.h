@@ -19,6 +19,9 @@ struct VerifyOptions {
   int threads = 0;  // 0 = all cores
   // The run's kept replays (kept_replays_check.h) to check too; "" = none.
   std::string replay_dir;
+  // The folder the run read its specs' relative paths from (a lib= file; its config's
+  // folder, the manifest's "specs_folder"); "" = the current directory.
+  std::string specs_dir;
 };
 
 struct VerifyReport {

@@ -106,6 +106,15 @@ nlohmann::ordered_json ManifestJson(const ManifestInput& in) {
   j["config_file"] = in.config_path;
   j["config_hash"] = ConfigHash(in.resolved_config);
   j["command"] = in.command;
+  if (!in.specs_dir.empty() && !in.out_dir.empty()) {
+    std::error_code ec;
+    const std::filesystem::path out = std::filesystem::absolute(in.out_dir, ec);
+    j["specs_folder"] =
+        std::filesystem::path(in.specs_dir)
+            .lexically_normal()
+            .lexically_relative(out.lexically_normal())
+            .string();
+  }
   std::string dir = std::filesystem::path(in.config_path).parent_path().string();
   j["git"] = GitState(dir.empty() ? "." : dir);
   j["seeds"] = in.seeds;

@@ -36,6 +36,11 @@ struct ManifestInput {
   std::int64_t games_played = 0, games_resumed = 0;
   std::vector<std::string> files;  // the run's files
   std::string command;             // the command line that ran it
+  // The folder the config's paths are read from (its own, absolute; "" for a run with no
+  // config file) and the run's output folder: the manifest records the first relative
+  // to the second ("specs_folder"), so `pitchlab verify OUT` reads a spec's lib= file
+  // where the run did, from any current directory.
+  std::string specs_dir, out_dir;
 };
 
 nlohmann::ordered_json ManifestJson(const ManifestInput& in);

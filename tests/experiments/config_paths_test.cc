@@ -68,6 +68,28 @@ TEST(ConfigPaths, AParamsFileBesideTheConfigIsReadWhereverTheRunStarts) {
   EXPECT_FALSE(Contains(ma["config"].dump(), dir.string())) << ma["config"].dump();
 }
 
+// A library beside the config: the run reads it from there, and `pitchlab verify OUT`
+// plays its games again reading it from there too (the manifest's "specs_folder"),
+// whatever the current directory.
+TEST(ConfigPaths, VerifyReadsALibraryWhereTheRunDid) {
+  const fs::path dir = testing::FreshTestDir("ConfigPathsVerify");
+  fs::create_directories(dir / "cfg");
+  fs::copy_file(PITCHLAB_EXAMPLE_PLUGIN_SO, dir / "cfg" / "team.so");
+  const std::string cfg = testing::WriteConfig(
+      dir / "cfg", "series",
+      "kind = \"series\"\nseed = 3\npairs = 1\nminutes = 0.05\n"
+      "[series]\nhome = \"plugin(lib=team.so)\"\naway = \"wall\"\n");
+  const fs::path out = dir / "runs" / "lib";
+  const auto run = testing::RunPitchlab(
+      "run " + cfg + " --quiet --threads 1 --out " + out.string(), true, dir.string());
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const auto m = nlohmann::json::parse(Read(out / "manifest.json"));
+  EXPECT_EQ(m["specs_folder"], "../../cfg");
+  const auto v = testing::RunPitchlab("verify " + out.string() + " --games 2", true, "/");
+  EXPECT_EQ(v.exit_code, 0) << v.out;
+  EXPECT_TRUE(Contains(v.out, "played again: 2 game(s)")) << v.out;
+}
+
 TEST(ConfigPaths, TheLoaderResolvesAgainstTheConfigsFolder) {
   const fs::path dir = SeriesBesideItsParams();
   const ExperimentConfig c = LoadExperimentConfig((dir / "cfg" / "series.toml").string());
