@@ -33,7 +33,10 @@ def test_read_games_flat_exact_and_checked(tmp_path, source_dir):
     assert df.attrs["header"]["type"] == "pitchlab_games"
     first = json.loads(lines[1])
     assert df["seed"].dtype == np.uint64
-    assert int(df["seed"][0]) == first["seed"] == 13643275168281164826
+    assert int(df["seed"][0]) == first["seed"]
+    # A seed above 2^63 survives exactly (no float64, no int64 on the way).
+    big = next(i for i, l in enumerate(lines[1:]) if json.loads(l)["seed"] >= 2**63)
+    assert int(df["seed"][big]) == json.loads(lines[1 + big])["seed"] >= 2**63
     assert [int(s) for s in df["seed"]] == [json.loads(l)["seed"] for l in lines[1:]]
     for col in ["job", "home", "away", "score.home", "score.away", "hash", "home.goals",
                 "away.fouls.goalkeeper_charge", "home.mode_share.attack"]:
