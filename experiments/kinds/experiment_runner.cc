@@ -73,8 +73,9 @@ nlohmann::ordered_json Seeds(const ExperimentConfig& config) {
        config.kind == ExperimentKind::kTune
            ? "per seed set of the tuning run (experiments/tune/tune_objective.h); every "
              "game's seed is in games.jsonl"
-           : "pair p of the schedule (pair-major over encounters) plays with "
-             "SeedFor(run_seed, p); every game's seed is in games.jsonl"}};
+           : "pair p of the encounter between entrants a < b plays with SeedFor(run_seed, "
+             "(b(b-1)/2 + a) * 2^32 + p) (experiments/play/job.h); every game's seed is in "
+             "games.jsonl"}};
   if (config.kind == ExperimentKind::kSweep && config.sweep.design == "lhs") {
     seeds["lhs"] = "Latin hypercube drawn from Rng(SeedFor(run_seed, 0x4C48535F53574545))";
   }

@@ -54,7 +54,7 @@ KindOutput RunSeriesKind(const ExperimentConfig& c, const RunOptions& o) {
   EncounterStats all, prefix;
   KindOutput out;
   const GamesPlayed g = PlaySchedule(
-      schedule, run, {o.out_dir, "", c.keep_replays, o.threads, {"pairs"}}, o.progress, "series",
+      schedule, run, {o.out_dir, "", c.keep_replays, o.threads, {"pairs"}, {}}, o.progress, "series",
       [&](const Job& job, const nlohmann::ordered_json& game) {
         all.Add(job, game);
         if (job.pair < s.prefix_pairs) prefix.Add(job, game);

@@ -96,7 +96,7 @@ KindOutput RunSprtKind(const ExperimentConfig& c, const RunOptions& o) {
                        result.lower_bound, result.upper_bound);
   };
   const GamesPlayed g = PlaySchedule(
-      schedule, run, {o.out_dir, "", c.keep_replays, o.threads, {"max_pairs"}}, o.progress, "sprt",
+      schedule, run, {o.out_dir, "", c.keep_replays, o.threads, {"max_pairs"}, {}}, o.progress, "sprt",
       [&](const Job& job, const nlohmann::ordered_json& game) {
         tally.Add(job, game);
         if (job.side == 1) result = sprt.Evaluate(tally.pairs());

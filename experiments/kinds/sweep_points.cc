@@ -24,8 +24,9 @@ double Finish(const SweepParam& p, double v) {
   return p.integer ? std::round(v) : Clean(v);
 }
 
-// The stream of the run seed reserved for drawing Latin hypercubes (game seeds use
-// SeedFor(seed, pair index) with small indices).
+// The stream of the run seed reserved for drawing Latin hypercubes. Game seeds use
+// SeedFor(seed, pair index) (job.h): encounter * 2^32 + pair, and this number's low 32
+// bits (0x53574545, about 1.4e9) are more than any run's pairs (at most 10^7).
 constexpr std::uint64_t kLhsStream = 0x4C48535F53574545ull;  // "LHS_SWEE"
 
 }  // namespace

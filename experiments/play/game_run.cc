@@ -43,14 +43,15 @@ GameRun::GameRun(const nlohmann::ordered_json& header, GameRunOptions options)
     RemoveStaleTempFiles(options_.replay_dir);  // ours alone: the folder is locked
   }
   // The stored games of a run extended with entrants get new job numbers: a kept replay
-  // named by an old one would name another game. Each is recorded again under its new
-  // number if still selected.
+  // (or its viewer page) named by an old one would name another game. Each is recorded
+  // again under its new number if still selected.
   const std::string replay_dir = options_.replay_dir;
   auto remove_kept_replays = [replay_dir] {
     std::error_code ignored;
     for (const auto& entry : std::filesystem::directory_iterator(replay_dir, ignored)) {
       const std::string name = entry.path().filename().string();
-      if (name.starts_with("job-") && name.ends_with(".pitchreplay")) {
+      if (name.starts_with("job-") &&
+          (name.ends_with(".pitchreplay") || name.ends_with(".pitchreplay.html"))) {
         std::filesystem::remove(entry.path(), ignored);
       }
     }
@@ -140,8 +141,6 @@ std::int64_t GameRun::TakeStored(const std::function<Job(std::int64_t)>& job_at,
       }
     }
     CheckStoredGame(job, game);
-    // A resumed extension: this game is in the stream again, no longer to be taken.
-    if (stream_->reusable() != nullptr) stream_->reusable()->Take(job);
     ++next_;
     ++resumed_;
     if (keep) {
@@ -184,6 +183,7 @@ bool GameRun::Play(const std::vector<Part>& parts, const GameSink& sink) {
   if (stopped || begin == count) {
     // A kill after the stream took the last stored game, before the side file went.
     if (stream_ != nullptr && stream_->reusable() != nullptr) {
+      stream_->Sync();  // the lines a killed run appended last are on the disk first
       stream_->reusable()->RemoveFileWhenEmpty();
     }
     return !stopped;
@@ -242,7 +242,13 @@ bool GameRun::PlayRest(const std::function<Job(std::int64_t)>& job_at, std::int6
       n_play, [&](std::int64_t k) { return numbered(position(k)); }, batch,
       [&](const Job& job, const MatchResult& result) {
         const std::int64_t pos = begin + (job.index - number0);
-        if (!take_until(pos)) return false;
+        if (!take_until(pos)) {
+          // The run stopped at a stored game before this one: its line is never written,
+          // so neither is the replay the batch runner kept for it.
+          std::error_code ignored;
+          std::filesystem::remove(KeptReplayPath(options_.replay_dir, job.index), ignored);
+          return false;
+        }
         cursor = pos + 1;
         const nlohmann::ordered_json line = GameJson(job, result);
         if (stream_ != nullptr) stream_->Append(line);

@@ -222,10 +222,13 @@ void GameStream::Resume(const nlohmann::ordered_json& header) {
     if (!Extends(reusable_->header(), header, &ignored, &ignored_appended)) {
       throw std::runtime_error(fmt::format(
           "'{}' holds the games of a run that was being extended to another run than this "
-          "one ('{}' differs); finish that extension first (rerun its config), or move the "
-          "file away to start this run without them",
+          "one ('{}' differs); finish that extension first (rerun the larger config it was being "
+          "extended to), or move the file away to start this run without them",
           side_file, FirstDiff(reusable_->header(), header, "").path));
     }
+    // A resumed extension: the games the stream holds again are no longer to be taken.
+    StreamReader written(path_);
+    for (nlohmann::ordered_json game; written.Next(&game);) reusable_->Forget(game);
   }
   reader_ = std::make_unique<StreamReader>(path_);
 }

@@ -98,6 +98,12 @@ Schedule::Schedule(std::vector<EntrantPtr> entrants, std::vector<EncounterDef> e
           "schedule: two encounters pair entrants {} and {} (they would share seeds)", e.a, e.b));
     }
   }
+  if (entrants_.size() > static_cast<std::size_t>(kMaxScheduleEntrants)) {
+    throw std::invalid_argument(
+        fmt::format("schedule: at most {} entrants (pair indices number their encounters "
+                    "below 2^31)",
+                    kMaxScheduleEntrants));
+  }
   if (pairs_ < 0) throw std::invalid_argument("schedule: pairs must be >= 0");
   if (pairs_ > kMaxEncounterPairs) {
     throw std::invalid_argument(fmt::format("schedule: at most {} pairs per encounter", kMaxEncounterPairs));

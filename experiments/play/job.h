@@ -83,6 +83,9 @@ std::vector<EncounterDef> Gauntlet(int entrants, int candidates);
 // The pair index of pair `pair` of the encounter between entrants `a` and `b` (either
 // order): EncounterNumber(min, max) * 2^32 + pair (the seed contract above).
 std::uint64_t PairIndex(int a, int b, std::int64_t pair);
+// The most entrants a schedule may have: their encounter numbers stay below 2^31, where
+// the self-pairings' begin.
+inline constexpr int kMaxScheduleEntrants = 65536;
 // The most pairs an encounter may have: pair numbers fill the low 32 bits of PairIndex.
 inline constexpr std::int64_t kMaxEncounterPairs = std::int64_t{1} << 32;
 

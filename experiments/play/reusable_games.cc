@@ -26,10 +26,11 @@ ReusableGames::ReusableGames(std::string path) : path_(std::move(path)) {
     games_.emplace(std::move(key), std::move(game));
   }
   if (!reader.problem().empty()) {
-    throw std::runtime_error(fmt::format(
-        "{} (the games of a run being extended, written whole, so this is damage): restore "
-        "the file, or delete it and the run's games.jsonl to start over",
-        reader.problem()));
+    throw std::runtime_error(
+        fmt::format("{} (the games of a run being extended, written whole, so this is "
+                    "damage): restore "
+                    "the file, or delete it and the run's games.jsonl to start over",
+                    reader.problem()));
   }
 }
 
@@ -42,15 +43,20 @@ std::optional<nlohmann::ordered_json> ReusableGames::Take(const Job& job) {
   games_.erase(it);
   if (game.at("pair") != job.pair || game.at("side") != job.side) {
     // Same teams and seed but another place: the seed contract would be broken.
-    throw std::logic_error(fmt::format("'{}': the stored game of {} vs {} with seed {} is "
-                                       "pair {} side {}, the run asks for pair {} side {}",
-                                       path_, job.home_spec(), job.away_spec(), job.seed,
-                                       game.at("pair").dump(), game.at("side").dump(),
-                                       job.pair, job.side));
+    throw std::logic_error(
+        fmt::format("'{}': the stored game of {} vs {} with seed {} is "
+                    "pair {} side {}, the run asks for pair {} side {}",
+                    path_, job.home_spec(), job.away_spec(), job.seed,
+                    game.at("pair").dump(), game.at("side").dump(), job.pair, job.side));
   }
   game["job"] = job.index;  // keys keep their places: the line is what a fresh run writes
   game["encounter"] = job.encounter;
   return game;
+}
+
+void ReusableGames::Forget(const nlohmann::ordered_json& game) {
+  games_.erase(Key{game.at("home").get<std::string>(), game.at("away").get<std::string>(),
+                   game.at("seed").get<std::uint64_t>()});
 }
 
 bool ReusableGames::RemoveFileWhenEmpty() {

@@ -41,13 +41,18 @@ class ReusableGames {
   // The stored game `job` asks for (same home and away specs, same seed), renumbered as
   // `job` (its "job" and "encounter"), and forgotten; nullopt when none is stored.
   std::optional<nlohmann::ordered_json> Take(const Job& job);
+  // Forgets the stored game with the teams and seed of `game` (a game line), if any: a
+  // resumed extension's stream holds it again already.
+  void Forget(const nlohmann::ordered_json& game);
   // Removes the side file once every game has been taken (call after the stream that
   // holds them now is synced); false while games remain.
   bool RemoveFileWhenEmpty();
 
  private:
   using Key = std::tuple<std::string, std::string, std::uint64_t>;  // home, away, seed
-  static Key KeyOf(const Job& job) { return {job.home_spec(), job.away_spec(), job.seed}; }
+  static Key KeyOf(const Job& job) {
+    return {job.home_spec(), job.away_spec(), job.seed};
+  }
 
   std::string path_;
   nlohmann::ordered_json header_;

@@ -53,11 +53,8 @@ std::uint64_t ReevalSeedSet(std::uint64_t run_seed, std::int64_t round) {
 std::uint64_t ValidationSeedSet(std::uint64_t run_seed, int which) {
   return SeedFor(SeedFor(run_seed, kValidationStream), static_cast<std::uint64_t>(which));
 }
-std::uint64_t PairSeed(std::uint64_t seed_set, std::int64_t pair, int opponent,
-                       int opponents) {
-  return SeedFor(
-      seed_set, static_cast<std::uint64_t>(pair) * static_cast<std::uint64_t>(opponents) +
-                    static_cast<std::uint64_t>(opponent));
+std::uint64_t PairSeed(std::uint64_t seed_set, std::int64_t pair, int opponent) {
+  return SeedFor(seed_set, PairIndex(0, opponent + 1, pair));
 }
 
 ObjectiveEstimate EstimateObjective(TuneObjective objective, const PairTable& table,

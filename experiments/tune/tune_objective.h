@@ -33,9 +33,10 @@ std::uint64_t SearchSeedSet(std::uint64_t run_seed, std::int64_t generation);
 std::uint64_t ReevalSeedSet(std::uint64_t run_seed, std::int64_t round);
 // which = 0: the best and the start point against the opponents; 1: head to head.
 std::uint64_t ValidationSeedSet(std::uint64_t run_seed, int which);
-// The game seed of pair `pair` against opponent `opponent` of `opponents`.
-std::uint64_t PairSeed(std::uint64_t seed_set, std::int64_t pair, int opponent,
-                       int opponents);
+// The game seed of pair `pair` against opponent `opponent` (0-based): the seed of the
+// gauntlet schedule's encounter (0, opponent + 1), SeedFor(S, PairIndex(0, opponent + 1,
+// pair)).
+std::uint64_t PairSeed(std::uint64_t seed_set, std::int64_t pair, int opponent);
 
 // One side-swapped pair from the subject's side.
 struct PairOutcome {

@@ -219,7 +219,10 @@ ClipPlan PlanClip(const Replay& replay, const ClipOptions& o) {
     Bad("--fps", std::to_string(*o.fps), "out of range",
         fmt::format("1 to {} frames per second", kMaxClipFps));
   }
-  if (!o.mp4.empty() && o.mp4 == o.gif) {
+  std::error_code ec_mp4, ec_gif;
+  if (!o.mp4.empty() && !o.gif.empty() &&
+      (o.mp4 == o.gif ||
+       fs::weakly_canonical(o.mp4, ec_mp4) == fs::weakly_canonical(o.gif, ec_gif))) {
     Bad("--gif", "'" + o.gif + "'", "the same file as --mp4", "two different files");
   }
   if (!o.mp4.empty()) {

@@ -142,12 +142,16 @@ TEST_F(RunExtendTest, AnEntrantExtensionKilledMidwayResumesToTheFreshRun) {
   fs::remove_all(cut / "replays");  // the extension removed them before starting over
   const auto r = testing::RunPitchlab("run " + large + " --quiet --out " + cut.string(), true);
   EXPECT_EQ(r.exit_code, 0) << r.out;
+  // The 9 games in the stream include all 6 stored ones (pair 0 of the 3 old encounters
+  // comes first): none is written twice, 15 are played.
+  EXPECT_NE(r.out.find("15 games played, 9 resumed"), std::string::npos) << r.out;
   ExpectSameFiles(cut, fresh);
   // Killed between moving the games aside and starting the stream over: both files hold
   // the smaller run.
   WriteFileAtomically((early / "games.jsonl.extending").string(), small_stream);
   const auto e = testing::RunPitchlab("run " + large + " --quiet --out " + early.string(), true);
   EXPECT_EQ(e.exit_code, 0) << e.out;
+  EXPECT_NE(e.out.find("18 games played, 6 resumed"), std::string::npos) << e.out;
   ExpectSameFiles(early, fresh);
 }
 

@@ -98,6 +98,17 @@ TEST(TuneObjectiveTest, EstimatesFromPairs) {
   EXPECT_THROW(ParseTuneObjective("goals"), std::invalid_argument);
 }
 
+// PairSeed names the seeds a tuning run's gauntlet schedule plays, opponent by opponent.
+TEST(TuneRunTest, PairSeedIsTheSeedOfTheGauntletsGames) {
+  const Schedule s(MakeEntrants({"chaser", "wall", "idle"}), Gauntlet(3, 1), 3, 99,
+                   std::make_shared<const MatchConfig>());
+  for (std::int64_t i = 0; i < s.size(); ++i) {
+    const Job j = s.At(i);
+    EXPECT_EQ(j.seed, PairSeed(99, j.pair, j.encounter)) << i;
+  }
+  EXPECT_NE(PairSeed(99, 0, 1), PairSeed(99, 1, 0));
+}
+
 TEST(TuneRunTest, CommonSeedsInABatchFreshSeedsForReevaluationAndValidation) {
   const std::string out = TempDir("crn");
   const TuneDef d = SmallDef(out);
@@ -107,13 +118,13 @@ TEST(TuneRunTest, CommonSeedsInABatchFreshSeedsForReevaluationAndValidation) {
   std::map<std::uint64_t, std::string> role;
   for (int g = 0; g < 2; ++g) {
     for (int p = 0; p < 2; ++p) {
-      role[PairSeed(SearchSeedSet(d.seed, g), p, 0, 1)] = "search" + std::to_string(g);
-      role[PairSeed(ReevalSeedSet(d.seed, g), p, 0, 1)] = "reeval" + std::to_string(g);
+      role[PairSeed(SearchSeedSet(d.seed, g), p, 0)] = "search" + std::to_string(g);
+      role[PairSeed(ReevalSeedSet(d.seed, g), p, 0)] = "reeval" + std::to_string(g);
     }
   }
   for (int p = 0; p < 3; ++p) {
-    role[PairSeed(ValidationSeedSet(d.seed, 0), p, 0, 1)] = "validation";
-    role[PairSeed(ValidationSeedSet(d.seed, 1), p, 0, 1)] = "validation";
+    role[PairSeed(ValidationSeedSet(d.seed, 0), p, 0)] = "validation";
+    role[PairSeed(ValidationSeedSet(d.seed, 1), p, 0)] = "validation";
   }
   EXPECT_EQ(role.size(), 2u * 2 * 2 + 6) << "seed sets overlap";
   // Seeds each subject played, per role.
