@@ -41,8 +41,10 @@ std::string Escape(std::string_view text) {
       case '\'':
         out += "&apos;";
         break;
-      default:
-        out += c;
+      default: {
+        const auto u = static_cast<unsigned char>(c);
+        out += (u < 0x20 && c != '\t' && c != '\n' && c != '\r') ? ' ' : c;
+      }
     }
   }
   return out;

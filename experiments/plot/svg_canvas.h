@@ -18,7 +18,8 @@ std::string Num(double v);
 // An axis tick label: up to 4 significant digits, no trailing zeros ("0.25", "1200",
 // "-3", "1e+06").
 std::string TickLabel(double v);
-// Text with &, <, >, " and ' escaped for XML.
+// Text with &, <, >, " and ' escaped for XML; the control characters XML 1.0 does not
+// allow (all below 0x20 but tab, newline and carriage return) become spaces.
 std::string Escape(std::string_view text);
 
 // A data range with tick positions at 1, 2 or 5 x 10^k steps covering it.

@@ -1,6 +1,6 @@
 # viewer: the replay viewer page, its localhost server and clip export. Knows the engine,
 # and report for driving Debian's tools (rsvg-convert, ffmpeg: report/external_tool.h).
-pitchlab_layer(pitchlab_viewer DIRS experiments/viewer LAYERS pitchlab_engine pitchlab_report
+pitchlab_layer(pitchlab_viewer DIRS experiments/viewer LAYERS pitchlab_engine pitchlab_report pitchlab_plot
                LIBS fmt::fmt nlohmann_json::nlohmann_json TBB::tbb)
 
 # The page (viewer.html, viewer.css and the scripts, in the order viewer.html loads them)

@@ -10,6 +10,7 @@
 
 #include "engine/referee/call.h"
 #include "engine/world_state.h"
+#include "experiments/plot/svg_canvas.h"
 
 namespace pitchlab {
 namespace {
@@ -31,32 +32,6 @@ constexpr double kBannerSeconds = 2.0;     // a call stays announced this long (
 constexpr double kBandPerWidth = 0.08;     // scoreboard height / picture width
 constexpr const char* kFont = "DejaVu Sans, sans-serif";
 
-std::string Xml(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        // Control characters are not allowed in XML 1.0: a space instead.
-        out += (static_cast<unsigned char>(c) < 0x20) ? ' ' : c;
-    }
-  }
-  return out;
-}
 
 // At most `max_chars` UTF-8 characters of `s`, with "…" when cut.
 std::string Shortened(const std::string& s, std::size_t max_chars) {
@@ -150,7 +125,7 @@ class Painter {
         "<text x=\"{:.2f}\" y=\"{:.2f}\" font-family=\"{}\" font-size=\"{:.1f}\"{} "
         "text-anchor=\"{}\" fill=\"{}\">{}</text>\n",
         x_px, y_px, kFont, size_px, bold ? " font-weight=\"bold\"" : "", anchor, fill,
-        Xml(text));
+        svg::Escape(text));
   }
 
  private:

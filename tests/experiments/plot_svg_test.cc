@@ -121,5 +121,11 @@ TEST(SvgCanvas, NiceAxisAndNumbers) {
   EXPECT_THROW(svg::Num(NAN), std::logic_error);
 }
 
+TEST(SvgCanvas, EscapeMakesAnyTextValidXml) {
+  EXPECT_EQ(svg::Escape("a<b & \"c\" 'd'>"), "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
+  // Control characters XML 1.0 forbids become spaces; tab, newline and return stay.
+  EXPECT_EQ(svg::Escape(std::string("x\x01y\x1fz\tw\n")), "x y z\tw\n");
+}
+
 }  // namespace
 }  // namespace pitchlab
