@@ -126,10 +126,24 @@ PairTable GamePlayer::Play(const EntrantPtr& subject, const std::vector<EntrantP
 std::vector<PairTable> GamePlayer::PlayEach(const std::vector<EntrantPtr>& subjects,
                                             const std::vector<EntrantPtr>& opponents,
                                             std::uint64_t seed_set, std::int64_t first_pair,
-                                            std::int64_t pairs) {
+                                            std::int64_t pairs,
+                                            const std::vector<int>& indices) {
   const int m = static_cast<int>(opponents.size());
   if (m < 1 || pairs < 1 || first_pair < 0) {
     throw std::invalid_argument("tune: Play needs an opponent and pairs >= 1");
+  }
+  if (!indices.empty() && indices.size() != opponents.size()) {
+    throw std::invalid_argument("tune: Play needs one opponent index per opponent");
+  }
+  // Entrant i + 1 is the opponent of index i; the encounters are (0, index + 1) in the
+  // opponents' order. With the plain indices 0..M-1 this is Gauntlet(M + 1, 1).
+  std::vector<EncounterDef> encounters;
+  int last = -1;
+  for (int e = 0; e < m; ++e) {
+    const int i = indices.empty() ? e : indices[static_cast<std::size_t>(e)];
+    if (i <= last) throw std::invalid_argument("tune: opponent indices must increase");
+    encounters.push_back({0, i + 1, nullptr});
+    last = i;
   }
   // Each subject's gauntlet, as it alone would play it: its games are jobs
   // [2 m first_pair, 2 m (first_pair + pairs)) of its schedule.
@@ -137,9 +151,14 @@ std::vector<PairTable> GamePlayer::PlayEach(const std::vector<EntrantPtr>& subje
   schedules.reserve(subjects.size());
   std::vector<GameRun::Part> parts;
   for (const EntrantPtr& subject : subjects) {
-    std::vector<EntrantPtr> entrants{subject};
-    entrants.insert(entrants.end(), opponents.begin(), opponents.end());
-    schedules.emplace_back(entrants, Gauntlet(m + 1, 1), first_pair + pairs, seed_set, match_);
+    // Places of indices no opponent has now (dropped champions) are never played: they
+    // hold the subject, only to keep the vector dense.
+    std::vector<EntrantPtr> entrants(static_cast<std::size_t>(last + 2), subject);
+    for (int e = 0; e < m; ++e) {
+      entrants[static_cast<std::size_t>(encounters[static_cast<std::size_t>(e)].b)] =
+          opponents[static_cast<std::size_t>(e)];
+    }
+    schedules.emplace_back(entrants, encounters, first_pair + pairs, seed_set, match_);
     parts.push_back({&schedules.back(), 2 * m * first_pair, schedules.back().size()});
   }
   std::vector<PairTable> tables(

@@ -8,7 +8,10 @@
 // Gauntlet(1 + M, 1), pairs, S). Every subject played on the same S meets the same seeds: that is how all
 // candidates of one Ask batch get common random numbers. Seed sets come from separate
 // streams of the run seed (search generation g, re-evaluation round r, validation), so
-// re-evaluation and validation seeds are fresh.
+// re-evaluation and validation seeds are fresh. An opponent may be given a stable
+// opponent index i other than its place (a hall of fame's champions, tune.h): its pairs
+// then have the seeds SeedFor(S, PairIndex(0, i + 1, p)) = PairSeed(S, p, i), whatever
+// the other opponents are.
 #pragma once
 
 #include <cstdint>
@@ -86,10 +89,14 @@ class GamePlayer {
   // follow subject s - 1's, numbered and seeded exactly as Play once per subject, in
   // turn, would; so no thread or rank idles at the end of each subject's games.
   // result[s] is subject s's table.
+  // `indices` (empty = 0, 1, ..., M - 1, the opponents' places) are the opponents'
+  // opponent indices for the seed contract: increasing, >= 0 (games against opponent e
+  // are those of encounter (0, indices[e] + 1) of a gauntlet; result[s][e] is still in
+  // the order given).
   std::vector<PairTable> PlayEach(const std::vector<EntrantPtr>& subjects,
                                   const std::vector<EntrantPtr>& opponents,
                                   std::uint64_t seed_set, std::int64_t first_pair,
-                                  std::int64_t pairs);
+                                  std::int64_t pairs, const std::vector<int>& indices = {});
 
   std::int64_t next_job() const { return run_->games(); }  // games asked for so far
   std::int64_t played() const { return run_->played(); }   // games played (not resumed)
