@@ -24,6 +24,49 @@
 //   best.toml        the best parameters, loadable as `strategy(params=DIR/best.toml)`
 //   validation.json  the validation summary
 //   convergence.svg  best re-evaluated value and search values per generation
+//
+// HALL OF FAME (hall_of_fame = N > 0; 0, the default, changes nothing: not one byte of
+// any file). The run adds its own champions to the opponents as it goes, so the search
+// cannot overfit the fixed opponents (co-evolution, as in a self-play league):
+//   - Cadence. Before generation g >= 1 (after its Ask, once its games fit the budget),
+//     the recommendation (below) is compared with the one considered before the
+//     previous generation; when it changed and it differs from every opponent (the
+//     fixed ones and the current champions: same resolved definition = same team), it
+//     joins as a champion: the tuned strategy with the point's typed values
+//     (TuneSpace::DefFor, WithValues; named by its canonical spec, shortest round-trip
+//     numbers). At most N are kept: the oldest leaves when an (N+1)-th comes. Every
+//     evaluation of generation g (search and re-evaluation) plays the fixed opponents
+//     and the champions of g; each champion weighs hall_of_fame_weight in the
+//     objective beside the fixed opponents' weights (all normalized together).
+//   - (a) Seeds. The fixed opponents have opponent indices 0..M-1; the j-th champion
+//     ever admitted (j = 0, 1, ...) has index M + j for as long as it is kept, never
+//     reused (a champion dropped and admitted again gets a new one). Pair p against
+//     opponent index i on seed set S has the seed PairSeed(S, p, i) (tune_objective.h),
+//     the gauntlet encounter (0, i + 1): so every game is a pure function of (run
+//     seed, phase and generation, opponent index, pair), whoever else plays.
+//   - (b) Fair comparison. The champions change from one generation to the next, so
+//     values measured against them are not comparable across generations. The
+//     optimizer is told the whole generation's value (within one Ask batch every
+//     candidate meets the same opponents on the same seeds: its ranking is fair), but
+//     the recommendation (the reported best, the candidate re-evaluated as leader, the
+//     convergence curve, the next champion) is chosen on the fixed opponents alone:
+//     every evaluation's games against them are pooled in an archive of their own, and
+//     the best is its lowest pooled mean among candidates evaluated twice or more (the
+//     optimizer's own rule, Recommendation). The fixed opponents are the one yardstick
+//     that never moves; the champions only steer the search.
+//   - (c) Validation plays the best and the start against every fixed opponent AND
+//     every champion kept at the end (rows marked "champion" with their opponent
+//     index, on the same validation seeds by index), and the head to head against the
+//     defaults with its SPRT; "weighted" is over the fixed opponents (the yardstick).
+//     The best may be a champion itself: that row is then the best against its copy.
+//   - (d) The stream's header records {"hall_of_fame": {"size", "weight"}} (only when
+//     N > 0), so a rerun with other settings refuses the stream. The trace has an
+//     "admit" / "drop" line per change of the hall (subject "champion", against its
+//     spec, its opponent_index) and a pool_value (the yardstick) per evaluation;
+//     summary.json's "hall_of_fame" lists every champion with its values, index and
+//     the generations it was admitted and dropped.
+// Champions stop being admitted when the schedule could not number another entrant
+// (kMaxScheduleEntrants, job.h).
 #pragma once
 
 #include <cstdint>
@@ -66,6 +109,10 @@ struct TuneDef {
   // the others start at their defaults (clamped into overridden bounds).
   std::vector<std::pair<std::string, std::string>> start;
   std::vector<TuneOpponent> opponents;  // at least one
+  // Hall of fame (above): how many champions are kept (0 = off) and the objective
+  // weight of each (> 0, beside the opponents' weights).
+  std::int64_t hall_of_fame = 0;
+  double hall_of_fame_weight = 1.0;
   // "score" (points per game, [0, 1]), "goal_diff" (mean goal difference per game) or
   // "elo" (logistic Elo of the score, with one draw added so it stays finite). All are
   // maximized; the optimizer minimizes the negative.

@@ -20,6 +20,14 @@ void CheckTuneDef(const TuneDef& d) {
                       o.spec, o.weight));
     }
   }
+  if (d.hall_of_fame < 0 || d.hall_of_fame > kMaxHallOfFame) {
+    bad(fmt::format("hall_of_fame: must be a whole number in [0, {}] (0 = off), got {}",
+                    kMaxHallOfFame, d.hall_of_fame));
+  }
+  if (!(d.hall_of_fame_weight > 0.0) || !std::isfinite(d.hall_of_fame_weight)) {
+    bad(fmt::format("hall_of_fame_weight: must be a positive finite number, got {}",
+                    d.hall_of_fame_weight));
+  }
   if (d.budget_games < 1)
     bad("budget_games: must be >= 1, got " + std::to_string(d.budget_games));
   if (d.pairs_per_candidate < 1) {
@@ -68,6 +76,10 @@ nlohmann::ordered_json TuneRunJson(const TuneDef& d, const TuneSpace& ts,
                    {"weight", d.opponents[e].weight}});
   }
   j["against"] = opp;
+  // Only when on: a run without a hall of fame keeps the header it always had.
+  if (d.hall_of_fame > 0) {
+    j["hall_of_fame"] = {{"size", d.hall_of_fame}, {"weight", d.hall_of_fame_weight}};
+  }
   j["objective"] = d.objective;
   j["algorithm"] = d.algorithm;
   nlohmann::ordered_json ao = nlohmann::ordered_json::object();

@@ -11,8 +11,11 @@
 
 namespace pitchlab {
 
+// The most champions a hall of fame may keep (tune.h).
+inline constexpr std::int64_t kMaxHallOfFame = 1000;
+
 // Throws std::invalid_argument naming the field for a value out of range (opponents and
-// weights, budget, pairs, racing, validation, threads, population, match, SPRT).
+// weights, hall of fame, budget, pairs, racing, validation, threads, population, match, SPRT).
 void CheckTuneDef(const TuneDef& def);
 
 // TuneRunJson (tune.h) of a definition whose space and opponents are already built.

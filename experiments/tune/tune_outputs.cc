@@ -7,7 +7,7 @@
 
 namespace pitchlab {
 std::string TraceJsonl(const std::vector<TraceEntry>& trace,
-                       const std::vector<std::string>& names) {
+                       const std::vector<std::string>& names, bool hall_of_fame) {
   std::string out;
   for (const TraceEntry& t : trace) {
     nlohmann::ordered_json j;
@@ -26,16 +26,22 @@ std::string TraceJsonl(const std::vector<TraceEntry>& trace,
     j["pairs"] = t.estimate.pairs;
     j["value"] = JsonNumber(t.estimate.value);
     j["ci95"] = {JsonNumber(t.estimate.lo), JsonNumber(t.estimate.hi)};
+    if (hall_of_fame) {
+      j["pool_value"] = JsonNumber(t.pool_value);
+      j["opponent_index"] = t.opponent_index >= 0 ? nlohmann::ordered_json(t.opponent_index)
+                                                  : nlohmann::ordered_json();
+    }
     out += j.dump() + "\n";
   }
   return out;
 }
 
 std::string TraceCsv(const std::vector<TraceEntry>& trace,
-                     const std::vector<std::string>& names) {
+                     const std::vector<std::string>& names, bool hall_of_fame) {
   std::string out = "eval,kind,generation,candidate,subject,against";
   for (const std::string& n : names) out += "," + n;
-  out += ",games,pairs,value,ci95_lo,ci95_hi\n";
+  out += ",games,pairs,value,ci95_lo,ci95_hi";
+  out += hall_of_fame ? ",pool_value,opponent_index\n" : "\n";
   for (const TraceEntry& t : trace) {
     out += std::to_string(t.eval) + "," + t.kind + "," + std::to_string(t.generation) +
            "," + std::to_string(t.candidate) + "," + t.subject + "," +
@@ -45,7 +51,12 @@ std::string TraceCsv(const std::vector<TraceEntry>& trace,
     }
     out += "," + std::to_string(t.estimate.games) + "," +
            std::to_string(t.estimate.pairs) + "," + CsvNumber(t.estimate.value) + "," +
-           CsvNumber(t.estimate.lo) + "," + CsvNumber(t.estimate.hi) + "\n";
+           CsvNumber(t.estimate.lo) + "," + CsvNumber(t.estimate.hi);
+    if (hall_of_fame) {
+      out += "," + CsvNumber(t.pool_value) + "," +
+             (t.opponent_index >= 0 ? std::to_string(t.opponent_index) : std::string());
+    }
+    out += "\n";
   }
   return out;
 }

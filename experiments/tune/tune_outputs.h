@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -16,13 +17,22 @@ namespace pitchlab {
 // One evaluation: a subject's games on one seed set and its objective value.
 struct TraceEntry {
   std::int64_t eval = 0;        // 0, 1, 2 ... in the order evaluations happened
-  std::string kind;             // "search", "reeval" or "validation"
+  // "search", "reeval" or "validation"; with a hall of fame also "admit" and "drop"
+  // (a champion joins or leaves the opponents before `generation`; no games)
+  std::string kind;
   std::int64_t generation = 0;  // Ask batch number (validation: -1)
   std::int64_t candidate = -1;  // optimizer's candidate id (-1: not a candidate)
-  std::string subject;          // "candidate", or for validation "best" / "start"
-  std::string against;          // "weighted" (all opponents) or one opponent's spec
+  // "candidate", for validation "best" / "start", for admit / drop "champion"
+  std::string subject;
+  // "weighted" (all opponents of the generation), or one opponent's (champion's) spec
+  std::string against;
   std::vector<double> params;   // tuned parameters, real units (space order)
   ObjectiveEstimate estimate;   // value in the objective's (maximized) sense
+  // Hall of fame only: the value against the fixed opponents alone (the yardstick the
+  // best is chosen on, tune.h; admit: the champion's pooled one), and an admitted or
+  // dropped champion's opponent index (-1: none).
+  double pool_value = std::numeric_limits<double>::quiet_NaN();
+  std::int64_t opponent_index = -1;
 };
 
 // One generation of the search, for the convergence plot.
@@ -36,13 +46,15 @@ struct ConvergencePoint {
 
 // trace.jsonl: one object per entry, {"eval", "kind", "generation", "candidate",
 // "subject", "against", "params": {name: value}, "games", "pairs", "value", "ci95":
-// [lo, hi]}.
+// [lo, hi]}; with `hall_of_fame` also "pool_value" and "opponent_index" (null when
+// none).
 std::string TraceJsonl(const std::vector<TraceEntry>& trace,
-                       const std::vector<std::string>& names);
+                       const std::vector<std::string>& names, bool hall_of_fame = false);
 // trace.csv: a header row, then the same fields, one column per parameter; empty cells
-// for non-finite numbers; fields with a comma or a quote are quoted.
+// for non-finite numbers (and no opponent index); fields with a comma or a quote are
+// quoted.
 std::string TraceCsv(const std::vector<TraceEntry>& trace,
-                     const std::vector<std::string>& names);
+                     const std::vector<std::string>& names, bool hall_of_fame = false);
 // convergence.svg: the recommendation's value with its 95% band and each batch's best
 // search value against games played (experiments/plot/line_chart.h).
 std::string ConvergenceSvg(const std::vector<ConvergencePoint>& points,

@@ -65,8 +65,10 @@ nlohmann::ordered_json RunValidation(const ValidationPlan& plan, GamePlayer* pla
                                      std::vector<TraceEntry>* trace) {
   const std::uint64_t seeds = ValidationSeedSet(plan.run_seed, 0);
   // The best and the start on the same fresh seeds, as one job list.
-  const std::vector<PairTable> tables =
-      player->PlayEach({plan.best, plan.start}, plan.opponents, seeds, 0, plan.pairs);
+  const std::vector<PairTable> tables = player->PlayEach(
+      {plan.best, plan.start}, plan.opponents, seeds, 0, plan.pairs, plan.indices);
+  const bool hall = plan.pool > 0;
+  const std::size_t pool = hall ? plan.pool : plan.opponents.size();
   const PairTable& best = tables[0];
   const PairTable& start = tables[1];
 
@@ -77,22 +79,31 @@ nlohmann::ordered_json RunValidation(const ValidationPlan& plan, GamePlayer* pla
   out["start"] = plan.start->spec;
   out["defaults"] = plan.defaults->spec;
   out["against"] = nlohmann::ordered_json::array();
-  std::vector<int> all;
+  std::vector<int> all;  // the fixed opponents: the weighted yardstick
   for (std::size_t e = 0; e < plan.opponents.size(); ++e) {
     const int ei = static_cast<int>(e);
-    all.push_back(ei);
+    if (e < pool) all.push_back(ei);
     const ObjectiveEstimate b = EstimateObjective(plan.objective, {best[e]}, {1.0});
     const ObjectiveEstimate s = EstimateObjective(plan.objective, {start[e]}, {1.0});
     AddTrace(trace, "best", plan.opponents[e]->spec, plan.best_params, b);
     AddTrace(trace, "start", plan.opponents[e]->spec, plan.start_params, s);
-    out["against"].push_back({{"opponent", plan.opponents[e]->spec},
-                              {"weight", plan.weights[e]},
-                              {"best", EstimateJson(b)},
-                              {"start", EstimateJson(s)},
-                              {"difference", Difference(plan, best, start, {ei})}});
+    nlohmann::ordered_json row = {{"opponent", plan.opponents[e]->spec},
+                                  {"weight", plan.weights[e]}};
+    if (hall) {
+      row["champion"] = e >= pool;
+      row["opponent_index"] = plan.indices.empty() ? ei : plan.indices[e];
+    }
+    row["best"] = EstimateJson(b);
+    row["start"] = EstimateJson(s);
+    row["difference"] = Difference(plan, best, start, {ei});
+    out["against"].push_back(row);
   }
-  const ObjectiveEstimate wb = EstimateObjective(plan.objective, best, plan.weights);
-  const ObjectiveEstimate ws = EstimateObjective(plan.objective, start, plan.weights);
+  const PairTable pool_best(best.begin(), best.begin() + static_cast<std::ptrdiff_t>(pool));
+  const PairTable pool_start(start.begin(), start.begin() + static_cast<std::ptrdiff_t>(pool));
+  const std::vector<double> pool_weights(plan.weights.begin(),
+                                         plan.weights.begin() + static_cast<std::ptrdiff_t>(pool));
+  const ObjectiveEstimate wb = EstimateObjective(plan.objective, pool_best, pool_weights);
+  const ObjectiveEstimate ws = EstimateObjective(plan.objective, pool_start, pool_weights);
   out["weighted"] = {{"best", EstimateJson(wb)},
                      {"start", EstimateJson(ws)},
                      {"difference", Difference(plan, best, start, all)}};

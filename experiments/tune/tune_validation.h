@@ -26,6 +26,12 @@ struct ValidationPlan {
   std::vector<double> best_params, start_params;  // real units, for the trace
   std::vector<EntrantPtr> opponents;
   std::vector<double> weights;
+  // Hall of fame (tune.h): the first `pool` opponents are the fixed ones, the rest the
+  // champions, with their opponent indices (`indices`, one per opponent; empty = 0, 1,
+  // ...). "weighted" is over the fixed ones; rows say "champion" and
+  // "opponent_index". pool = 0: no hall of fame (every opponent fixed, no such fields).
+  std::size_t pool = 0;
+  std::vector<int> indices;
   TuneObjective objective = TuneObjective::kGoalDiff;
   std::int64_t pairs = 0;  // >= 2 for finite intervals
   std::uint64_t run_seed = 0;
@@ -36,8 +42,9 @@ struct ValidationPlan {
 // and appends one trace entry per evaluation to `trace` (numbered from `trace->size()`).
 // Returns validation.json:
 //   {"pairs", "objective", "best", "start", "defaults", "against": [{"opponent",
-//    "weight", "best": est, "start": est, "difference": {"mean", "ci95",
-//    "improved"}}...], "weighted": {"best", "start", "difference"}, "head_to_head":
+//    "weight", ["champion", "opponent_index",] "best": est, "start": est,
+//    "difference": {"mean", "ci95", "improved"}}...], "weighted": {"best", "start",
+//    "difference"}, "head_to_head":
 //    {"opponent", "pairs", "pentanomial", "score", "score_ci95", "elo", "elo_ci95",
 //    "los", "sprt": {...}}}
 // where est = {"value", "ci95", "games"}.
