@@ -12,6 +12,7 @@
 #include "experiments/commands/config_command.h"
 #include "experiments/config/match_flags.h"
 #include "experiments/tune/tune.h"
+#include "experiments/tune/tune_def.h"
 #include "experiments/tune/tune_space.h"
 #include "strategies/params.h"
 #include "strategies/spec.h"
@@ -69,6 +70,15 @@ void AddSubjectOptions(CLI::App* cmd, TuneOptions* o) {
   cmd->add_option("--against", o->against,
                   "Opponents: spec[:weight][;spec[:weight]...] (weights default to 1)")
       ->required();
+  cmd->add_option("--hall-of-fame", d.hall_of_fame,
+                  "Hall of fame: keep up to N of the run's own champions (its changing "
+                  "recommendation) as extra opponents; 0 = off")
+      ->check(CLI::Range(std::int64_t{0}, kMaxHallOfFame))
+      ->capture_default_str();
+  cmd->add_option("--hall-of-fame-weight", d.hall_of_fame_weight,
+                  "Objective weight of each champion (> 0), beside the opponents' weights")
+      ->check(FiniteRange(1e-6, 1e6))
+      ->capture_default_str();
   cmd->add_option("--objective", d.objective,
                   "What to maximize: score (points per game), goal_diff (mean goal "
                   "difference per game) or elo")

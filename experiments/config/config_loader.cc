@@ -16,6 +16,7 @@
 #include "engine/base/toml_section.h"
 #include "experiments/play/job.h"
 #include "experiments/stats/sprt.h"
+#include "experiments/tune/tune_def.h"
 #include "experiments/tune/tune_space.h"
 #include "optimizer/optimizer.h"
 #include "strategies/display_name.h"
@@ -229,6 +230,12 @@ void ReadTuneSettings(const TomlSection& s, TuneDef& d) {
   d.race_round_pairs = s.Int("race_round_pairs", 2, 1, kMaxPairs);
   d.race_z = s.Double("race_z", 1.645, 0.0, 10.0);
   d.validation_pairs = s.Int("validation_pairs", 40, 0, kMaxPairs);
+  d.hall_of_fame = s.Int("hall_of_fame", 0, 0, kMaxHallOfFame);
+  d.hall_of_fame_weight = s.Double("hall_of_fame_weight", 1.0, 0.0, 1e6);
+  if (!(d.hall_of_fame_weight > 0.0)) {
+    throw std::invalid_argument(s.At("hall_of_fame_weight") +
+                                "must be > 0 (the objective weight of each champion)");
+  }
   d.sprt_elo0 = s.Double("sprt_elo0", 0.0, -1000, 1000);
   d.sprt_elo1 = s.Double("sprt_elo1", 10.0, -1000, 1000);
   d.sprt_alpha = s.Double("sprt_alpha", 0.05, 1e-6, 0.5);
@@ -240,7 +247,8 @@ void ReadTune(const TomlSection& s, ExperimentConfig& c) {
                         "weights", "objective", "algorithm", "algorithm_options",
                         "population", "step", "budget_games", "reeval_pairs", "racing",
                         "race_round_pairs", "race_z", "validation_pairs", "sprt_elo0",
-                        "sprt_elo1", "sprt_alpha", "sprt_beta"});
+                        "sprt_elo1", "sprt_alpha", "sprt_beta", "hall_of_fame",
+                        "hall_of_fame_weight"});
   TuneDef& d = c.tune;
   d.base_dir = c.base_dir;
   d.strategy = s.String("strategy", "principle");

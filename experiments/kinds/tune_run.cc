@@ -35,8 +35,12 @@ std::string ValidationText(const nlohmann::ordered_json& v) {
   std::string out = fmt::format("validation on fresh seeds ({} pairs each):\n",
                                 v["pairs"].get<int>());
   for (const auto& a : v["against"]) {
-    out += fmt::format("  vs {}: best {} {}, start {} {}, difference {} {}{}\n",
-                       a["opponent"].get<std::string>(), Num(a["best"]["value"]),
+    const std::string champion =
+        a.value("champion", false)
+            ? fmt::format(" (champion {})", a["opponent_index"].get<std::int64_t>())
+            : "";
+    out += fmt::format("  vs {}{}: best {} {}, start {} {}, difference {} {}{}\n",
+                       a["opponent"].get<std::string>(), champion, Num(a["best"]["value"]),
                        Interval(a["best"]["ci95"]), Num(a["start"]["value"]),
                        Interval(a["start"]["ci95"]), Num(a["difference"]["mean"]),
                        Interval(a["difference"]["ci95"]),
@@ -58,6 +62,8 @@ std::string ValidationMarkdown(const nlohmann::ordered_json& v) {
       "interval); improved = the interval is above 0.\n\n",
       v["pairs"].get<std::int64_t>(), v.value("objective", std::string()));
   std::vector<std::vector<std::string>> rows;
+  // A hall of fame's rows say which opponents are champions (with their seed index).
+  const bool hall = !v["against"].empty() && v["against"][0].contains("champion");
   for (const auto& a : v["against"]) {
     const auto& d = a["difference"];
     rows.push_back({"`" + a["opponent"].get<std::string>() + "`",
@@ -65,8 +71,21 @@ std::string ValidationMarkdown(const nlohmann::ordered_json& v) {
                     WithInterval(a["best"]["value"], a["best"]["ci95"]),
                     WithInterval(a["start"]["value"], a["start"]["ci95"]),
                     WithInterval(d), d.value("improved", false) ? "yes" : "no"});
+    if (hall) {
+      rows.back().insert(rows.back().begin() + 2,
+                         a["champion"].get<bool>()
+                             ? "yes (" + a["opponent_index"].dump() + ")"
+                             : "no");
+    }
   }
-  md += MarkdownTable({"opponent", "weight", "best", "start", "difference", "improved"}, rows);
+  std::vector<std::string> header = {"opponent", "weight", "best", "start", "difference",
+                                     "improved"};
+  if (hall) {
+    header.insert(header.begin() + 2, "champion (index)");
+    md += "The weighted objective is over the fixed opponents (the champions are "
+          "listed apart).\n\n";
+  }
+  md += MarkdownTable(header, rows);
   const auto& h = v["head_to_head"];
   const auto& sprt = h["sprt"];
   md += "\nHead to head, best against `" + h["opponent"].get<std::string>() + "`:\n\n";
@@ -82,6 +101,29 @@ std::string ValidationMarkdown(const nlohmann::ordered_json& v) {
   return md + "\n";
 }
 
+// The hall of fame in summary.md: every champion ever admitted.
+std::string HallOfFameMarkdown(const nlohmann::ordered_json& h) {
+  std::string md = fmt::format(
+      "## Hall of fame ({} kept at most, weight {} each)\n\nThe run's recommendation "
+      "joined the opponents whenever it changed and differed from all of them; the "
+      "oldest left when the hall was full. Value: its pooled value against the fixed "
+      "opponents when admitted. Index: its opponent index in the seed contract.\n\n",
+      h["size"].get<std::int64_t>(), Rounded(h["weight"].get<double>(), 3));
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& c : h["champions"]) {
+    rows.push_back({c["opponent_index"].dump(), "`" + c["spec"].get<std::string>() + "`",
+                    c["admitted_generation"].dump(),
+                    c["dropped_generation"].is_null() ? "kept"
+                                                      : c["dropped_generation"].dump(),
+                    WithInterval(c["value"], c["ci95"])});
+  }
+  if (rows.empty()) return md + "No champion was admitted.\n\n";
+  return md + MarkdownTable({"index", "champion", "admitted (generation)", "dropped",
+                             "value"},
+                            rows) +
+         "\n";
+}
+
 // The console report of `pitchlab tune`.
 std::string Text(const TuneDef& d, const TuneResult& r) {
   std::string out = fmt::format(
@@ -92,6 +134,19 @@ std::string Text(const TuneDef& d, const TuneResult& r) {
   out += fmt::format("best {}: {} {} (pooled, {} games)\n", d.objective,
                      Num(r.summary["best"]["value"]), Interval(r.summary["best"]["ci95"]),
                      r.best_games);
+  if (r.summary.contains("hall_of_fame")) {
+    const auto& h = r.summary["hall_of_fame"];
+    std::int64_t kept = 0;
+    for (const auto& c : h["champions"]) kept += c["kept"].get<bool>() ? 1 : 0;
+    out += fmt::format("hall of fame: {} champion(s) admitted, {} kept\n",
+                       h["champions"].size(), kept);
+    for (const auto& c : h["champions"]) {
+      out += fmt::format("  [{}] {} (generation {}{})\n", c["opponent_index"].dump(),
+                         c["spec"].get<std::string>(), c["admitted_generation"].dump(),
+                         c["kept"].get<bool>() ? ", kept"
+                                               : ", dropped at " + c["dropped_generation"].dump());
+    }
+  }
   if (!r.validation.is_null()) out += ValidationText(r.validation);
   return out;
 }
@@ -128,6 +183,7 @@ KindOutput RunTuneKind(const ExperimentConfig& c, const RunOptions& o) {
   md += MarkdownTable({"parameter", "best"}, rows);
   md += "\nExact values: best.toml.\n";
   md += "\nLoad it as `" + UseSpec(def.strategy, o.out_dir) + "`.\n\n";
+  if (r.summary.contains("hall_of_fame")) md += HallOfFameMarkdown(r.summary["hall_of_fame"]);
   if (!r.validation.is_null()) {
     md += ValidationMarkdown(r.validation);
   }
