@@ -68,6 +68,37 @@ TEST(TuneCommandTest, WritesEveryFileAndBestLoadsAsASpec) {
   fs::remove_all(out);
 }
 
+// --hall-of-fame: the champions are in the console report, summary.md and the header.
+TEST(TuneCommandTest, HallOfFameFlagsReachTheRunAndItsReport) {
+  const std::string out = (fs::temp_directory_path() / "pitchlab_tune_cmd_hof").string();
+  fs::remove_all(out);
+  const auto r = RunPitchlab(
+      "tune --strategy chaser --tune keeper_line,keeper_reach --against 'idle;random' "
+      "--hall-of-fame 1 --hall-of-fame-weight 2 --population 3 --step 0.5 "
+      "--budget-games 200 --pairs-per-candidate 1 --minutes 0.2 --seed 11 --threads 2 "
+      "--validation-pairs 2 --quiet --out " +
+      out);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("hall of fame: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(champion "), std::string::npos) << r.out;
+  const std::string md = ReadFile(out + "/summary.md");
+  EXPECT_NE(md.find("## Hall of fame (1 kept at most, weight 2 each)"), std::string::npos) << md;
+  EXPECT_NE(md.find("champion (index)"), std::string::npos) << md;
+  std::ifstream in(out + "/games.jsonl");
+  std::string header;
+  std::getline(in, header);
+  const auto run = nlohmann::json::parse(header)["run"];
+  EXPECT_EQ(run["hall_of_fame"]["size"], 1);
+  EXPECT_EQ(run["hall_of_fame"]["weight"], 2.0);
+  const auto bad = RunPitchlab(
+      "tune --strategy chaser --tune keeper_line --against idle --budget-games 50 "
+      "--hall-of-fame -1",
+      true);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.out.find("--hall-of-fame"), std::string::npos) << bad.out;
+  fs::remove_all(out);
+}
+
 TEST(TuneCommandTest, BadInputNamesTheOption) {
   auto r = RunPitchlab(
       "tune --tune k1,posession_distance --against simurosot_default --budget-games 50 "
