@@ -59,10 +59,14 @@ nlohmann::ordered_json ResolvedConfigJson(const ExperimentConfig& c) {
         q["count"] = p.count;
         q["values"] = p.values;
         q["integer"] = p.integer;
+        if (p.mark) q["mark"] = *p.mark;
+        if (!p.mark_label.empty()) q["mark_label"] = p.mark_label;
         params.push_back(q);
       }
       j["sweep"] = {{"strategy", c.sweep.strategy},
                     {"opponents", c.sweep.opponents},
+                    {"weights", c.sweep.weights},
+                    {"pool", c.sweep.pool},
                     {"design", c.sweep.design},
                     {"samples", c.sweep.design == "lhs" ? c.sweep.samples : 0},
                     {"params", params}};

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -66,6 +67,10 @@ struct SweepParam {
   int count = 0;               // grid; 0 = use step
   std::vector<double> values;  // grid; explicit values (then min/max/step unused)
   bool integer = false;        // the parameter is declared as an integer
+  // A value to mark on the plots and to test against the best points (e.g. the paper's
+  // k1 = 0.75); in a slices design the base strategy's value when not given.
+  std::optional<double> mark;
+  std::string mark_label;  // the mark's legend text ("" = "name = value")
 
   bool IsMatchCondition() const { return name.starts_with(kMatchPrefix); }
   // How many grid values it gives, before integer rounding merges some (a double: a
@@ -86,8 +91,16 @@ inline constexpr double kMaxSweepPoints = 10000;
 
 struct SweepSection {
   std::string strategy;  // base spec of the swept strategy (required); may hold args
-  std::vector<std::string> opponents;  // at least one (required)
-  std::string design = "grid";         // "grid" (1-D or 2-D) or "lhs"
+  // At least one (required): listed in `opponents`, or read from the pool file `pool`
+  // (experiments/config/opponent_pool.h; then rebased to the config's folder).
+  std::vector<std::string> opponents;
+  // One per opponent (> 0; 1 each when not given): their shares of the pooled result
+  // (the "vs the pool" row of every point). They change no game.
+  std::vector<double> weights;
+  std::string pool;  // the pool file as written ("" = opponents listed in the config)
+  // "grid" (1-D or 2-D), "lhs", or "slices": each parameter's grid swept alone, the
+  // others at the base strategy's values (1-D slices through a point, e.g. a tuned one).
+  std::string design = "grid";
   int samples = 10;                    // lhs: number of points
   std::vector<SweepParam> params;      // 1 or 2 for a grid, >= 1 for lhs
 };

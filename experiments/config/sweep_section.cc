@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <functional>
 #include <stdexcept>
 
 #include "engine/base/number_format.h"
 #include "experiments/config/config_sections.h"
+#include "experiments/config/opponent_pool.h"
 #include "strategies/registry.h"
 #include "strategies/spec.h"
 
@@ -78,7 +80,7 @@ void CheckAt(const TomlSection& s, const std::string& key, const Domain& d, doub
 
 void ReadSweepParam(const TomlSection& s, const ParamTable& table,
                     const std::string& owner, bool lhs, SweepParam& p) {
-  s.CheckNoUnknownKeys({"name", "min", "max", "step", "count", "values"});
+  s.CheckNoUnknownKeys({"name", "min", "max", "step", "count", "values", "mark", "mark_label"});
   p.name = s.RequiredString(
       "name",
       "a numeric parameter of the swept strategy, or match.KEY for a match "
@@ -86,6 +88,14 @@ void ReadSweepParam(const TomlSection& s, const ParamTable& table,
   const Domain d = p.IsMatchCondition() ? MatchDomain(s, p.MatchKey())
                                         : StrategyDomain(s, table, owner, p.name);
   p.integer = d.integer;
+  if (s.Has("mark")) {
+    p.mark = s.Double("mark", 0.0, d.lo, d.hi);
+    CheckAt(s, "mark", d, *p.mark);
+  }
+  p.mark_label = s.String("mark_label", "");
+  if (!p.mark_label.empty() && !p.mark) {
+    throw std::invalid_argument(s.At("mark_label") + "labels a mark: give mark too");
+  }
   p.values = s.Doubles("values");
   for (double v : p.values) CheckAt(s, "values", d, v);
   if (!p.values.empty()) {
@@ -174,17 +184,57 @@ void CheckMatchCorners(const TomlSection& s, const std::vector<SweepParam>& para
   }
 }
 
+// sweep.opponents with sweep.weights, or sweep.pool.
+void ReadSweepOpponents(const TomlSection& s, const std::string& base_dir, SweepSection& w) {
+  if (s.Has("pool")) {
+    if (s.Has("opponents") || s.Has("weights")) {
+      throw std::invalid_argument(
+          s.At(s.Has("opponents") ? "opponents" : "weights") +
+          "give the opponents either as a pool file (pool) or as opponents with weights, "
+          "not both");
+    }
+    w.pool = s.RequiredString("pool", "the pool file");
+    OpponentPool pool;
+    try {
+      pool = ReadOpponentPool(w.pool, base_dir);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(s.At("pool") + e.what());
+    }
+    for (const PoolOpponent& o : pool.opponents) {
+      w.opponents.push_back(o.spec);
+      w.weights.push_back(o.weight);
+    }
+    return;
+  }
+  w.opponents = CheckedSpecs(s, "opponents", 1, base_dir);
+  w.weights = s.Doubles("weights");
+  if (w.weights.empty()) w.weights.assign(w.opponents.size(), 1.0);
+  if (w.weights.size() != w.opponents.size()) {
+    throw std::invalid_argument(s.At("weights") +
+                                fmt::format("needs one weight per opponent ({}), got {}",
+                                            w.opponents.size(), w.weights.size()));
+  }
+  for (double v : w.weights) {
+    if (!(v > 0) || !std::isfinite(v)) {
+      throw std::invalid_argument(s.At("weights") + "every weight must be a finite number > 0, got " +
+                                  FormatDouble(v));
+    }
+  }
+}
+
 }  // namespace
 
 void ReadSweep(const TomlSection& s, ExperimentConfig& c) {
-  s.CheckNoUnknownKeys({"strategy", "opponents", "design", "samples", "params"});
+  s.CheckNoUnknownKeys(
+      {"strategy", "opponents", "weights", "pool", "design", "samples", "params"});
   SweepSection& w = c.sweep;
   w.strategy = CheckedSpec(s, "strategy",
                            s.RequiredString("strategy", "the swept strategy's spec"),
                            c.base_dir);
-  w.opponents = CheckedSpecs(s, "opponents", 1, c.base_dir);
-  w.design = s.Choice("design", "grid", {"grid", "lhs"});
+  ReadSweepOpponents(s, c.base_dir, w);
+  w.design = s.Choice("design", "grid", {"grid", "lhs", "slices"});
   const bool lhs = w.design == "lhs";
+  const bool slices = w.design == "slices";
   w.samples =
       static_cast<int>(s.Int("samples", 10, 2, static_cast<std::int64_t>(kMaxSweepPoints)));
   if (!lhs && s.Has("samples")) {
@@ -197,7 +247,7 @@ void ReadSweep(const TomlSection& s, ExperimentConfig& c) {
                                 s.Path("params") +
                                 "' (one [[sweep.params]] table per swept parameter)");
   }
-  if (!lhs && tables.size() > 2) {
+  if (!lhs && !slices && tables.size() > 2) {
     throw std::invalid_argument(
         s.At("params") +
         fmt::format(
@@ -220,9 +270,24 @@ void ReadSweep(const TomlSection& s, ExperimentConfig& c) {
                                     "' is swept twice");
       }
     }
+    if (slices && p.IsMatchCondition()) {
+      throw std::invalid_argument(
+          TomlWhere(s.file(), tables[i]->source()) + ": key '" + s.Path("params") +
+          "': a slices design sweeps the strategy's parameters (through its values); '" +
+          p.name + "' is a match condition (use design = \"grid\")");
+    }
     w.params.push_back(std::move(p));
   }
-  if (!lhs) {
+  if (slices) {
+    double points = 0;
+    for (const SweepParam& p : w.params) points += p.GridCount();
+    if (points > kMaxSweepPoints) {
+      throw std::invalid_argument(
+          s.At("params") + fmt::format("the slices have {:.0f} points; a sweep has at "
+                                       "most {:.0f} (use fewer values)",
+                                       points, kMaxSweepPoints));
+    }
+  } else if (!lhs) {
     double points = 1;
     for (const SweepParam& p : w.params) points *= p.GridCount();
     if (points > kMaxSweepPoints) {

@@ -116,8 +116,39 @@ MatchConfig PointMatch(const MatchConfig& base, const std::vector<SweepParam>& p
   return m;
 }
 
+std::vector<double> BaseValues(const std::vector<SweepParam>& params, const StrategyDef& base) {
+  std::vector<double> out;
+  for (const SweepParam& p : params) {
+    out.push_back(p.integer ? static_cast<double>(base.values.GetInt(p.name))
+                            : base.values.GetDouble(p.name));
+  }
+  return out;
+}
+
+std::vector<std::pair<int, std::vector<double>>> SlicePoints(
+    const std::vector<SweepParam>& params, const std::vector<double>& base_values) {
+  std::vector<std::pair<int, std::vector<double>>> out;
+  for (std::size_t k = 0; k < params.size(); ++k) {
+    for (double v : GridValues(params[k])) {
+      std::vector<double> values = base_values;
+      values[k] = v;
+      out.emplace_back(static_cast<int>(k), std::move(values));
+    }
+  }
+  return out;
+}
+
 std::vector<SweepPoint> SweepPoints(const SweepSection& sweep, const StrategyDef& base,
                                     const MatchConfig& match, std::uint64_t seed) {
+  if (sweep.design == "slices") {
+    std::vector<SweepPoint> out;
+    for (auto& [k, values] : SlicePoints(sweep.params, BaseValues(sweep.params, base))) {
+      const std::vector<SweepParam> one = {sweep.params[k]};
+      SweepPoint p{values, MakeEntrant(PointDef(base, one, {values[k]})), nullptr, k};
+      out.push_back(std::move(p));
+    }
+    return out;
+  }
   const auto values = sweep.design == "lhs"
                           ? LatinHypercube(sweep.params, sweep.samples, seed)
                           : GridPoints(sweep.params);
@@ -126,7 +157,7 @@ std::vector<SweepPoint> SweepPoints(const SweepSection& sweep, const StrategyDef
                   [](const SweepParam& p) { return p.IsMatchCondition(); });
   std::vector<SweepPoint> out;
   for (const auto& v : values) {
-    SweepPoint p{v, MakeEntrant(PointDef(base, sweep.params, v)), nullptr};
+    SweepPoint p{v, MakeEntrant(PointDef(base, sweep.params, v)), nullptr, -1};
     if (sets_match) {
       p.match = std::make_shared<const MatchConfig>(PointMatch(match, sweep.params, v));
     }

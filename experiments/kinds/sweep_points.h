@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "experiments/config/experiment_config.h"
@@ -21,6 +22,9 @@ struct SweepPoint {
   // The run's match config with the point's match conditions set; null when the sweep
   // sets none (the point plays under the run's).
   std::shared_ptr<const MatchConfig> match;
+  // A slices design: the index of the one parameter this point moves (the others keep
+  // the base strategy's values); -1 for a grid or a Latin hypercube.
+  int slice = -1;
 };
 
 // The values of one grid parameter: its explicit values, or min + k * step for every
@@ -53,8 +57,18 @@ StrategyDef PointDef(const StrategyDef& base, const std::vector<SweepParam>& par
 MatchConfig PointMatch(const MatchConfig& base, const std::vector<SweepParam>& params,
                        const std::vector<double>& values);
 
+// The base strategy's value of every swept (strategy) parameter, in the config's order.
+std::vector<double> BaseValues(const std::vector<SweepParam>& params, const StrategyDef& base);
+
+// A slices design: for each parameter in turn, its grid values with every other
+// parameter at `base_values` (so a value equal to the base appears once per slice).
+// Returns (slice index, values) per point.
+std::vector<std::pair<int, std::vector<double>>> SlicePoints(
+    const std::vector<SweepParam>& params, const std::vector<double>& base_values);
+
 // The points of `sweep` on `base` (the resolved sweep.strategy) and `match` (the run's
-// match config): the grid, or the Latin hypercube drawn from `seed`.
+// match config): the grid, the Latin hypercube drawn from `seed`, or the slices (each
+// point's spec sets only its slice's parameter).
 std::vector<SweepPoint> SweepPoints(const SweepSection& sweep, const StrategyDef& base,
                                     const MatchConfig& match, std::uint64_t seed);
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "engine/base/csv.h"
 #include "engine/base/number_format.h"
@@ -67,23 +68,24 @@ Heatmap HeatmapOf(const SweepTable& t, const Headline& h, int q) {
   return m;
 }
 
-// The curve of headline `h` against parameter k, one series per opponent.
-LineChart ChartOf(const SweepTable& t, const Headline& h, std::size_t k, bool lhs) {
+// The curve of headline `h` against parameter k over the points `group` (indices), one
+// series per opponent, and the pooled one (`pooled`, when given).
+LineChart ChartOf(const SweepTable& t, const Headline& h, std::size_t k, bool lhs,
+                  const std::vector<int>& group, const std::vector<PooledValue>* pooled,
+                  std::optional<double> mark) {
   const SweepSection& w = t.config.sweep;
   LineChart chart;
   chart.title = fmt::format("{} against {} (95% intervals)", h.label, w.params[k].name);
   chart.x_label = w.params[k].name;
   chart.y_label = h.label;
   chart.points_only = lhs;
-  const int n_points = static_cast<int>(t.points.size());
+  std::vector<int> order = group;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return t.points[a].values[k] < t.points[b].values[k];
+  });
   for (std::size_t q = 0; q < w.opponents.size(); ++q) {
     Series s;
     s.name = "vs " + DisplayName(w.opponents[q]);  // name= gives a long spec a short one
-    std::vector<int> order(n_points);
-    for (int p = 0; p < n_points; ++p) order[p] = p;
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      return t.points[a].values[k] < t.points[b].values[k];
-    });
     for (int p : order) {
       const auto v = Value(t.rows[p][q], h.key);
       s.x.push_back(t.points[p].values[k]);
@@ -93,7 +95,131 @@ LineChart ChartOf(const SweepTable& t, const Headline& h, std::size_t k, bool lh
     }
     chart.series.push_back(std::move(s));
   }
+  if (pooled != nullptr) {
+    Series s;
+    s.name = "vs the pool (weighted)";
+    for (int p : order) {
+      s.x.push_back(t.points[p].values[k]);
+      s.y.push_back((*pooled)[p].value);
+      s.lo.push_back((*pooled)[p].lo);
+      s.hi.push_back((*pooled)[p].hi);
+    }
+    chart.series.push_back(std::move(s));
+  }
+  if (mark) {
+    const std::string& label = w.params[k].mark_label;
+    chart.marks.push_back(
+        {*mark, label.empty() ? w.params[k].name + " = " + FormatDouble(*mark) : label});
+  }
   return chart;
+}
+
+// The points of group g: every point for a 1-D grid, slice g's for slices.
+std::vector<int> GroupPoints(const SweepTable& t, int g) {
+  std::vector<int> out;
+  for (std::size_t p = 0; p < t.points.size(); ++p) {
+    if (t.config.sweep.design != "slices" || t.points[p].slice == g) {
+      out.push_back(static_cast<int>(p));
+    }
+  }
+  return out;
+}
+
+// The mark of parameter k: its own, or in a slices design the base value.
+std::optional<double> MarkOf(const SweepTable& t, std::size_t k) {
+  const SweepParam& p = t.config.sweep.params[k];
+  if (p.mark) return p.mark;
+  if (!t.base_values.empty()) return t.base_values[k];
+  return std::nullopt;
+}
+
+// Groups along one parameter: (parameter index) per group.
+std::vector<std::size_t> Groups(const SweepTable& t) {
+  const SweepSection& w = t.config.sweep;
+  std::vector<std::size_t> out;
+  if (w.design == "slices") {
+    for (std::size_t k = 0; k < w.params.size(); ++k) out.push_back(k);
+  } else if (w.design == "grid" && w.params.size() == 1) {
+    out.push_back(0);
+  }
+  return out;
+}
+
+std::string Fmt(double v, int decimals = 2) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, decimals) : (v > 0 ? "inf" : "-inf");
+}
+
+std::string PooledText(const PooledValue& v) {
+  return Fmt(v.value) + " [" + Fmt(v.lo) + ", " + Fmt(v.hi) + "]";
+}
+
+// "## The answer": per group the best value, the values within noise of it, the mark,
+// the bound and the resolution; with several opponents, the pooled table.
+std::string AnswerMarkdown(const SweepTable& t, const SweepAnswer& a) {
+  const SweepSection& w = t.config.sweep;
+  const bool pooled = w.opponents.size() > 1;
+  std::string md;
+  if (!a.best.empty()) {
+    md += "## The answer\n\n";
+    md += pooled ? "Ranked by goal difference per game against the opponents pooled by their "
+                   "weights (" : "Ranked by goal difference per game (";
+    md += "the best's 95% interval; \"within noise\": points the best does not beat at "
+          "95%, whose values span the interval given for the best value; resolution: "
+          "the difference two points must have to be told apart).\n\n";
+    std::vector<std::vector<std::string>> rows;
+    for (const BestOfGroup& b : a.best) {
+      std::string mark = "n/a";
+      if (b.mark) {
+        mark = FormatDouble(*b.mark) + (b.mark_inside ? ": inside" : ": outside");
+      }
+      rows.push_back({b.param, FormatDouble(b.best_value), PooledText(b.best_result),
+                      "[" + FormatDouble(b.lo) + ", " + FormatDouble(b.hi) + "] (" +
+                          std::to_string(b.within_noise.size()) + " of " +
+                          std::to_string(b.points.size()) + " points)",
+                      mark, b.on_bound ? "yes" : "no", Fmt(b.resolution)});
+    }
+    md += MarkdownTable({"parameter", "best value", "goal diff at best", "within noise of the best",
+                         "mark", "best on a bound", "resolution (goals/game)"},
+                        rows) +
+          "\n";
+    for (const BestOfGroup& b : a.best) {
+      md += fmt::format("- **{}**: best {} ({} goals per game{}); values {} to {} are within "
+                        "noise of it{}{}.\n",
+                        b.param, FormatDouble(b.best_value), PooledText(b.best_result),
+                        pooled ? " against the pool" : "", FormatDouble(b.lo), FormatDouble(b.hi),
+                        b.mark ? fmt::format("; {} {} inside that interval", FormatDouble(*b.mark),
+                                             b.mark_inside ? "lies" : "does not lie")
+                               : "",
+                        b.on_bound ? "; the best is on the swept range's bound, so the optimum "
+                                     "may lie beyond it"
+                                   : "");
+    }
+    md += "\n";
+  }
+  if (pooled) {
+    md += "## vs the pool (weighted)\n\nWeights: ";
+    double total = 0.0;
+    for (double v : w.weights) total += v;
+    for (std::size_t q = 0; q < w.opponents.size(); ++q) {
+      md += fmt::format("{}`{}` {:.3g}", q ? ", " : "", DisplayName(w.opponents[q]),
+                        w.weights[q] / total);
+    }
+    md += ".\n\n";
+    std::vector<std::string> header;
+    for (const SweepParam& p : w.params) header.push_back(p.name);
+    header.push_back("goal diff");
+    header.push_back("score");
+    std::vector<std::vector<std::string>> rows;
+    for (std::size_t p = 0; p < t.points.size(); ++p) {
+      std::vector<std::string> r;
+      for (double v : t.points[p].values) r.push_back(FormatDouble(v));
+      r.push_back(PooledText(a.goal_diff[p]));
+      r.push_back(PooledText(a.score[p]));
+      rows.push_back(r);
+    }
+    md += MarkdownTable(header, rows) + "\n";
+  }
+  return md;
 }
 
 std::string CsvTriple(const std::array<double, 3>& v) {
@@ -137,29 +263,80 @@ std::string PointsCsv(const SweepTable& t) {
   return csv;
 }
 
-std::vector<std::pair<std::string, std::string>> SweepPlots(const SweepTable& t) {
+SweepAnswer AnswerSweep(const SweepTable& t) {
+  const SweepSection& w = t.config.sweep;
+  SweepAnswer a;
+  for (std::size_t p = 0; p < t.points.size(); ++p) {
+    a.goal_diff.push_back(PoolRows(t.rows[p], w.weights, "goal_diff"));
+    a.score.push_back(PoolRows(t.rows[p], w.weights, "score"));
+  }
+  for (std::size_t k : Groups(t)) {
+    std::vector<double> x;
+    for (const SweepPoint& p : t.points) x.push_back(p.values[k]);
+    a.best.push_back(BestInGroup(w.params[k].name, GroupPoints(t, static_cast<int>(k)), x,
+                                 a.goal_diff, MarkOf(t, k)));
+  }
+  return a;
+}
+
+nlohmann::ordered_json AnswerJson(const SweepTable& t, const SweepAnswer& a) {
+  const SweepSection& w = t.config.sweep;
+  nlohmann::ordered_json j;
+  double total = 0.0;
+  for (double v : w.weights) total += v;
+  nlohmann::ordered_json weights = nlohmann::ordered_json::array();
+  for (std::size_t q = 0; q < w.opponents.size(); ++q) {
+    weights.push_back({{"opponent", w.opponents[q]}, {"weight", w.weights[q]},
+                       {"share", w.weights[q] / total}});
+  }
+  j["weights"] = weights;
+  nlohmann::ordered_json pooled = nlohmann::ordered_json::array();
+  for (std::size_t p = 0; p < t.points.size(); ++p) {
+    nlohmann::ordered_json values;
+    for (std::size_t k = 0; k < w.params.size(); ++k) values[w.params[k].name] = t.points[p].values[k];
+    pooled.push_back({{"point", p}, {"values", values}, {"goal_diff", PooledJson(a.goal_diff[p])},
+                      {"score", PooledJson(a.score[p])}});
+  }
+  j["pooled"] = pooled;
+  nlohmann::ordered_json best = nlohmann::ordered_json::array();
+  for (const BestOfGroup& b : a.best) best.push_back(BestJson(b));
+  j["best"] = best;
+  return j;
+}
+
+std::vector<std::pair<std::string, std::string>> SweepPlots(const SweepTable& t,
+                                                            const SweepAnswer& a) {
   const SweepSection& w = t.config.sweep;
   const bool lhs = w.design == "lhs";
+  const bool slices = w.design == "slices";
   const std::size_t n_opp = w.opponents.size();
+  std::vector<int> all;
+  for (std::size_t p = 0; p < t.points.size(); ++p) all.push_back(static_cast<int>(p));
   std::vector<std::pair<std::string, std::string>> files;
   for (const Headline& h : kHeadlines) {
-    if (!lhs && w.params.size() == 2) {
+    if (!lhs && !slices && w.params.size() == 2) {
       for (std::size_t q = 0; q < n_opp; ++q) {
         files.emplace_back(fmt::format("{}{}.svg", h.file, n_opp > 1 ? fmt::format("_vs{}", q) : ""),
                            HeatmapSvg(HeatmapOf(t, h, static_cast<int>(q))));
       }
       continue;
     }
-    for (std::size_t k = 0; k < (lhs ? w.params.size() : 1); ++k) {
-      files.emplace_back(lhs ? fmt::format("{}_{}.svg", h.file, w.params[k].name)
-                             : fmt::format("{}.svg", h.file),
-                         LineChartSvg(ChartOf(t, h, k, lhs)));
+    const std::string key = h.key;
+    const std::vector<PooledValue>* pooled =
+        n_opp < 2 ? nullptr : key == "goal_diff" ? &a.goal_diff : key == "score" ? &a.score : nullptr;
+    for (std::size_t k = 0; k < (lhs || slices ? w.params.size() : 1); ++k) {
+      const std::vector<int> group = slices ? GroupPoints(t, static_cast<int>(k)) : all;
+      files.emplace_back(lhs || slices ? fmt::format("{}_{}.svg", h.file, w.params[k].name)
+                                       : fmt::format("{}.svg", h.file),
+                         LineChartSvg(ChartOf(t, h, k, lhs, group, pooled,
+                                              lhs ? std::nullopt : MarkOf(t, k))));
     }
   }
   return files;
 }
 
-std::string SweepMarkdown(const SweepTable& t, const std::vector<std::string>& plots) {
+std::string SweepMarkdown(const SweepTable& t, const SweepAnswer& a,
+                          const std::vector<std::string>& plots) {
   const ExperimentConfig& c = t.config;
   const SweepSection& w = c.sweep;
   std::vector<std::string> names;
@@ -170,6 +347,8 @@ std::string SweepMarkdown(const SweepTable& t, const std::vector<std::string>& p
       "intervals over pairs.\n\n",
       w.design, w.strategy, nlohmann::ordered_json(names).dump(), t.points.size(),
       w.opponents.size(), c.pairs, c.minutes, c.seed);
+  if (!w.pool.empty()) md += "Opponents from the pool `" + w.pool + "`.\n\n";
+  md += AnswerMarkdown(t, a);
   for (std::size_t q = 0; q < w.opponents.size(); ++q) {
     md += "## vs `" + w.opponents[q] + "`\n\n";
     std::vector<std::string> header = names;

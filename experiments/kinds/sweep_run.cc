@@ -83,7 +83,8 @@ KindOutput RunSweepKind(const ExperimentConfig& c, const RunOptions& o) {
   out.games_resumed = g.resumed;
 
   // rows[point][opponent]
-  SweepTable table{c, points, {}};
+  SweepTable table{c, points, {}, {}};
+  if (w.design == "slices") table.base_values = BaseValues(w.params, base);
   auto& rows = table.rows;
   rows.assign(
       n_points, std::vector<nlohmann::ordered_json>(n_opp));
@@ -106,8 +107,9 @@ KindOutput RunSweepKind(const ExperimentConfig& c, const RunOptions& o) {
 
   out.files.emplace_back("points.jsonl", PointsJsonl(table));
   out.files.emplace_back("points.csv", PointsCsv(table));
+  const SweepAnswer answer = AnswerSweep(table);
   std::vector<std::string> plots;
-  for (auto& [name, svg] : SweepPlots(table)) {
+  for (auto& [name, svg] : SweepPlots(table, answer)) {
     plots.push_back(name);
     out.files.emplace_back(name, std::move(svg));
   }
@@ -128,8 +130,11 @@ KindOutput RunSweepKind(const ExperimentConfig& c, const RunOptions& o) {
     for (const auto& j : per_point) all.push_back(j);
   }
   out.summary["points"] = all;
+  const nlohmann::ordered_json answer_json = AnswerJson(table, answer);
+  for (const auto& [k, v] : answer_json.items()) out.summary[k] = v;
+  if (!w.pool.empty()) out.summary["pool"] = w.pool;
 
-  out.markdown = SweepMarkdown(table, plots);
+  out.markdown = SweepMarkdown(table, answer, plots);
   return out;
 }
 

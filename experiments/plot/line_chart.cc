@@ -70,6 +70,9 @@ std::string LineChartSvg(const LineChart& chart) {
     svg::FiniteRange(s.lo, &ylo, &yhi, &yany);
     svg::FiniteRange(s.hi, &ylo, &yhi, &yany);
   }
+  for (const LineChart::XMark& m : chart.marks) {
+    if (std::isfinite(m.x)) svg::FiniteRange({m.x}, &xlo, &xhi, &xany);
+  }
   svg::Frame f;
   f.width = 520;
   f.x = svg::NiceAxis(xany ? xlo : 0.0, xany ? xhi : 1.0);
@@ -115,6 +118,15 @@ std::string LineChartSvg(const LineChart& chart) {
         fmt::format("<rect x=\"{}\" y=\"{}\" width=\"14\" height=\"4\" fill=\"{}\"/>\n",
                     svg::Num(lx), svg::Num(ly - 4), colour);
     out += svg::Text(lx + 20, ly, s.name.substr(0, 24), "start", 11);
+  }
+  for (const LineChart::XMark& m : chart.marks) {
+    if (!std::isfinite(m.x)) continue;
+    const double x = f.X(m.x);
+    out += fmt::format(
+        "<line class=\"mark\" x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" "
+        "stroke=\"#555\" stroke-width=\"1.5\" stroke-dasharray=\"6,4\"/>\n",
+        svg::Num(x), svg::Num(f.top), svg::Num(f.top + f.height));
+    out += svg::Text(x + 4, f.top + 12, m.label.substr(0, 40), "start", 11);
   }
   out += svg::Close();
   return out;

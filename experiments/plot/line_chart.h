@@ -26,6 +26,13 @@ struct LineChart {
   // Markers only, no connecting line (for scattered samples such as a Latin
   // hypercube's projection onto one parameter).
   bool points_only = false;
+  // Vertical dashed lines at these x values (e.g. the paper's k1 = 0.75), each labelled
+  // at the top of the frame; the x axis is widened to show them.
+  struct XMark {
+    double x = 0.0;
+    std::string label;
+  };
+  std::vector<XMark> marks;
 };
 
 // Renders `chart` as a complete standalone SVG document (starts with "<svg").
