@@ -11,6 +11,7 @@
 #include "experiments/commands/commands.h"
 #include "experiments/commands/config_command.h"
 #include "experiments/config/match_flags.h"
+#include "experiments/config/opponent_pool.h"
 #include "experiments/tune/tune.h"
 #include "experiments/tune/tune_def.h"
 #include "experiments/tune/tune_space.h"
@@ -29,6 +30,30 @@ struct TuneOptions {
   bool minutes_given = false;
 };
 
+// --against with its @FILE items replaced by the pool files' opponents, in place (read
+// from the current directory, as every spec on the command line is).
+std::vector<TuneOpponent> AgainstWithPools(const std::string& text) {
+  std::vector<TuneOpponent> out;
+  for (const TuneOpponent& o : ParseOpponents(text)) {
+    if (o.spec.empty() || o.spec[0] != '@') {
+      out.push_back(o);
+      continue;
+    }
+    const std::string path = o.spec.substr(1);
+    if (path.empty()) {
+      throw std::invalid_argument("--against: '@' names no pool file; expected @FILE");
+    }
+    OpponentPool pool;
+    try {
+      pool = ReadOpponentPool(path, "");
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("--against: " + std::string(e.what()));
+    }
+    for (const PoolOpponent& p : pool.opponents) out.push_back({p.spec, p.weight});
+  }
+  return out;
+}
+
 int RunTuneCommand(TuneOptions& o) {
   ExperimentConfig& c = o.config;
   TuneDef& d = c.tune;
@@ -37,7 +62,7 @@ int RunTuneCommand(TuneOptions& o) {
   d.tune = ParseTuneList(o.tune, &d.tune_all);
   d.fixed = ParseAssignments(o.fix, "--fix");
   d.start = ParseAssignments(o.start, "--start");
-  d.opponents = ParseOpponents(o.against);
+  d.opponents = AgainstWithPools(o.against);
   d.algorithm_options.clear();
   for (const std::string& kv : o.algorithm_options) {
     for (const auto& [k, v] : ParseAssignments(kv, "--algorithm-option"))
@@ -68,7 +93,8 @@ void AddSubjectOptions(CLI::App* cmd, TuneOptions* o) {
       "Start point: name=value,... for tuned parameters (others start at their "
       "defaults)");
   cmd->add_option("--against", o->against,
-                  "Opponents: spec[:weight][;spec[:weight]...] (weights default to 1)")
+                  "Opponents: spec[:weight][;spec[:weight]...] (weights default to 1); "
+                  "an item @FILE adds a pool file's opponents with its weights")
       ->required();
   cmd->add_option("--hall-of-fame", d.hall_of_fame,
                   "Hall of fame: keep up to N of the run's own champions (its changing "

@@ -13,6 +13,7 @@
 #include "engine/base/text_file.h"
 #include "experiments/config/config_sections.h"
 #include "experiments/config/experiment_config.h"
+#include "experiments/config/opponent_pool.h"
 #include "engine/base/toml_section.h"
 #include "experiments/play/job.h"
 #include "experiments/stats/sprt.h"
@@ -195,8 +196,26 @@ void ReadTunedParams(const TomlSection& s, TuneDef& d) {
   }
 }
 
-// tune.opponents with tune.weights (default 1 each).
+// tune.opponents with tune.weights (default 1 each), or tune.pool (a pool file, read
+// from the config's folder: experiments/config/opponent_pool.h).
 void ReadTuneOpponents(const TomlSection& s, TuneDef& d) {
+  if (s.Has("pool")) {
+    if (s.Has("opponents") || s.Has("weights")) {
+      throw std::invalid_argument(
+          s.At(s.Has("opponents") ? "opponents" : "weights") +
+          "give the opponents either as a pool file (pool) or as opponents with weights, "
+          "not both");
+    }
+    OpponentPool pool;
+    try {
+      pool = ReadOpponentPool(s.RequiredString("pool", "the pool file"), d.base_dir);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(s.At("pool") + e.what());
+    }
+    d.opponents.clear();
+    for (const PoolOpponent& o : pool.opponents) d.opponents.push_back({o.spec, o.weight});
+    return;
+  }
   const std::vector<std::string> opponents = CheckedSpecs(s, "opponents", 1, d.base_dir);
   const std::vector<double> weights = s.Doubles("weights");
   if (!weights.empty() && weights.size() != opponents.size()) {
@@ -244,7 +263,7 @@ void ReadTuneSettings(const TomlSection& s, TuneDef& d) {
 
 void ReadTune(const TomlSection& s, ExperimentConfig& c) {
   s.CheckNoUnknownKeys({"strategy", "params", "bounds", "fixed", "start", "opponents",
-                        "weights", "objective", "algorithm", "algorithm_options",
+                        "weights", "pool", "objective", "algorithm", "algorithm_options",
                         "population", "step", "budget_games", "reeval_pairs", "racing",
                         "race_round_pairs", "race_z", "validation_pairs", "sprt_elo0",
                         "sprt_elo1", "sprt_alpha", "sprt_beta", "hall_of_fame",

@@ -108,7 +108,10 @@ struct TuneDef {
   // Start point overrides of tuned parameters (name -> spec text, e.g. k1 -> "0.05");
   // the others start at their defaults (clamped into overridden bounds).
   std::vector<std::pair<std::string, std::string>> start;
-  std::vector<TuneOpponent> opponents;  // at least one
+  // At least one. A pool file ([tune] pool, --against @FILE) is read into this list by
+  // the config loader or the command (experiments/config/opponent_pool.h): the run is
+  // the one with its opponents listed.
+  std::vector<TuneOpponent> opponents;
   // Hall of fame (above): how many champions are kept (0 = off) and the objective
   // weight of each (> 0, beside the opponents' weights).
   std::int64_t hall_of_fame = 0;

@@ -312,6 +312,12 @@ std::vector<TuneOpponent> ParseOpponents(const std::string& text) {
   for (const std::string& item : Split(text, ';')) {
     if (item.empty()) continue;
     TuneOpponent o{item, 1.0};
+    // A pool file (@FILE) is kept whole, its weights are the file's: the command
+    // expands it (experiments/config/opponent_pool.h).
+    if (item[0] == '@') {
+      out.push_back(o);
+      continue;
+    }
     // A weight is a ':number' suffix after the spec's closing parenthesis, if any.
     const auto colon = item.rfind(':');
     const auto paren = item.rfind(')');

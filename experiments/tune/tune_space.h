@@ -56,7 +56,8 @@ std::vector<TunedParam> ParseTuneList(const std::string& text, bool* all);
 //   ParseAssignments("k1=0.05,swap_margin=0.1", "--start")
 std::vector<std::pair<std::string, std::string>> ParseAssignments(const std::string& text,
                                                                   const char* option);
-//   ParseOpponents("simurosot_default:2;chaser")  (spec[:weight], ';' separated)
+//   ParseOpponents("simurosot_default:2;chaser")  (spec[:weight], ';' separated); an
+//   item "@FILE" (a pool file) is returned as it is, weight 1, for the caller to expand
 std::vector<TuneOpponent> ParseOpponents(const std::string& text);
 
 }  // namespace pitchlab
