@@ -99,7 +99,12 @@ Intent GoalkeeperIntent(const TeamView& view, const PrincipleParams& p);
 // attacker's waiting spot; without, the opponents' goal centre.
 Vec2 DefenderShotTarget(const TeamView& view, const Roles& roles,
                         const PrincipleParams& p);
-// Goes for the ball and shoots it into the offensive zone.
+// A clearing shot: at `preferred`, or at once along any line within
+// defender_clear_cone of +x the robot is already lined up for; in its own penalty
+// area (grown by area_margin) along any line away from its goal centre.
+ShotChoice Clearance(const TeamView& view, Vec2 preferred, const PrincipleParams& p);
+// Goes for the ball and shoots it into the offensive zone (Clearance towards
+// DefenderShotTarget).
 Intent ActiveDefenderDefense(const TeamView& view, int robot, const Roles& roles,
                              const PrincipleParams& p);
 // The opponent the passive defender marks: the one nearest to it, leaving out the

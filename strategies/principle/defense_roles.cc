@@ -28,19 +28,27 @@ Vec2 DefenderShotTarget(const TeamView& view, const Roles& roles,
   return best >= 0 ? view.us[best].pos : WaitingSpot(Role::kAttacker, p);
 }
 
-ShotChoice DefenderShot(const TeamView& view, const Roles& roles,
-                        const PrincipleParams& p) {
+ShotChoice Clearance(const TeamView& view, Vec2 preferred, const PrincipleParams& p) {
   const double cone = p.defender_clear_cone;
   // Near its own goal (the penalty area and the margin the guards keep round the goal
   // area) there is no room to line up behind the ball: any push away from the goal
   // centre will do.
   const Rect danger = Grow(PenaltyArea(*view.field, -1), p.area_margin);
   const Vec2 goal = OwnGoalCentre(view);
-  return {DefenderShotTarget(view, roles, p), [cone, danger, goal](Vec2 ball, Vec2 d) {
+  return {preferred, [cone, danger, goal](Vec2 ball, Vec2 d) {
             return Forward(d, cone) ||
                    (danger.Contains(ball) && d.Dot(ball - goal) > 0.0);
           }};
 }
+
+namespace {
+
+ShotChoice DefenderShot(const TeamView& view, const Roles& roles,
+                        const PrincipleParams& p) {
+  return Clearance(view, DefenderShotTarget(view, roles, p), p);
+}
+
+}  // namespace
 
 Intent ActiveDefenderDefense(const TeamView& view, int robot, const Roles& roles,
                              const PrincipleParams& p) {
