@@ -4,6 +4,7 @@
 pitchlab_layer(pitchlab_strategies WHOLE_ARCHIVE
                DIRS strategies strategies/skills strategies/principle strategies/baselines
                     strategies/simurosot strategies/simurosot_default
+                    strategies/teams
                EXCLUDE "/team_host_main\\.cc$"
                LAYERS pitchlab_engine pitchlab_base
                LIBS tomlplusplus::tomlplusplus ${CMAKE_DL_LIBS})

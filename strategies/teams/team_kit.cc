@@ -1,0 +1,191 @@
+#include "strategies/teams/team_kit.h"
+
+#include <cmath>
+#include <variant>
+
+#include "strategies/principle/rule_guards.h"
+#include "strategies/skills/skills.h"
+
+namespace pitchlab {
+namespace {
+
+struct Row {
+  const char* name;
+  std::variant<double PrincipleParams::*, bool PrincipleParams::*> member;
+  double min, max;
+  const char* unit;
+  const char* help;
+};
+
+// The rows of principle's table (principle_params.cc) that the teams expose.
+const Row kRows[] = {
+    {"possession_distance", &PrincipleParams::possession_distance, 0.04, 0.3, "m",
+     "ball centre to robot centre within which the robot has the ball"},
+    {"shot_margin", &PrincipleParams::shot_margin, 0.0, 0.18, "m",
+     "a shot counts as on target when it passes at least this far inside a post"},
+    {"keeper_line", &PrincipleParams::keeper_line, 0.0, 0.15, "m",
+     "goalkeeper's tracking line: distance of its centre from the goal line"},
+    {"keeper_reach", &PrincipleParams::keeper_reach, 0.0, 0.25, "m",
+     "farthest the goalkeeper goes from the goal's centre line (the goal mouth)"},
+    {"keeper_clear_angle", &PrincipleParams::keeper_clear_angle, 0.0, 1.4, "rad",
+     "goalkeeper's clearing kick: angle from +x towards the ball's side"},
+    {"defender_clear_cone", &PrincipleParams::defender_clear_cone, 0.0, 1.5, "rad",
+     "a robot clearing the ball, lined up within this angle of +x, kicks at once"},
+    {"area_margin", &PrincipleParams::area_margin, 0.0, 0.15, "m",
+     "clearance kept outside an area a robot may not enter"},
+    {"ball_standoff", &PrincipleParams::ball_standoff, 0.05, 0.6, "m",
+     "a robot that may not go for the ball waits this far from it, goal side"},
+    {"wall_guard", &PrincipleParams::wall_guard, 0, 1, "",
+     "field robots slow down when driving into a wall"},
+};
+
+}  // namespace
+
+ParamTable TeamKitTable(const SkillParams& skill_defaults) {
+  const PrincipleParams defaults = DefaultPrincipleParams();
+  ParamTable t;
+  for (const Row& row : kRows) {
+    if (const auto* d = std::get_if<double PrincipleParams::*>(&row.member)) {
+      t.Double(row.name, defaults.**d, row.min, row.max, row.unit, row.help);
+    } else {
+      t.Bool(row.name, defaults.*std::get<bool PrincipleParams::*>(row.member), row.help);
+    }
+  }
+  t.Double("restart_follow_up", 1.0, 0.0, 5.0, "s",
+           "after a restart of ours its kicker keeps going for the ball this long");
+  t.Include(SkillParamTable(skill_defaults));
+  return t;
+}
+
+double ReadRestartFollowUp(const ParamValues& values) {
+  return values.GetDouble("restart_follow_up");
+}
+
+PrincipleParams ReadTeamKit(const ParamValues& values) {
+  PrincipleParams p = DefaultPrincipleParams();
+  for (const Row& row : kRows) {
+    if (const auto* d = std::get_if<double PrincipleParams::*>(&row.member)) {
+      p.**d = values.GetDouble(row.name);
+    } else {
+      p.*std::get<bool PrincipleParams::*>(row.member) = values.GetBool(row.name);
+    }
+  }
+  p.skills = ReadSkillParams(values);
+  return p;
+}
+
+void RestartTracker::Reset() { *this = RestartTracker(follow_up_); }
+
+bool RestartTracker::Update(const TeamView& view) {
+  const bool begins = !started_ || view.tick < last_tick_ ||
+                      (view.game_state != GameState::kPlay &&
+                       view.game_state != last_state_);
+  const bool ours = view.game_state != GameState::kPlay &&
+                    view.restart_owner != RestartOwner::kThem;
+  if (!ours) {
+    restart_robot_ = -1;
+  } else if (begins || restart_robot_ < 0) {
+    if (view.game_state == GameState::kGoalKick) {
+      restart_robot_ = 0;
+    } else {
+      restart_robot_ = 1;
+      for (int r = 2; r < kRobotsPerTeam; ++r) {
+        if (Distance(view.us[r].pos, view.ball.pos) <
+            Distance(view.us[restart_robot_].pos, view.ball.pos)) {
+          restart_robot_ = r;
+        }
+      }
+    }
+  }
+  if (view.game_state != GameState::kPlay) {
+    kicker_ = restart_robot_ > 0 ? restart_robot_ : -1;
+    follower_ = -1;
+  } else {
+    if (last_state_ != GameState::kPlay || begins) play_from_ = view.tick;
+    const double since = static_cast<double>(view.tick - play_from_) * view.dt;
+    follower_ = kicker_ > 0 && since < follow_up_ ? kicker_ : -1;
+  }
+  started_ = true;
+  last_state_ = view.game_state;
+  last_tick_ = view.tick;
+  return begins;
+}
+
+void RestartTracker::Apply(const TeamView& view, Plan& plan,
+                           const PrincipleParams& p) const {
+  if (view.game_state == GameState::kPlay) {
+    if (follower_ > 0) {
+      const ShotChoice shot = view.ball.pos.x < 0.0
+                                  ? Clearance(view, TheirGoalCentre(view), p)
+                                  : GoalShot(view, p);
+      plan[follower_] = GoForBall(view, follower_, shot, p);
+    }
+    return;
+  }
+  if (restart_robot_ > 0) {
+    plan[restart_robot_] = GoForBall(view, restart_robot_, GoalShot(view, p), p);
+  }
+  if (view.restart_owner == RestartOwner::kThem) {
+    for (int r = 1; r < kRobotsPerTeam; ++r) plan[r] = Intent{{}, view.us[r].pos};
+  }
+}
+
+TeamCommand FinishPlan(const TeamView& view, int preferred, Plan& plan,
+                       const PrincipleParams& p, std::uint8_t mode,
+                       const std::array<std::uint8_t, kRobotsPerTeam>& roles,
+                       int* ball_goer) {
+  if (plan[0].goes_for_ball) preferred = 0;  // the goalkeeper clears its goal area
+  const int goer = GuardBallGoers(view, preferred, plan, p);
+  GuardAreas(view, goer, plan, p);
+  GuardTheirGoalkeeper(view, plan, p);
+  if (ball_goer != nullptr) *ball_goer = goer;
+  TeamCommand cmd;
+  cmd.mode = mode;
+  for (int r = 0; r < kRobotsPerTeam; ++r) {
+    WheelCommand w = plan[r].wheels;
+    if (p.wall_guard && r > 0) w = WallGuard(view, r, w, p.skills);
+    cmd.wheels[r] = ClampWheels(w, view.max_wheel_speed);
+    cmd.roles[r] = roles[r];
+  }
+  return cmd;
+}
+
+Intent MoveTo(const TeamView& view, int robot, Vec2 target, const PrincipleParams& p,
+              bool face_ball) {
+  Intent intent;
+  intent.target = target;
+  if (face_ball && AtPoint(view, robot, target, p.skills)) {
+    const Vec2 to_ball = view.ball.pos - view.us[robot].pos;
+    intent.wheels =
+        TurnToHeading(view, robot, std::atan2(to_ball.y, to_ball.x), p.skills);
+  } else {
+    intent.wheels = GoToPointAvoiding(view, robot, target, p.skills);
+  }
+  return intent;
+}
+
+int NearestRobot(const TeamView& view, const std::array<int, 2>& candidates, Vec2 point,
+                 int current, double margin) {
+  int best = -1;
+  for (int r : candidates) {
+    if (r < 0) continue;
+    if (best < 0 || Distance(view.us[r].pos, point) < Distance(view.us[best].pos, point))
+      best = r;
+  }
+  for (int r : candidates) {
+    if (r == current && r >= 0 &&
+        Distance(view.us[r].pos, point) <= Distance(view.us[best].pos, point) + margin) {
+      return r;
+    }
+  }
+  return best;
+}
+
+int SideOf(double y, int current, double hysteresis) {
+  if (current == 0) return y >= 0.0 ? 1 : -1;
+  if (current > 0 && y < -hysteresis) return -1;
+  if (current < 0 && y > hysteresis) return 1;
+  return current;
+}
+
+}  // namespace pitchlab
