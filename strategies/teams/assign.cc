@@ -110,8 +110,13 @@ std::array<Vec2, kTargets> Assign::Targets(const TeamView& view) {
   t[kBallTarget] = ball;
   // Support: on the side of the ball with more room.
   support_side_ = SideOf(-ball.y, support_side_, 0.1);
-  t[kSupportTarget] = ClampToField(
-      f, {ball.x - p_.support_back, ball.y + support_side_ * p_.support_side}, margin + 0.05);
+  // Never deeper than the back line: behind a ball near the own goal is the goal.
+  const double back_x = -f.HalfLength() + p_.back_line;
+  t[kSupportTarget] =
+      ClampToField(f,
+                   {std::max(ball.x - p_.support_back, back_x),
+                    ball.y + support_side_ * p_.support_side},
+                   margin + 0.05);
   const Vec2 goal = OwnGoalCentre(view);
   Vec2 dir = (goal - ball).Normalized();
   if (dir == Vec2{}) dir = {-1.0, 0.0};
@@ -158,7 +163,8 @@ TeamCommand Assign::Decide(const TeamView& view) {
                                            : GoalShot(view, kit);
       plan_[r] = GoForBall(view, r, shot, kit);
     } else {
-      plan_[r] = MoveTo(view, r, targets[t], kit, /*face_ball=*/true);
+      plan_[r] = MoveTo(view, r, OutsideOwnPenaltyArea(view, targets[t], kit), kit,
+                        /*face_ball=*/true);
     }
   }
   restart_.Apply(view, plan_, kit);

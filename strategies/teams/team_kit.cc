@@ -3,6 +3,7 @@
 #include <cmath>
 #include <variant>
 
+#include "engine/tick_facts.h"
 #include "strategies/principle/rule_guards.h"
 #include "strategies/skills/skills.h"
 
@@ -130,6 +131,52 @@ void RestartTracker::Apply(const TeamView& view, Plan& plan,
   }
 }
 
+namespace {
+
+// Beyond principle's guards, which count the robots that want to be in the own
+// penalty area: robots that are in it count too. With more field robots inside than
+// the league's limit allows (kMaxDefendersInPenaltyArea - 1 besides the goalkeeper),
+// those inside other than the ball-goer, highest index first, leave at full speed
+// until the limit holds; with the places taken, a robot about to come in (its
+// position area_lookahead ahead at its velocity inside) backs off the way it came.
+void GuardPenaltyAreaPlaces(const TeamView& view, int ball_goer, Plan& plan,
+                            const PrincipleParams& p) {
+  const Rect area = PenaltyArea(*view.field, -1);
+  constexpr int kPlaces = kMaxDefendersInPenaltyArea - 1;
+  int inside = 0;
+  for (int r = 1; r < kRobotsPerTeam; ++r)
+    inside += RobotInArea(area, view.us[r].pos, view.robot_size);
+  const double half = 0.5 * view.robot_size;
+  for (int r = kRobotsPerTeam - 1; r >= 1 && inside > kPlaces; --r) {
+    if (r == ball_goer || !RobotInArea(area, view.us[r].pos, view.robot_size)) continue;
+    const Vec2 out = PushOut(view, area, view.us[r].pos, 2.0 * p.area_margin);
+    plan[r].target = out;
+    plan[r].goes_for_ball = false;
+    plan[r].guarded = true;
+    plan[r].wheels = DriveTowards(view, r, out, p.skills.max_speed, p.skills);
+    --inside;
+  }
+  if (inside < kPlaces) return;
+  for (int r = 1; r < kRobotsPerTeam; ++r) {
+    const Vec2 pos = view.us[r].pos;
+    if (r == ball_goer || RobotInArea(area, pos, view.robot_size)) continue;
+    const Vec2 ahead =
+        ClampToField(*view.field, pos + view.us[r].vel * p.area_lookahead, half);
+    if (!RobotInArea(area, ahead, view.robot_size) && !area.Contains(plan[r].target))
+      continue;
+    const Vec2 back = ClampToField(
+        *view.field, PushOut(view, area, pos - view.us[r].vel * p.area_lookahead,
+                             p.area_margin),
+        half);
+    plan[r].target = back;
+    plan[r].goes_for_ball = false;
+    plan[r].guarded = true;
+    plan[r].wheels = GoToPointAvoiding(view, r, back, p.skills);
+  }
+}
+
+}  // namespace
+
 TeamCommand FinishPlan(const TeamView& view, int preferred, Plan& plan,
                        const PrincipleParams& p, std::uint8_t mode,
                        const std::array<std::uint8_t, kRobotsPerTeam>& roles,
@@ -138,6 +185,7 @@ TeamCommand FinishPlan(const TeamView& view, int preferred, Plan& plan,
   const int goer = GuardBallGoers(view, preferred, plan, p);
   GuardAreas(view, goer, plan, p);
   GuardTheirGoalkeeper(view, plan, p);
+  GuardPenaltyAreaPlaces(view, goer, plan, p);
   if (ball_goer != nullptr) *ball_goer = goer;
   TeamCommand cmd;
   cmd.mode = mode;
@@ -162,6 +210,10 @@ Intent MoveTo(const TeamView& view, int robot, Vec2 target, const PrincipleParam
     intent.wheels = GoToPointAvoiding(view, robot, target, p.skills);
   }
   return intent;
+}
+
+Vec2 OutsideOwnPenaltyArea(const TeamView& view, Vec2 target, const PrincipleParams& p) {
+  return PushOut(view, PenaltyArea(*view.field, -1), target, p.area_margin);
 }
 
 int NearestRobot(const TeamView& view, const std::array<int, 2>& candidates, Vec2 point,

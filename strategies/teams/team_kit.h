@@ -60,7 +60,10 @@ class RestartTracker {
 
 // The end of every tick, as principle's: the ball-goer guard (`preferred` first; the
 // goalkeeper when it clears; the restart robot at our restart), the area guards, hands
-// off their goalkeeper, then the wall guard and the clamp, with the labels. Returns the
+// off their goalkeeper; then one more guard of the own penalty area, on the robots in
+// it rather than those wanting to be (more than two field robots inside: the extra
+// ones leave, and none comes in while two are); then the wall guard and the clamp,
+// with the labels. Returns the
 // command; `ball_goer` (if not null) gets the robot left going for the ball (-1: none).
 TeamCommand FinishPlan(const TeamView& view, int preferred, Plan& plan,
                        const PrincipleParams& p, std::uint8_t mode,
@@ -71,6 +74,11 @@ TeamCommand FinishPlan(const TeamView& view, int preferred, Plan& plan,
 // there and `face_ball`, it turns to face the ball.
 Intent MoveTo(const TeamView& view, int robot, Vec2 target, const PrincipleParams& p,
               bool face_ball = false);
+
+// `target` moved out of the own penalty area grown by area_margin (PushOut,
+// rule_guards.h), for the targets of robots that do not play the ball: the guards
+// admit two field robots there, and the ball-goer is one.
+Vec2 OutsideOwnPenaltyArea(const TeamView& view, Vec2 target, const PrincipleParams& p);
 
 // Of the robots `candidates` (indices into view.us, -1 entries skipped), the one
 // nearest to `point`; `current` (if among them) is kept unless another is nearer by

@@ -132,7 +132,8 @@ TeamCommand Zone::Decide(const TeamView& view) {
   plan_[0] = GoalkeeperIntent(view, kit);
   roles_[0] = kGoalkeeper;
   for (int r = 1; r <= 3; ++r) {
-    plan_[r] = MoveTo(view, r, HomeSpot(view, r), kit, /*face_ball=*/true);
+    plan_[r] = MoveTo(view, r, OutsideOwnPenaltyArea(view, HomeSpot(view, r), kit), kit,
+                      /*face_ball=*/true);
     roles_[r] = kHolding;
   }
   {

@@ -25,7 +25,7 @@ struct ZoneParams {
   double zone_max_x = 0.60;
   double centre_lag = 0.15;        // the centre lane's home spot: a further lag along x (m)
   double sweeper_zone = 0.55;      // the sweeper's zone: x below this from the goal line (m)
-  double sweeper_line = 0.38;      // the sweeper's line, from the own goal line (m)
+  double sweeper_line = 0.45;      // the sweeper's line, from the own goal line (m)
   double sweeper_reach = 0.35;     // farthest |y| on it (m)
   double sweeper_step = 0.35;      // the line steps up with the ball by this fraction
   PrincipleParams kit;

@@ -39,7 +39,8 @@ TEST(RegistryTest, ListsTheBuiltInStrategiesSortedByName) {
     EXPECT_EQ(FindStrategy(info->name), info);
   }
   EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
-  for (const char* expected : {"chaser", "idle", "random", "wall"}) {
+  for (const char* expected :
+       {"assign", "chaser", "counter", "idle", "random", "wall", "zone"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
   }
   EXPECT_EQ(FindStrategy("nobody"), nullptr);
@@ -49,7 +50,7 @@ TEST(RegistryTest, UnknownNameListsRegisteredAndSuggests) {
   const std::string m = MakeError("chasr(kick_speed=2)");
   EXPECT_TRUE(
       m.starts_with("spec 'chasr(kick_speed=2)' at column 1: unknown strategy "
-                    "'chasr'; registered: chaser, "))
+                    "'chasr'; registered: "))
       << m;
   std::vector<std::string> names;
   for (const StrategyInfo* info : RegisteredStrategies()) names.push_back(info->name);

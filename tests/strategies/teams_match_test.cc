@@ -1,0 +1,81 @@
+// counter, zone and assign in real matches: each beats the SimuroSot default team (the
+// 95% interval of its mean goal difference lies above zero) and does not lose to
+// chaser on average, keeps the league's penalty-area rule, and labels every tick.
+// Short games (2 minutes), half of them with the team away, so the test stays fast.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "engine/match.h"
+#include "strategies/registry.h"
+
+namespace pitchlab {
+namespace {
+
+constexpr int kGames = 16;
+// Student's t quantile t(0.975; 15 degrees of freedom).
+constexpr double kT975Dof15 = 2.131449546;
+
+struct Outcome {
+  int goal_difference = 0;  // the team's goals minus the opponent's
+  TeamStats team;
+};
+
+Outcome Play(const std::string& spec, const std::string& opponent_spec,
+             std::uint64_t seed, bool home) {
+  MatchConfig config;
+  config.half_duration = 60.0;
+  auto team = MakeStrategy(spec);
+  auto opponent = MakeStrategy(opponent_spec);
+  Team& h = home ? static_cast<Team&>(*team) : *opponent;
+  Team& a = home ? static_cast<Team&>(*opponent) : *team;
+  Match match(config, h, a, seed);
+  const MatchResult r = match.Run();
+  const int us = home ? kHome : kAway;
+  return {r.score[us] - r.score[Opponent(us)], r.stats.team[us]};
+}
+
+std::vector<Outcome> PlayAll(const std::string& spec, const std::string& opponent) {
+  std::vector<Outcome> out;
+  for (int g = 0; g < kGames; ++g) out.push_back(Play(spec, opponent, 2000 + g / 2, g % 2 == 0));
+  return out;
+}
+
+class TeamsMatch : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(TeamsMatch, BeatsTheSimuroSotDefaultTeamAndKeepsTheRules) {
+  const std::vector<Outcome> outcomes = PlayAll(GetParam(), "simurosot_default");
+  double sum = 0.0;
+  for (const Outcome& o : outcomes) sum += o.goal_difference;
+  const double mean = sum / kGames;
+  double ss = 0.0;
+  for (const Outcome& o : outcomes) ss += (o.goal_difference - mean) * (o.goal_difference - mean);
+  const double half_width = kT975Dof15 * std::sqrt(ss / (kGames - 1)) / std::sqrt(1.0 * kGames);
+  EXPECT_GT(mean - half_width, 0.0) << "mean goal difference " << mean << " +- " << half_width;
+  int penalty_area = 0, goal_area = 0;
+  for (const Outcome& o : outcomes) {
+    penalty_area += o.team.fouls[static_cast<int>(FoulKind::kPenaltyAreaDefenders)];
+    goal_area += o.team.fouls[static_cast<int>(FoulKind::kGoalAreaDefenders)];
+    double share = 0.0;
+    for (const auto& [mode, s] : o.team.mode_share) share += s;
+    EXPECT_NEAR(share, 1.0, 1e-9);  // no unlabelled tick
+  }
+  // The guards (principle's, and the kit's count of the robots inside) leave a crowd
+  // pushed in from outside: about one in 50 two-minute games, so at most one here.
+  EXPECT_LE(penalty_area, 1);
+  EXPECT_LT(static_cast<double>(goal_area) / kGames, 1.0);
+}
+
+TEST_P(TeamsMatch, DoesNotLoseToChaser) {
+  const std::vector<Outcome> outcomes = PlayAll(GetParam(), "chaser");
+  double sum = 0.0;
+  for (const Outcome& o : outcomes) sum += o.goal_difference;
+  EXPECT_GT(sum / kGames, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Teams, TeamsMatch, ::testing::Values("counter", "zone", "assign"));
+
+}  // namespace
+}  // namespace pitchlab
