@@ -9,7 +9,9 @@
 // exhaustively over the 24 permutations in lexicographic order (lowest on ties, so by
 // index). The current assignment is kept unless another is cheaper by switch_cost, so
 // roles do not flicker. The ball robot shoots at the goal in the opponent half and
-// clears forward in its own; the others go to their points. Deterministic, RNG-free.
+// clears forward in its own; the others go to their points (kept out of the own
+// penalty area, which the ball robot and the goalkeeper fill). The support point is
+// never deeper than the back line. Deterministic, RNG-free.
 #pragma once
 
 #include <array>

@@ -5,8 +5,8 @@
 // the owner of the zone the ball is in presses it (lane borders with hysteresis): in
 // the home half it clears forward, in the opponent half it shoots at the goal. The
 // other lane players hold their lanes' home spots, which slide along x with the ball
-// (zone_depth behind it); the sweeper holds its line behind the others, tracking the
-// ball. Deterministic, RNG-free.
+// (zone_depth behind it; kept out of the own penalty area); the sweeper holds its line
+// behind the others, tracking the ball. Deterministic, RNG-free.
 #pragma once
 
 #include <array>
