@@ -36,6 +36,9 @@ const Row kRows[] = {
      "clearance kept outside an area a robot may not enter"},
     {"ball_standoff", &PrincipleParams::ball_standoff, 0.05, 0.6, "m",
      "a robot that may not go for the ball waits this far from it, goal side"},
+    {"keeper_keep_off", &PrincipleParams::keeper_keep_off, 0.0, 0.3, "m",
+     "robots within this of the opponents' goalkeeper (in its goal area) must not "
+     "drive at it"},
     {"wall_guard", &PrincipleParams::wall_guard, 0, 1, "",
      "field robots slow down when driving into a wall"},
 };

@@ -20,7 +20,9 @@
 namespace pitchlab {
 
 // possession_distance, shot_margin, keeper_line, keeper_reach, keeper_clear_angle,
-// defender_clear_cone, area_margin, ball_standoff, wall_guard, restart_follow_up
+// defender_clear_cone, area_margin, ball_standoff, keeper_keep_off (principle's
+// defaults; keeping further off their goalkeeper -- 0.16 and 0.22 m were tried --
+// cost counter and assign more goals than charges), wall_guard, restart_follow_up
 // (RestartTracker), then SkillParamTable(skill_defaults).
 ParamTable TeamKitTable(const SkillParams& skill_defaults);
 // DefaultPrincipleParams() with the fields of TeamKitTable() read from `values`.
