@@ -196,38 +196,12 @@ void ReadTunedParams(const TomlSection& s, TuneDef& d) {
   }
 }
 
-// tune.opponents with tune.weights (default 1 each), or tune.pool (a pool file, read
-// from the config's folder: experiments/config/opponent_pool.h).
+// tune.opponents with tune.weights, or tune.pool (ReadOpponentList, opponent_pool.h).
 void ReadTuneOpponents(const TomlSection& s, TuneDef& d) {
-  if (s.Has("pool")) {
-    if (s.Has("opponents") || s.Has("weights")) {
-      throw std::invalid_argument(
-          s.At(s.Has("opponents") ? "opponents" : "weights") +
-          "give the opponents either as a pool file (pool) or as opponents with weights, "
-          "not both");
-    }
-    OpponentPool pool;
-    try {
-      pool = ReadOpponentPool(s.RequiredString("pool", "the pool file"), d.base_dir);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(s.At("pool") + e.what());
-    }
-    d.opponents.clear();
-    for (const PoolOpponent& o : pool.opponents) d.opponents.push_back({o.spec, o.weight});
-    return;
-  }
-  const std::vector<std::string> opponents = CheckedSpecs(s, "opponents", 1, d.base_dir);
-  const std::vector<double> weights = s.Doubles("weights");
-  if (!weights.empty() && weights.size() != opponents.size()) {
-    throw std::invalid_argument(s.At("weights") +
-                                fmt::format("needs one weight per opponent ({}), got {}",
-                                            opponents.size(), weights.size()));
-  }
+  const OpponentList list = ReadOpponentList(s, d.base_dir);
   d.opponents.clear();
-  for (std::size_t i = 0; i < opponents.size(); ++i) {
-    const double w = weights.empty() ? 1.0 : weights[i];
-    if (!(w > 0)) throw std::invalid_argument(s.At("weights") + "every weight must be > 0");
-    d.opponents.push_back({opponents[i], w});
+  for (std::size_t i = 0; i < list.specs.size(); ++i) {
+    d.opponents.push_back({list.specs[i], list.weights[i]});
   }
 }
 

@@ -2,9 +2,13 @@
 
 #include <toml++/toml.h>
 
+#include <fmt/format.h>
+
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
+#include "engine/base/number_format.h"
 #include "engine/base/text_file.h"
 #include "engine/base/toml_section.h"
 #include "experiments/config/config_sections.h"
@@ -113,6 +117,61 @@ OpponentPool ReadOpponentPool(const std::string& path, const std::string& base_d
     pool.opponents.push_back(std::move(entry));
   }
   return pool;
+}
+
+OpponentList ReadOpponentList(const TomlSection& s, const std::string& base_dir) {
+  OpponentList out;
+  if (s.Has("pool")) {
+    if (s.Has("opponents") || s.Has("weights")) {
+      throw std::invalid_argument(
+          s.At(s.Has("opponents") ? "opponents" : "weights") +
+          "give the opponents either as a pool file (pool) or as opponents with weights, "
+          "not both");
+    }
+    out.pool = s.RequiredString("pool", "the pool file");
+    OpponentPool pool;
+    try {
+      pool = ReadOpponentPool(out.pool, base_dir);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(s.At("pool") + e.what());
+    }
+    for (const PoolOpponent& o : pool.opponents) {
+      out.specs.push_back(o.spec);
+      out.weights.push_back(o.weight);
+    }
+    return out;
+  }
+  out.specs = CheckedSpecs(s, "opponents", 1, base_dir);
+  out.weights = s.Doubles("weights");
+  if (out.weights.empty()) out.weights.assign(out.specs.size(), 1.0);
+  if (out.weights.size() != out.specs.size()) {
+    throw std::invalid_argument(s.At("weights") +
+                                fmt::format("needs one weight per opponent ({}), got {}",
+                                            out.specs.size(), out.weights.size()));
+  }
+  for (double v : out.weights) {
+    if (!(v > 0) || !std::isfinite(v)) {
+      throw std::invalid_argument(s.At("weights") +
+                                  "every weight must be a finite number > 0, got " +
+                                  FormatDouble(v));
+    }
+  }
+  return out;
+}
+
+std::vector<double> NormalisedWeights(const std::vector<double>& weights) {
+  if (weights.empty()) throw std::invalid_argument("weights: none given");
+  double total = 0.0;
+  for (double w : weights) {
+    if (!(w > 0) || !std::isfinite(w)) {
+      throw std::invalid_argument("weights: every weight must be a finite number > 0, got " +
+                                  FormatDouble(w));
+    }
+    total += w;
+  }
+  std::vector<double> out;
+  for (double w : weights) out.push_back(w / total);
+  return out;
 }
 
 }  // namespace pitchlab

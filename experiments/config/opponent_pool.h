@@ -22,6 +22,8 @@
 
 namespace pitchlab {
 
+class TomlSection;
+
 // Largest pool file read (bytes) and most opponents in one pool.
 inline constexpr std::size_t kMaxPoolFileBytes = 1 << 20;
 inline constexpr std::size_t kMaxPoolOpponents = 256;
@@ -44,6 +46,21 @@ struct OpponentPool {
 // opponents with the same name, no opponent or more than kMaxPoolOpponents; and
 // "pool file 'PATH': ..." when the file cannot be read.
 OpponentPool ReadOpponentPool(const std::string& path, const std::string& base_dir);
+
+// The opponents of a config section ([sweep], [tune]): `opponents` with `weights` (one
+// per opponent, finite and > 0; 1 each when absent), or `pool` (a pool file read from
+// `base_dir`, the config's folder); giving both is an error. Every error starts with the
+// key's "FILE:LINE:COLUMN: key '...': ".
+struct OpponentList {
+  std::vector<std::string> specs;
+  std::vector<double> weights;  // one per spec
+  std::string pool;             // the pool file as written ("" = listed in the section)
+};
+OpponentList ReadOpponentList(const TomlSection& s, const std::string& base_dir);
+
+// `weights` divided by their sum (the shares of a pooled result). Throws
+// std::invalid_argument for an empty list or a weight that is not finite and > 0.
+std::vector<double> NormalisedWeights(const std::vector<double>& weights);
 
 // `spec` with its relative file paths (params=, and every FilePath parameter of the
 // strategy, e.g. lib=) read from `from_dir` rewritten to be read from `to_dir`

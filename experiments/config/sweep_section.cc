@@ -90,6 +90,11 @@ void ReadSweepParam(const TomlSection& s, const ParamTable& table,
   p.integer = d.integer;
   if (s.Has("mark")) {
     p.mark = s.Double("mark", 0.0, d.lo, d.hi);
+    if (d.integer && *p.mark != std::round(*p.mark)) {
+      throw std::invalid_argument(s.At("mark") + "parameter '" + p.name +
+                                  "' is an integer; the mark must be one, got " +
+                                  FormatDouble(*p.mark));
+    }
     CheckAt(s, "mark", d, *p.mark);
   }
   p.mark_label = s.String("mark_label", "");
@@ -184,44 +189,6 @@ void CheckMatchCorners(const TomlSection& s, const std::vector<SweepParam>& para
   }
 }
 
-// sweep.opponents with sweep.weights, or sweep.pool.
-void ReadSweepOpponents(const TomlSection& s, const std::string& base_dir, SweepSection& w) {
-  if (s.Has("pool")) {
-    if (s.Has("opponents") || s.Has("weights")) {
-      throw std::invalid_argument(
-          s.At(s.Has("opponents") ? "opponents" : "weights") +
-          "give the opponents either as a pool file (pool) or as opponents with weights, "
-          "not both");
-    }
-    w.pool = s.RequiredString("pool", "the pool file");
-    OpponentPool pool;
-    try {
-      pool = ReadOpponentPool(w.pool, base_dir);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(s.At("pool") + e.what());
-    }
-    for (const PoolOpponent& o : pool.opponents) {
-      w.opponents.push_back(o.spec);
-      w.weights.push_back(o.weight);
-    }
-    return;
-  }
-  w.opponents = CheckedSpecs(s, "opponents", 1, base_dir);
-  w.weights = s.Doubles("weights");
-  if (w.weights.empty()) w.weights.assign(w.opponents.size(), 1.0);
-  if (w.weights.size() != w.opponents.size()) {
-    throw std::invalid_argument(s.At("weights") +
-                                fmt::format("needs one weight per opponent ({}), got {}",
-                                            w.opponents.size(), w.weights.size()));
-  }
-  for (double v : w.weights) {
-    if (!(v > 0) || !std::isfinite(v)) {
-      throw std::invalid_argument(s.At("weights") + "every weight must be a finite number > 0, got " +
-                                  FormatDouble(v));
-    }
-  }
-}
-
 }  // namespace
 
 void ReadSweep(const TomlSection& s, ExperimentConfig& c) {
@@ -231,7 +198,10 @@ void ReadSweep(const TomlSection& s, ExperimentConfig& c) {
   w.strategy = CheckedSpec(s, "strategy",
                            s.RequiredString("strategy", "the swept strategy's spec"),
                            c.base_dir);
-  ReadSweepOpponents(s, c.base_dir, w);
+  OpponentList opponents = ReadOpponentList(s, c.base_dir);
+  w.opponents = std::move(opponents.specs);
+  w.weights = std::move(opponents.weights);
+  w.pool = std::move(opponents.pool);
   w.design = s.Choice("design", "grid", {"grid", "lhs", "slices"});
   const bool lhs = w.design == "lhs";
   const bool slices = w.design == "slices";
@@ -277,6 +247,17 @@ void ReadSweep(const TomlSection& s, ExperimentConfig& c) {
           p.name + "' is a match condition (use design = \"grid\")");
     }
     w.params.push_back(std::move(p));
+  }
+  if (lhs || (!slices && w.params.size() == 2)) {
+    for (std::size_t i = 0; i < w.params.size(); ++i) {
+      if (w.params[i].mark) {
+        throw std::invalid_argument(
+            TomlWhere(s.file(), tables[i]->source()) + ": key '" + s.Path("params") +
+            "': a mark is drawn on 1-D curves and tested against their best points: it "
+            "goes with a 1-parameter grid or a slices design, not " +
+            (lhs ? std::string("a Latin hypercube") : std::string("a 2-D grid")));
+      }
+    }
   }
   if (slices) {
     double points = 0;

@@ -9,6 +9,7 @@
 
 #include "engine/base/csv.h"
 #include "engine/base/number_format.h"
+#include "experiments/config/opponent_pool.h"
 #include "experiments/plot/heatmap.h"
 #include "experiments/plot/line_chart.h"
 #include "strategies/display_name.h"
@@ -175,7 +176,8 @@ std::string AnswerMarkdown(const SweepTable& t, const SweepAnswer& a) {
       rows.push_back({b.param, FormatDouble(b.best_value), PooledText(b.best_result),
                       "[" + FormatDouble(b.lo) + ", " + FormatDouble(b.hi) + "] (" +
                           std::to_string(b.within_noise.size()) + " of " +
-                          std::to_string(b.points.size()) + " points)",
+                          std::to_string(b.points.size()) + " points" +
+                          (b.contiguous ? "" : ", with gaps") + ")",
                       mark, b.on_bound ? "yes" : "no", Fmt(b.resolution)});
     }
     md += MarkdownTable({"parameter", "best value", "goal diff at best", "within noise of the best",
@@ -184,9 +186,10 @@ std::string AnswerMarkdown(const SweepTable& t, const SweepAnswer& a) {
           "\n";
     for (const BestOfGroup& b : a.best) {
       md += fmt::format("- **{}**: best {} ({} goals per game{}); values {} to {} are within "
-                        "noise of it{}{}.\n",
+                        "noise of it{}{}{}.\n",
                         b.param, FormatDouble(b.best_value), PooledText(b.best_result),
                         pooled ? " against the pool" : "", FormatDouble(b.lo), FormatDouble(b.hi),
+                        b.contiguous ? "" : " (not all of them: some values between are worse)",
                         b.mark ? fmt::format("; {} {} inside that interval", FormatDouble(*b.mark),
                                              b.mark_inside ? "lies" : "does not lie")
                                : "",
@@ -198,11 +201,9 @@ std::string AnswerMarkdown(const SweepTable& t, const SweepAnswer& a) {
   }
   if (pooled) {
     md += "## vs the pool (weighted)\n\nWeights: ";
-    double total = 0.0;
-    for (double v : w.weights) total += v;
+    const std::vector<double> shares = NormalisedWeights(w.weights);
     for (std::size_t q = 0; q < w.opponents.size(); ++q) {
-      md += fmt::format("{}`{}` {:.3g}", q ? ", " : "", DisplayName(w.opponents[q]),
-                        w.weights[q] / total);
+      md += fmt::format("{}`{}` {:.3g}", q ? ", " : "", DisplayName(w.opponents[q]), shares[q]);
     }
     md += ".\n\n";
     std::vector<std::string> header;
@@ -282,20 +283,22 @@ SweepAnswer AnswerSweep(const SweepTable& t) {
 nlohmann::ordered_json AnswerJson(const SweepTable& t, const SweepAnswer& a) {
   const SweepSection& w = t.config.sweep;
   nlohmann::ordered_json j;
-  double total = 0.0;
-  for (double v : w.weights) total += v;
+  const std::vector<double> shares = NormalisedWeights(w.weights);
   nlohmann::ordered_json weights = nlohmann::ordered_json::array();
   for (std::size_t q = 0; q < w.opponents.size(); ++q) {
     weights.push_back({{"opponent", w.opponents[q]}, {"weight", w.weights[q]},
-                       {"share", w.weights[q] / total}});
+                       {"share", shares[q]}});
   }
   j["weights"] = weights;
   nlohmann::ordered_json pooled = nlohmann::ordered_json::array();
   for (std::size_t p = 0; p < t.points.size(); ++p) {
     nlohmann::ordered_json values;
     for (std::size_t k = 0; k < w.params.size(); ++k) values[w.params[k].name] = t.points[p].values[k];
-    pooled.push_back({{"point", p}, {"values", values}, {"goal_diff", PooledJson(a.goal_diff[p])},
-                      {"score", PooledJson(a.score[p])}});
+    nlohmann::ordered_json row = {{"point", p}, {"values", values}};
+    if (t.points[p].slice >= 0) row["slice"] = w.params[t.points[p].slice].name;
+    row["goal_diff"] = PooledJson(a.goal_diff[p]);
+    row["score"] = PooledJson(a.score[p]);
+    pooled.push_back(row);
   }
   j["pooled"] = pooled;
   nlohmann::ordered_json best = nlohmann::ordered_json::array();

@@ -96,6 +96,7 @@ KindOutput RunSweepKind(const ExperimentConfig& c, const RunOptions& o) {
     for (std::size_t k = 0; k < w.params.size(); ++k)
       values[w.params[k].name] = points[d.a].values[k];
     j["values"] = values;
+    if (points[d.a].slice >= 0) j["slice"] = w.params[points[d.a].slice].name;
     j["opponent"] = entrants[d.b]->spec;
     j["spec"] = entrants[d.a]->spec;
     const nlohmann::ordered_json enc = stats[e].Json(entrants[d.a]->spec, entrants[d.b]->spec);

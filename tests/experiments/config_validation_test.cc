@@ -113,6 +113,10 @@ TEST(ConfigValidation, SweepWeightsMarksAndSlicesAreChecked) {
   EXPECT_NE(pool.find("exp.toml:4:8: key 'sweep.pool': pool file 'no_such_pool.toml'"),
             std::string::npos)
       << pool;
+  const std::string two_d = ErrorOf(head + k1 + "mark = 0.75\n[[sweep.params]]\nname = \"swap_margin\"\nvalues = [0.1, 0.2]\n");
+  EXPECT_NE(two_d.find("it goes with a 1-parameter grid or a slices design, not a 2-D grid"),
+            std::string::npos)
+      << two_d;
   // Three parameters in slices are fine (a grid takes two at most).
   EXPECT_EQ(ErrorOf(head + "design = \"slices\"\n" + k1 +
                     "[[sweep.params]]\nname = \"swap_margin\"\nvalues = [0.1]\n"
