@@ -101,7 +101,10 @@ int Zone::ZoneOwner(const TeamView& view, Vec2 ball, int current) const {
   for (int r : {4, 1, 2, 3}) {
     if (in_zone(r, 0.0)) return r;
   }
-  return 2;  // unreachable: the zones cover the field
+  // Reached when no zone holds the ball: the lanes' tests are strict, so with |y|
+  // exactly lane_split (outside the sweeper's zone) none matches; the centre lane
+  // takes it.
+  return 2;
 }
 
 Vec2 Zone::HomeSpot(const TeamView& view, int robot) const {
