@@ -1,7 +1,9 @@
 #include "strategies/teams/team_kit.h"
 
 #include <cmath>
-#include <variant>
+#include <stdexcept>
+#include <string>
+#include <string_view>
 
 #include "engine/tick_facts.h"
 #include "strategies/principle/rule_guards.h"
@@ -10,51 +12,32 @@
 namespace pitchlab {
 namespace {
 
-struct Row {
-  const char* name;
-  std::variant<double PrincipleParams::*, bool PrincipleParams::*> member;
-  double min, max;
-  const char* unit;
-  const char* help;
+// The parameters of principle's table (principle_params.cc) that the teams expose, in
+// the order the teams declare them. Their declarations -- type, default, range, unit,
+// help -- are principle's own (PrincipleParamTable()), copied by name, so each has one
+// home. The kit overrides none of their defaults; what differs per team is only the
+// skill defaults (SkillParamTable(skill_defaults)) and the teams' own parameters.
+constexpr std::string_view kKitNames[] = {
+    "possession_distance", "shot_margin",        "keeper_line",
+    "keeper_reach",        "keeper_clear_angle", "defender_clear_cone",
+    "area_margin",         "ball_standoff",      "keeper_keep_off",
+    "wall_guard",
 };
 
-// The rows of principle's table (principle_params.cc) that the teams expose.
-const Row kRows[] = {
-    {"possession_distance", &PrincipleParams::possession_distance, 0.04, 0.3, "m",
-     "ball centre to robot centre within which the robot has the ball"},
-    {"shot_margin", &PrincipleParams::shot_margin, 0.0, 0.18, "m",
-     "a shot counts as on target when it passes at least this far inside a post"},
-    {"keeper_line", &PrincipleParams::keeper_line, 0.0, 0.15, "m",
-     "goalkeeper's tracking line: distance of its centre from the goal line"},
-    {"keeper_reach", &PrincipleParams::keeper_reach, 0.0, 0.25, "m",
-     "farthest the goalkeeper goes from the goal's centre line (the goal mouth)"},
-    {"keeper_clear_angle", &PrincipleParams::keeper_clear_angle, 0.0, 1.4, "rad",
-     "goalkeeper's clearing kick: angle from +x towards the ball's side"},
-    {"defender_clear_cone", &PrincipleParams::defender_clear_cone, 0.0, 1.5, "rad",
-     "a robot clearing the ball, lined up within this angle of +x, kicks at once"},
-    {"area_margin", &PrincipleParams::area_margin, 0.0, 0.15, "m",
-     "clearance kept outside an area a robot may not enter"},
-    {"ball_standoff", &PrincipleParams::ball_standoff, 0.05, 0.6, "m",
-     "a robot that may not go for the ball waits this far from it, goal side"},
-    {"keeper_keep_off", &PrincipleParams::keeper_keep_off, 0.0, 0.3, "m",
-     "robots within this of the opponents' goalkeeper (in its goal area) must not "
-     "drive at it"},
-    {"wall_guard", &PrincipleParams::wall_guard, 0, 1, "",
-     "field robots slow down when driving into a wall"},
-};
+const ParamSpec& PrincipleSpec(std::string_view name) {
+  const ParamSpec* spec = PrincipleParamTable().Find(name);
+  if (spec == nullptr) {
+    throw std::logic_error("team kit: principle declares no parameter '" +
+                           std::string(name) + "'");
+  }
+  return *spec;
+}
 
 }  // namespace
 
 ParamTable TeamKitTable(const SkillParams& skill_defaults) {
-  const PrincipleParams defaults = DefaultPrincipleParams();
   ParamTable t;
-  for (const Row& row : kRows) {
-    if (const auto* d = std::get_if<double PrincipleParams::*>(&row.member)) {
-      t.Double(row.name, defaults.**d, row.min, row.max, row.unit, row.help);
-    } else {
-      t.Bool(row.name, defaults.*std::get<bool PrincipleParams::*>(row.member), row.help);
-    }
-  }
+  for (std::string_view name : kKitNames) t.Add(PrincipleSpec(name));
   t.Double("restart_follow_up", 1.0, 0.0, 5.0, "s",
            "after a restart of ours its kicker keeps going for the ball this long");
   t.Include(SkillParamTable(skill_defaults));
@@ -66,14 +49,13 @@ double ReadRestartFollowUp(const ParamValues& values) {
 }
 
 PrincipleParams ReadTeamKit(const ParamValues& values) {
-  PrincipleParams p = DefaultPrincipleParams();
-  for (const Row& row : kRows) {
-    if (const auto* d = std::get_if<double PrincipleParams::*>(&row.member)) {
-      p.**d = values.GetDouble(row.name);
-    } else {
-      p.*std::get<bool PrincipleParams::*>(row.member) = values.GetBool(row.name);
-    }
+  // Principle's defaults, with the kit's fields taken from `values`; principle's own
+  // reader maps names to fields.
+  ParamValues merged = PrincipleParamTable().Defaults(values.owner());
+  for (std::string_view name : kKitNames) {
+    merged.Set(std::string(name), values.Get(name));
   }
+  PrincipleParams p = ReadPrincipleParams(merged);
   p.skills = ReadSkillParams(values);
   return p;
 }

@@ -6,8 +6,9 @@
 // robots -- its style -- and in its declared defaults.
 //
 // The parts read a PrincipleParams. A team declares the few of its fields it exposes
-// with TeamKitTable() (same names, ranges and meanings as in principle's table) and
-// reads them back with ReadTeamKit(); every other field keeps principle's default.
+// with TeamKitTable() (principle's own declarations, copied by name from
+// PrincipleParamTable()) and reads them back with ReadTeamKit(); every other field
+// keeps principle's default.
 #pragma once
 
 #include <array>
