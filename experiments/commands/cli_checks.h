@@ -30,6 +30,22 @@ inline CLI::Validator FiniteRange(double lo, double hi) {
       "NUMBER in " + allowed);
 }
 
+// A finite number in (0, hi]: above zero, any size (the config keys' rule for a weight).
+inline CLI::Validator PositiveUpTo(double hi) {
+  const std::string allowed = "(0, " + FormatDouble(hi) + "]";
+  return CLI::Validator(
+      [hi, allowed](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
+          return "must be a finite number in " + allowed + ", got '" + text + "'";
+        }
+        if (!(v > 0.0) || v > hi) return "must be in " + allowed + ", got " + text;
+        return "";
+      },
+      "NUMBER in " + allowed);
+}
+
 // A non-negative decimal integer that fits in 64 bits (normalised to its plain decimal
 // text, so "010" is ten).
 inline CLI::Validator UnsignedDecimal() {

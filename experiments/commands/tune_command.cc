@@ -102,8 +102,9 @@ void AddSubjectOptions(CLI::App* cmd, TuneOptions* o) {
       ->check(CLI::Range(std::int64_t{0}, kMaxHallOfFame))
       ->capture_default_str();
   cmd->add_option("--hall-of-fame-weight", d.hall_of_fame_weight,
-                  "Objective weight of each champion (> 0), beside the opponents' weights")
-      ->check(FiniteRange(1e-6, 1e6))
+                  "Objective weight of each champion, in (0, 1e+06] (as the config key "
+                  "hall_of_fame_weight), beside the opponents' weights")
+      ->check(PositiveUpTo(kMaxHallOfFameWeight))
       ->capture_default_str();
   cmd->add_option("--objective", d.objective,
                   "What to maximize: score (points per game), goal_diff (mean goal "

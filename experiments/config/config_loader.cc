@@ -250,10 +250,11 @@ void ReadTuneSettings(const TomlSection& s, TuneDef& d) {
   d.race_z = s.Double("race_z", 1.645, 0.0, 10.0);
   d.validation_pairs = s.Int("validation_pairs", 40, 0, kMaxPairs);
   d.hall_of_fame = s.Int("hall_of_fame", 0, 0, kMaxHallOfFame);
-  d.hall_of_fame_weight = s.Double("hall_of_fame_weight", 1.0, 0.0, 1e6);
+  d.hall_of_fame_weight = s.Double("hall_of_fame_weight", 1.0, 0.0, kMaxHallOfFameWeight);
   if (!(d.hall_of_fame_weight > 0.0)) {
     throw std::invalid_argument(s.At("hall_of_fame_weight") +
-                                "must be > 0 (the objective weight of each champion)");
+                                "must be in (0, " + FormatDouble(kMaxHallOfFameWeight) +
+                                "] (the objective weight of each champion)");
   }
   d.sprt_elo0 = s.Double("sprt_elo0", 0.0, -1000, 1000);
   d.sprt_elo1 = s.Double("sprt_elo1", 10.0, -1000, 1000);

@@ -13,6 +13,8 @@ namespace pitchlab {
 
 // The most champions a hall of fame may keep (tune.h).
 inline constexpr std::int64_t kMaxHallOfFame = 1000;
+// The largest hall_of_fame_weight (config key and --hall-of-fame-weight: (0, 1e6]).
+inline constexpr double kMaxHallOfFameWeight = 1e6;
 
 // Throws std::invalid_argument naming the field for a value out of range (opponents and
 // weights, hall of fame, budget, pairs, racing, validation, threads, population, match, SPRT).

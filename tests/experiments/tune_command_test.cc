@@ -10,6 +10,7 @@
 #include "engine/base/text_file.h"
 #include "strategies/registry.h"
 #include "tests/experiments/cli_runner.h"
+#include "tests/test_dir.h"
 
 namespace pitchlab {
 namespace {
@@ -97,6 +98,27 @@ TEST(TuneCommandTest, HallOfFameFlagsReachTheRunAndItsReport) {
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.out.find("--hall-of-fame"), std::string::npos) << bad.out;
   fs::remove_all(out);
+}
+
+// --hall-of-fame-weight takes what the config key takes: (0, 1e6].
+TEST(TuneCommandTest, HallOfFameWeightRangeIsTheConfigKeys) {
+  const std::string head =
+      "tune --strategy chaser --tune keeper_line --against idle --hall-of-fame 1 "
+      "--hall-of-fame-weight ";
+  for (const char* w : {"0", "-1", "2e6"}) {
+    const auto bad = RunPitchlab(head + w + " --budget-games 50", true);
+    EXPECT_NE(bad.exit_code, 0) << w;
+    EXPECT_NE(bad.out.find("--hall-of-fame-weight"), std::string::npos) << bad.out;
+    EXPECT_NE(bad.out.find("must be in (0, 1e+06]"), std::string::npos) << bad.out;
+  }
+  // 1e-7 (below the old 1e-6 floor) passes the flag's check: the run fails later, on
+  // its budget, not on the weight.
+  const std::string out = (testing::FreshTestDir("tune_command") / "out").string();
+  const auto small = RunPitchlab(head + "1e-7 --budget-games 2 --out " + out, true);
+  fs::remove_all(out);
+  EXPECT_NE(small.exit_code, 0);
+  EXPECT_EQ(small.out.find("--hall-of-fame-weight"), std::string::npos) << small.out;
+  EXPECT_NE(small.out.find("budget_games"), std::string::npos) << small.out;
 }
 
 TEST(TuneCommandTest, BadInputNamesTheOption) {

@@ -346,7 +346,7 @@ TEST(TuneHallOfFameTest, ConfigErrorsNameThePlaceAndTheKey) {
   e = error("hall_of_fame = 2\nhall_of_fame_weight = 0.0\n");
   EXPECT_NE(e.find("exp.toml:7:23:"), std::string::npos) << e;
   EXPECT_NE(e.find("'tune.hall_of_fame_weight'"), std::string::npos) << e;
-  EXPECT_NE(e.find("must be > 0"), std::string::npos) << e;
+  EXPECT_NE(e.find("must be in (0, 1e+06]"), std::string::npos) << e;
   e = error("hall_of_fame_weight = -2\n");
   EXPECT_NE(e.find("exp.toml:6:"), std::string::npos) << e;
   EXPECT_NE(e.find("'tune.hall_of_fame_weight'"), std::string::npos) << e;
