@@ -314,7 +314,17 @@ std::vector<TuneOpponent> ParseOpponents(const std::string& text) {
     TuneOpponent o{item, 1.0};
     // A pool file (@FILE) is kept whole, its weights are the file's: the command
     // expands it (experiments/config/opponent_pool.h).
+    // A ':weight' on it would read as part of the file name: refused (a colon after the
+    // path's last '/').
     if (item[0] == '@') {
+      const auto slash = item.rfind('/');
+      const auto colon = item.rfind(':');
+      if (colon != std::string::npos && (slash == std::string::npos || colon > slash)) {
+        throw std::invalid_argument(
+            "--against: '" + item + "': a pool file takes no ':weight' (the file's " +
+            "weights are used); write '" + item.substr(0, colon) +
+            "' and set the weights in the file");
+      }
       out.push_back(o);
       continue;
     }

@@ -11,6 +11,7 @@
 #include "engine/base/text_file.h"
 #include "experiments/config/experiment_config.h"
 #include "experiments/tune/tune.h"
+#include "experiments/tune/tune_space.h"
 #include "tests/experiments/cli_runner.h"
 #include "tests/test_dir.h"
 
@@ -135,6 +136,30 @@ TEST(TunePool, AgainstAtFileExpandsThePoolInPlace) {
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.out.find("--against: "), std::string::npos) << bad.out;
   EXPECT_NE(bad.out.find("nope.toml"), std::string::npos) << bad.out;
+}
+
+// '@FILE:2' would make ':2' part of the file name: a weight on a pool item is refused
+// (the file's weights are used), before any file is read.
+TEST(TunePool, AgainstAtFileRefusesAWeight) {
+  const fs::path dir = testing::FreshTestDir("tune_pool_weight");
+  const std::string file = (dir / "pools" / "cheap.toml").string();
+  Write(file, "[[opponent]]\nspec = \"idle\"\nweight = 2\n");
+  const auto bad = RunPitchlab("tune --strategy chaser --tune keeper_line --against 'wall;@" +
+                                   file + ":2' --budget-games 40",
+                               true);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.out.find("a pool file takes no ':weight' (the file's weights are used)"),
+            std::string::npos)
+      << bad.out;
+  EXPECT_NE(bad.out.find("write '@" + file + "'"), std::string::npos) << bad.out;
+  EXPECT_THROW(ParseOpponents("@pools/x.toml:2"), std::invalid_argument);
+  EXPECT_THROW(ParseOpponents("@x.toml:"), std::invalid_argument);
+  // A colon before the path's last '/' is the path's own.
+  const auto ok = ParseOpponents("@c:/pools/x.toml;idle:2");
+  ASSERT_EQ(ok.size(), 2u);
+  EXPECT_EQ(ok[0].spec, "@c:/pools/x.toml");
+  EXPECT_EQ(ok[0].weight, 1.0);
+  EXPECT_EQ(ok[1].weight, 2.0);
 }
 
 }  // namespace
