@@ -52,7 +52,8 @@
 //     convergence curve, the next champion) is chosen on the fixed opponents alone:
 //     every evaluation's games against them are pooled in an archive of their own, and
 //     the best is its lowest pooled mean among candidates evaluated twice or more (the
-//     optimizer's own rule, Recommendation). The fixed opponents are the one yardstick
+//     optimizer's own rule, Recommendation), else among those evaluated once (never
+//     the optimizer's values, which count the champions' games). The fixed opponents are the one yardstick
 //     that never moves; the champions only steer the search.
 //   - (c) Validation plays the best and the start against every fixed opponent AND
 //     every champion kept at the end (rows marked "champion" with their opponent

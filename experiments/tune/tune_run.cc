@@ -14,6 +14,7 @@
 #include "experiments/tune/tune_def.h"
 #include "experiments/tune/tune_objective.h"
 #include "experiments/tune/tune_outputs.h"
+#include "experiments/tune/tune_recommend.h"
 #include "experiments/tune/tune_space.h"
 #include "experiments/tune/tune_validation.h"
 #include "optimizer/optimizer.h"
@@ -130,14 +131,15 @@ class TuneLoop {
 
   // Hall of fame (tune.h). The fixed opponents and the champions kept now.
   OpponentSet CurrentSet() const;
-  // The recommendation: the optimizer's, or with a hall of fame the lowest pooled mean
-  // on the fixed opponents among candidates evaluated at least twice (the same rule).
+  // The recommendation (tune_recommend.h): with a hall of fame chosen on the fixed
+  // opponents alone.
   std::vector<double> Recommended(const Optimizer& opt) const;
   Pooled RecommendedValue(const std::vector<double>& x, const Optimizer& opt) const;
   // Records a candidate's value on the fixed opponents.
   void AddPoolValue(const Candidate& c, const ObjectiveEstimate& pool);
   // The champion the recommendation makes before generation `gen`, if any (not yet
-  // admitted); *considered is set to the point looked at.
+  // admitted); *considered is set to the point looked at once it has been evaluated
+  // (a point not evaluated yet is looked at again).
   std::optional<Champion> NextChampion(const Optimizer& opt, std::int64_t gen,
                                        std::vector<double>* considered) const;
   // Admits `c` (the oldest kept champion leaves when the hall is full), with trace lines.
@@ -218,11 +220,7 @@ OpponentSet TuneLoop::CurrentSet() const {
 }
 
 std::vector<double> TuneLoop::Recommended(const Optimizer& opt) const {
-  if (hall_) {
-    if (const auto id = pool_archive_.BestByMean(opt.options().recommend_min_evaluations))
-      return pool_archive_.Get(*id).x;
-  }
-  return opt.Recommendation();
+  return TuneRecommendation(hall_ ? &pool_archive_ : nullptr, opt);
 }
 
 Pooled TuneLoop::RecommendedValue(const std::vector<double>& x, const Optimizer& opt) const {
@@ -240,10 +238,12 @@ std::optional<Champion> TuneLoop::NextChampion(const Optimizer& opt, std::int64_
                                                std::vector<double>* considered) const {
   if (!hall_ || gen == 0) return std::nullopt;
   const std::vector<double> x = Recommended(opt);
-  *considered = x;
   if (x == considered_) return std::nullopt;  // unchanged since the last generation
   const auto id = opt.archive().Find(x);
-  if (!id) return std::nullopt;  // not evaluated yet (no candidate qualifies)
+  // Not evaluated yet (no candidate qualifies): not remembered, so that the point is
+  // considered again once it is.
+  if (!id) return std::nullopt;
+  *considered = x;
   const std::int64_t entrants =
       1 + static_cast<std::int64_t>(opponents_.size() + champions_.size()) + 1;
   if (entrants > kMaxScheduleEntrants) return std::nullopt;

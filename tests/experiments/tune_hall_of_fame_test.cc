@@ -16,6 +16,9 @@
 #include "experiments/play/game_run.h"
 #include "experiments/tune/tune.h"
 #include "experiments/tune/tune_objective.h"
+#include "experiments/tune/tune_recommend.h"
+#include "optimizer/optimizer.h"
+#include "tests/test_dir.h"
 
 namespace pitchlab {
 namespace {
@@ -327,6 +330,73 @@ TEST(TuneHallOfFameTest, OpponentIndicesGiveTheSeedsOfTheirEncounter) {
 }
 
 // Config errors name the file, line and column and the key, as every [tune] key does.
+// The reported best is chosen on the fixed opponents alone (tune.h (b)): its value in
+// summary.json is the pooled pool_value of its trace lines, and it is the point the
+// rule picks from those values (lowest pooled mean among points evaluated twice or
+// more, else once), not from the values with the champions' games.
+TEST(TuneHallOfFameTest, TheBestIsChosenOnTheFixedOpponents) {
+  const std::string out = testing::FreshTestDir("tune_hall_of_fame").string();
+  const TuneResult r = RunAndWrite(HofDef(out, 2));
+  ASSERT_GE(HallOfTrace(out).admitted, 1) << "this run is meant to admit champions";
+  struct Point {
+    double sum = 0.0;
+    int n = 0;
+  };
+  std::map<std::string, Point> points;  // params -> pool values (one pair per opponent)
+  for (const auto& t : ReadLines(out + "/trace.jsonl")) {
+    const std::string kind = t["kind"];
+    if ((kind != "search" && kind != "reeval") || t["subject"] != "candidate") continue;
+    Point& p = points[t["params"].dump()];
+    p.sum += t["pool_value"].get<double>();
+    ++p.n;
+  }
+  std::string best;
+  double best_value = 0.0;
+  for (int min_n : {2, 1}) {
+    for (const auto& [params, p] : points) {
+      if (p.n < min_n) continue;
+      const double v = p.sum / p.n;
+      if (best.empty() || v > best_value) {
+        best = params;
+        best_value = v;
+      }
+    }
+    if (!best.empty()) break;
+  }
+  ASSERT_FALSE(best.empty());
+  const auto summary = nlohmann::json::parse(ReadFile(out + "/summary.json"));
+  EXPECT_NEAR(summary["best"]["value"].get<double>(), best_value, 1e-9);
+  EXPECT_NEAR(r.best_value, best_value, 1e-9);
+  EXPECT_EQ(summary["best"]["params"].dump(), best) << "the best by the fixed opponents";
+}
+
+// The rule itself, where no point is evaluated twice: the fixed opponents' archive
+// decides, never the optimizer's values (which include the champions' games); without
+// a hall of fame, or before any evaluation, the optimizer's Recommendation().
+TEST(TuneHallOfFameTest, TheRecommendationFallsBackOnTheFixedOpponents) {
+  OptimizerOptions o;
+  o.dimension = 1;
+  o.budget = 3;
+  o.population = 3;
+  o.seed = 5;
+  const std::unique_ptr<Optimizer> opt = MakeOptimizer("random", o);
+  const std::vector<Candidate> batch = opt->Ask();
+  ASSERT_EQ(batch.size(), 3u);
+  // Minimized values: the optimizer's best is candidate 0, the fixed opponents' is 2.
+  opt->Tell(batch, {{-5.0, 0.1, 2}, {0.0, 0.1, 2}, {1.0, 0.1, 2}});
+  EvaluationArchive fixed;
+  EXPECT_EQ(TuneRecommendation(&fixed, *opt), opt->Recommendation()) << "nothing evaluated";
+  const double fixed_values[] = {3.0, 2.0, -1.0};
+  for (std::size_t c = 0; c < batch.size(); ++c)
+    fixed.Add(fixed.Register(batch[c].x), {fixed_values[c], 0.1, 2});
+  EXPECT_EQ(opt->Recommendation(), batch[0].x);
+  EXPECT_EQ(TuneRecommendation(nullptr, *opt), batch[0].x);
+  EXPECT_EQ(TuneRecommendation(&fixed, *opt), batch[2].x) << "once each: the fixed best";
+  // A point evaluated twice comes first (the optimizer's rule, on the fixed values).
+  fixed.Add(1, {2.0, 0.1, 2});
+  EXPECT_EQ(TuneRecommendation(&fixed, *opt), batch[1].x);
+}
+
 TEST(TuneHallOfFameTest, ConfigErrorsNameThePlaceAndTheKey) {
   const std::string head =
       "kind = \"tune\"\n[tune]\nparams = [\"keeper_line\"]\nstrategy = \"chaser\"\n"
