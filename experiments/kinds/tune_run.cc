@@ -3,11 +3,11 @@
 // the kind's output, and summary.md is made here.
 #include <fmt/format.h>
 
-#include <map>
 
 #include "engine/base/number_format.h"
 #include "experiments/report/markdown.h"
 #include "experiments/kinds/experiment_runner.h"
+#include "experiments/kinds/tune_changes.h"
 #include "strategies/params.h"
 #include "strategies/spec.h"
 
@@ -153,35 +153,6 @@ std::string Text(const TuneDef& d, const TuneResult& r) {
   return out;
 }
 
-// What tuning changed, per parameter: start, best, the change, the searched range and
-// where in it the best lies (a best within 2% of the range from a bound says the
-// optimum may lie beyond the range).
-std::string ChangeMarkdown(const TuneResult& r) {
-  std::map<std::string, nlohmann::ordered_json> space;
-  if (r.summary.contains("run") && r.summary["run"].contains("tune")) {
-    for (const auto& p : r.summary["run"]["tune"]) space[p["name"].get<std::string>()] = p;
-  }
-  std::vector<std::vector<std::string>> rows;
-  for (const auto& [name, v] : r.best) {
-    const auto it = space.find(name);
-    if (it == space.end()) {
-      rows.push_back({name, "", Rounded(v), "", "", "", ""});
-      continue;
-    }
-    const double lo = it->second["lo"].get<double>(), hi = it->second["hi"].get<double>();
-    const double start = it->second["start"].get<double>();
-    const double at = hi > lo ? (v - lo) / (hi - lo) : 0.0;
-    const bool on_bound = at <= 0.02 || at >= 0.98;
-    rows.push_back({name, Rounded(start), Rounded(v), (v >= start ? "+" : "") + Rounded(v - start),
-                    "[" + Rounded(lo) + ", " + Rounded(hi) + "]",
-                    fmt::format("{:.0f}%", 100.0 * at),
-                    on_bound ? (at <= 0.02 ? "yes (low)" : "yes (high)") : "no"});
-  }
-  return "What changed (the range searched; at = where the best lies in it):\n\n" +
-         MarkdownTable({"parameter", "start", "best", "change", "range", "at", "on a bound"},
-                       rows);
-}
-
 }  // namespace
 
 KindOutput RunTuneKind(const ExperimentConfig& c, const RunOptions& o) {
@@ -209,7 +180,7 @@ KindOutput RunTuneKind(const ExperimentConfig& c, const RunOptions& o) {
                     def.objective, Fixed2(r.best_value), Fixed2(r.best_lo),
                     Fixed2(r.best_hi));
   md += "Best spec: `" + r.best_spec + "`\n\nStart spec: `" + r.start_spec + "`\n\n";
-  md += ChangeMarkdown(r);
+  md += TuneChangeMarkdown(r.best, r.summary);
   md += "\nExact values: best.toml.\n";
   md += "\nLoad it as `" + UseSpec(def.strategy, o.out_dir) + "`.\n\n";
   if (r.summary.contains("hall_of_fame")) md += HallOfFameMarkdown(r.summary["hall_of_fame"]);
