@@ -21,7 +21,7 @@ using testing::RunPitchlab;
 std::string ReadFile(const std::string& path) { return ReadTextFile(path, "test output"); }
 
 TEST(TuneCommandTest, WritesEveryFileAndBestLoadsAsASpec) {
-  const std::string out = (fs::temp_directory_path() / "pitchlab_tune_cmd").string();
+  const std::string out = testing::FreshTestDir("tune_command").string() + "/out";
   fs::remove_all(out);
   const std::string args =
       "tune --strategy principle --tune k1,swap_margin=0.05:0.4 --fix shot_margin=0.06 "
@@ -71,7 +71,7 @@ TEST(TuneCommandTest, WritesEveryFileAndBestLoadsAsASpec) {
 
 // --hall-of-fame: the champions are in the console report, summary.md and the header.
 TEST(TuneCommandTest, HallOfFameFlagsReachTheRunAndItsReport) {
-  const std::string out = (fs::temp_directory_path() / "pitchlab_tune_cmd_hof").string();
+  const std::string out = testing::FreshTestDir("tune_command").string() + "/out";
   fs::remove_all(out);
   const auto r = RunPitchlab(
       "tune --strategy chaser --tune keeper_line,keeper_reach --against 'idle;random' "

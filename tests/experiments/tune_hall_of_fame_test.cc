@@ -35,9 +35,13 @@ std::vector<nlohmann::json> ReadLines(const std::string& path) {
   return out;
 }
 
+// A fresh folder for one run, under the build tree (not a shared /tmp: two suites on
+// one machine must not meet), per test and name.
 std::string TempDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("pitchlab_hof_" + name);
+  const fs::path p = fs::path(PITCHLAB_BINARY_DIR) / "test_tmp" / "tune_hall_of_fame" /
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name() / name;
   fs::remove_all(p);
+  fs::create_directories(p.parent_path());
   return p.string();
 }
 
