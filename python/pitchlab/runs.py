@@ -4,7 +4,7 @@
     r.summary["tournament"]["ratings"]; r.out_dir; r.games()  (a DataFrame)
     pitchlab.tournament(entrants=["mine", "chaser"], pairs=2, minutes=1)
     pitchlab.tune(strategy="principle", params=["k1"], opponents=["chaser"], ...)
-    df = pitchlab.read_games("results/k1_sweep")   # one row per game, flat columns
+    df = pitchlab.read_games("results/paper_replication")   # one row per game, flat columns
 
 Every run is RunExperiment, as `pitchlab run` (the same folder: manifest.json,
 games.jsonl, summary.json, summary.md, ...), and resumes the same way.

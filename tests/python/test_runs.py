@@ -26,7 +26,7 @@ def test_run_a_config_file_with_overrides(tmp_path):
 
 
 def test_read_games_flat_exact_and_checked(tmp_path, source_dir):
-    src = source_dir / "results" / "k1_sweep" / "games.jsonl"
+    src = source_dir / "results" / "paper_replication" / "games.jsonl"
     df = pitchlab.read_games(src)
     lines = src.read_text().splitlines()
     assert len(df) == len(lines) - 1  # the header is not a row
@@ -68,4 +68,4 @@ def test_read_games_without_pandas_says_what_to_install(monkeypatch, source_dir)
     import sys
     monkeypatch.setitem(sys.modules, "pandas", None)  # `import pandas` now fails
     with pytest.raises(ImportError, match="python3-pandas"):
-        pitchlab.read_games(source_dir / "results" / "k1_sweep")
+        pitchlab.read_games(source_dir / "results" / "paper_replication")
