@@ -16,6 +16,8 @@ const char* FoulKindName(FoulKind k) {
       return "goal_area_attackers";
     case FoulKind::kGoalkeeperCharge:
       return "goalkeeper_charge";
+    case FoulKind::kGoalkeeperHolding:
+      return "goalkeeper_holding";
     case FoulKind::kCount:
       break;
   }

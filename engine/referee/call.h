@@ -13,6 +13,8 @@ enum class FoulKind : std::uint8_t {
   kPenaltyAreaDefenders,  // > 3 defenders in its own penalty area -> penalty kick
   kGoalAreaAttackers,     // > 1 attacker in the opponents' goal area -> goal kick
   kGoalkeeperCharge,      // pushing the goalkeeper in its goal area -> goal kick
+  kGoalkeeperHolding,     // goalkeeper holding the ball in its goal area > 10 s
+                          //   -> penalty kick for the opponents
   kCount
 };
 const char* FoulKindName(FoulKind k);

@@ -1,5 +1,9 @@
 #include "engine/referee/goalkeeper_charge_rule.h"
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 #include "engine/referee/rule_util.h"
 
 namespace pitchlab {
@@ -11,13 +15,32 @@ static int CheckedPersistence(const RefereeConfig& config) {
 
 GoalkeeperChargeRule::GoalkeeperChargeRule(const RefereeConfig& config)
     : PersistentFoulRule(FoulKind::kGoalkeeperCharge, RestartKind::kGoalKick,
-                         CheckedPersistence(config)) {}
+                         CheckedPersistence(config)),
+      ball_distance_(config.charge_ball_distance) {
+  if (!std::isfinite(ball_distance_) || !(ball_distance_ > 0.0)) {
+    throw std::invalid_argument("referee.charge_ball_distance must be > 0 (m), got " +
+                                std::to_string(ball_distance_));
+  }
+}
 
 bool GoalkeeperChargeRule::Violates(const TickFacts& facts, int team) const {
   const int keeper_team = Opponent(team);
-  if (facts.goalkeeper_contacts[keeper_team] == 0) return false;
-  const Rect area = GoalArea(*facts.field, OwnGoalSign(keeper_team, facts.world->half));
-  return RobotInArea(area, facts.world->robots[keeper_team][0].pos, facts.robot_size);
+  const WorldState& world = *facts.world;
+  bool pushes = facts.goalkeeper_contacts[keeper_team] != 0;
+  const Vec2 ball = world.ball.pos;
+  // Pressed: the ball at both bodies, and in contact with one of them this tick (a ball
+  // merely lying between two robots that stand still is not pushed).
+  const bool ball_in_contact =
+      (facts.ball_touch[keeper_team] & 1u) != 0 || facts.ball_touch[team] != 0;
+  if (!pushes && ball_in_contact &&
+      Distance(world.robots[keeper_team][0].pos, ball) <= ball_distance_) {
+    for (const BodyState& robot : world.robots[team]) {
+      if (Distance(robot.pos, ball) <= ball_distance_) pushes = true;
+    }
+  }
+  if (!pushes) return false;
+  const Rect area = GoalArea(*facts.field, OwnGoalSign(keeper_team, world.half));
+  return RobotInArea(area, world.robots[keeper_team][0].pos, facts.robot_size);
 }
 
 }  // namespace pitchlab

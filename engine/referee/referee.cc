@@ -8,6 +8,7 @@
 #include "engine/referee/goal_area_defenders_rule.h"
 #include "engine/referee/goal_rule.h"
 #include "engine/referee/goalkeeper_charge_rule.h"
+#include "engine/referee/goalkeeper_holding_rule.h"
 #include "engine/referee/penalty_area_defenders_rule.h"
 #include "engine/referee/stalemate_rule.h"
 #include "engine/referee/wall_pin_rule.h"
@@ -27,6 +28,7 @@ Referee::Referee(const MatchConfig& config) : config_(config) {
   rules_.push_back(std::make_unique<PenaltyAreaDefendersRule>(rc));
   rules_.push_back(std::make_unique<GoalAreaAttackersRule>(rc));
   rules_.push_back(std::make_unique<GoalkeeperChargeRule>(rc));
+  rules_.push_back(std::make_unique<GoalkeeperHoldingRule>(rc));
   rules_.push_back(std::make_unique<StalemateRule>(rc));
   rules_.push_back(std::make_unique<WallPinRule>(rc));
   if (!(rc.disallowed_goal_window >= 0.0)) {
@@ -87,7 +89,10 @@ std::optional<Call> Referee::Observe(const TickFacts& facts) {
     }
   }
 
-  if (call && call->kind == CallKind::kGoal && !call->own_goal) {
+  // Own goals too: when the attackers push the goalkeeper (directly or through the
+  // ball) the keeper touches the ball last, so the goal would count as the keeper's own
+  // goal; the league disallows it as the attackers' (RULES.md, Disallowed goal).
+  if (call && call->kind == CallKind::kGoal) {
     const int scorer = call->team;
     // Half a tick of slack makes the window exact to the nearest tick despite rounding
     // in the match clock.

@@ -5,7 +5,7 @@
 //
 // Details fixed here (engine/referee/referee.cc):
 //  - Rules, in priority order: goal, goal_area_defenders, penalty_area_defenders,
-//    goal_area_attackers, goalkeeper_charge, stalemate, wall_pin. During play every rule
+//    goal_area_attackers, goalkeeper_charge, goalkeeper_holding, stalemate, wall_pin. During play every rule
 //    is observed every tick, so all persistence counters advance even when a higher
 //    rule fires.
 //  - Only the goal rule is observed while a restart is shown (game_state != kPlay); the
@@ -17,10 +17,12 @@
 //    home (team 0).
 //  - Violations (Rule::ViolatingTeams, persisted or not) record the team's latest
 //    violation time and the call of the highest-priority rule it violates. A goal
-//    credited to team T that is not an own goal is disallowed when T violated within
-//    disallowed_goal_window seconds (to the nearest tick, the goal's tick included).
-//    Own goals are never disallowed. The call is then kDisallowedGoal with team T, the
-//    foul and the restart of T's violation.
+//    credited to team T (the team attacking that goal) is disallowed when T violated
+//    within disallowed_goal_window seconds (to the nearest tick, the goal's tick
+//    included), whoever touched the ball last: a goal the attackers push in through the
+//    goalkeeper would otherwise be the keeper's own goal. The call is then
+//    kDisallowedGoal with team T (never an own goal), the foul and the restart of T's
+//    violation. A foul of the conceding team never cancels a goal against it.
 //  - Reset() forgets the rules' counters, the last touch and the recorded violations:
 //    after a restart, nothing from before it counts.
 #pragma once

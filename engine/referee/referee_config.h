@@ -18,8 +18,18 @@ struct RefereeConfig {
   double wall_pin_distance = 0.08;
   int wall_pin_ticks = 50;
   // An attacker touching the goalkeeper while the goalkeeper is in its own goal area,
-  // for this many ticks, is "pushing the goalkeeper" -> goal kick.
+  // for this many ticks, is "pushing the goalkeeper" -> goal kick...
   int goalkeeper_charge_ticks = 10;
+  // ...or pressing the ball against it: the ball's centre within this of both robots'
+  // centres (m; the ball at each one's body: touching a face at 0.059 m, a corner at
+  // 0.074 m, with 2 cm to spare).
+  double charge_ball_distance = 0.08;
+  // A goalkeeper holding the ball in its own goal area (ball centre in the area and
+  // within goalkeeper_hold_distance (m) of the keeper's centre) for more than
+  // goalkeeper_hold_time (s) -> penalty kick for the opponents. 0.08 m: the ball at the
+  // keeper's body (touching a face at 0.059 m, a corner at 0.074 m) with 2 cm to spare.
+  double goalkeeper_hold_time = 10.0;
+  double goalkeeper_hold_distance = 0.08;
   // A goal scored by a team within this time after its own (possibly not yet called)
   // foul is disallowed (s).
   double disallowed_goal_window = 1.0;

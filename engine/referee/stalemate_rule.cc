@@ -3,12 +3,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/referee/goalkeeper_holding_rule.h"
 #include "engine/referee/rule_util.h"
 
 namespace pitchlab {
 
 StalemateRule::StalemateRule(const RefereeConfig& config)
-    : ball_step_(config.stalemate_ball_step), time_(config.stalemate_time) {
+    : ball_step_(config.stalemate_ball_step),
+      time_(config.stalemate_time),
+      hold_distance_(config.goalkeeper_hold_distance) {
   if (!(time_ > 0.0)) {
     throw std::invalid_argument("referee.stalemate_time must be > 0 (s), got " +
                                 std::to_string(time_));
@@ -27,12 +30,14 @@ std::optional<Call> StalemateRule::Observe(const TickFacts& facts) {
     still_ticks_ = 0;
   }
   if (still_ticks_ < TicksFor(time_, facts.dt)) return std::nullopt;
-  still_ticks_ = 0;
 
   Call call;
   for (int goal : {-1, 1}) {
     if (GoalArea(*facts.field, goal).Contains(ball)) {
       const int owner = GoalOwner(goal, facts.world->half);
+      // Held by its goalkeeper: the holding rule's penalty, not a goal kick.
+      if (GoalkeeperHoldsBall(facts, owner, hold_distance_)) return std::nullopt;
+      still_ticks_ = 0;
       call.kind = CallKind::kGoalAreaStalemate;
       call.team = owner;
       call.restart = RestartKind::kGoalKick;
@@ -40,6 +45,7 @@ std::optional<Call> StalemateRule::Observe(const TickFacts& facts) {
       return call;
     }
   }
+  still_ticks_ = 0;
   call.kind = CallKind::kFreeBall;
   call.spot = ball;
   call.restart = RestartKind::kFreeBall;

@@ -4,7 +4,11 @@
 // previous tick (|pos - TickFacts::ball_prev|); the time is counted in ticks,
 // round(stalemate_time / dt), and the call comes on the tick that completes the run.
 //  - ball centre inside a goal area: kGoalAreaStalemate, team = the owner of that goal
-//    area, restart = goal kick for it;
+//    area, restart = goal kick for it -- unless the owner's goalkeeper holds the ball
+//    (GoalkeeperHoldsBall, engine/referee/goalkeeper_holding_rule.h): then the call is
+//    held back (the run is kept) and the goalkeeper-holding rule calls the penalty kick
+//    once the hold has lasted its time; if the keeper lets go first, the stalemate is
+//    called on the next still tick;
 //  - elsewhere: kFreeBall with spot = the ball's position (the restart uses that
 //    quarter's free-ball spot), restart = free ball for nobody (restart_team -1).
 // The run starts again after a call.
@@ -30,6 +34,7 @@ class StalemateRule : public Rule {
  private:
   double ball_step_;
   double time_;
+  double hold_distance_;  // RefereeConfig::goalkeeper_hold_distance (m)
   std::int64_t still_ticks_ = 0;
 };
 

@@ -124,9 +124,10 @@ constexpr std::array kDoubleFields = {
                 "own goal area's depth from the goal line (pitchlab, 0.15 m)"},
     DoubleField{"goal_area_width", &SampleParams::goal_area_width, 0, 70, "in",
                 "own goal area's width along the goal line (pitchlab, 0.50 m)"},
-    DoubleField{"attack_area_clearance", &SampleParams::attack_area_clearance, 0, 20,
+    DoubleField{"attack_area_clearance", &SampleParams::attack_area_clearance, 0, 40,
                 "in",
-                "Attack2 keeps its aim this far out of the own goal area (pitchlab)"},
+                "Attack2 keeps its aim this far out of the own goal area: its stopping "
+                "distance (pitchlab)"},
 };
 
 }  // namespace
@@ -145,6 +146,9 @@ const ParamTable& SampleParamTable() {
     t.Bool("restart_kicker", defaults.restart_kicker,
            "robot 1 (placed at the ball) plays Attack2 at our restarts and free "
            "balls, the goalkeeper at our goal kicks");
+    t.Bool("keeper_meets_penalty", defaults.keeper_meets_penalty,
+           "at the opponents' penalty kick the goalkeeper goes at the ball (the "
+           "sample's PENALTY_KICK case)");
     t.Bool("avoid_own_goal_area", defaults.avoid_own_goal_area,
            "Attack2 never aims into the own goal area (pitchlab; the sample does)");
     return t;
@@ -158,6 +162,7 @@ SampleParams ReadSampleParams(const ParamValues& values) {
   p.shuttle_either_end = values.GetBool("shuttle_either_end");
   p.attack_predicts = values.GetBool("attack_predicts");
   p.restart_kicker = values.GetBool("restart_kicker");
+  p.keeper_meets_penalty = values.GetBool("keeper_meets_penalty");
   p.avoid_own_goal_area = values.GetBool("avoid_own_goal_area");
   return p;
 }

@@ -88,13 +88,24 @@ struct SampleParams {
       false;                   // Attack2 aims at PredictBall's ball, not the current one
   bool restart_kicker = true;  // robot 1 plays Attack2 at our restarts and free balls,
                                //   the goalkeeper at our goal kicks
+  // The sample's own restart case: at the opponents' penalty kick (PENALTY_KICK with
+  // whosBall the other colour) the goalkeeper goes at the ball, MoonAttack(home[0]) =
+  // Position() to predictedBall. Measured (strategies/simurosot_default/FIDELITY.md):
+  // principle converts 56% of its penalties instead of 94%.
+  bool keeper_meets_penalty = true;
   // pitchlab: the league rule the sample ignores (more than one defender in the own goal
   // area is a penalty): Attack2 never aims into the own goal area grown by
   // attack_area_clearance; it waits at its edge instead.
   bool avoid_own_goal_area = true;
   double goal_area_depth = 5.9055;     // 0.15 m from the goal line (in)
   double goal_area_width = 19.685;     // 0.50 m along the goal line (in)
-  double attack_area_clearance = 4.0;  // robot half size plus a margin (in)
+  // The chaser's stopping distance, so the guard holds under pitchlab's robot dynamics:
+  // at attack_speed 100 units (2.32 m/s) with the calibrated linear_tau (0.283 s,
+  // engine/referee/RULES.md) a chaser that Position() turns back at the edge runs on
+  // about 0.46 m = 18 in. The old 4 in (a robot's half size and a margin) let it
+  // overshoot into the goal area beside its goalkeeper: 6 penalties a game given away
+  // (FIDELITY.md).
+  double attack_area_clearance = 18.0;  // (in)
 };
 
 // Every field above as a Fixed() parameter, with its unit and meaning.

@@ -137,6 +137,11 @@ int RestartTaker(const Environment* env, long our_colour, const SampleParams& p)
   }
 }
 
+bool KeeperMeetsPenalty(const Environment* env, long our_colour, const SampleParams& p) {
+  return p.keeper_meets_penalty && env->gameState == SIMUROSOT_PENALTY_KICK &&
+         env->whosBall != our_colour && env->whosBall != SIMUROSOT_ANYONES_BALL;
+}
+
 void PlayDefaultTeam(Environment* env, long our_colour, const SampleParams& p,
                      int* roles) {
   PredictBall(env);
@@ -147,6 +152,9 @@ void PlayDefaultTeam(Environment* env, long our_colour, const SampleParams& p,
   if (taker == 0) {
     // Our goal kick: the goalkeeper clears the ball (the sample's GOAL_KICK case).
     Attack2(&env->home[0], env, p, /*may_enter_own_goal_area=*/true);
+  } else if (KeeperMeetsPenalty(env, our_colour, p)) {
+    // Their penalty: the sample's MoonAttack(home[0]), straight at the predicted ball.
+    Position(&env->home[0], env->predictedBall.pos.x, env->predictedBall.pos.y, p);
   } else {
     HoldLine(&env->home[0], env, goal_line - p.keeper_line, p.keeper_low, p.keeper_high,
              p.keeper_return_distance, /*keeper=*/true, p);

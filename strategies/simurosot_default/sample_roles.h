@@ -71,10 +71,19 @@ void HoldLine(Robot* robot, const Environment* env, double line_x, double low,
 // goal kick, as the sample's Strategy() sends home[0] to the ball then.
 int RestartTaker(const Environment* env, long our_colour, const SampleParams& p);
 
-// The whole team, the sample's Strategy(): PredictBall; home[0] the goalkeeper on its
-// line; home[1] and home[2] defenders (bands defender1 and defender2) on the
-// defenders' line; home[3] and home[4] Attack2; the RestartTaker plays Attack2 instead
-// (robot 1 is then labelled attacker; the goalkeeper keeps its label). `our_colour`
+// True at the opponents' penalty kick (whosBall neither ours nor anyone's) with
+// keeper_meets_penalty: the sample's PENALTY_KICK case sends home[0] at the ball.
+bool KeeperMeetsPenalty(const Environment* env, long our_colour, const SampleParams& p);
+
+// The whole team as the paper describes the simulator's default team ("five constant
+// roles"), built from the sample's helpers -- not the v1.5a sample's own Strategy(),
+// which plays Goalie1, three MoonFollowOpponent and one MoonAttack and never calls
+// Defend or Attack2 (strategies/simurosot_default/FIDELITY.md): PredictBall; home[0]
+// the goalkeeper on its line (at the opponents' penalty, KeeperMeetsPenalty: straight
+// at the predicted ball); home[1] and home[2] defenders (bands defender1 and
+// defender2) on the defenders' line; home[3] and home[4] Attack2; the RestartTaker
+// plays Attack2 instead (robot 1 is then labelled attacker; the goalkeeper keeps its
+// label). `our_colour`
 // is SIMUROSOT_BLUE_BALL or SIMUROSOT_YELLOW_BALL. Writes each robot's role (kRole*) into
 // `roles` when it is not null.
 void PlayDefaultTeam(Environment* env, long our_colour, const SampleParams& p,

@@ -1,5 +1,6 @@
 // GoalkeeperChargeRule: an attacker touching the goalkeeper while the goalkeeper is in
-// its own goal area, for goalkeeper_charge_ticks consecutive ticks -> goal kick.
+// its own goal area, directly or through the ball, for goalkeeper_charge_ticks
+// consecutive ticks -> goal kick.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -77,6 +78,61 @@ TEST(GoalkeeperChargeRuleTest, BrokenContactRestartsTheCount) {
   EXPECT_FALSE(rule.Observe(s.Facts()).has_value());
   for (int tick = 1; tick < n; ++tick) ASSERT_FALSE(rule.Observe(pushing).has_value());
   EXPECT_TRUE(rule.Observe(pushing).has_value());
+}
+
+// `keeper_team`'s goalkeeper `depth` m in front of its goal line with the ball just in
+// front of it, the ball touched by both the keeper and the opponents' robot 3 (no
+// robot-on-robot contact): the attacker pushes the keeper through the ball.
+void ChargeThroughTheBall(Scene& s, int keeper_team, double depth) {
+  const int attacker = Opponent(keeper_team);
+  s.world.robots[keeper_team][0].pos = s.FromOwnGoalLine(keeper_team, depth, 0.0);
+  const Vec2 ball = s.FromOwnGoalLine(keeper_team, depth + 0.059, 0.0);
+  s.SetBall(ball, ball);
+  s.world.robots[attacker][3].pos = s.FromOwnGoalLine(keeper_team, depth + 0.118, 0.0);
+  s.ball_touch[keeper_team] = 1u;  // the goalkeeper
+  s.ball_touch[attacker] = 1u << 3;
+  s.goalkeeper_contacts = {0, 0};
+}
+
+TEST(GoalkeeperChargeRuleTest, PushingTheGoalkeeperThroughTheBallIsACharge) {
+  for (int half : {0, 1}) {
+    for (int keeper_team : {kHome, kAway}) {
+      Scene s(half);
+      GoalkeeperChargeRule rule(s.config.referee);
+      ChargeThroughTheBall(s, keeper_team, 0.05);
+      const int charger = Opponent(keeper_team);
+      EXPECT_EQ(FirstCallTick(rule, s, 100), s.config.referee.goalkeeper_charge_ticks);
+      rule.Reset();
+      EXPECT_FALSE(rule.Observe(s.Facts()).has_value());
+      EXPECT_EQ(rule.ViolatingTeams(), 1u << charger)  // a violation from its first tick
+          << "half " << half << " keeper " << keeper_team;
+    }
+  }
+}
+
+TEST(GoalkeeperChargeRuleTest, ASaveOrAFieldPlayerAtTheBallIsNoChargeThroughTheBall) {
+  Scene s(0);
+  GoalkeeperChargeRule rule(s.config.referee);
+  ChargeThroughTheBall(s, kAway, 0.05);
+  // The shooter 0.2 m back: the keeper saves, nobody presses the ball on it.
+  s.world.robots[kHome][3].pos = s.FromOwnGoalLine(kAway, 0.05 + 0.059 + 0.2, 0.0);
+  EXPECT_EQ(FirstCallTick(rule, s, 100), 0);
+  EXPECT_EQ(rule.ViolatingTeams(), 0u);
+  // A defender, not the goalkeeper, has the ball pressed on it.
+  ChargeThroughTheBall(s, kAway, 0.05);
+  s.world.robots[kAway][2].pos = s.world.robots[kAway][0].pos;
+  s.world.robots[kAway][0].pos = s.FromOwnGoalLine(kAway, 0.05, 0.2);
+  EXPECT_EQ(FirstCallTick(rule, s, 100), 0);
+  // The goalkeeper out of its goal area.
+  s.Park();
+  ChargeThroughTheBall(s, kAway, 0.30);
+  EXPECT_EQ(FirstCallTick(rule, s, 100), 0);
+}
+
+TEST(GoalkeeperChargeRuleTest, RejectsANonPositiveBallDistance) {
+  RefereeConfig config;
+  config.charge_ball_distance = 0.0;
+  EXPECT_THROW(GoalkeeperChargeRule{config}, std::invalid_argument);
 }
 
 TEST(GoalkeeperChargeRuleTest, RejectsANonPositiveCount) {

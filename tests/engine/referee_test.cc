@@ -48,6 +48,7 @@ TEST(CallNamesTest, SnakeCaseAndDistinct) {
   EXPECT_STREQ(FoulKindName(FoulKind::kPenaltyAreaDefenders), "penalty_area_defenders");
   EXPECT_STREQ(FoulKindName(FoulKind::kGoalAreaAttackers), "goal_area_attackers");
   EXPECT_STREQ(FoulKindName(FoulKind::kGoalkeeperCharge), "goalkeeper_charge");
+  EXPECT_STREQ(FoulKindName(FoulKind::kGoalkeeperHolding), "goalkeeper_holding");
   EXPECT_STREQ(CallKindName(CallKind::kDisallowedGoal), "disallowed_goal");
   EXPECT_STREQ(CallKindName(CallKind::kGoalAreaStalemate), "goal_area_stalemate");
   EXPECT_STREQ(CallKindName(CallKind::kFullTime), "full_time");
@@ -217,7 +218,7 @@ TEST(RefereeTest, DisallowedGoalWindowBoundary) {
   }
 }
 
-TEST(RefereeTest, OwnGoalsAreNeverDisallowed) {
+TEST(RefereeTest, AGoalDuringTheAttackersFoulIsDisallowedWhoeverTouchedLast) {
   Scene s(1);
   Referee ref(s.config);
   TwoAttackersInGoalArea(s, kAway);  // away violates at home's goal...
@@ -227,9 +228,96 @@ TEST(RefereeTest, OwnGoalsAreNeverDisallowed) {
   BallIntoGoalAttackedBy(s, kAway);  // ...into its own goal: credited to away
   const auto call = Play(ref, s, 1);
   ASSERT_TRUE(call.has_value());
-  EXPECT_EQ(call->kind, CallKind::kGoal);
-  EXPECT_TRUE(call->own_goal);
+  EXPECT_EQ(call->kind, CallKind::kDisallowedGoal);
+  EXPECT_FALSE(call->own_goal);
   EXPECT_EQ(call->team, kAway);
+  EXPECT_EQ(call->foul, FoulKind::kGoalAreaAttackers);
+  EXPECT_EQ(call->restart_team, kHome);
+}
+
+TEST(RefereeTest, AFoulOfTheConcedingTeamNeverCancelsAGoalAgainstIt) {
+  for (bool own_goal : {false, true}) {
+    Scene s(0);
+    Referee ref(s.config);
+    // Home crowds its own penalty area (a violation, not yet persisted)...
+    for (int r = 1; r < 5; ++r) {
+      s.world.robots[kHome][r].pos = s.FromOwnGoalLine(kHome, 0.25, -0.3 + 0.2 * r);
+    }
+    s.ball_touch = {static_cast<std::uint8_t>(own_goal ? 1u << 1 : 0u),
+                    static_cast<std::uint8_t>(own_goal ? 0u : 1u << 2)};
+    Play(ref, s, 1);
+    s.ball_touch = {0, 0};
+    BallIntoGoalAttackedBy(s, kAway);  // ...and concedes
+    const auto call = Play(ref, s, 1);
+    ASSERT_TRUE(call.has_value());
+    EXPECT_EQ(call->kind, CallKind::kGoal) << "own goal " << own_goal;
+    EXPECT_EQ(call->team, kAway);
+    EXPECT_EQ(call->own_goal, own_goal);
+  }
+}
+
+// The league's own example: the attacker pushes the goalkeeper, through the ball, into
+// the goal. The keeper touches the ball last, so without the rule this would be the
+// keeper's own goal.
+TEST(RefereeTest, AGoalPushedInThroughTheGoalkeeperIsDisallowedNotAnOwnGoal) {
+  for (int half : {0, 1}) {
+    for (int keeper_team : {kHome, kAway}) {
+      Scene s(half);
+      Referee ref(s.config);
+      const int attacker = Opponent(keeper_team);
+      s.world.robots[keeper_team][0].pos = s.FromOwnGoalLine(keeper_team, 0.05, 0.0);
+      const Vec2 ball = s.FromOwnGoalLine(keeper_team, 0.109, 0.0);
+      s.SetBall(ball, ball + Vec2{0.001, 0.0});
+      s.world.robots[attacker][1].pos = s.FromOwnGoalLine(keeper_team, 0.168, 0.0);
+      s.ball_touch[keeper_team] = 1u;
+      s.ball_touch[attacker] = 1u << 1;
+      Play(ref, s, 3);  // three ticks of pushing: not yet the 10 that call the foul
+      s.ball_touch[attacker] = 0;  // the keeper, pushed back, takes the ball in
+      BallIntoGoalAttackedBy(s, attacker);
+      const auto call = Play(ref, s, 1);
+      ASSERT_TRUE(call.has_value());
+      EXPECT_EQ(call->kind, CallKind::kDisallowedGoal)
+          << "half " << half << " keeper " << keeper_team;
+      EXPECT_EQ(call->team, attacker);
+      EXPECT_FALSE(call->own_goal);
+      EXPECT_EQ(call->foul, FoulKind::kGoalkeeperCharge);
+      EXPECT_EQ(call->restart, RestartKind::kGoalKick);
+      EXPECT_EQ(call->restart_team, keeper_team);
+    }
+  }
+}
+
+TEST(RefereeTest, AGoalkeeperHoldingTheBallStillGivesAPenaltyNotAGoalKick) {
+  for (bool keeper_near : {true, false}) {
+    Scene s(0);
+    Referee ref(s.config);
+    const Vec2 ball = s.FromOwnGoalLine(kAway, 0.10, 0.05);
+    s.SetBall(ball, ball);
+    s.world.robots[kAway][0].pos =
+        s.FromOwnGoalLine(kAway, keeper_near ? 0.04 : 0.10, keeper_near ? 0.05 : 0.25);
+    // 10 s of a still ball is the stalemate's time; the hold must last longer.
+    const int stalemate_ticks = 600;
+    std::optional<Call> call;
+    int tick = 0;
+    while (!call && tick < 700) {
+      call = Play(ref, s, 1);
+      ++tick;
+    }
+    ASSERT_TRUE(call.has_value());
+    if (keeper_near) {
+      EXPECT_EQ(tick, stalemate_ticks + 1);
+      EXPECT_EQ(call->kind, CallKind::kFoul);
+      EXPECT_EQ(call->team, kAway);
+      EXPECT_EQ(call->foul, FoulKind::kGoalkeeperHolding);
+      EXPECT_EQ(call->restart, RestartKind::kPenaltyKick);
+      EXPECT_EQ(call->restart_team, kHome);
+    } else {
+      EXPECT_EQ(tick, stalemate_ticks);
+      EXPECT_EQ(call->kind, CallKind::kGoalAreaStalemate);
+      EXPECT_EQ(call->restart, RestartKind::kGoalKick);
+      EXPECT_EQ(call->restart_team, kAway);
+    }
+  }
 }
 
 TEST(RefereeTest, DisallowedGoalTakesTheHighestPriorityViolation) {

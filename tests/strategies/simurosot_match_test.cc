@@ -4,6 +4,9 @@
 // PITCHLAB_SAMPLE_TEAM_SO; the tests skip when it is not set.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <optional>
+
 #include <cmath>
 #include <thread>
 
@@ -53,19 +56,25 @@ TEST(SimuroSotMatchTest, TheSampleTeamFollowsTheChangeOfEndsWithSideHome) {
   if (sample.empty()) GTEST_SKIP() << testing::kNoSampleMessage;
   // side=home: the library sees the real world, so its own goal changes ends at half
   // time; the sample notices at the second half's kick-off and scores in both halves.
+  // Its chasers crowd the idle goalkeeper's goal area, so most of its goals are
+  // disallowed: a goal or a disallowed goal for home both mean it attacked the right
+  // end.
   AuditedTeam home(MakeStrategy("simurosot(lib=\"" + sample + "\",side=home)"));
   AuditedTeam away(MakeStrategy("idle"));
   Match match(ShortMatch(), home, away, 21);
-  int first_half_goals = -1;
+  std::array<int, 2> home_scores{0, 0};  // goals and disallowed goals, per half
+  int away_goals = 0;
   while (match.Step()) {
-    if (match.world().half == 1 && first_half_goals < 0) {
-      first_half_goals = match.world().score[kHome];
-    }
+    const std::optional<Call>& call = match.last_call();
+    if (!call) continue;
+    const bool scored =
+        call->kind == CallKind::kGoal || call->kind == CallKind::kDisallowedGoal;
+    if (scored && call->team == kHome) ++home_scores[match.world().half == 0 ? 0 : 1];
+    if (scored && call->team == kAway) ++away_goals;
   }
-  const MatchResult r = match.Result();
-  EXPECT_GT(first_half_goals, 0);
-  EXPECT_GT(r.score[kHome], first_half_goals);
-  EXPECT_EQ(r.score[kAway], 0);  // no own goals after the change of ends
+  EXPECT_GT(home_scores[0], 0);
+  EXPECT_GT(home_scores[1], 0);
+  EXPECT_EQ(away_goals, 0);  // no own goals after the change of ends
   EXPECT_EQ(home.violations(), 0) << home.first_violation();
 }
 

@@ -184,11 +184,11 @@ TEST(SampleRolesTest, Attack2WaitsOutsideTheOwnGoalArea) {
   SampleParams p;
   // The ball in the own (right) goal area; the chaser faces it from the field.
   const Environment env = EnvWithBall(91, 41.8);
-  Robot r = RobotAt(70, 41.8, 0);
+  Robot r = RobotAt(50, 41.8, 0);
   sample_team::Attack2(&r, &env, p);
   // It goes to the area's edge (clearance included) with Position(), which slows down.
   const double edge = SIMUROSOT_FRIGHTX - p.goal_area_depth - p.attack_area_clearance;
-  Robot expected = RobotAt(70, 41.8, 0);
+  Robot expected = RobotAt(50, 41.8, 0);
   sample_team::Position(&expected, edge, 41.8, p);
   EXPECT_DOUBLE_EQ(r.velocityLeft, expected.velocityLeft);
   EXPECT_DOUBLE_EQ(r.velocityRight, expected.velocityRight);
@@ -212,9 +212,10 @@ TEST(SampleRolesTest, Attack2WaitsOutsideTheOwnGoalArea) {
   sample_team::Attack2(&r, &env, p);
   EXPECT_DOUBLE_EQ(r.velocityLeft, p.attack_speed);
   // A ball at the side of the area is chased as usual.
-  const Environment wide = EnvWithBall(91, 41.8 + 0.5 * p.goal_area_width + 6);
+  const Environment wide =
+      EnvWithBall(91, 41.8 + 0.5 * p.goal_area_width + p.attack_area_clearance + 2);
   p.avoid_own_goal_area = true;
-  Robot s = RobotAt(70, wide.currentBall.pos.y + 10, 0);
+  Robot s = RobotAt(70, wide.currentBall.pos.y - 10, 0);
   s.rotation = sample_team::DirectionDegrees(70, s.pos.y, 90 + p.attack_aim_offset,
                                              wide.currentBall.pos.y);
   sample_team::Attack2(&s, &wide, p);
@@ -244,6 +245,35 @@ TEST(SampleRolesTest, RobotOneOrTheGoalkeeperTakesOurRestarts) {
   env.gameState = SIMUROSOT_PENALTY_KICK;
   p.restart_kicker = false;
   EXPECT_EQ(sample_team::RestartTaker(&env, SIMUROSOT_BLUE_BALL, p), -1);
+}
+
+TEST(SampleRolesTest, TheGoalkeeperMeetsTheOpponentsPenaltyAtTheBall) {
+  SampleParams p;
+  Environment env = EnvWithBall(80, 45);
+  env.lastBall.pos = {81, 46, 0};  // PlayDefaultTeam predicts (79, 44)
+  env.gameState = SIMUROSOT_PENALTY_KICK;
+  env.home[0] = RobotAt(90, 41.8, 270);
+  Robot expected = env.home[0];
+  sample_team::Position(&expected, 79, 44, p);  // the sample's MoonAttack(home[0])
+  for (long whos : {SIMUROSOT_YELLOW_BALL, SIMUROSOT_BLUE_BALL, SIMUROSOT_ANYONES_BALL}) {
+    for (bool meets : {true, false}) {
+      p.keeper_meets_penalty = meets;
+      env.whosBall = whos;
+      const bool theirs = whos == SIMUROSOT_YELLOW_BALL;
+      EXPECT_EQ(sample_team::KeeperMeetsPenalty(&env, SIMUROSOT_BLUE_BALL, p),
+                meets && theirs)
+          << whos << " " << meets;
+      Environment played = env;
+      sample_team::PlayDefaultTeam(&played, SIMUROSOT_BLUE_BALL, p);
+      const bool at_ball = played.home[0].velocityLeft == expected.velocityLeft &&
+                           played.home[0].velocityRight == expected.velocityRight;
+      EXPECT_EQ(at_ball, meets && theirs) << whos << " " << meets;
+    }
+  }
+  env.gameState = SIMUROSOT_PLAY_ON;  // only at a penalty kick
+  env.whosBall = SIMUROSOT_YELLOW_BALL;
+  p.keeper_meets_penalty = true;
+  EXPECT_FALSE(sample_team::KeeperMeetsPenalty(&env, SIMUROSOT_BLUE_BALL, p));
 }
 
 TEST(SampleRolesTest, ShuttleDrivesTowardsTheBallWithinItsBand) {
