@@ -1,6 +1,8 @@
 #include "engine/match.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "engine/match_config_json.h"
 #include "engine/physics_world.h"
@@ -58,10 +60,11 @@ Match::Match(const MatchConfig& config, Team& home, Team& away, std::uint64_t se
       placement_rng_(SeedFor(seed, 4)),
       physics_(std::make_unique<PhysicsWorld>(config_)),
       referee_(config_),
-      stats_([&] {
+      stats_config_([&] {
         stats_config.rolling_deceleration = config.ball.rolling_deceleration;
         return stats_config;
-      }(), {home.Labels(), away.Labels()}),
+      }()),
+      stats_(stats_config_, {home.Labels(), away.Labels()}),
       ticks_per_half_(config_.TicksPerHalf()) {
   try {
     home.Reset(SeedFor(seed, 2));
@@ -237,6 +240,7 @@ bool Match::Step() {
   if (record_replay_) {
     Call time_call;
     time_call.kind = full_end ? CallKind::kFullTime : CallKind::kHalfTime;
+    time_call.rule = full_end ? CallRule::kFullTime : CallRule::kHalfTime;
     const Call* recorded = call ? &*call : ((half_end || full_end) ? &time_call : nullptr);
     replay_.ticks.push_back(MakeTickRecord(world_, cmds, recorded));
   }
@@ -245,6 +249,7 @@ bool Match::Step() {
   } else if (half_end || full_end) {
     last_call_.emplace();
     last_call_->kind = full_end ? CallKind::kFullTime : CallKind::kHalfTime;
+    last_call_->rule = full_end ? CallRule::kFullTime : CallRule::kHalfTime;
   }
   if (call) ApplyCall(*call);
   if (full_end) {
@@ -296,6 +301,34 @@ void Match::SetWorldState(const WorldState& state) {
   next_views_.reset();
   world_ = state;
   physics_->SetState(world_);
+}
+
+void Match::StartFrom(const WorldState& state, std::optional<int> kickoff_team) {
+  if (kickoff_team && *kickoff_team != kHome && *kickoff_team != kAway) {
+    throw std::invalid_argument("Match::StartFrom: kickoff_team must be 0 (home) or 1 "
+                                "(away), got " + std::to_string(*kickoff_team));
+  }
+  next_views_.reset();
+  last_call_.reset();
+  world_ = state;
+  if (kickoff_team) {
+    Call kickoff;
+    kickoff.restart = RestartKind::kKickOff;
+    kickoff.restart_team = *kickoff_team;
+    ApplyCall(kickoff);  // places, sets the game state, resets the referee
+  } else {
+    world_.game_state = GameState::kPlay;
+    world_.restart_team = -1;
+    restart_until_ = world_.time;
+    physics_->SetState(world_);
+  }
+  // Nothing from before counts: no pending foul run, last touch or violation.
+  referee_.Reset();
+  stats_ = StatsRecorder(stats_config_, replay_.header.labels);
+  hash_ = StateHash{};
+  history_.clear();
+  if (config_.camera.latency_ticks > 0) history_.push_back(world_);
+  replay_.ticks.clear();
 }
 
 }  // namespace pitchlab

@@ -74,8 +74,18 @@ class Match {
   // for strategies' unit tests).
   static TeamView MakeView(const MatchConfig& config, const WorldState& world, int team);
 
-  // Moves bodies for scripted tests (zero velocities unless given).
+  // Moves bodies for scripted tests (zero velocities unless given). The referee keeps
+  // its memory (counters, last touch, violations): a test hook, see StartFrom.
   void SetWorldState(const WorldState& state);
+  // Starts the match afresh from `state` (a scenario): the world becomes `state`, the
+  // referee forgets everything (Referee::Reset), and the statistics, the match hash,
+  // the camera history and the replay start again. With `kickoff_team` (kHome or
+  // kAway) that team's kick-off is placed as at the start of a match (the placement
+  // ignores the given poses); without, play goes on from the given poses and
+  // velocities (game state kPlay, restart team -1). The clock, half and score are
+  // those of `state`. Call before the first Step. Throws std::invalid_argument for a
+  // kickoff_team that is not 0 or 1.
+  void StartFrom(const WorldState& state, std::optional<int> kickoff_team);
   // Sub-steps used by the last tick (adaptive, >= config.substeps).
   int last_substeps() const { return last_substeps_; }
 
@@ -102,6 +112,7 @@ class Match {
   Rng placement_rng_;  // restart jitter (MatchConfig::placement_jitter)
   std::unique_ptr<PhysicsWorld> physics_;
   Referee referee_;
+  StatsConfig stats_config_;  // as given, with the ball's rolling deceleration
   StatsRecorder stats_;
   StateHash hash_;
   WorldState world_;

@@ -59,6 +59,13 @@ void PutRecord(std::string& out, const TickRecord& raw, const std::string& path)
       replay_codec::PutU16(out, replay_codec::HeadingUnits(t.robot_heading[team][r]));
     }
   }
+  // Version 3: the call's rule and restart, the own-goal flag and the spot.
+  replay_codec::PutU8(out, static_cast<std::uint8_t>(t.call_rule));
+  replay_codec::PutU8(out, static_cast<std::uint8_t>(t.restart));
+  replay_codec::PutU8(out, static_cast<std::uint8_t>(t.restart_team));
+  replay_codec::PutU8(out, t.own_goal ? kOwnGoalFlag : 0);
+  PutPosition(out, t.spot.x);
+  PutPosition(out, t.spot.y);
 }
 
 }  // namespace
@@ -84,6 +91,17 @@ std::string RecordRangeError(const TickRecord& t) {
   const int foul = static_cast<int>(t.foul);
   if (foul >= static_cast<int>(FoulKind::kCount)) {
     return out_of_range("foul", foul, 0, static_cast<int>(FoulKind::kCount) - 1);
+  }
+  const int rule = static_cast<int>(t.call_rule);
+  if (rule >= static_cast<int>(CallRule::kCount)) {
+    return out_of_range("call_rule", rule, 0, static_cast<int>(CallRule::kCount) - 1);
+  }
+  const int restart = static_cast<int>(t.restart);
+  if (restart > static_cast<int>(RestartKind::kFreeBall)) {
+    return out_of_range("restart", restart, 0, static_cast<int>(RestartKind::kFreeBall));
+  }
+  if (t.restart_team < -1 || t.restart_team > 1) {
+    return out_of_range("restart_team", t.restart_team, -1, 1);
   }
   return "";
 }
@@ -126,6 +144,11 @@ TickRecord MakeTickRecord(const WorldState& world,
     t.call = call->kind;
     t.call_team = static_cast<std::int8_t>(std::clamp(call->team, -1, 1));
     t.foul = call->foul;
+    t.call_rule = call->rule;
+    t.restart = call->restart;
+    t.restart_team = static_cast<std::int8_t>(std::clamp(call->restart_team, -1, 1));
+    t.own_goal = call->own_goal;
+    t.spot = call->spot;
   }
   t.ball = world.ball.pos;
   return t;
@@ -138,6 +161,7 @@ TickRecord QuantiseTick(const TickRecord& t) {
     return replay_codec::PositionFromUnits(replay_codec::PositionUnits(v, where + field));
   };
   q.ball = {position(t.ball.x, "ball.x"), position(t.ball.y, "ball.y")};
+  q.spot = {position(t.spot.x, "spot.x"), position(t.spot.y, "spot.y")};
   for (int team = 0; team < kTeams; ++team) {
     for (int r = 0; r < kRobotsPerTeam; ++r) {
       const std::string body =

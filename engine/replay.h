@@ -1,7 +1,7 @@
 // Replays: a compact record of every tick of a match, written to a binary file and
 // exportable as JSON lines.
 //
-// File layout, version 2, every integer little-endian whatever the host:
+// File layout, version 3, every integer little-endian whatever the host:
 //   8 bytes   magic "PLREPLAY"
 //   u32       format version (kReplayVersion)
 //   u32       header length N (bytes)
@@ -9,7 +9,7 @@
 //             "record_bytes", "home" and "away" (each {"name","modes","roles"}),
 //             "field" ({"name","length","width"}), "decision_hz", "half_duration",
 //             "seed", "config_json"
-//   K records of kReplayRecordBytes = 143 bytes each, one per tick:
+//   K records of kReplayRecordBytes = 155 bytes each, one per tick:
 //     off  0  i64     tick
 //     off  8  f64     time (s), the IEEE-754 bit pattern (stored exactly)
 //     off 16  u8      half
@@ -23,15 +23,23 @@
 //     off 35  i32 x2  ball x, y in units of 0.1 mm
 //     off 43  10 x {i32 x, i32 y in 0.1 mm; u16 heading in 2^-16 turns}, home robots
 //             0..4 then away robots 0..4
+//     off 143 u8      call_rule (CallRule: the rule that made the call)
+//     off 144 u8      restart (RestartKind: the restart that follows the call)
+//     off 145 i8      restart_team (-1: nobody's)
+//     off 146 u8      call flags: bit 0 own goal; the other bits are 0
+//     off 147 i32 x2  spot x, y in units of 0.1 mm (the free ball's call position;
+//             0 for other calls)
 //   trailer   8 bytes magic "PLREPEND", u64 tick count K, u64 match hash, u32 CRC-32
 //             (engine/base/crc32.h) of every byte of the file before it
-// Version 1 is the same without the CRC-32 (a 24-byte trailer). ReadReplay still parses
-// it (Replay::version tells), but nothing in it guards against damage, so `pitchlab
-// replay` / `view` refuse it unless --verify re-simulates it from its header and every
-// tick and the match hash agree.
+// Version 2 has 143-byte records (offsets 0..142 above, no rule, restart, flags or
+// spot); ReadReplay reads it with those fields at their defaults (rule and restart
+// none, restart team -1, no own goal, spot 0). Version 1 is version 2 without the
+// CRC-32 (a 24-byte trailer). ReadReplay still parses it (Replay::version tells), but
+// nothing in it guards against damage, so `pitchlab replay` / `view` refuse it unless
+// --verify re-simulates it from its header and every tick and the match hash agree.
 // A position v (m) is stored as round(v * 1e4) (error <= 0.05 mm), a heading h (rad) as
 // round(h / 2pi * 65536) mod 65536 (error <= pi / 65536 rad, about 4.8e-5 rad) and read
-// back in [-pi, pi). A 10-minute match at 60 Hz (36,000 ticks) takes about 5.1 MB.
+// back in [-pi, pi). A 10-minute match at 60 Hz (36,000 ticks) takes about 5.6 MB.
 #pragma once
 
 #include <array>
@@ -48,10 +56,14 @@
 
 namespace pitchlab {
 
-inline constexpr std::uint32_t kReplayVersion = 2;
-inline constexpr std::size_t kReplayRecordBytes = 143;
+inline constexpr std::uint32_t kReplayVersion = 3;
+inline constexpr std::size_t kReplayRecordBytes = 155;
+// Record size of a file of format `version` (1 and 2: 143 bytes).
+inline constexpr std::size_t ReplayRecordBytes(std::uint32_t version) {
+  return version < 3 ? 143 : kReplayRecordBytes;
+}
 // What ReadReplay accepts at most: the longest match the match config allows (two
-// halves of 3600 s at 1000 Hz) takes about 1.03 GB; the header is a few kB.
+// halves of 3600 s at 1000 Hz) takes about 1.12 GB; the header is a few kB.
 inline constexpr std::size_t kMaxReplayBytes = std::size_t{1200} << 20;
 inline constexpr std::size_t kMaxReplayHeaderBytes = std::size_t{1} << 20;
 
@@ -75,6 +87,11 @@ struct TickRecord {
   CallKind call = CallKind::kNone;  // the call made at the end of this tick
   std::int8_t call_team = -1;
   FoulKind foul = FoulKind::kNone;
+  CallRule call_rule = CallRule::kNone;       // version 3 on
+  RestartKind restart = RestartKind::kNone;   // version 3 on
+  std::int8_t restart_team = -1;              // version 3 on
+  bool own_goal = false;                      // version 3 on
+  Vec2 spot;                                  // (m) version 3 on; kFreeBall's position
   Vec2 ball;                                                               // (m)
   std::array<std::array<Vec2, kRobotsPerTeam>, kTeams> robot_pos{};        // (m)
   std::array<std::array<double, kRobotsPerTeam>, kTeams> robot_heading{};  // (rad)
@@ -90,7 +107,9 @@ struct Replay {
   ReplayHeader header;
   std::vector<TickRecord> ticks;
   std::uint64_t match_hash = 0;
-  std::uint32_t version = kReplayVersion;  // of the file it was read from (1: no checksum)
+  // Of the file it was read from (1: no checksum; 1 and 2: no rule, restart, own-goal
+  // flag or spot in the records).
+  std::uint32_t version = kReplayVersion;
 };
 
 // Builds a TickRecord from the state after a tick (unquantised; scores above 255 are
@@ -122,7 +141,9 @@ TickRecord QuantiseTick(const TickRecord& t);
 // Then one line per tick, of the quantised values, keys in this order:
 //   {"tick":N,"time":s (6 decimals),"half":H,"game_state":"play"|...,"score":[h,a],
 //    "call":"goal"|... and "call_team":T only when a call was made ("foul":"..." too when
-//    it names a foul),"ball":[x,y],"robots":{"home":[[x,y,heading],...5],"away":[...]},
+//    it names a foul), then with a call also "rule":"wall_pin"|... (CallRuleName),
+//    "restart":"free_ball"|... (RestartKindName), "restart_team":T (-1: nobody),
+//    "own_goal":true|false and "spot":[x,y] (m, 4 decimals; free balls only),"ball":[x,y],"robots":{"home":[[x,y,heading],...5],"away":[...]},
 //    "mode":{"home":"name","away":"name"},"roles":{"home":[5 names],"away":[...]}}
 // with positions in m (4 decimals), headings in rad (6 decimals) and label names as in
 // engine/label_name.h. The output is byte-identical for the same replay, and for a

@@ -14,6 +14,9 @@ std::string Text(int v) { return std::to_string(v); }
 std::string Text(GameState v) { return GameStateName(v); }
 std::string Text(CallKind v) { return CallKindName(v); }
 std::string Text(FoulKind v) { return FoulKindName(v); }
+std::string Text(CallRule v) { return CallRuleName(v); }
+std::string Text(RestartKind v) { return RestartKindName(v); }
+std::string Text(bool v) { return v ? "true" : "false"; }
 
 const char* TeamName(int team) { return team == kHome ? "home" : "away"; }
 
@@ -57,6 +60,12 @@ void CompareFields(const TickRecord& a, const TickRecord& b, FieldComparer& cmp)
   cmp("call", a.call, b.call);
   cmp("call_team", a.call_team, b.call_team);
   cmp("foul", a.foul, b.foul);
+  cmp("call_rule", a.call_rule, b.call_rule);
+  cmp("restart", a.restart, b.restart);
+  cmp("restart_team", a.restart_team, b.restart_team);
+  cmp("own_goal", a.own_goal, b.own_goal);
+  cmp("spot.x", a.spot.x, b.spot.x);
+  cmp("spot.y", a.spot.y, b.spot.y);
   cmp("ball.x", a.ball.x, b.ball.x);
   cmp("ball.y", a.ball.y, b.ball.y);
   for (int t = 0; t < kTeams; ++t) {

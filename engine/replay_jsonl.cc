@@ -51,6 +51,16 @@ void AppendTick(std::string& out, const TickRecord& raw, const ReplayHeader& hea
       out += ",\"foul\":";
       AppendString(out, FoulKindName(t.foul));
     }
+    out += ",\"rule\":";
+    AppendString(out, CallRuleName(t.call_rule));
+    out += ",\"restart\":";
+    AppendString(out, RestartKindName(t.restart));
+    out += ",\"restart_team\":" + std::to_string(t.restart_team);
+    out += t.own_goal ? ",\"own_goal\":true" : ",\"own_goal\":false";
+    if (t.call == CallKind::kFreeBall) {
+      out += ",\"spot\":";
+      AppendPoint(out, t.spot);
+    }
   }
   out += ",\"ball\":";
   AppendPoint(out, t.ball);

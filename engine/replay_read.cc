@@ -22,7 +22,8 @@ namespace {
 using nlohmann::json;
 using namespace replay_codec;
 
-TickRecord GetRecord(const unsigned char* p, const std::string& path, std::size_t index) {
+TickRecord GetRecord(const unsigned char* p, const std::string& path, std::size_t index,
+                     std::uint32_t version) {
   TickRecord t;
   t.tick = static_cast<std::int64_t>(replay_codec::GetU64(p + 0));
   t.time = std::bit_cast<double>(replay_codec::GetU64(p + 8));
@@ -36,6 +37,17 @@ TickRecord GetRecord(const unsigned char* p, const std::string& path, std::size_
   t.call = static_cast<CallKind>(p[20]);
   t.call_team = static_cast<std::int8_t>(p[21]);
   t.foul = static_cast<FoulKind>(p[22]);
+  if (version >= 3) {  // older records leave these at their defaults
+    t.call_rule = static_cast<CallRule>(p[143]);
+    t.restart = static_cast<RestartKind>(p[144]);
+    t.restart_team = static_cast<std::int8_t>(p[145]);
+    if ((p[146] & ~kOwnGoalFlag) != 0) {
+      throw std::runtime_error(FileError(
+          path, "record " + std::to_string(index) + ": call flags = " +
+                    std::to_string(p[146]) + " is out of range; allowed: 0 or 1 (own goal)"));
+    }
+    t.own_goal = (p[146] & kOwnGoalFlag) != 0;
+  }
   if (const std::string e = RecordRangeError(t); !e.empty()) {
     throw std::runtime_error(
         FileError(path, "record " + std::to_string(index) + ": " + e));
@@ -49,6 +61,7 @@ TickRecord GetRecord(const unsigned char* p, const std::string& path, std::size_
         static_cast<std::int32_t>(replay_codec::GetU32(q)));
   };
   t.ball = {pos(p + 35), pos(p + 39)};
+  if (version >= 3) t.spot = {pos(p + 147), pos(p + 151)};
   const unsigned char* body = p + 43;
   for (int team = 0; team < kTeams; ++team) {
     for (int r = 0; r < kRobotsPerTeam; ++r, body += 10) {
@@ -101,10 +114,10 @@ std::size_t CheckPreamble(const std::string& data, const std::string& path,
                                                  " bytes)"));
   }
   *version = replay_codec::GetU32(bytes + 8);
-  if (*version != 1 && *version != kReplayVersion) {
+  if (*version < 1 || *version > kReplayVersion) {
     throw std::runtime_error(FileError(
         path, "unsupported version " + std::to_string(*version) +
-                  "; this build reads versions 1 and " + std::to_string(kReplayVersion)));
+                  "; this build reads versions 1 to " + std::to_string(kReplayVersion)));
   }
   const std::size_t header_bytes = replay_codec::GetU32(bytes + 12);
   if (header_bytes > kMaxReplayHeaderBytes) {
@@ -148,13 +161,15 @@ std::string HeaderRangeError(const ReplayHeader& h) {
 }
 
 ReplayHeader ParseHeader(const std::string& data, std::size_t header_bytes,
-                         const std::string& path) {
+                         std::uint32_t version, const std::string& path) {
   try {
     const json j = json::parse(data.substr(kPreambleBytes, header_bytes));
-    if (j.at("record_bytes").get<std::size_t>() != kReplayRecordBytes) {
+    const std::size_t record_bytes = ReplayRecordBytes(version);
+    if (j.at("record_bytes").get<std::size_t>() != record_bytes) {
       throw std::runtime_error(FileError(
           path, "header says record_bytes = " + j.at("record_bytes").dump() +
-                    "; records are " + std::to_string(kReplayRecordBytes) + " bytes"));
+                    "; records of version " + std::to_string(version) + " are " +
+                    std::to_string(record_bytes) + " bytes"));
     }
     ReplayHeader h = HeaderFromJson(j);
     if (const std::string e = HeaderRangeError(h); !e.empty()) {
@@ -168,10 +183,11 @@ ReplayHeader ParseHeader(const std::string& data, std::size_t header_bytes,
 
 // Without its trailer a file was cut: says where.
 [[noreturn]] void FailWithoutTrailer(const unsigned char* body, std::size_t size,
-                                     std::size_t trailer_bytes, const std::string& path) {
-  const std::size_t complete = size / kReplayRecordBytes;
-  const std::size_t stray = size % kReplayRecordBytes;
-  const unsigned char* tail = body + complete * kReplayRecordBytes;
+                                     std::size_t trailer_bytes, std::size_t record_size,
+                                     const std::string& path) {
+  const std::size_t complete = size / record_size;
+  const std::size_t stray = size % record_size;
+  const unsigned char* tail = body + complete * record_size;
   if (stray > 0 &&
       std::memcmp(tail, kTrailerMagic, std::min(stray, sizeof kTrailerMagic)) == 0) {
     throw std::runtime_error(
@@ -182,7 +198,7 @@ ReplayHeader ParseHeader(const std::string& data, std::size_t header_bytes,
   if (stray > 0) {
     throw std::runtime_error(FileError(
         path, "truncated record " + std::to_string(complete) + " (" +
-                  std::to_string(stray) + " of " + std::to_string(kReplayRecordBytes) +
+                  std::to_string(stray) + " of " + std::to_string(record_size) +
                   " bytes) and missing trailer"));
   }
   throw std::runtime_error(
@@ -224,6 +240,7 @@ Replay ParseReplay(const std::string& data, const std::string& path) {
   std::uint32_t version = 0;
   const std::size_t header_bytes = CheckPreamble(data, path, &version);
   const std::size_t trailer_bytes = TrailerBytes(version);
+  const std::size_t record_size = ReplayRecordBytes(version);
 
   // Records and trailer. The trailer carries its own magic, so a file cut anywhere is
   // told apart from a complete one.
@@ -232,16 +249,15 @@ Replay ParseReplay(const std::string& data, const std::string& path) {
   const std::size_t trailer = data.size() - std::min(data.size(), trailer_bytes);
   if (body < trailer_bytes ||
       std::memcmp(bytes + trailer, kTrailerMagic, sizeof kTrailerMagic) != 0) {
-    FailWithoutTrailer(bytes + body_begin, body, trailer_bytes, path);
+    FailWithoutTrailer(bytes + body_begin, body, trailer_bytes, record_size, path);
   }
   const std::size_t record_bytes = body - trailer_bytes;
   const std::uint64_t declared = replay_codec::GetU64(bytes + trailer + 8);
-  if (record_bytes % kReplayRecordBytes != 0 ||
-      declared != record_bytes / kReplayRecordBytes) {
+  if (record_bytes % record_size != 0 || declared != record_bytes / record_size) {
     throw std::runtime_error(FileError(
         path, "the trailer declares " + std::to_string(declared) + " ticks but " +
                   std::to_string(record_bytes) + " bytes of records (" +
-                  std::to_string(kReplayRecordBytes) + " each) precede it"));
+                  std::to_string(record_size) + " each) precede it"));
   }
   // Before anything is read from the header or the records: damage anywhere (a flipped
   // bit) must not be read as different data.
@@ -257,12 +273,12 @@ Replay ParseReplay(const std::string& data, const std::string& path) {
   }
   Replay replay;
   replay.version = version;
-  replay.header = ParseHeader(data, header_bytes, path);
+  replay.header = ParseHeader(data, header_bytes, version, path);
   replay.match_hash = replay_codec::GetU64(bytes + trailer + 16);
   replay.ticks.reserve(declared);
   for (std::size_t i = 0; i < declared; ++i) {
     replay.ticks.push_back(
-        GetRecord(bytes + body_begin + i * kReplayRecordBytes, path, i));
+        GetRecord(bytes + body_begin + i * record_size, path, i, version));
   }
   return replay;
 }

@@ -60,4 +60,51 @@ const char* RestartKindName(RestartKind k) {
   return "unknown";
 }
 
+CallRule CallRuleOfFoul(FoulKind k) {
+  switch (k) {
+    case FoulKind::kGoalAreaDefenders:
+      return CallRule::kGoalAreaDefenders;
+    case FoulKind::kPenaltyAreaDefenders:
+      return CallRule::kPenaltyAreaDefenders;
+    case FoulKind::kGoalAreaAttackers:
+      return CallRule::kGoalAreaAttackers;
+    case FoulKind::kGoalkeeperCharge:
+      return CallRule::kGoalkeeperCharge;
+    case FoulKind::kNone:
+    case FoulKind::kCount:
+      break;
+  }
+  return CallRule::kNone;
+}
+
+const char* CallRuleName(CallRule r) {
+  switch (r) {
+    case CallRule::kNone:
+      return "none";
+    case CallRule::kGoal:
+      return "goal";
+    case CallRule::kGoalAreaDefenders:
+      return "goal_area_defenders";
+    case CallRule::kPenaltyAreaDefenders:
+      return "penalty_area_defenders";
+    case CallRule::kGoalAreaAttackers:
+      return "goal_area_attackers";
+    case CallRule::kGoalkeeperCharge:
+      return "goalkeeper_charge";
+    case CallRule::kGoalkeeperHolding:
+      return "goalkeeper_holding";
+    case CallRule::kStalemate:
+      return "stalemate";
+    case CallRule::kWallPin:
+      return "wall_pin";
+    case CallRule::kHalfTime:
+      return "half_time";
+    case CallRule::kFullTime:
+      return "full_time";
+    case CallRule::kCount:
+      break;
+  }
+  return "unknown";
+}
+
 }  // namespace pitchlab

@@ -39,6 +39,29 @@ enum class RestartKind : std::uint8_t {
 };
 const char* RestartKindName(RestartKind k);
 
+// The rule that made a call, so that calls of one kind made by different rules (a
+// stalemate free ball and a pinned-ball free ball) are told apart in every output. The
+// names (CallRuleName) are the rules' Name() strings (engine/referee/*_rule.h) and
+// "half_time" / "full_time" for the clock. Values are stored in replays (engine/replay.h,
+// version 3): append new rules before kCount, never renumber.
+enum class CallRule : std::uint8_t {
+  kNone = 0,
+  kGoal,
+  kGoalAreaDefenders,
+  kPenaltyAreaDefenders,
+  kGoalAreaAttackers,
+  kGoalkeeperCharge,
+  kGoalkeeperHolding,  // reserved for the goalkeeper_holding rule (issue 15)
+  kStalemate,
+  kWallPin,
+  kHalfTime,
+  kFullTime,
+  kCount
+};
+const char* CallRuleName(CallRule r);
+// The rule that calls foul `k` (one rule per foul kind); kNone for kNone.
+CallRule CallRuleOfFoul(FoulKind k);
+
 struct Call {
   CallKind kind = CallKind::kNone;
   int team = -1;            // scoring / offending / stalemate team, see CallKind
@@ -47,6 +70,9 @@ struct Call {
   Vec2 spot;                // kFreeBall: the ball's position when called (world frame)
   RestartKind restart = RestartKind::kNone;
   int restart_team = -1;    // team the restart favours (-1: nobody)
+  // The rule that made the call; for kDisallowedGoal the foul's rule (why the goal did
+  // not count), for kHalfTime / kFullTime the clock's.
+  CallRule rule = CallRule::kNone;
 };
 
 }  // namespace pitchlab

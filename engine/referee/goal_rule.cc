@@ -26,6 +26,7 @@ std::optional<Call> GoalRule::Observe(const TickFacts& facts) {
   call.own_goal = last_touch_team_ == conceding;
   call.restart = RestartKind::kKickOff;
   call.restart_team = conceding;
+  call.rule = CallRule::kGoal;
   return call;
 }
 

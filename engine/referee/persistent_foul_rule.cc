@@ -32,6 +32,7 @@ Call PersistentFoulRule::ViolationCall(int team) const {
   call.foul = foul_;
   call.restart = restart_;
   call.restart_team = Opponent(team);
+  call.rule = CallRuleOfFoul(foul_);
   return call;
 }
 

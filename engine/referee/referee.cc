@@ -100,6 +100,7 @@ std::optional<Call> Referee::Observe(const TickFacts& facts) {
       disallowed.foul = foul.foul;
       disallowed.restart = foul.restart;
       disallowed.restart_team = foul.restart_team;
+      disallowed.rule = foul.rule;  // the reason the goal does not count
       return disallowed;
     }
   }

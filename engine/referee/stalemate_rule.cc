@@ -30,6 +30,7 @@ std::optional<Call> StalemateRule::Observe(const TickFacts& facts) {
   still_ticks_ = 0;
 
   Call call;
+  call.rule = CallRule::kStalemate;
   for (int goal : {-1, 1}) {
     if (GoalArea(*facts.field, goal).Contains(ball)) {
       const int owner = GoalOwner(goal, facts.world->half);

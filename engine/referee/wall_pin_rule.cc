@@ -43,6 +43,7 @@ std::optional<Call> WallPinRule::Observe(const TickFacts& facts) {
   call.spot = ball;
   call.restart = RestartKind::kFreeBall;
   call.restart_team = -1;
+  call.rule = CallRule::kWallPin;
   return call;
 }
 

@@ -60,12 +60,27 @@ TEST(Replay, JsonlHasAHeaderLineAndOneParsableLinePerTick) {
       EXPECT_EQ(j.at("call"), "foul");
       EXPECT_EQ(j.at("call_team"), q.call_team);
       EXPECT_EQ(j.at("foul"), "goalkeeper_charge");
+      EXPECT_EQ(j.at("rule"), "goalkeeper_charge");
+      EXPECT_EQ(j.at("restart"), "goal_kick");
+      EXPECT_EQ(j.at("restart_team"), 1 - q.call_team);
+      EXPECT_FALSE(j.contains("spot"));
     }
     if (q.call == CallKind::kFreeBall) {
       EXPECT_EQ(j.at("call"), "free_ball");
       EXPECT_EQ(j.at("call_team"), -1);
       EXPECT_FALSE(j.contains("foul"));
+      EXPECT_EQ(j.at("rule"), CallRuleName(q.call_rule));
+      EXPECT_EQ(j.at("restart"), "free_ball");
+      EXPECT_EQ(j.at("restart_team"), -1);
+      EXPECT_DOUBLE_EQ(j.at("spot")[0].get<double>(), q.spot.x);
+      EXPECT_DOUBLE_EQ(j.at("spot")[1].get<double>(), q.spot.y);
     }
+    if (q.call == CallKind::kGoal) {
+      EXPECT_EQ(j.at("rule"), "goal");
+      EXPECT_EQ(j.at("restart"), "kick_off");
+      EXPECT_EQ(j.at("own_goal"), q.own_goal);
+    }
+    EXPECT_EQ(j.contains("rule"), q.call != CallKind::kNone);
     // 4 decimals hold 0.1 mm units exactly.
     EXPECT_DOUBLE_EQ(j.at("ball")[0].get<double>(), q.ball.x);
     EXPECT_DOUBLE_EQ(j.at("ball")[1].get<double>(), q.ball.y);

@@ -97,6 +97,12 @@ TEST(Replay, FileFollowsTheDocumentedLittleEndianLayout) {
   r.ticks[0].tick = 0x0102030405060708ll;
   r.ticks[0].ball = {0.12345, -0.0001};          // 1235 and -1 units of 0.1 mm
   r.ticks[0].robot_heading[kHome][0] = kPi / 2;  // a quarter turn: 16384 units
+  r.ticks[0].call = CallKind::kFreeBall;
+  r.ticks[0].call_rule = CallRule::kWallPin;
+  r.ticks[0].restart = RestartKind::kFreeBall;
+  r.ticks[0].restart_team = -1;
+  r.ticks[0].own_goal = true;  // not a goal's, but stored all the same
+  r.ticks[0].spot = {-0.5, 0.0002};
   const std::string path = TempPath("layout.plr");
   WriteReplay(r, path);
   const std::string b = ReadBytes(path);
@@ -116,6 +122,14 @@ TEST(Replay, FileFollowsTheDocumentedLittleEndianLayout) {
   EXPECT_EQ(U32At(b, rec + 39), 0xFFFFFFFFu);                // -1 as i32
   EXPECT_EQ(static_cast<unsigned char>(b[rec + 51]), 0x00);  // home robot 0 heading
   EXPECT_EQ(static_cast<unsigned char>(b[rec + 52]), 0x40);  // 0x4000
+  // Version 3's fields after the bodies.
+  EXPECT_EQ(static_cast<unsigned char>(b[rec + 143]), static_cast<int>(CallRule::kWallPin));
+  EXPECT_EQ(static_cast<unsigned char>(b[rec + 144]), static_cast<int>(RestartKind::kFreeBall));
+  EXPECT_EQ(static_cast<unsigned char>(b[rec + 145]), 0xFF);  // -1 as i8
+  EXPECT_EQ(static_cast<unsigned char>(b[rec + 146]), 0x01);  // own-goal flag
+  EXPECT_EQ(U32At(b, rec + 147), static_cast<std::uint32_t>(-5000));
+  EXPECT_EQ(U32At(b, rec + 151), 2u);
+  EXPECT_EQ(kReplayRecordBytes, 155u);
   const std::size_t trailer = rec + 3 * kReplayRecordBytes;
   EXPECT_EQ(b.substr(trailer, 8), "PLREPEND");
   EXPECT_EQ(U32At(b, trailer + 8), 3u);
@@ -200,9 +214,9 @@ TEST(Replay, DamagedFilesGiveErrorsThatNameTheFile) {
   EXPECT_TRUE(Contains(e, "bad magic")) << e;
 
   bad = good;
-  bad[8] = 3;
+  bad[8] = 4;
   e = ReadError(path, bad);
-  EXPECT_TRUE(Contains(e, path) && Contains(e, "unsupported version 3")) << e;
+  EXPECT_TRUE(Contains(e, path) && Contains(e, "unsupported version 4")) << e;
 
   e = ReadError(path, good.substr(0, 16 + header_bytes / 2));
   EXPECT_TRUE(Contains(e, path) && Contains(e, "truncated header")) << e;
@@ -246,6 +260,94 @@ TEST(Replay, DamagedFilesGiveErrorsThatNameTheFile) {
   }
 }
 
+// The bytes a version 1 or 2 writer made of `r` (143-byte records: version 3's
+// fields cut off; version 1 without the CRC-32), rebuilt from a version 3 file.
+std::string OldVersionBytes(const Replay& r, std::uint32_t version) {
+  const std::string path = TempPath("v3.plr");
+  WriteReplay(r, path);
+  const std::string v3 = ReadBytes(path);
+  fs::remove(path);
+  const std::size_t header_bytes = U32At(v3, 12);
+  nlohmann::json header = nlohmann::json::parse(v3.substr(16, header_bytes));
+  header["version"] = version;
+  header["record_bytes"] = 143;
+  const std::string h = header.dump();
+  auto put32 = [](std::string& out, std::uint32_t v) {
+    for (int k = 0; k < 4; ++k) out.push_back(static_cast<char>((v >> (8 * k)) & 0xFF));
+  };
+  std::string out = v3.substr(0, 8);
+  put32(out, version);
+  put32(out, static_cast<std::uint32_t>(h.size()));
+  out += h;
+  const std::size_t records = 16 + header_bytes;
+  for (std::size_t i = 0; i < r.ticks.size(); ++i) {
+    out += v3.substr(records + i * kReplayRecordBytes, 143);
+  }
+  out += v3.substr(records + r.ticks.size() * kReplayRecordBytes, 24);  // magic, K, hash
+  if (version >= 2) put32(out, Crc32(out));
+  return out;
+}
+
+TEST(Replay, Versions1And2StillReadWithTheNewFieldsAtTheirDefaults) {
+  const Replay original = MakeReplay(60);
+  for (std::uint32_t version : {1u, 2u}) {
+    const Replay back = ParseReplay(OldVersionBytes(original, version), "old.plr");
+    EXPECT_EQ(back.version, version);
+    ExpectHeadersEqual(back.header, original.header);
+    EXPECT_EQ(back.match_hash, original.match_hash);
+    ASSERT_EQ(back.ticks.size(), original.ticks.size());
+    for (std::size_t i = 0; i < back.ticks.size(); ++i) {
+      TickRecord expected = QuantiseTick(original.ticks[i]);
+      expected.call_rule = CallRule::kNone;
+      expected.restart = RestartKind::kNone;
+      expected.restart_team = -1;
+      expected.own_goal = false;
+      expected.spot = {};
+      EXPECT_TRUE(back.ticks[i] == expected) << "version " << version << " tick " << i;
+    }
+  }
+  // A version 2 header that claims version 3's record size is refused.
+  std::string bad = OldVersionBytes(original, 2);
+  const std::size_t at = bad.find("\"record_bytes\":143");
+  ASSERT_NE(at, std::string::npos);
+  bad.replace(at, 18, "\"record_bytes\":155");
+  bad.resize(bad.size() - 4);
+  const std::uint32_t crc = Crc32(bad);
+  for (int k = 0; k < 4; ++k) bad.push_back(static_cast<char>((crc >> (8 * k)) & 0xFF));
+  try {
+    ParseReplay(bad, "old.plr");
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_TRUE(Contains(e.what(), "records of version 2 are 143 bytes")) << e.what();
+  }
+}
+
+TEST(Replay, CallRuleRestartOwnGoalAndSpotRoundTrip) {
+  const Replay original = MakeReplay(80);
+  const std::string path = TempPath("calls.plr");
+  WriteReplay(original, path);
+  const Replay back = ReadReplay(path);
+  fs::remove(path);
+  int free_balls = 0, own_goals = 0;
+  for (std::size_t i = 0; i < back.ticks.size(); ++i) {
+    const TickRecord& t = back.ticks[i];
+    const TickRecord q = QuantiseTick(original.ticks[i]);
+    EXPECT_EQ(t.call_rule, q.call_rule) << i;
+    EXPECT_EQ(t.restart, q.restart) << i;
+    EXPECT_EQ(t.restart_team, q.restart_team) << i;
+    EXPECT_EQ(t.own_goal, q.own_goal) << i;
+    EXPECT_EQ(t.spot, q.spot) << i;
+    free_balls += t.call == CallKind::kFreeBall ? 1 : 0;
+    own_goals += t.own_goal ? 1 : 0;
+  }
+  EXPECT_GT(free_balls, 0);
+  EXPECT_GT(own_goals, 0);
+  // A rule outside the enum cannot be written.
+  Replay bad = original;
+  bad.ticks[3].call_rule = static_cast<CallRule>(200);
+  EXPECT_THROW(WriteReplay(bad, path), std::invalid_argument);
+}
+
 TEST(Replay, WriteToAMissingDirectoryFailsNamingTheFile) {
   const std::string path = TempPath("no_such_dir") + "/replay.plr";
   try {
@@ -273,6 +375,11 @@ TEST(Replay, MakeTickRecordCopiesTheWorldCommandsAndCall) {
   call.kind = CallKind::kDisallowedGoal;
   call.team = kAway;
   call.foul = FoulKind::kGoalAreaAttackers;
+  call.rule = CallRule::kGoalAreaAttackers;
+  call.restart = RestartKind::kGoalKick;
+  call.restart_team = kHome;
+  call.own_goal = true;
+  call.spot = {0.25, -0.5};
   const TickRecord t = MakeTickRecord(w, cmds, &call);
   EXPECT_EQ(t.tick, 1234);
   EXPECT_EQ(t.time, w.time);
@@ -283,6 +390,11 @@ TEST(Replay, MakeTickRecordCopiesTheWorldCommandsAndCall) {
   EXPECT_EQ(t.call, CallKind::kDisallowedGoal);
   EXPECT_EQ(t.call_team, kAway);
   EXPECT_EQ(t.foul, FoulKind::kGoalAreaAttackers);
+  EXPECT_EQ(t.call_rule, CallRule::kGoalAreaAttackers);
+  EXPECT_EQ(t.restart, RestartKind::kGoalKick);
+  EXPECT_EQ(t.restart_team, kHome);
+  EXPECT_TRUE(t.own_goal);
+  EXPECT_EQ(t.spot, call.spot);
   EXPECT_EQ(t.ball, w.ball.pos);
   EXPECT_EQ(t.robot_pos[kAway][4], w.robots[kAway][4].pos);
   EXPECT_EQ(t.robot_heading[kAway][4], 2.5);
@@ -293,6 +405,9 @@ TEST(Replay, MakeTickRecordCopiesTheWorldCommandsAndCall) {
   const TickRecord none = MakeTickRecord(w, cmds, nullptr);
   EXPECT_EQ(none.call, CallKind::kNone);
   EXPECT_EQ(none.call_team, -1);
+  EXPECT_EQ(none.call_rule, CallRule::kNone);
+  EXPECT_EQ(none.restart, RestartKind::kNone);
+  EXPECT_EQ(none.restart_team, -1);
 }
 
 TEST(Replay, GameStateNamesAreSnakeCase) {

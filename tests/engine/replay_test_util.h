@@ -43,9 +43,23 @@ inline Replay MakeReplay(int ticks, std::uint64_t seed = 7) {
       t.call = CallKind::kFoul;
       t.call_team = static_cast<std::int8_t>(i % 2);
       t.foul = FoulKind::kGoalkeeperCharge;
+      t.call_rule = CallRule::kGoalkeeperCharge;
+      t.restart = RestartKind::kGoalKick;
+      t.restart_team = static_cast<std::int8_t>(1 - i % 2);
     } else if (i % 11 == 5) {
       t.call = CallKind::kFreeBall;
       t.call_team = -1;
+      t.call_rule = i % 2 == 0 ? CallRule::kStalemate : CallRule::kWallPin;
+      t.restart = RestartKind::kFreeBall;
+      t.restart_team = -1;
+      t.spot = {rng.Uniform(-1.1, 1.1), rng.Uniform(-0.9, 0.9)};
+    } else if (i % 13 == 6) {
+      t.call = CallKind::kGoal;
+      t.call_team = static_cast<std::int8_t>(i % 2);
+      t.call_rule = CallRule::kGoal;
+      t.restart = RestartKind::kKickOff;
+      t.restart_team = static_cast<std::int8_t>(1 - i % 2);
+      t.own_goal = i % 3 == 0;
     }
     t.ball = {rng.Uniform(-1.25, 1.25), rng.Uniform(-0.9, 0.9)};
     for (int team = 0; team < kTeams; ++team) {
