@@ -237,19 +237,23 @@ bool Match::Step() {
   stats_.Observe(facts, call, cmds);
   const bool half_end = world_.tick == ticks_per_half_;
   const bool full_end = world_.tick >= 2 * ticks_per_half_;
+  // The clock's call when the half or the match ends on a tick without a referee's
+  // call; half time is followed by away's kick-off (below).
+  Call time_call;
+  time_call.kind = full_end ? CallKind::kFullTime : CallKind::kHalfTime;
+  time_call.rule = full_end ? CallRule::kFullTime : CallRule::kHalfTime;
+  if (!full_end) {
+    time_call.restart = RestartKind::kKickOff;
+    time_call.restart_team = kAway;
+  }
   if (record_replay_) {
-    Call time_call;
-    time_call.kind = full_end ? CallKind::kFullTime : CallKind::kHalfTime;
-    time_call.rule = full_end ? CallRule::kFullTime : CallRule::kHalfTime;
     const Call* recorded = call ? &*call : ((half_end || full_end) ? &time_call : nullptr);
     replay_.ticks.push_back(MakeTickRecord(world_, cmds, recorded));
   }
   if (call) {
     last_call_ = call;
   } else if (half_end || full_end) {
-    last_call_.emplace();
-    last_call_->kind = full_end ? CallKind::kFullTime : CallKind::kHalfTime;
-    last_call_->rule = full_end ? CallRule::kFullTime : CallRule::kHalfTime;
+    last_call_ = time_call;
   }
   if (call) ApplyCall(*call);
   if (full_end) {

@@ -9,6 +9,7 @@
 
 #include "engine/base/text_file.h"
 #include "engine/replay.h"
+#include "experiments/commands/call_list.h"
 #include "experiments/commands/commands.h"
 #include "experiments/commands/replay_checks.h"
 
@@ -32,14 +33,12 @@ void PrintSummary(const std::string& file, const Replay& replay) {
     const TickRecord& last = replay.ticks.back();
     std::cout << fmt::format("final score {} - {}\n", last.score[0], last.score[1]);
   }
-  for (const TickRecord& t : replay.ticks) {
-    if (t.call == CallKind::kNone) continue;
-    std::cout << fmt::format("  {:7.2f} s  {}{}{}\n", t.time, CallKindName(t.call),
-                             t.call_team >= 0 ? (t.call_team == 0 ? " home" : " away") : "",
-                             t.foul != FoulKind::kNone
-                                 ? std::string(" (") + FoulKindName(t.foul) + ")"
-                                 : std::string());
+  if (replay.version < 3) {
+    std::cout << fmt::format(
+        "(a version {} replay: its calls carry no rule, restart or own-goal flag)\n",
+        replay.version);
   }
+  for (const CallEntry& c : CallsOf(replay.ticks)) std::cout << "  " << CallText(c) << "\n";
 }
 
 int RunReplay(const ReplayOptions& o) {

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "engine/referee/call.h"
 #include "engine/world_state.h"
@@ -63,8 +65,8 @@ std::string ClockText(double t) {
   return fmt::format("{}:{:02}.{:02}", cs / 6000, (cs % 6000) / 100, cs % 100);
 }
 
-// viewer_replay.js's callText.
-std::string CallText(const ReplayHeader& h, const TickRecord& t) {
+// viewer_replay.js's callHeadline.
+std::string CallHeadline(const ReplayHeader& h, const TickRecord& t) {
   const bool has_team = t.call_team == kHome || t.call_team == kAway;
   const std::string team = has_team ? (t.call_team == kHome ? h.home_name + " (home)"
                                                             : h.away_name + " (away)")
@@ -73,7 +75,7 @@ std::string CallText(const ReplayHeader& h, const TickRecord& t) {
       t.foul != FoulKind::kNone ? Pretty(FoulKindName(t.foul)) : std::string();
   switch (t.call) {
     case CallKind::kGoal:
-      return "GOAL " + team;
+      return "GOAL " + team + (t.own_goal ? " (own goal)" : "");
     case CallKind::kDisallowedGoal:
       return "goal disallowed: " + team + (foul.empty() ? "" : ", " + foul);
     case CallKind::kFoul:
@@ -83,6 +85,33 @@ std::string CallText(const ReplayHeader& h, const TickRecord& t) {
     default:
       return Pretty(CallKindName(t.call)) + (has_team ? " " + team : "");
   }
+}
+
+// viewer_replay.js's callDetail: the rule when it is not the call's own name, and the
+// restart with whose it is (a free ball's spot).
+std::string CallDetail(const TickRecord& t) {
+  std::vector<std::string> parts;
+  const std::string rule = t.call_rule != CallRule::kNone ? CallRuleName(t.call_rule) : "";
+  if (!rule.empty() && rule != CallKindName(t.call)) parts.push_back("rule " + Pretty(rule));
+  if (t.restart != RestartKind::kNone) {
+    std::string r = Pretty(RestartKindName(t.restart));
+    if (t.restart_team == kHome || t.restart_team == kAway) {
+      r += t.restart_team == kHome ? " for home" : " for away";
+    }
+    if (t.restart == RestartKind::kFreeBall) {
+      r += fmt::format(" at ({:.2f}, {:.2f})", t.spot.x, t.spot.y);
+    }
+    parts.push_back(r);
+  }
+  if (parts.empty()) return "";
+  std::string out = " \u2014 ";
+  for (std::size_t i = 0; i < parts.size(); ++i) out += (i > 0 ? "; " : "") + parts[i];
+  return out;
+}
+
+// viewer_replay.js's callText.
+std::string CallText(const ReplayHeader& h, const TickRecord& t) {
+  return CallHeadline(h, t) + CallDetail(t);
 }
 
 // Which team defends the goal at x = sign * length / 2 in `half` (viewer_replay.js's

@@ -23,8 +23,8 @@
     fail("No replay in this page: open a page written by 'pitchlab view REPLAY'.");
     return;
   }
-  if (!data || data.format !== "pitchlab-viewer" || data.version !== 1) {
-    fail("This page's replay data is not pitchlab-viewer version 1.");
+  if (!data || data.format !== "pitchlab-viewer" || data.version !== 2) {
+    fail("This page's replay data is not pitchlab-viewer version 2.");
     return;
   }
   const n = data.n;

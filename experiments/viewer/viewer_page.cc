@@ -157,7 +157,8 @@ void AppendColumns(std::string& out, const std::vector<TickRecord>& ticks) {
   });
 }
 
-// Every call: [tick index, call, team, foul].
+// Every call: [tick index, call, team, foul, rule, restart, restart team, own goal (0/1),
+// spot x, spot y (m, 4 decimals)].
 void AppendEvents(std::string& out, const std::vector<TickRecord>& ticks) {
   out += ",\"events\":[";
   bool first = true;
@@ -166,8 +167,14 @@ void AppendEvents(std::string& out, const std::vector<TickRecord>& ticks) {
     if (t.call == CallKind::kNone) continue;
     if (!first) out += ',';
     first = false;
-    out += fmt::format("[{},{},{},{}]", i, static_cast<int>(t.call),
-                       static_cast<int>(t.call_team), static_cast<int>(t.foul));
+    out += fmt::format("[{},{},{},{},{},{},{},{},", i, static_cast<int>(t.call),
+                       static_cast<int>(t.call_team), static_cast<int>(t.foul),
+                       static_cast<int>(t.call_rule), static_cast<int>(t.restart),
+                       static_cast<int>(t.restart_team), t.own_goal ? 1 : 0);
+    AppendFixed(out, t.spot.x, 4);
+    out += ',';
+    AppendFixed(out, t.spot.y, 4);
+    out += ']';
   }
   out += "]";
 }
@@ -196,7 +203,7 @@ std::string ViewerReplayJson(const Replay& replay) {
   std::string out;
   // About 230 bytes a tick; reserving avoids re-copying a multi-megabyte string.
   out.reserve(4096 + ticks.size() * 240);
-  out += "{\"format\":\"pitchlab-viewer\",\"version\":1";
+  out += "{\"format\":\"pitchlab-viewer\",\"version\":2";
   out += ",\"home\":" + TeamJson(h.home_name, h.labels[kHome]);
   out += ",\"away\":" + TeamJson(h.away_name, h.labels[kAway]);
   out += ",\"field\":" + FieldJson(scene.field);
@@ -211,6 +218,9 @@ std::string ViewerReplayJson(const Replay& replay) {
   out += ",\"calls\":" +
          NamesJson<CallKind>(static_cast<int>(CallKind::kFullTime) + 1, CallKindName);
   out += ",\"fouls\":" + NamesJson<FoulKind>(static_cast<int>(FoulKind::kCount), FoulKindName);
+  out += ",\"rules\":" + NamesJson<CallRule>(static_cast<int>(CallRule::kCount), CallRuleName);
+  out += ",\"restarts\":" +
+         NamesJson<RestartKind>(static_cast<int>(RestartKind::kFreeBall) + 1, RestartKindName);
   out += fmt::format(",\"n\":{}", ticks.size());
   AppendColumns(out, ticks);
   AppendEvents(out, ticks);

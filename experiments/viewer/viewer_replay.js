@@ -26,18 +26,34 @@ function replayFacts(data) {
   const pretty = (name) => name.replace(/_/g, " ");
   const teamWord = (t) => (t === HOME ? "home" : t === AWAY ? "away" : "");
 
-  function callText(e) {
+  function callHeadline(e) {
     const call = data.calls[e[1]];
     const team = e[2] === HOME || e[2] === AWAY ? teams[e[2]].name + " (" + teamWord(e[2]) + ")" : "";
     const foul = e[3] > 0 ? pretty(data.fouls[e[3]]) : "";
     switch (call) {
-      case "goal": return "GOAL " + team;
+      case "goal": return "GOAL " + team + (e[7] ? " (own goal)" : "");
       case "disallowed_goal": return "goal disallowed: " + team + (foul ? ", " + foul : "");
       case "foul": return "foul by " + team + (foul ? ": " + foul : "");
       case "goal_area_stalemate": return "stalemate in the goal area of " + team;
       default: return pretty(call) + (team ? " " + team : "");
     }
   }
+  // The rule that made the call and the restart that follows (events' fields 4 to 9):
+  // a stalemate free ball and a pinned ball read differently.
+  function callDetail(e) {
+    const parts = [];
+    const rule = e[4] > 0 ? data.rules[e[4]] : "";
+    const call = data.calls[e[1]];
+    if (rule && rule !== call) parts.push("rule " + pretty(rule));
+    const restart = e[5] > 0 ? data.restarts[e[5]] : "";
+    if (restart) {
+      let r = pretty(restart) + (e[6] === HOME || e[6] === AWAY ? " for " + teamWord(e[6]) : "");
+      if (restart === "free_ball") r += " at (" + e[8].toFixed(2) + ", " + e[9].toFixed(2) + ")";
+      parts.push(r);
+    }
+    return parts.length ? " \u2014 " + parts.join("; ") : "";
+  }
+  const callText = (e) => callHeadline(e) + callDetail(e);
 
   // kind: "goal" (the shown score changed), "foul" (foul or disallowed goal), "restart"
   // (the game state left play), "call" (any other call: stalemates, half and full time).

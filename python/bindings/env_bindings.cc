@@ -51,6 +51,7 @@ py::object CallDict(const std::optional<Call>& call, int us) {
   d["own_goal"] = call->own_goal;
   d["restart"] = RestartKindName(call->restart);
   d["restart_team"] = Side(call->restart_team, us);
+  d["rule"] = CallRuleName(call->rule);
   return d;
 }
 

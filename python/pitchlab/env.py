@@ -102,7 +102,8 @@ class Env(_Spaces, _EnvBase):
     def step(self, action):
         """(obs, reward, terminated, truncated, info); info["calls"] lists the referee's
         calls of the tick (dicts: kind, team 'us'/'them', foul, own_goal, restart,
-        restart_team), info["score"] is (ours, theirs), and at the end info["result"]
+        restart_team, rule: the referee rule that made it, e.g. 'stalemate' or
+        'wall_pin'), info["score"] is (ours, theirs), and at the end info["result"]
         holds the match's score (home, away), hash and ticks."""
         if self._obs is None:
             raise RuntimeError("call reset() before step()")

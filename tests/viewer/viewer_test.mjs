@@ -174,7 +174,12 @@ try {
         firstGoal + 1 >= ticks.length ||
             (ticks[firstGoal + 1].score[0] === expected[0] &&
              ticks[firstGoal + 1].score[1] === expected[1]));
-  check("the goal is announced", /GOAL/.test(await page.textContent("#call-banner")));
+  const banner = await page.textContent("#call-banner");
+  check("the goal is announced", /GOAL/.test(banner), banner);
+  // With its restart (replay version 3): a kick-off for the conceding team.
+  const conceder = goalTick.restart_team === 0 ? "home" : "away";
+  check("the goal's restart is shown", banner.includes("kick off for " + conceder),
+        banner + " vs " + JSON.stringify(goalTick));
   // One tick back (arrow key) is before the goal: the score drops back.
   await page.keyboard.press("ArrowLeft");
   s = await shown(page);
