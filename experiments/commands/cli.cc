@@ -36,6 +36,7 @@ int RunCommand(int argc, char** argv) {
   add(AddCheckCommand);
   add(AddVerifyCommand);
   add(AddBenchCommand);
+  add(AddScenarioCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

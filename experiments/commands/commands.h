@@ -24,5 +24,6 @@ CommandRunner AddSimuroSotCommand(CLI::App& app);
 CommandRunner AddCheckCommand(CLI::App& app);
 CommandRunner AddVerifyCommand(CLI::App& app);
 CommandRunner AddBenchCommand(CLI::App& app);
+CommandRunner AddScenarioCommand(CLI::App& app);
 
 }  // namespace pitchlab
