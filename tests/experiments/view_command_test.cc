@@ -174,6 +174,9 @@ Replay TinyReplay() {
   }
   r.ticks[1].call = CallKind::kGoal;
   r.ticks[1].call_team = 0;
+  r.ticks[1].call_rule = CallRule::kGoal;
+  r.ticks[1].restart = RestartKind::kKickOff;
+  r.ticks[1].restart_team = 1;
   return r;
 }
 
@@ -184,7 +187,8 @@ TEST(ViewerPage, JsonIsCompactAndExact) {
   EXPECT_NE(text.find("\"ball\":[0.123,0.000,0.123,0.000]"), std::string::npos)
       << "fixed 3 decimals, no -0.000";
   EXPECT_NE(text.find("\"time\":[0.017,0.033]"), std::string::npos);
-  EXPECT_NE(text.find("\"events\":[[1,1,0,0]]"), std::string::npos);
+  // [row, call, team, foul, rule, restart, restart team, own goal, spot x, spot y]
+  EXPECT_NE(text.find("\"events\":[[1,1,0,0,1,1,1,0,0.0000,0.0000]]"), std::string::npos);
   EXPECT_NE(text.find("\"mode\":[1,-1,1,-1]"), std::string::npos);
   const json j = json::parse(text);
   EXPECT_EQ(j["home"]["name"], "a<b");
@@ -196,6 +200,9 @@ TEST(ViewerPage, JsonIsCompactAndExact) {
   EXPECT_EQ(j["seed"], "42");
   EXPECT_EQ(j["match_hash"], "0000000000000abc");
   EXPECT_EQ(j["calls"][1], "goal");
+  EXPECT_EQ(j["version"], 2);
+  EXPECT_EQ(j["rules"][static_cast<int>(CallRule::kWallPin)], "wall_pin");
+  EXPECT_EQ(j["restarts"][1], "kick_off");
   EXPECT_EQ(j["states"][2], "place_kick");
   EXPECT_EQ(j["field"]["goal_width"], 0.5);       // from config_json
   EXPECT_EQ(j["field"]["goal_area_width"], 0.5);  // from the mirosot preset
