@@ -32,6 +32,7 @@ std::optional<Call> StalemateRule::Observe(const TickFacts& facts) {
   if (still_ticks_ < TicksFor(time_, facts.dt)) return std::nullopt;
 
   Call call;
+  call.rule = CallRule::kStalemate;
   for (int goal : {-1, 1}) {
     if (GoalArea(*facts.field, goal).Contains(ball)) {
       const int owner = GoalOwner(goal, facts.world->half);
