@@ -72,6 +72,8 @@ CallRule CallRuleOfFoul(FoulKind k) {
       return CallRule::kGoalAreaAttackers;
     case FoulKind::kGoalkeeperCharge:
       return CallRule::kGoalkeeperCharge;
+    case FoulKind::kGoalkeeperHolding:
+      return CallRule::kGoalkeeperHolding;
     case FoulKind::kNone:
     case FoulKind::kCount:
       break;

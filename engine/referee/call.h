@@ -53,7 +53,7 @@ enum class CallRule : std::uint8_t {
   kPenaltyAreaDefenders,
   kGoalAreaAttackers,
   kGoalkeeperCharge,
-  kGoalkeeperHolding,  // reserved for the goalkeeper_holding rule (issue 15)
+  kGoalkeeperHolding,  // engine/referee/goalkeeper_holding_rule.h
   kStalemate,
   kWallPin,
   kHalfTime,

@@ -44,6 +44,7 @@ std::optional<Call> GoalkeeperHoldingRule::Observe(const TickFacts& facts) {
     call.kind = CallKind::kFoul;
     call.team = t;
     call.foul = FoulKind::kGoalkeeperHolding;
+    call.rule = CallRule::kGoalkeeperHolding;
     call.restart = RestartKind::kPenaltyKick;
     call.restart_team = Opponent(t);
     return call;
