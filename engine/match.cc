@@ -49,8 +49,7 @@ void FoldState(StateHash& h, const WorldState& w) {
 
 }  // namespace
 
-Match::Match(const MatchConfig& config, Team& home, Team& away, std::uint64_t seed,
-             StatsConfig stats_config)
+Match::Match(const MatchConfig& config, Team& home, Team& away, std::uint64_t seed)
     : config_((ValidateMatchConfig(config), config)),
       teams_{&home, &away},
       seed_(seed),
@@ -58,10 +57,8 @@ Match::Match(const MatchConfig& config, Team& home, Team& away, std::uint64_t se
       placement_rng_(SeedFor(seed, 4)),
       physics_(std::make_unique<PhysicsWorld>(config_)),
       referee_(config_),
-      stats_([&] {
-        stats_config.rolling_deceleration = config.ball.rolling_deceleration;
-        return stats_config;
-      }(), {home.Labels(), away.Labels()}),
+      stats_(config_.stats, {home.Labels(), away.Labels()},
+             config_.ball.rolling_deceleration),
       ticks_per_half_(config_.TicksPerHalf()) {
   try {
     home.Reset(SeedFor(seed, 2));

@@ -49,8 +49,8 @@ struct MatchResult {
 class Match {
  public:
   // `home` and `away` must outlive the match. Reset(seed) is called on both.
-  Match(const MatchConfig& config, Team& home, Team& away, std::uint64_t seed,
-        StatsConfig stats_config = {});
+  // The statistics are measured as config.stats says.
+  Match(const MatchConfig& config, Team& home, Team& away, std::uint64_t seed);
   ~Match();
   Match(const Match&) = delete;
   Match& operator=(const Match&) = delete;

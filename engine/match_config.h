@@ -10,6 +10,7 @@
 #include "engine/body_params.h"
 #include "engine/field_geometry.h"
 #include "engine/referee/referee_config.h"
+#include "engine/stats_config.h"
 
 namespace pitchlab {
 
@@ -28,6 +29,9 @@ struct MatchConfig {
   BallParams ball;
   RefereeConfig referee;
   CameraConfig camera;
+  // How the statistics are measured (not the play: a match's outcome and hash do not
+  // depend on it).
+  StatsConfig stats;
   double decision_hz = 60.0;     // team decisions per second
   int substeps = 1;              // physics sub-steps per decision (at least 1)
   // Extra sub-steps are added on a tick where some pair of bodies could close by more

@@ -71,9 +71,28 @@ MatchField Preset() {
   return f;
 }
 
+MatchField Choice(std::string key, int (*get)(const MatchConfig&),
+                  void (*set)(MatchConfig&, int), const void* (*member)(const MatchConfig&),
+                  std::vector<std::string> choices, std::string help) {
+  MatchField f;
+  f.key = std::move(key);
+  f.type = MatchFieldType::kChoice;
+  f.choices = std::move(choices);
+  f.get_choice = get;
+  f.set_choice = set;
+  f.choice_member = member;
+  f.help = std::move(help);
+  return f;
+}
+
 // The key is the member's path in MatchConfig, so the two cannot disagree.
 // clang-format off
 #define PITCHLAB_MEMBER(path) #path, +[](MatchConfig& c) -> auto& { return c.path; }
+// An enum member: read and written by its index, and its address.
+#define PITCHLAB_CHOICE(path)                                                    \
+  #path, +[](const MatchConfig& c) { return static_cast<int>(c.path); },         \
+      +[](MatchConfig& c, int i) { c.path = static_cast<decltype(c.path)>(i); }, \
+      +[](const MatchConfig& c) -> const void* { return &c.path; }
 // clang-format on
 
 // Ranges: those ValidateMatchConfig always had; the rest (marked "sensible") were
@@ -198,13 +217,36 @@ std::vector<MatchField> TopLevelEntries() {
   };
 }
 
+std::vector<MatchField> StatsEntries() {
+  // Distances: sensible, like the other lengths. Definitions: engine/stats_config.h and
+  // engine/match_stats.h say what each name means and why the default is the paper's.
+  return {
+      Entry(PITCHLAB_MEMBER(stats.control_distance), "[0, 1]", "m",
+            "a robot this near the ball (centres), nearer than every opponent, controls it"),
+      Entry(PITCHLAB_MEMBER(stats.min_pass_distance), "[0, 10]", "m",
+            "the ball must travel this far for a pass"),
+      Entry(PITCHLAB_MEMBER(stats.shot_confirm_distance), "[0, 10]", "m",
+            "untouched travel on a path into goal that confirms a shot"),
+      Entry(PITCHLAB_MEMBER(stats.pin_distance), "[0, 1]", "m",
+            "stalemates 'pinning': robots this near the ball (centres) at the call"),
+      Choice(PITCHLAB_CHOICE(stats.possession), PossessionDefinitionNames(),
+             "possession by: control (nearest within control_distance), last_touch, "
+             "nearest_team"),
+      Choice(PITCHLAB_CHOICE(stats.passes), PassDefinitionNames(),
+             "a pass is a teammate taking: control (of the ball) or touch (next touch)"),
+      Choice(PITCHLAB_CHOICE(stats.stalemates), StalemateAttributionNames(),
+             "stalemates charged to: pinning (robots within pin_distance), half, nobody"),
+  };
+}
+
 #undef PITCHLAB_MEMBER
+#undef PITCHLAB_CHOICE
 
 // The groups in the order of MatchConfig's members.
 std::vector<MatchField> MakeTable() {
   std::vector<MatchField> table;
   for (auto part :
-       {FieldEntries, BodyEntries, RefereeAndCameraEntries, TopLevelEntries}) {
+       {FieldEntries, BodyEntries, RefereeAndCameraEntries, StatsEntries, TopLevelEntries}) {
     for (MatchField& f : part()) table.push_back(std::move(f));
   }
   return table;
@@ -233,8 +275,13 @@ bool MatchField::InRange(double v) const {
   return above && below;
 }
 
+std::vector<std::string> MatchField::Names() const {
+  if (type == MatchFieldType::kPreset) return FieldPresetNames();
+  return choices;
+}
+
 std::string MatchField::Range() const {
-  if (type == MatchFieldType::kPreset) return JoinNames(FieldPresetNames());
+  if (IsNamed()) return JoinNames(Names());
   return std::string(min_open ? "(" : "[") + FormatDouble(min) + ", " +
          FormatDouble(max) + (max_open ? ")" : "]");
 }
@@ -247,6 +294,7 @@ std::string MatchField::Allowed() const {
     case MatchFieldType::kInteger:
       return "an integer in " + Range() + u;
     case MatchFieldType::kPreset:
+    case MatchFieldType::kChoice:
       return "one of " + Range();
   }
   return "?";
@@ -276,7 +324,9 @@ std::string UnknownMatchFieldHint(std::string_view key) {
   const std::string_view group = key.substr(0, dot == std::string_view::npos ? 0 : dot);
   std::vector<std::string> allowed;
   for (const MatchField& f : MatchFields()) {
-    if (!group.empty() && f.group() == group && f.IsNumber()) allowed.push_back(f.key);
+    if (!group.empty() && f.group() == group && f.type != MatchFieldType::kPreset) {
+      allowed.push_back(f.key);
+    }
   }
   if (allowed.empty()) {
     for (const MatchField& f : MatchFields()) {

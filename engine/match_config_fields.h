@@ -8,7 +8,11 @@
 // table of experiment configs, the `--match KEY=VALUE` flags, sweeps over match
 // conditions and `pitchlab conditions`.
 //
-// The one entry that is not a number is `field`, the field preset (FieldPresetNames()):
+// The entries of the stats group that name a definition (stats.possession, stats.passes,
+// stats.stalemates; engine/stats_config.h) are choices: one of a list of names, set and
+// written by name.
+//
+// The other entry that is not a number is `field`, the field preset (FieldPresetNames()):
 // setting it replaces the whole FieldGeometry by FieldPreset(name), so wherever several
 // settings are applied together (ApplyMatchSettings) the preset goes first and explicit
 // `field.*` keys override it, whatever their order. In nested layouts (JSON, TOML
@@ -29,6 +33,7 @@ enum class MatchFieldType {
   kNumber,   // a double
   kInteger,  // an int
   kPreset,   // the field preset's name
+  kChoice,   // one of `choices` by name (an enum member: its index in `choices`)
 };
 
 struct MatchField {
@@ -40,21 +45,34 @@ struct MatchField {
   std::string help;                           // one line: what it means
   double& (*number)(MatchConfig&) = nullptr;  // kNumber: the member
   int& (*integer)(MatchConfig&) = nullptr;    // kInteger: the member
+  // kChoice: the names (index = the enum's value), reading and writing the member by
+  // index, and the member's address (for the table's own test).
+  std::vector<std::string> choices;
+  int (*get_choice)(const MatchConfig&) = nullptr;
+  void (*set_choice)(MatchConfig&, int) = nullptr;
+  const void* (*choice_member)(const MatchConfig&) = nullptr;
 
-  bool IsNumber() const { return type != MatchFieldType::kPreset; }
-  // The group: "field", "robot", "ball", "referee", "camera", or "" for a top-level key
+  bool IsNumber() const {
+    return type == MatchFieldType::kNumber || type == MatchFieldType::kInteger;
+  }
+  // A value given by name: the preset or a choice.
+  bool IsNamed() const { return !IsNumber(); }
+  // The allowed names of a named entry (the presets, or `choices`).
+  std::vector<std::string> Names() const;
+  // The group: "field", "robot", "ball", "referee", "camera", "stats", or "" for a
+  // top-level key
   // (the preset's group is "field").
   std::string_view group() const;
   // The key within its group: "goal_width"; "name" for the preset.
   std::string_view name() const;
   bool InRange(double value) const;
-  // "[0, 0.1]", "(0, 0.05]"; for the preset "mirosot, vsss".
+  // "[0, 0.1]", "(0, 0.05]"; for the preset "mirosot, vsss", for a choice its names.
   std::string Range() const;
   // "a number in [0, 0.1] (m)", "an integer in [0, 60] (ticks)", "one of mirosot, vsss".
   std::string Allowed() const;
 };
 
-// Every match condition: the nested groups field, robot, ball, referee, camera, then the
+// Every match condition: the nested groups field, robot, ball, referee, camera, stats, then the
 // top-level keys, each in its struct's declaration order (the order of MatchConfigJson
 // and of `pitchlab conditions`).
 const std::vector<MatchField>& MatchFields();
@@ -69,7 +87,7 @@ const MatchField& MatchFieldOrThrow(std::string_view key);
 // `pitchlab conditions` prints it).
 std::string UnknownMatchFieldHint(std::string_view key);
 
-// A typed value: a number (kNumber, kInteger) or a preset name (kPreset).
+// A typed value: a number (kNumber, kInteger) or a name (kPreset, kChoice).
 using MatchFieldValue = std::variant<double, std::string>;
 
 MatchFieldValue GetMatchField(const MatchConfig& config, const MatchField& field);

@@ -18,7 +18,8 @@ ordered_json ValueJson(const MatchConfig& c, const MatchField& f) {
       // An integer stays a JSON integer ("substeps":1, not 1.0).
       return static_cast<int>(std::get<double>(GetMatchField(c, f)));
     case MatchFieldType::kPreset:
-      return c.field.name;
+    case MatchFieldType::kChoice:
+      return std::get<std::string>(GetMatchField(c, f));
   }
   return nullptr;
 }
@@ -48,7 +49,7 @@ MatchSetting Setting(const std::string& key, const ordered_json& v) {
     }
   }
   const MatchField& f = *found;
-  if (f.type == MatchFieldType::kPreset) {
+  if (f.IsNamed()) {
     if (!v.is_string()) {
       throw std::invalid_argument("match config JSON: " + Quote(key) +
                                   " must be a string (" + f.Allowed() + "), got " +

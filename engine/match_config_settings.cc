@@ -29,6 +29,8 @@ MatchFieldValue GetMatchField(const MatchConfig& config, const MatchField& f) {
       return static_cast<double>(f.integer(c));
     case MatchFieldType::kPreset:
       return config.field.name;
+    case MatchFieldType::kChoice:
+      return f.choices.at(static_cast<std::size_t>(f.get_choice(config)));
   }
   return 0.0;
 }
@@ -45,6 +47,17 @@ void SetMatchField(MatchConfig& config, const MatchField& f,
     config.field = FieldPreset(*name);
     return;
   }
+  if (f.type == MatchFieldType::kChoice) {
+    const std::string* name = std::get_if<std::string>(&value);
+    if (name == nullptr) Fail(f, "the number " + FormatDouble(std::get<double>(value)));
+    for (std::size_t i = 0; i < f.choices.size(); ++i) {
+      if (f.choices[i] == *name) {
+        f.set_choice(config, static_cast<int>(i));
+        return;
+      }
+    }
+    Fail(f, Quote(*name) + SuggestionSuffix(*name, f.choices));
+  }
   const double* v = std::get_if<double>(&value);
   if (v == nullptr) Fail(f, "the string " + Quote(std::get<std::string>(value)));
   if (f.type == MatchFieldType::kInteger && std::trunc(*v) != *v) {
@@ -59,7 +72,7 @@ void SetMatchField(MatchConfig& config, const MatchField& f,
 }
 
 MatchFieldValue ParseMatchField(const MatchField& f, std::string_view text) {
-  if (f.type == MatchFieldType::kPreset) return std::string(text);
+  if (f.IsNamed()) return std::string(text);
   const char* first = text.data();
   const char* last = text.data() + text.size();
   if (!text.empty() && text[0] == '+') ++first;  // from_chars takes no '+'

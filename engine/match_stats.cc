@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/base/suggest.h"
 #include "engine/label_name.h"
 
 namespace pitchlab {
@@ -25,6 +26,36 @@ void RequireNonNegative(double value, const char* field, const char* unit) {
 }
 
 bool IsTeam(int team) { return team == kHome || team == kAway; }
+
+void RequireRule(int value, const char* field, const std::vector<std::string>& names) {
+  if (value < 0 || value >= static_cast<int>(names.size())) {
+    throw std::invalid_argument(std::string("StatsConfig.") + field + " = " +
+                                std::to_string(value) + " is not a rule; allowed: " +
+                                JoinNames(names));
+  }
+}
+
+// Squared distance (m^2) from the ball to team t's nearest robot.
+double NearestSquared(const WorldState& world, int t) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const BodyState& robot : world.robots[t]) {
+    nearest = std::min(nearest, (robot.pos - world.ball.pos).SquaredNorm());
+  }
+  return nearest;
+}
+
+// True when some robot's centre is within `distance` of the ball's.
+bool NearestWithin(const WorldState& world, double distance) {
+  const double reach = distance * distance;
+  return NearestSquared(world, kHome) <= reach || NearestSquared(world, kAway) <= reach;
+}
+
+// The team whose nearest robot is strictly nearer to the ball; -1 when equally near.
+int NearestTeam(const WorldState& world) {
+  const double home = NearestSquared(world, kHome);
+  const double away = NearestSquared(world, kAway);
+  return home < away ? kHome : away < home ? kAway : -1;
+}
 
 // Lowest robot index set in `mask`, skipping `skip` (-1 skips nothing); -1 if none.
 int LowestRobot(std::uint8_t mask, int skip) {
@@ -78,11 +109,19 @@ int TeamStats::TotalFouls() const {
 }
 
 StatsRecorder::StatsRecorder(const StatsConfig& config,
-                             std::array<LabelSet, kTeams> labels)
-    : config_(config), labels_(std::move(labels)) {
+                             std::array<LabelSet, kTeams> labels,
+                             double rolling_deceleration)
+    : config_(config),
+      rolling_deceleration_(rolling_deceleration),
+      labels_(std::move(labels)) {
   RequireNonNegative(config.control_distance, "control_distance", "m");
   RequireNonNegative(config.min_pass_distance, "min_pass_distance", "m");
-  RequireNonNegative(config.rolling_deceleration, "rolling_deceleration", "m/s^2");
+  RequireNonNegative(config.shot_confirm_distance, "shot_confirm_distance", "m");
+  RequireNonNegative(config.pin_distance, "pin_distance", "m");
+  RequireNonNegative(rolling_deceleration, "rolling_deceleration (the ball's)", "m/s^2");
+  RequireRule(static_cast<int>(config.possession), "possession", PossessionDefinitionNames());
+  RequireRule(static_cast<int>(config.passes), "passes", PassDefinitionNames());
+  RequireRule(static_cast<int>(config.stalemates), "stalemates", StalemateAttributionNames());
 }
 
 void StatsRecorder::Observe(const TickFacts& facts, const std::optional<Call>& call,
@@ -94,43 +133,88 @@ void StatsRecorder::Observe(const TickFacts& facts, const std::optional<Call>& c
   // Validate before changing anything, so a bad call leaves the recorder as it was.
   if (call) ValidateCall(*call);
   const WorldState& world = *facts.world;
+  const std::array<std::uint8_t, kTeams> touch{
+      static_cast<std::uint8_t>(facts.ball_touch[kHome] & kRobotMask),
+      static_cast<std::uint8_t>(facts.ball_touch[kAway] & kRobotMask)};
 
   ++stats_.ticks;
   for (int t = 0; t < kTeams; ++t) {
     ++mode_ticks_[t][commands[t].mode];
     for (std::uint8_t role : commands[t].roles) ++role_ticks_[t][role];
   }
-  ObserveControl(world);
-  ObserveTouches(facts);
+  const Controller control = FindController(world);
+  ObservePossession(world, control, touch);
+  ObserveShots(facts, touch);
+  if (config_.passes == PassDefinition::kControl) {
+    ObserveControlPasses(world, control);
+  } else {
+    ObserveTouchPasses(facts, touch);
+  }
+  prev_touch_ = touch;
   if (call) ObserveCall(world, *call);
 }
 
-void StatsRecorder::ObserveControl(const WorldState& world) {
+StatsRecorder::Controller StatsRecorder::FindController(const WorldState& world) const {
   std::array<double, kTeams> nearest{};
+  std::array<int, kTeams> robot{-1, -1};
   for (int t = 0; t < kTeams; ++t) {
     nearest[t] = std::numeric_limits<double>::infinity();
-    for (const BodyState& robot : world.robots[t]) {
-      nearest[t] = std::min(nearest[t], (robot.pos - world.ball.pos).SquaredNorm());
+    for (int r = 0; r < kRobotsPerTeam; ++r) {
+      const double d = (world.robots[t][r].pos - world.ball.pos).SquaredNorm();
+      if (d < nearest[t]) {  // strictly: of equally near teammates the lowest index
+        nearest[t] = d;
+        robot[t] = r;
+      }
     }
   }
   const double reach = config_.control_distance * config_.control_distance;
-  if (nearest[kHome] <= reach || nearest[kAway] <= reach) {
-    if (nearest[kHome] < nearest[kAway]) {
-      controlling_team_ = kHome;
-    } else if (nearest[kAway] < nearest[kHome]) {
-      controlling_team_ = kAway;
-    } else {
-      return;  // contested: equally near, the tick counts for nobody
+  Controller c;
+  if (nearest[kHome] < nearest[kAway] && nearest[kHome] <= reach) {
+    c = {kHome, robot[kHome]};
+  } else if (nearest[kAway] < nearest[kHome] && nearest[kAway] <= reach) {
+    c = {kAway, robot[kAway]};
+  }
+  return c;
+}
+
+void StatsRecorder::ObservePossession(const WorldState& world, const Controller& control,
+                                      const std::array<std::uint8_t, kTeams>& touch) {
+  switch (config_.possession) {
+    case PossessionDefinition::kControl: {
+      if (control.team >= 0) {
+        controlling_team_ = control.team;
+      } else if (NearestWithin(world, config_.control_distance)) {
+        return;  // contested: equally near within the distance, the tick is nobody's
+      }
+      break;
     }
+    case PossessionDefinition::kLastTouch:
+      if (touch[kHome] != 0 && touch[kAway] != 0) return;  // both: nobody's tick
+      if (touch[kHome] != 0) controlling_team_ = kHome;
+      if (touch[kAway] != 0) controlling_team_ = kAway;
+      break;
+    case PossessionDefinition::kNearestTeam:
+      controlling_team_ = NearestTeam(world);
+      break;
   }
   if (controlling_team_ >= 0) ++control_ticks_[controlling_team_];
 }
 
-void StatsRecorder::ObserveTouches(const TickFacts& facts) {
-  const std::array<std::uint8_t, kTeams> touch{
-      static_cast<std::uint8_t>(facts.ball_touch[kHome] & kRobotMask),
-      static_cast<std::uint8_t>(facts.ball_touch[kAway] & kRobotMask)};
+void StatsRecorder::ObserveControlPasses(const WorldState& world,
+                                         const Controller& control) {
+  if (control.team < 0) return;  // in flight or contested: the chain waits
+  const Vec2 ball = world.ball.pos;
+  if (control.team == last_touch_team_ && control.robot != last_touch_robot_ &&
+      Distance(ball, last_touch_pos_) >= config_.min_pass_distance) {
+    ++stats_.team[control.team].passes;
+  }
+  last_touch_team_ = control.team;
+  last_touch_robot_ = control.robot;
+  last_touch_pos_ = ball;
+}
 
+void StatsRecorder::ObserveShots(const TickFacts& facts,
+                                 const std::array<std::uint8_t, kTeams>& touch) {
   const Vec2 ball_now = facts.world->ball.pos;
   const bool anyone_touches = (touch[kHome] | touch[kAway]) != 0;
   for (int t = 0; t < kTeams; ++t) {
@@ -146,7 +230,10 @@ void StatsRecorder::ObserveTouches(const TickFacts& facts) {
       shot_pending_[t] = false;
     }
   }
+}
 
+void StatsRecorder::ObserveTouchPasses(const TickFacts& facts,
+                                       const std::array<std::uint8_t, kTeams>& touch) {
   if (touch[kHome] != 0 && touch[kAway] != 0) {
     last_touch_team_ = -1;  // simultaneous touches: nobody's pass
     last_touch_robot_ = -1;
@@ -163,7 +250,6 @@ void StatsRecorder::ObserveTouches(const TickFacts& facts) {
     if (receiver >= 0) last_touch_robot_ = receiver;
     last_touch_pos_ = ball;
   }
-  prev_touch_ = touch;
 }
 
 bool StatsRecorder::IsShot(const TickFacts& facts, int team) const {
@@ -179,10 +265,10 @@ bool StatsRecorder::IsShot(const TickFacts& facts, int team) const {
   // The path is straight: it meets the line at a point fixed by the direction alone.
   const double y_at_line = p.y + v.y * (ahead / towards);
   if (!(std::abs(y_at_line) < facts.field->HalfGoalWidth())) return false;
-  if (config_.rolling_deceleration == 0.0) return true;  // never stops
+  if (rolling_deceleration_ == 0.0) return true;  // never stops
   const double speed_sq = v.SquaredNorm();
   const double path = ahead * std::sqrt(speed_sq) / towards;  // along the path (m)
-  return path <= speed_sq / (2.0 * config_.rolling_deceleration);
+  return path <= speed_sq / (2.0 * rolling_deceleration_);
 }
 
 void StatsRecorder::ObserveCall(const WorldState& world, const Call& call) {
@@ -206,12 +292,8 @@ void StatsRecorder::ObserveCall(const WorldState& world, const Call& call) {
       ++stats_.team[call.team].fouls[static_cast<int>(call.foul)];
       break;
     case CallKind::kGoalAreaStalemate:
-      ++stats_.team[call.team].stalemates;
-      break;
     case CallKind::kFreeBall:
-      for (int t = 0; t < kTeams; ++t) {
-        if (call.spot.x * AttackSign(t, world.half) < 0.0) ++stats_.team[t].stalemates;
-      }
+      ChargeStalemate(world, call);
       break;
     case CallKind::kNone:
     case CallKind::kHalfTime:
@@ -225,6 +307,35 @@ void StatsRecorder::ObserveCall(const WorldState& world, const Call& call) {
   last_touch_team_ = -1;
   last_touch_robot_ = -1;
   prev_touch_ = {0, 0};
+}
+
+void StatsRecorder::ChargeStalemate(const WorldState& world, const Call& call) {
+  switch (config_.stalemates) {
+    case StalemateAttribution::kPinning: {
+      // The world of the call's tick: the restart has not placed the ball yet.
+      const double pin = config_.pin_distance * config_.pin_distance;
+      for (int t = 0; t < kTeams; ++t) {
+        for (const BodyState& robot : world.robots[t]) {
+          if ((robot.pos - world.ball.pos).SquaredNorm() <= pin) {
+            ++stats_.team[t].stalemates;
+            break;
+          }
+        }
+      }
+      break;
+    }
+    case StalemateAttribution::kHalf:
+      if (call.kind == CallKind::kGoalAreaStalemate) {
+        ++stats_.team[call.team].stalemates;
+      } else {
+        for (int t = 0; t < kTeams; ++t) {
+          if (call.spot.x * AttackSign(t, world.half) < 0.0) ++stats_.team[t].stalemates;
+        }
+      }
+      break;
+    case StalemateAttribution::kNobody:
+      break;
+  }
 }
 
 MatchStats StatsRecorder::Result() const {

@@ -11,33 +11,66 @@
 //  fouls[k]         fouls of kind k (FoulKind, Call::foul) called against the team: its
 //                   kFoul calls, plus the foul behind each of its disallowed goals (the
 //                   restart is that foul's, so the foul is called then).
-//  stalemates       stalemates called while the ball was in the team's own half: a
-//                   kFreeBall call whose Call::spot lies there, or a kGoalAreaStalemate
-//                   call in the team's own goal area (Call::team; that area lies in its
-//                   own half).
-//  possession       share (0..1) of the ticks in which some team controls the ball:
-//                   control ticks of the team / control ticks of both teams (0 when no
-//                   team ever controlled it). A team controls the ball in a tick when its
-//                   robot nearest to the ball is within StatsConfig::control_distance of
-//                   it and strictly nearer than every opponent; when no robot is that
-//                   near, the last controlling team keeps control (a ball in flight after
-//                   a kick is still the kicker's). When robots of both teams are exactly
-//                   equally near (within the distance) the tick counts for nobody and the
-//                   last controller is unchanged. Ticks before the first control count
-//                   for nobody, and so do ticks after a call until a team controls the
-//                   ball again (a restart places the ball: nobody carries control over).
-//  passes           successful passes: the ball is touched by one robot, and the next
-//                   robot to touch it is a teammate, after the ball travelled at least
-//                   StatsConfig::min_pass_distance from where the first robot last
-//                   touched it (the ball's position after the step, in the last tick the
-//                   first robot touched it, to its position in the tick the teammate
-//                   touches it). The same robot touching again is no pass. Touches by
-//                   both teams in the same tick break the chain (the next touch starts a
-//                   new one); so does any call. When several robots of one team touch in
-//                   the same tick, a teammate of the previous toucher among them
-//                   completes the pass, and the chain continues from the lowest-numbered
-//                   robot of that tick other than the previous toucher (or the previous
-//                   toucher alone).
+//  stalemates       stalemates (kFreeBall and kGoalAreaStalemate calls) charged to the
+//                   team by StatsConfig::stalemates (engine/stats_config.h):
+//                   - "pinning" (default): to each team with a robot whose centre is
+//                     within StatsConfig::pin_distance of the ball's in the tick of the
+//                     call (before the restart places the ball): the robots blocking it,
+//                     so both teams when both block it, nobody when nobody is near (a
+//                     ball left still).
+//                   - "half": while the ball was in the team's own half: a kFreeBall
+//                     call whose Call::spot lies there, or a kGoalAreaStalemate call in
+//                     the team's own goal area (Call::team; that area lies in its own
+//                     half).
+//                   - "nobody": to no team ("fouls_and_stalemates" is then the fouls).
+//  Control (for possession and passes): in a tick, the robot nearest to the ball
+//                   controls it when its centre is within StatsConfig::control_distance
+//                   of the ball's and strictly nearer than every opponent (of equally
+//                   near teammates the lowest-numbered). Touching is not needed, and
+//                   does not add anything: a touching robot is within 0.074 m (half its
+//                   diagonal plus the ball radius) and so within the default 0.10 m;
+//                   when both teams are exactly equally near nobody controls it.
+//  possession       share (0..1) of the ticks counted for some team: ticks of the team
+//                   / ticks of both teams (0 when no tick counted). Which team a tick
+//                   counts for is StatsConfig::possession:
+//                   - "control" (default): the team in control; when no robot is that
+//                     near, the last controlling team keeps it (a ball in flight after a
+//                     kick is still the kicker's). A contested tick (both teams exactly
+//                     equally near, within the distance) counts for nobody and leaves
+//                     the last controller unchanged.
+//                   - "last_touch": the team that touched the ball last (TickFacts::
+//                     ball_touch); a tick in which both teams touch it counts for nobody
+//                     and leaves the last toucher unchanged.
+//                   - "nearest_team": the team whose nearest robot is strictly nearer to
+//                     the ball than every opponent, at any distance (equal: nobody).
+//                   For "control" and "last_touch", ticks before the first control
+//                   (touch) count for nobody, and so do ticks after a call until a team
+//                   controls (touches) the ball again (a restart places the ball: nobody
+//                   carries possession over).
+//  passes           successful passes, by StatsConfig::passes:
+//                   - "control" (default): a robot controls the ball, and the next robot
+//                     of either team to control it is a teammate, after the ball
+//                     travelled at least StatsConfig::min_pass_distance from where it
+//                     was in the last tick the passer controlled it (straight-line
+//                     distance to where it is in the tick the teammate takes control).
+//                     An opponent's control between the two breaks the chain (it starts
+//                     a chain of its own); ticks in which nobody controls the ball (in
+//                     flight) change nothing; a teammate taking control sooner than that
+//                     (two robots side by side) is no pass but carries the chain on from
+//                     that teammate. The same robot controlling again is no pass.
+//                   - "touch": the ball is touched by one robot, and the next
+//                     robot to touch it is a teammate, after the ball travelled at least
+//                     StatsConfig::min_pass_distance from where the first robot last
+//                     touched it (the ball's position after the step, in the last tick the
+//                     first robot touched it, to its position in the tick the teammate
+//                     touches it). The same robot touching again is no pass. Touches by
+//                     both teams in the same tick break the chain (the next touch starts a
+//                     new one). When several robots of one team touch in
+//                     the same tick, a teammate of the previous toucher among them
+//                     completes the pass, and the chain continues from the lowest-numbered
+//                     robot of that tick other than the previous toucher (or the previous
+//                     toucher alone).
+//                   Under both, any call ends the chain.
 //  shots            shots on goal: in the tick a team's touch ends (it touched the ball
 //                   in the previous tick and no robot of it touches the ball now), the
 //                   ball (after the step) is moving towards the opponents' goal line and,
@@ -66,17 +99,11 @@
 #include <string>
 
 #include "engine/referee/call.h"
+#include "engine/stats_config.h"
 #include "engine/team.h"
 #include "engine/tick_facts.h"
 
 namespace pitchlab {
-
-struct StatsConfig {
-  double control_distance = 0.10;     // ball centre to robot centre (m)
-  double min_pass_distance = 0.30;    // (m)
-  double rolling_deceleration = 0.9;  // (m/s^2), for shot prediction; the ball's own
-  double shot_confirm_distance = 0.10;  // (m) untouched travel that confirms a shot
-};
 
 struct TeamStats {
   int goals = 0;
@@ -102,9 +129,11 @@ struct MatchStats {
 // sequences.
 class StatsRecorder {
  public:
-  // Throws std::invalid_argument naming the StatsConfig field when a value is negative
-  // or not finite.
-  StatsRecorder(const StatsConfig& config, std::array<LabelSet, kTeams> labels);
+  // `rolling_deceleration` (m/s^2) is the ball's (BallParams), for shot prediction.
+  // Throws std::invalid_argument naming the StatsConfig field when a distance is
+  // negative or not finite, or a rule is not one of its enum's values.
+  StatsRecorder(const StatsConfig& config, std::array<LabelSet, kTeams> labels,
+                double rolling_deceleration = 0.9);
   // One tick: its facts (after the step), the call made (if any), and the commands the
   // teams returned for this tick (for their labels). Throws std::invalid_argument when
   // facts.world or facts.field is null, or when a goal, disallowed-goal, foul or
@@ -115,17 +144,32 @@ class StatsRecorder {
   MatchStats Result() const;
 
  private:
-  void ObserveControl(const WorldState& world);
-  void ObserveTouches(const TickFacts& facts);
+  // The robot in control this tick (Control above): team -1 when nobody.
+  struct Controller {
+    int team = -1;
+    int robot = -1;
+  };
+  Controller FindController(const WorldState& world) const;
+  void ObservePossession(const WorldState& world, const Controller& control,
+                         const std::array<std::uint8_t, kTeams>& touch);
+  void ObserveControlPasses(const WorldState& world, const Controller& control);
+  void ObserveShots(const TickFacts& facts, const std::array<std::uint8_t, kTeams>& touch);
+  void ObserveTouchPasses(const TickFacts& facts,
+                          const std::array<std::uint8_t, kTeams>& touch);
+  void ChargeStalemate(const WorldState& world, const Call& call);
   bool IsShot(const TickFacts& facts, int team) const;
   void ObserveCall(const WorldState& world, const Call& call);
 
   StatsConfig config_;
+  double rolling_deceleration_;
   std::array<LabelSet, kTeams> labels_;
   MatchStats stats_;
+  // Possession: ticks counted per team, and the team carried over ("control": the last
+  // controller; "last_touch": the last toucher).
   std::array<std::int64_t, kTeams> control_ticks_{0, 0};
   int controlling_team_ = -1;
-  // Pass chain: the last robot to touch the ball and where it last touched it.
+  // Pass chain (both rules): the passer (last robot to touch / control the ball) and
+  // where the ball was when it last touched / controlled it.
   int last_touch_team_ = -1;
   int last_touch_robot_ = -1;
   Vec2 last_touch_pos_;

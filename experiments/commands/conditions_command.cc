@@ -23,6 +23,8 @@ const char* TypeName(MatchFieldType type) {
       return "integer";
     case MatchFieldType::kPreset:
       return "preset";
+    case MatchFieldType::kChoice:
+      return "choice";
   }
   return "?";
 }
@@ -36,9 +38,9 @@ nlohmann::ordered_json ConditionsJson() {
     j["type"] = TypeName(f.type);
     j["unit"] = f.unit;
     const MatchFieldValue v = GetMatchField(defaults, f);
-    if (f.type == MatchFieldType::kPreset) {
+    if (f.IsNamed()) {
       j["default"] = std::get<std::string>(v);
-      j["choices"] = FieldPresetNames();
+      j["choices"] = f.Names();
     } else {
       j["default"] = f.type == MatchFieldType::kInteger
                          ? nlohmann::ordered_json(static_cast<int>(std::get<double>(v)))
@@ -75,7 +77,8 @@ int RunConditions(bool json) {
       << "\nSet them with --match KEY=VALUE (match, tournament, test, tune, run), in "
          "a config's [match] table, or sweep one as match.KEY; ( ) excludes a "
          "bound, [ ] includes it. Setting field applies the preset first; explicit "
-         "field.* keys override it.\n";
+         "field.* keys override it. The stats.* keys change how statistics are "
+         "measured, not the play (engine/stats_config.h, engine/match_stats.h).\n";
   return 0;
 }
 

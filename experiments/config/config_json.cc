@@ -37,6 +37,10 @@ nlohmann::ordered_json ResolvedConfigJson(const ExperimentConfig& c) {
                      {"away", c.series.away},
                      {"prefix_pairs", c.series.prefix_pairs},
                      {"compare_paper", c.series.compare_paper}};
+      // Only when set, so a config without it keeps its hash.
+      if (!c.series.fidelity_notes.empty()) {
+        j["series"]["fidelity_notes"] = c.series.fidelity_notes;
+      }
       specs = {c.series.home, c.series.away};
       break;
     case ExperimentKind::kTournament:

@@ -106,7 +106,7 @@ namespace {
 constexpr std::int64_t kMaxPairs = 10'000'000;
 
 void ReadSeries(const TomlSection& s, ExperimentConfig& c) {
-  s.CheckNoUnknownKeys({"home", "away", "prefix_pairs", "compare_paper"});
+  s.CheckNoUnknownKeys({"home", "away", "prefix_pairs", "compare_paper", "fidelity_notes"});
   c.series.home =
       CheckedSpec(s, "home", s.RequiredString("home", "the home team's strategy spec"),
                   c.base_dir);
@@ -115,6 +115,7 @@ void ReadSeries(const TomlSection& s, ExperimentConfig& c) {
                   c.base_dir);
   c.series.prefix_pairs = s.Int("prefix_pairs", 0, 0, kMaxPairs);
   c.series.compare_paper = s.Bool("compare_paper", false);
+  c.series.fidelity_notes = s.String("fidelity_notes", "");
 }
 
 void ReadTournament(const TomlSection& s, ExperimentConfig& c) {

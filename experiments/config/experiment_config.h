@@ -46,6 +46,10 @@ struct SeriesSection {
   // one run gives e.g. the paper's 10 games and the several-hundred-pair version.
   std::int64_t prefix_pairs = 0;
   bool compare_paper = false;  // put the paper's Tables 2-4 beside ours in summary.md
+  // With compare_paper: the notes explaining the figures outside the paper's range in
+  // the fidelity table (experiments/paper/fidelity.h), a path relative to the config's
+  // directory; "" = none (every such row then says "not explained yet").
+  std::string fidelity_notes;
 };
 
 struct TournamentSection {

@@ -3,11 +3,13 @@
 
 #include "engine/match_config_json.h"
 #include "experiments/report/markdown.h"
+#include "experiments/paper/fidelity.h"
 #include "experiments/paper/paper_tables.h"
 #include "experiments/tournament/encounter_stats.h"
 #include "experiments/kinds/experiment_runner.h"
 #include "experiments/play/game_run.h"
 #include "strategies/display_name.h"
+#include "strategies/registry.h"
 
 namespace pitchlab {
 namespace {
@@ -40,6 +42,10 @@ std::string Record(const nlohmann::ordered_json& enc) {
 
 KindOutput RunSeriesKind(const ExperimentConfig& c, const RunOptions& o) {
   const SeriesSection& s = c.series;
+  // Read before any game, so a bad notes file fails at once.
+  const std::vector<FidelityNote> notes =
+      s.fidelity_notes.empty() ? std::vector<FidelityNote>{}
+                               : ReadFidelityNotes(PathInBase(c.base_dir, s.fidelity_notes));
   const std::vector<EntrantPtr> entrants = MakeEntrants({s.home, s.away}, c.base_dir);
   const Schedule schedule(entrants, RoundRobin(2), c.pairs, c.seed,
                           std::make_shared<const MatchConfig>(c.match));
@@ -69,6 +75,7 @@ KindOutput RunSeriesKind(const ExperimentConfig& c, const RunOptions& o) {
   out.summary["pairs"] = c.pairs;
   out.summary["minutes"] = c.minutes;
   out.summary["all"] = enc;
+  out.summary["stats_definitions"] = StatsDefinitionsJson(c.match.stats);
   nlohmann::ordered_json pre;
   if (s.prefix_pairs > 0) {
     pre = prefix.Json(s.home, s.away);
@@ -97,7 +104,18 @@ KindOutput RunSeriesKind(const ExperimentConfig& c, const RunOptions& o) {
         "ours "
         "are per game over side-swapped pairs, with 95% Student-t intervals over "
         "pairs.\n\n";
+    const std::vector<FidelityRow> fidelity = FidelityRows(PaperRowsOfEncounter(enc), notes);
+    out.summary["fidelity"] = FidelityTableJson(fidelity);
+    md += fmt::format("## Fidelity: all {} pairs against the paper's 10 games\n\n",
+                      c.pairs);
+    md += FidelityTableMarkdown(fidelity) + "\n";
+    md += "Inside: our mean lies within the paper's per-game range (its lowest and "
+          "highest game, bounds included). Why: the notes of " +
+          (s.fidelity_notes.empty() ? std::string("(no notes file)")
+                                    : "`" + s.fidelity_notes + "`") +
+          " (category: definition, opponent, physics or strategy).\n\n";
   }
+  md += StatsDefinitionsMarkdown(c.match.stats) + "\n";
   md += "## Every statistic (all pairs)\n\n" + Record(enc) + "\n\n" +
         StatsTable(enc, home, away);
   if (prefix_apart) {

@@ -2,7 +2,11 @@
 // and report uses, its label, unit and definition, and the paper's figure where the
 // paper gives one (strategies/principle/README.md, Tables 2-4: per game, averages over
 // its 10 five-minute games of its team, "home", against the simulator's default team).
-// The counts themselves are defined in engine/match_stats.h.
+// The counts themselves are defined in engine/match_stats.h. Three of them have several
+// definitions, chosen per match by value (StatsConfig, engine/stats_config.h: the match
+// conditions stats.possession, stats.passes, stats.stalemates): the definition text
+// below names the default one; MetricDefinition(metric, config) the one a run used, and
+// StatsDefinitionsJson(config) records the choice in summaries.
 //
 // Keys, in report order:
 //   wins_pct, goals, own_goals, disallowed_goals, fouls_total, fouls.<kind> (one per
@@ -11,6 +15,7 @@
 //   tactics "defense" and "attack" are declared; any other mode gets a generic entry).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -33,11 +38,24 @@ struct TeamMetric {
   int foul_kind = 0;  // fouls of one kind: its FoulKind (0 otherwise)
   // Its value in one game for the team with statistics `own` (the opponent's `other`).
   double (*value)(const TeamMetric& self, const TeamStats& own, const TeamStats& other);
+  // The paper's per-game values behind paper_home / paper_away (its games 1..10,
+  // Tables 2-4), empty where the paper gives none.
+  std::vector<double> paper_home_games, paper_away_games;
 
   double Of(const TeamStats& own, const TeamStats& other) const {
     return value(*this, own, other);
   }
 };
+
+// The definition of `metric` under `config`: its own text, with the chosen rule's
+// definition for possession_pct, passes, stalemates and fouls_and_stalemates.
+std::string MetricDefinition(const TeamMetric& metric, const StatsConfig& config);
+
+// {"possession": {"rule": "control", "definition": "..."}, "passes": ...,
+// "stalemates": ...}: which definitions a run's statistics used.
+nlohmann::ordered_json StatsDefinitionsJson(const StatsConfig& config);
+// One Markdown paragraph saying the same.
+std::string StatsDefinitionsMarkdown(const StatsConfig& config);
 
 // Every declared metric, in report order (the two declared tactic shares last).
 const std::vector<TeamMetric>& TeamMetrics();

@@ -185,7 +185,10 @@ VerifyReport VerifyStream(const std::string& path, const VerifyOptions& options)
                               "its games cannot be played again");
     return report;
   }
-  const MatchConfig base = MatchConfigFromJson(run.at("match"));
+  MatchConfig base = MatchConfigFromJson(run.at("match"));
+  // A stream from before the statistics' definitions were recorded was measured by the
+  // definitions of its time: verify it by those.
+  if (!run.at("match").contains("stats")) base.stats = LegacyStatsConfig();
   const std::map<std::string, std::string> resolved = ResolvedSpecs(run);
   const std::vector<Json> lines = ReadChosen(path, chosen);
   std::vector<Job> jobs;

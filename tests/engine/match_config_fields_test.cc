@@ -46,6 +46,8 @@ std::pair<const char*, std::size_t> Member(MatchConfig& c, const MatchField& f) 
       return {reinterpret_cast<const char*>(&f.integer(c)), sizeof(int)};
     case MatchFieldType::kPreset:
       return {reinterpret_cast<const char*>(&c.field.name), sizeof(std::string)};
+    case MatchFieldType::kChoice:  // an enum of one byte (engine/stats_config.h)
+      return {static_cast<const char*>(f.choice_member(c)), 1};
   }
   return {nullptr, 0};
 }
@@ -63,7 +65,8 @@ TEST(MatchConfigFields, EveryMemberHasExactlyOneEntry) {
   EXPECT_EQ(EntriesInGroup("ball"), MemberCount<BallParams>());
   EXPECT_EQ(EntriesInGroup("referee"), MemberCount<RefereeConfig>());
   EXPECT_EQ(EntriesInGroup("camera"), MemberCount<CameraConfig>());
-  EXPECT_EQ(EntriesInGroup(""), MemberCount<MatchConfig>() - 5);  // minus the 5 groups
+  EXPECT_EQ(EntriesInGroup("stats"), MemberCount<StatsConfig>());
+  EXPECT_EQ(EntriesInGroup(""), MemberCount<MatchConfig>() - 6);  // minus the 6 groups
   // ...each naming a different member, inside its group's struct, by a unique key.
   MatchConfig c;
   std::set<const char*> members;
@@ -78,6 +81,7 @@ TEST(MatchConfigFields, EveryMemberHasExactlyOneEntry) {
                         : g == "ball"    ? Inside(m, c.ball)
                         : g == "referee" ? Inside(m, c.referee)
                         : g == "camera"  ? Inside(m, c.camera)
+                        : g == "stats"   ? Inside(m, c.stats)
                                          : Inside(m, c);
     EXPECT_TRUE(inside) << f.key;
     EXPECT_FALSE(f.help.empty()) << f.key;
@@ -99,6 +103,10 @@ MatchConfig EveryFieldChanged() {
   SetMatchField(c, "field", "vsss");
   c.field.name = "vsss";
   for (const MatchField& f : MatchFields()) {
+    if (f.type == MatchFieldType::kChoice) {  // the next name after the default's
+      SetMatchField(c, f, f.choices.at(1));
+      continue;
+    }
     if (!f.IsNumber()) continue;
     const double d = std::get<double>(GetMatchField(c, f));
     double v = d == 0.0 ? f.min + 0.01 * (f.max - f.min) : d * 0.97;
@@ -122,7 +130,8 @@ TEST(MatchConfigFields, JsonRoundTripsAConfigWithEveryFieldChanged) {
 }
 
 // The layout of the JSON is the one replays and result files always had, plus the keys
-// that were missing (field.wall_thickness).
+// that were missing (field.wall_thickness) and the stats group (how statistics are
+// measured, with the definitions by name).
 TEST(MatchConfigFields, JsonKeepsItsLayout) {
   EXPECT_EQ(
       MatchConfigJson(MatchConfig{}),
@@ -141,7 +150,9 @@ TEST(MatchConfigFields, JsonKeepsItsLayout) {
       R"("stalemate_time":10.0,"wall_pin_distance":0.08,"wall_pin_ticks":50,)"
       R"("goalkeeper_charge_ticks":10,"disallowed_goal_window":1.0,)"
       R"("restart_state_time":1.0},"camera":{"position_noise":0.0,"heading_noise":0.0,)"
-      R"("latency_ticks":0},"decision_hz":60.0,"substeps":1,)"
+      R"("latency_ticks":0},"stats":{"control_distance":0.1,"min_pass_distance":0.3,)"
+      R"("shot_confirm_distance":0.1,"pin_distance":0.1,"possession":"control",)"
+      R"("passes":"control","stalemates":"pinning"},"decision_hz":60.0,"substeps":1,)"
       R"("max_closing_per_substep":0.008,"max_substeps":16,"velocity_iterations":8,)"
       R"("position_iterations":3,"half_duration":300.0,"placement_jitter":0.005,)"
       R"("placement_heading_jitter":0.05})");

@@ -43,8 +43,10 @@ TEST(MatchStatsCalls, GoalsOwnGoalsDisallowedGoalsAndFouls) {
   EXPECT_EQ(home.stalemates + away.stalemates, 0);
 }
 
-TEST(MatchStatsCalls, StalematesGoToTheTeamWhoseHalfHoldsTheBall) {
-  Script s;
+TEST(MatchStatsCalls, StalematesByHalfGoToTheTeamWhoseHalfHoldsTheBall) {
+  StatsConfig by_half;
+  by_half.stalemates = StalemateAttribution::kHalf;
+  Script s(by_half);
   Call free_ball = MakeCall(CallKind::kFreeBall, -1);
   free_ball.spot = {-0.55, 0.6};  // first half: home's own half (x < 0)
   s.Tick(0, 0, free_ball);

@@ -1,4 +1,5 @@
-// MatchStats::passes (engine/match_stats.h) on scripted sequences of TickFacts.
+// MatchStats::passes (engine/match_stats.h) under the "touch" definition on scripted
+// sequences of TickFacts ("control", the default: match_stats_pass_control_test.cc).
 // Expected values are derived from the definitions in the header comment.
 #include <gtest/gtest.h>
 
@@ -11,8 +12,14 @@ using testing::Bit;
 using testing::MakeCall;
 using testing::Script;
 
+StatsConfig Touch() {
+  StatsConfig c;
+  c.passes = PassDefinition::kTouch;
+  return c;
+}
+
 TEST(MatchStatsPasses, TouchThenTeammateAfterMinDistanceCounts) {
-  Script s;
+  Script s(Touch());
   s.Tick(Bit(1));  // home 1 touches at (0, 0)
   s.world.ball.pos = {0.02, 0.0};
   s.Tick(Bit(1));  // ... and last touches it at (0.02, 0)
@@ -25,7 +32,7 @@ TEST(MatchStatsPasses, TouchThenTeammateAfterMinDistanceCounts) {
 }
 
 TEST(MatchStatsPasses, DistanceIsFromThePassersLastTouch) {
-  Script s;
+  Script s(Touch());
   for (int i = 0; i <= 10; ++i) {  // home 1 dribbles from (0, 0) to (0.2, 0)
     s.world.ball.pos = {0.02 * i, 0.0};
     s.Tick(Bit(1));
@@ -36,7 +43,7 @@ TEST(MatchStatsPasses, DistanceIsFromThePassersLastTouch) {
 }
 
 TEST(MatchStatsPasses, TooShortDoesNotCount) {
-  Script s;
+  Script s(Touch());
   s.Tick(Bit(1));
   s.world.ball.pos = {0.29, 0.0};
   s.Tick(Bit(2));
@@ -48,7 +55,7 @@ TEST(MatchStatsPasses, TooShortDoesNotCount) {
 }
 
 TEST(MatchStatsPasses, ToAnOpponentDoesNotCount) {
-  Script s;
+  Script s(Touch());
   s.Tick(Bit(1));
   s.world.ball.pos = {0.5, 0.0};
   s.Tick(0, Bit(1));  // intercepted
@@ -59,7 +66,7 @@ TEST(MatchStatsPasses, ToAnOpponentDoesNotCount) {
 }
 
 TEST(MatchStatsPasses, SameRobotTouchingAgainIsNoPass) {
-  Script s;
+  Script s(Touch());
   s.Tick(0, Bit(3));
   s.world.ball.pos = {-0.5, 0.0};  // off a wall and back, say
   s.Tick(0, Bit(3));
@@ -67,7 +74,7 @@ TEST(MatchStatsPasses, SameRobotTouchingAgainIsNoPass) {
 }
 
 TEST(MatchStatsPasses, SimultaneousTouchesBreakTheChain) {
-  Script s;
+  Script s(Touch());
   s.Tick(0, Bit(0));
   s.world.ball.pos = {-0.5, 0.0};
   s.Tick(Bit(2), Bit(1));  // away 1 and home 2 together: nobody's pass
@@ -82,7 +89,7 @@ TEST(MatchStatsPasses, SimultaneousTouchesBreakTheChain) {
 }
 
 TEST(MatchStatsPasses, ACallBreaksTheChain) {
-  Script s;
+  Script s(Touch());
   s.Tick(Bit(1));
   s.world.ball.pos = {0.5, 0.0};
   s.Tick(0, 0, MakeCall(CallKind::kFoul, kAway, FoulKind::kGoalAreaAttackers));

@@ -108,9 +108,7 @@ TEST(MatchStatsShots, CountedOncePerTouchForTheTeamThatTouched) {
 }
 
 TEST(MatchStatsShots, NoDecelerationMeansEveryBallTowardsTheMouthArrives) {
-  StatsConfig config;
-  config.rolling_deceleration = 0.0;
-  Script s(config);
+  Script s({}, {}, /*rolling_deceleration=*/0.0);
   s.world.ball.pos = {-1.0, 0.0};
   s.Tick(Bit(1));
   s.world.ball.vel = {0.1, 0.0};  // 2.1 m to go, slowly

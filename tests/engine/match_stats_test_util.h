@@ -18,8 +18,9 @@ constexpr std::uint8_t Bit(int robot) { return static_cast<std::uint8_t>(1u << r
 // x = +1), ball at the centre; a test moves what it needs and calls Tick().
 class Script {
  public:
-  explicit Script(StatsConfig config = {}, std::array<LabelSet, kTeams> labels = {})
-      : recorder_(config, std::move(labels)) {
+  explicit Script(StatsConfig config = {}, std::array<LabelSet, kTeams> labels = {},
+                  double rolling_deceleration = 0.9)
+      : recorder_(config, std::move(labels), rolling_deceleration) {
     world.game_state = GameState::kPlay;
     for (int r = 0; r < kRobotsPerTeam; ++r) {
       world.robots[kHome][r].pos = {-1.0, -0.6 + 0.3 * r};
