@@ -14,7 +14,13 @@ namespace {
 // must be the entry's and its value in range.
 MatchFieldValue TomlValue(const TomlSection& s, const std::string& key,
                           const toml::node& node, const MatchField& f) {
-  if (f.IsNamed()) return s.Choice(key, "", f.Names());
+  if (f.IsNamed()) {
+    if (!node.is_string()) {
+      throw std::invalid_argument(s.At(key) + "must be " + f.Allowed() + ", got " +
+                                  TomlTypeDescription(node));
+    }
+    return s.Choice(key, "", f.Names());
+  }
   double v = 0.0;
   if (const auto* i = node.as_integer()) {
     v = static_cast<double>(i->get());

@@ -128,6 +128,23 @@ TEST(MatchTable, ErrorsHavePositionKeyAllowedAndSuggestion) {
   EXPECT_HAS(e, "field.width");
 }
 
+// The statistics' definitions are named in [match.stats]; bad names and non-strings
+// name the key, the value and the allowed names.
+TEST(MatchTable, StatsDefinitionsByName) {
+  const ExperimentConfig c = Parse(std::string(kSeries) +
+                                   "[match.stats]\npossession = \"last_touch\"\n"
+                                   "stalemates = \"half\"\n");
+  EXPECT_EQ(c.match.stats.possession, PossessionDefinition::kLastTouch);
+  EXPECT_EQ(c.match.stats.stalemates, StalemateAttribution::kHalf);
+  EXPECT_EQ(c.match.stats.passes, PassDefinition::kControl);
+  std::string e = ErrorOf(std::string(kSeries) + "[match.stats]\npasses = \"touches\"\n");
+  EXPECT_HAS(e, "key 'match.stats.passes': must be one of control, touch; got 'touches'");
+  EXPECT_HAS(e, "did you mean 'touch'");
+  e = ErrorOf(std::string(kSeries) + "[match.stats]\nstalemates = 2\n");
+  EXPECT_HAS(e, "key 'match.stats.stalemates': must be one of pinning, half, nobody, got an "
+                "integer");
+}
+
 TEST(MatchTable, MinutesOrHalfDurationNotBoth) {
   const ExperimentConfig c =
       Parse(std::string(kSeries) + "[match]\nhalf_duration = 45\n");

@@ -94,5 +94,26 @@ TEST(TeamMetrics, SeriesAndEncounterSummariesUseTheTable) {
   for (std::size_t i = 0; i < s.a.size(); ++i) EXPECT_EQ(s.a[i].name, enc.StatNames(0)[i]);
 }
 
+// The definitions a run used are named in its outputs: the metric's definition text
+// and the stats_definitions JSON follow StatsConfig.
+TEST(TeamMetrics, DefinitionsFollowTheChosenRules) {
+  StatsConfig c;
+  const TeamMetric passes = *FindTeamMetric("passes");
+  EXPECT_NE(MetricDefinition(passes, c).find("'control'"), std::string::npos);
+  c.passes = PassDefinition::kTouch;
+  c.stalemates = StalemateAttribution::kNobody;
+  c.possession = PossessionDefinition::kNearestTeam;
+  EXPECT_NE(MetricDefinition(passes, c).find("'touch'"), std::string::npos);
+  EXPECT_NE(MetricDefinition(*FindTeamMetric("fouls_and_stalemates"), c).find("'nobody'"),
+            std::string::npos);
+  EXPECT_EQ(MetricDefinition(*FindTeamMetric("goals"), c),
+            FindTeamMetric("goals")->definition);
+  const nlohmann::ordered_json j = StatsDefinitionsJson(c);
+  EXPECT_EQ(j["possession"]["rule"], "nearest_team");
+  EXPECT_EQ(j["passes"]["rule"], "touch");
+  EXPECT_EQ(j["stalemates"]["rule"], "nobody");
+  EXPECT_NE(StatsDefinitionsMarkdown(c).find("passes 'touch'"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace pitchlab
