@@ -15,6 +15,7 @@
 #include "experiments/commands/commands.h"
 #include "experiments/commands/config_command.h"
 #include "experiments/config/match_flags.h"
+#include "experiments/metrics/team_metrics.h"
 #include "experiments/metrics/team_stats_json.h"
 #include "experiments/paper/paper_tables.h"
 #include "experiments/play/game_run.h"
@@ -95,12 +96,14 @@ void PrintText(const MatchOptions& o, const Series& series, const SeriesSummary&
   }
 }
 
-void PrintJson(const MatchOptions& o, const Series& series, const SeriesSummary& summary,
+void PrintJson(const MatchOptions& o, const MatchConfig& config, const Series& series,
+               const SeriesSummary& summary,
                const std::optional<std::vector<PaperRow>>& paper) {
   nlohmann::ordered_json out;
   out["home"] = o.home;
   out["away"] = o.away;
   out["minutes"] = o.minutes;
+  out["stats_definitions"] = StatsDefinitionsJson(config.stats);
   nlohmann::ordered_json games = nlohmann::ordered_json::array();
   for (const nlohmann::ordered_json& line : series.lines) {
     nlohmann::ordered_json g;
@@ -152,7 +155,7 @@ int RunMatch(MatchOptions& o) {
   std::optional<std::vector<PaperRow>> paper;  // the paper's Tables 2-4 beside ours
   if (o.paper || IsPaperPairing(o.home, o.away)) paper = PaperRowsOfGames(series.stats);
   if (o.json) {
-    PrintJson(o, series, summary, paper);
+    PrintJson(o, *config, series, summary, paper);
   } else {
     PrintText(o, series, summary, paper, run.replays_selected());
   }
