@@ -51,8 +51,7 @@ void FoldState(StateHash& h, const WorldState& w) {
 
 }  // namespace
 
-Match::Match(const MatchConfig& config, Team& home, Team& away, std::uint64_t seed,
-             StatsConfig stats_config)
+Match::Match(const MatchConfig& config, Team& home, Team& away, std::uint64_t seed)
     : config_((ValidateMatchConfig(config), config)),
       teams_{&home, &away},
       seed_(seed),
@@ -60,11 +59,8 @@ Match::Match(const MatchConfig& config, Team& home, Team& away, std::uint64_t se
       placement_rng_(SeedFor(seed, 4)),
       physics_(std::make_unique<PhysicsWorld>(config_)),
       referee_(config_),
-      stats_config_([&] {
-        stats_config.rolling_deceleration = config.ball.rolling_deceleration;
-        return stats_config;
-      }()),
-      stats_(stats_config_, {home.Labels(), away.Labels()}),
+      stats_(config_.stats, {home.Labels(), away.Labels()},
+             config_.ball.rolling_deceleration),
       ticks_per_half_(config_.TicksPerHalf()) {
   try {
     home.Reset(SeedFor(seed, 2));
@@ -328,7 +324,8 @@ void Match::StartFrom(const WorldState& state, std::optional<int> kickoff_team) 
   }
   // Nothing from before counts: no pending foul run, last touch or violation.
   referee_.Reset();
-  stats_ = StatsRecorder(stats_config_, replay_.header.labels);
+  stats_ = StatsRecorder(config_.stats, replay_.header.labels,
+                         config_.ball.rolling_deceleration);
   hash_ = StateHash{};
   history_.clear();
   if (config_.camera.latency_ticks > 0) history_.push_back(world_);
