@@ -4,18 +4,22 @@
 //  - directly: some robot of t touches it (TickFacts::goalkeeper_contacts), or
 //  - through the ball: the ball is pressed between the goalkeeper and a robot of t --
 //    its centre within RefereeConfig::charge_ball_distance of both robots' centres (the
-//    ball at each one's body) and touching one of them in the tick -- which is how an
-//    attacker pushes the keeper, and the goal, in (the league's own example of a
-//    disallowed goal). Distances plus one touch, not "both touch it in the tick": a
-//    ball squeezed between two bodies bounces and touches them on alternate ticks, so
-//    that test breaks a slow push into runs too short to call; a ball merely lying
-//    between two robots standing still touches neither. A shot the keeper saves is not
-//    this: the shooter is not at the ball when it reaches the keeper.
+//    ball at each one's body) and touching one of them in the tick -- and that is a
+//    push: pressed on charge_squeeze_ticks consecutive ticks (a slow push), or pressed
+//    while the keeper is moving back towards its goal line at charge_knock_speed or
+//    more (rammed in). This is how an attacker pushes the keeper, and the goal, in (the
+//    league's own example of a disallowed goal). Distances plus one touch, not "both
+//    touch it in the tick": a squeezed ball bounces and touches the two bodies on
+//    alternate ticks, so that test breaks a slow push into runs too short to call. A
+//    shot the keeper saves, or a ball poked past it, is not a push: the press lasts a
+//    tick or two and the keeper is not driven back.
 // It is called after RefereeConfig::goalkeeper_charge_ticks consecutive such ticks; any
 // such tick is a violation at once (Rule::ViolatingTeams), so a goal right after it is
 // disallowed (engine/referee/referee.h). A touch outside the goal area is a fair
 // challenge.
 #pragma once
+
+#include <array>
 
 #include "engine/referee/persistent_foul_rule.h"
 #include "engine/referee/referee_config.h"
@@ -28,12 +32,18 @@ class GoalkeeperChargeRule : public PersistentFoulRule {
   // is not > 0.
   explicit GoalkeeperChargeRule(const RefereeConfig& config);
   const char* Name() const override { return "goalkeeper_charge"; }
+  void Reset() override;
 
  protected:
   bool Violates(const TickFacts& facts, int team) const override;
 
  private:
   double ball_distance_;  // RefereeConfig::charge_ball_distance (m)
+  int squeeze_ticks_;     // RefereeConfig::charge_squeeze_ticks
+  double knock_speed_;    // RefereeConfig::charge_knock_speed (m/s)
+  // Consecutive ticks team t has pressed the ball on the opponents' goalkeeper. Kept
+  // here, not in the base class's run: Violates() is called once per team and tick.
+  mutable std::array<int, kTeams> squeeze_run_{0, 0};
 };
 
 }  // namespace pitchlab

@@ -25,7 +25,7 @@ class PersistentFoulRule : public Rule {
   std::optional<Call> Observe(const TickFacts& facts) final;
   unsigned ViolatingTeams() const final { return violating_; }
   Call ViolationCall(int team) const final;
-  void Reset() final;
+  void Reset() override;
 
   // Consecutive violating ticks of `team` so far (for tests and debugging).
   int run(int team) const { return run_[team]; }

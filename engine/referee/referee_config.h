@@ -24,6 +24,11 @@ struct RefereeConfig {
   // centres (m; the ball at each one's body: touching a face at 0.059 m, a corner at
   // 0.074 m, with 2 cm to spare).
   double charge_ball_distance = 0.08;
+  // ...for at least this many consecutive ticks (a push, not the touch of a shot).
+  int charge_squeeze_ticks = 5;
+  // ...or pressed while the goalkeeper moves back towards its goal line at least this
+  // fast (m/s): rammed in. A keeper shuttling along its line moves across, not back.
+  double charge_knock_speed = 0.3;
   // A goalkeeper holding the ball in its own goal area (ball centre in the area and
   // within goalkeeper_hold_distance (m) of the keeper's centre) for more than
   // goalkeeper_hold_time (s) -> penalty kick for the opponents. 0.08 m: the ball at the

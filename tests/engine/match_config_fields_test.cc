@@ -149,6 +149,7 @@ TEST(MatchConfigFields, JsonKeepsItsLayout) {
       R"("referee":{"area_persistence_ticks":20,"stalemate_ball_step":0.005,)"
       R"("stalemate_time":10.0,"wall_pin_distance":0.08,"wall_pin_ticks":50,)"
       R"("goalkeeper_charge_ticks":10,"charge_ball_distance":0.08,)"
+      R"("charge_squeeze_ticks":5,"charge_knock_speed":0.3,)"
       R"("goalkeeper_hold_time":10.0,)"
       R"("goalkeeper_hold_distance":0.08,"disallowed_goal_window":1.0,)"
       R"("restart_state_time":1.0},"camera":{"position_noise":0.0,"heading_noise":0.0,)"

@@ -101,11 +101,28 @@ TEST(GoalkeeperChargeRuleTest, PushingTheGoalkeeperThroughTheBallIsACharge) {
       GoalkeeperChargeRule rule(s.config.referee);
       ChargeThroughTheBall(s, keeper_team, 0.05);
       const int charger = Opponent(keeper_team);
-      EXPECT_EQ(FirstCallTick(rule, s, 100), s.config.referee.goalkeeper_charge_ticks);
+      // A push from the squeeze's charge_squeeze_ticks-th tick; called
+      // goalkeeper_charge_ticks later.
+      const int squeeze = s.config.referee.charge_squeeze_ticks;
+      EXPECT_EQ(FirstCallTick(rule, s, 100),
+                squeeze - 1 + s.config.referee.goalkeeper_charge_ticks);
+      rule.Reset();
+      for (int tick = 1; tick <= squeeze; ++tick) {
+        EXPECT_FALSE(rule.Observe(s.Facts()).has_value());
+        EXPECT_EQ(rule.ViolatingTeams(), tick < squeeze ? 0u : 1u << charger)
+            << "half " << half << " keeper " << keeper_team << " tick " << tick;
+      }
+      // Rammed: pressed while the keeper is driven back is a push at once.
+      rule.Reset();
+      const int back = OwnGoalSign(keeper_team, half);
+      s.world.robots[keeper_team][0].vel = {0.5 * back, 0.0};
+      EXPECT_FALSE(rule.Observe(s.Facts()).has_value());
+      EXPECT_EQ(rule.ViolatingTeams(), 1u << charger);
+      s.world.robots[keeper_team][0].vel = {0.0, 1.0};  // shuttling across: no push yet
       rule.Reset();
       EXPECT_FALSE(rule.Observe(s.Facts()).has_value());
-      EXPECT_EQ(rule.ViolatingTeams(), 1u << charger)  // a violation from its first tick
-          << "half " << half << " keeper " << keeper_team;
+      EXPECT_EQ(rule.ViolatingTeams(), 0u);
+      s.world.robots[keeper_team][0].vel = {};
     }
   }
 }

@@ -271,7 +271,7 @@ TEST(RefereeTest, AGoalPushedInThroughTheGoalkeeperIsDisallowedNotAnOwnGoal) {
       s.world.robots[attacker][1].pos = s.FromOwnGoalLine(keeper_team, 0.168, 0.0);
       s.ball_touch[keeper_team] = 1u;
       s.ball_touch[attacker] = 1u << 1;
-      Play(ref, s, 3);  // three ticks of pushing: not yet the 10 that call the foul
+      Play(ref, s, 6);  // six ticks of pressing (a push from the fifth): not yet a call
       s.ball_touch[attacker] = 0;  // the keeper, pushed back, takes the ball in
       BallIntoGoalAttackedBy(s, attacker);
       const auto call = Play(ref, s, 1);

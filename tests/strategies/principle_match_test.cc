@@ -1,7 +1,7 @@
 // principle in real matches against the paper's opponent, `simurosot_default`: it wins
-// (the 95% interval of its mean goal difference lies above zero), keeps the league's
-// area rules, and reports its tactic and roles every tick. Short games (2 minutes),
-// half of them with principle as the away team, so the test stays fast.
+// (ahead on average, more games won than lost), keeps the league's area rules, and
+// reports its tactic and roles every tick. 5-minute games (the paper's length), half of
+// them with principle as the away team.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,7 +25,7 @@ struct Outcome {
 
 Outcome Play(std::uint64_t seed, bool principle_home) {
   MatchConfig config;
-  config.half_duration = 60.0;
+  config.half_duration = 150.0;
   auto principle = MakeStrategy("principle");
   auto opponent = MakeStrategy("simurosot_default");
   Team& home = principle_home ? static_cast<Team&>(*principle) : *opponent;
@@ -64,8 +64,8 @@ TEST_F(PrincipleMatch, BeatsTheSimuroSotDefaultTeam) {
   const double half_width = kT975Dof15 * sd / std::sqrt(static_cast<double>(kGames));
   // Under the league's pushing rule (engine/referee/RULES.md, Disallowed goal) the
   // default team's goalkeeper, always in its goal area, cancels many of principle's
-  // goals (results/paper_replication), and these 2-minute games no longer resolve the
-  // margin: it must still come out ahead on average and win more games than it loses.
+  // goals (results/paper_replication), and 16 games do not resolve its margin of about
+  // half a goal a game: it must come out ahead on average and win more than it loses.
   int wins = 0, losses = 0;
   for (const Outcome& o : *outcomes_) {
     wins += o.goal_difference > 0 ? 1 : 0;
@@ -85,9 +85,9 @@ TEST_F(PrincipleMatch, KeepsThePenaltyAreaRuleAndFewFouls) {
   // More than three in its own penalty area: the guard admits the goalkeeper and two.
   EXPECT_EQ(penalty_area, 0);
   // The area rules its guards keep: the paper's team committed 1.8 fouls and stalemates
-  // per 5-minute game; these games are 2 minutes long. Pushing the goalkeeper is not
-  // guarded (principle's attackers drive at the ball whoever is behind it), so
-  // goalkeeper charges are left out (about 3 a 2-minute game).
+  // per 5-minute game. Pushing the goalkeeper is not guarded (principle's attackers
+  // drive at the ball whoever is behind it), so goalkeeper charges are left out (about
+  // 5 a game).
   EXPECT_LT(static_cast<double>(area) / kGames, 1.0);
 }
 

@@ -55,25 +55,32 @@ TEST(SimuroSotMatchTest, TheSampleTeamFollowsTheChangeOfEndsWithSideHome) {
   const std::string sample = testing::SampleTeamLibrary();
   if (sample.empty()) GTEST_SKIP() << testing::kNoSampleMessage;
   // side=home: the library sees the real world, so its own goal changes ends at half
-  // time; the sample notices at the second half's kick-off and scores in both halves.
-  // Its chasers crowd the idle goalkeeper's goal area, so most of its goals are
-  // disallowed: a goal or a disallowed goal for home both mean it attacked the right
-  // end.
+  // time; the sample notices at the second half's kick-off and attacks the other end.
+  // Its chasers crowd the idle goalkeeper's goal area, so its goals are mostly
+  // disallowed: a goal or a disallowed goal for home means it attacked the right end,
+  // and so does the ball spending the half in the idle team's half.
   AuditedTeam home(MakeStrategy("simurosot(lib=\"" + sample + "\",side=home)"));
   AuditedTeam away(MakeStrategy("idle"));
   Match match(ShortMatch(), home, away, 21);
-  std::array<int, 2> home_scores{0, 0};  // goals and disallowed goals, per half
+  int home_scores = 0;  // goals and disallowed goals in the first half
   int away_goals = 0;
+  std::array<double, 2> ball_x_sum{0.0, 0.0};  // (m), per half
+  std::array<int, 2> ticks{0, 0};
   while (match.Step()) {
+    const int half = match.world().half == 0 ? 0 : 1;
+    ball_x_sum[half] += match.world().ball.pos.x;
+    ++ticks[half];
     const std::optional<Call>& call = match.last_call();
     if (!call) continue;
     const bool scored =
         call->kind == CallKind::kGoal || call->kind == CallKind::kDisallowedGoal;
-    if (scored && call->team == kHome) ++home_scores[match.world().half == 0 ? 0 : 1];
+    if (scored && call->team == kHome && half == 0) ++home_scores;
     if (scored && call->team == kAway) ++away_goals;
   }
-  EXPECT_GT(home_scores[0], 0);
-  EXPECT_GT(home_scores[1], 0);
+  EXPECT_GT(home_scores, 0);
+  // Home attacks +x in the first half and -x in the second (AttackSign).
+  EXPECT_GT(ball_x_sum[0] / ticks[0], 0.3);
+  EXPECT_LT(ball_x_sum[1] / ticks[1], -0.3);
   EXPECT_EQ(away_goals, 0);  // no own goals after the change of ends
   EXPECT_EQ(home.violations(), 0) << home.first_violation();
 }

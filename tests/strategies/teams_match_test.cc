@@ -1,7 +1,8 @@
-// counter, zone and assign in real matches: each beats the SimuroSot default team (the
-// 95% interval of its mean goal difference lies above zero) and does not lose to
-// chaser on average, keeps the league's penalty-area rule, and labels every tick.
-// Short games (2 minutes), half of them with the team away, so the test stays fast.
+// counter, zone and assign in real matches: each beats the SimuroSot default team
+// (ahead on average, more games won than lost) and does not lose to chaser on average,
+// keeps the league's penalty-area rule, and labels every tick. 5-minute games (the
+// paper's length; under the pushing rule 2-minute games end mostly 0-0), half of them
+// with the team away.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,7 +27,7 @@ struct Outcome {
 Outcome Play(const std::string& spec, const std::string& opponent_spec,
              std::uint64_t seed, bool home) {
   MatchConfig config;
-  config.half_duration = 60.0;
+  config.half_duration = 150.0;
   auto team = MakeStrategy(spec);
   auto opponent = MakeStrategy(opponent_spec);
   Team& h = home ? static_cast<Team&>(*team) : *opponent;
@@ -54,9 +55,10 @@ TEST_P(TeamsMatch, BeatsTheSimuroSotDefaultTeamAndKeepsTheRules) {
   for (const Outcome& o : outcomes) ss += (o.goal_difference - mean) * (o.goal_difference - mean);
   const double half_width = kT975Dof15 * std::sqrt(ss / (kGames - 1)) / std::sqrt(1.0 * kGames);
   // Under the league's pushing rule (engine/referee/RULES.md, Disallowed goal) the
-  // default team's goalkeeper, always in its goal area, cancels many goals, and 16
-  // two-minute games no longer resolve the margin (interval half-width ~0.5 goals): the
-  // team must still come out ahead on average and win more games than it loses.
+  // default team's goalkeeper, always in its goal area, cancels many goals (3-4 a game
+  // disallowed), and 16 games do not resolve a margin of about 0.5-1.3 goals a game
+  // (interval half-width ~0.6): the team must come out ahead on average and win more
+  // games than it loses.
   int wins = 0, losses = 0;
   for (const Outcome& o : outcomes) {
     wins += o.goal_difference > 0 ? 1 : 0;
@@ -73,9 +75,9 @@ TEST_P(TeamsMatch, BeatsTheSimuroSotDefaultTeamAndKeepsTheRules) {
     EXPECT_NEAR(share, 1.0, 1e-9);  // no unlabelled tick
   }
   // The guards (principle's, and the kit's count of the robots inside) leave a crowd
-  // pushed in from outside: about one in 50 two-minute games, so at most one here.
-  EXPECT_LE(penalty_area, 1);
-  EXPECT_LT(static_cast<double>(goal_area) / kGames, 1.0);
+  // pushed in from outside: about one in 50 two-minute games, so at most two here.
+  EXPECT_LE(penalty_area, 2);
+  EXPECT_LT(static_cast<double>(goal_area) / kGames, 2.5);
 }
 
 TEST_P(TeamsMatch, DoesNotLoseToChaser) {

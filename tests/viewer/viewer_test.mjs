@@ -241,10 +241,18 @@ try {
   }
   check("the screenshot shows the halfway line (> 70 % of the rows)", lineRows / rows > 0.7,
         (100 * lineRows / rows).toFixed(1) + " %");
-  // Beside the line, grass: the white is a line, not a white page.
+  // Beside the line, grass: the white is a line, not a white page. Five points a side,
+  // most of them green (a robot or the ball may stand on one or two).
+  const greenBeside = (side) => {
+    let n = 0;
+    for (const f of [0.2, 0.3, 0.4, 0.6, 0.7]) {
+      if (green(px(centreX + side * 0.1 * box.width, box.y + f * box.height))) ++n;
+    }
+    return n;
+  };
   check("grass on both sides of the halfway line",
-        green(px(centreX - 0.1 * box.width, box.y + 0.3 * box.height)) &&
-            green(px(centreX + 0.1 * box.width, box.y + 0.3 * box.height)));
+        greenBeside(-1) >= 3 && greenBeside(1) >= 3,
+        greenBeside(-1) + " and " + greenBeside(1) + " of 5 points green");
   console.log("screenshot: " + shotFile);
 
   // "copy link" gives the address of the moment shown: "#tick=N".
