@@ -18,7 +18,10 @@ namespace pitchlab {
 
 struct CheckOptions {
   std::string spec;
-  std::string opponent = "chaser";
+  // The paper's opponent: against chaser, whose robots crowd their own goal area, the
+  // reference itself fouls dozens of times a game (the penalties it then pushes into the
+  // goalkeeper), which would make any team's fouls look few.
+  std::string opponent = "simurosot_default";
   std::string reference = "principle";  // the built-in team it is compared with
   int games = 4;                        // alternately at home and away
   double minutes = 2.0;                 // per game
