@@ -113,7 +113,7 @@ KindOutput RunSeriesKind(const ExperimentConfig& c, const RunOptions& o) {
           "highest game, bounds included). Why: the notes of " +
           (s.fidelity_notes.empty() ? std::string("(no notes file)")
                                     : "`" + s.fidelity_notes + "`") +
-          " (category: definition, opponent, physics or strategy).\n\n";
+          " (category: definition, rules, opponent, physics or strategy).\n\n";
   }
   md += StatsDefinitionsMarkdown(c.match.stats) + "\n";
   md += "## Every statistic (all pairs)\n\n" + Record(enc) + "\n\n" +

@@ -49,8 +49,8 @@ std::string Escape(const std::string& s) {  // a Markdown table cell
 }  // namespace
 
 const std::vector<std::string>& FidelityCategories() {
-  static const std::vector<std::string> c = {"definition", "opponent", "physics",
-                                             "strategy"};
+  static const std::vector<std::string> c = {"definition", "rules", "opponent",
+                                             "physics", "strategy"};
   return c;
 }
 

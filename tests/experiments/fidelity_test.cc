@@ -120,7 +120,7 @@ TEST(Fidelity, BadNotesAreRefusedSayingWhatIsAllowed) {
   };
   const std::string head = "[[note]]\nmetric = \"passes\"\nteam = \"home\"\n";
   EXPECT_NE(error(head + "category = \"luck\"\nevidence = \"x\"\n").find(
-                "definition, opponent, physics, strategy"),
+                "definition, rules, opponent, physics, strategy"),
             std::string::npos);
   EXPECT_NE(error("[[note]]\nmetric = \"shots\"\nteam = \"home\"\ncategory = \"physics\"\n"
                   "evidence = \"x\"\n")
