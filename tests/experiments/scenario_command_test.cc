@@ -122,6 +122,24 @@ TEST(Scenario, SameFileSameOutcome) {
   EXPECT_EQ(a.replay.ticks, b.replay.ticks);
 }
 
+// The league's example: keeper and ball rammed into the goal. The keeper touched the
+// ball last, yet the goal is the attackers', disallowed for their push.
+TEST(ScenarioCommand, AGoalRammedInThroughTheGoalkeeperIsDisallowed) {
+  const auto r = RunPitchlab("scenario " + Example("keeper_push_goal") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.at("calls").size(), 1u) << r.out;
+  const auto& c = j["calls"][0];
+  EXPECT_EQ(c["kind"], "disallowed_goal");
+  EXPECT_EQ(c["team"], 0);
+  EXPECT_EQ(c["foul"], "goalkeeper_charge");
+  EXPECT_EQ(c["restart"], "goal_kick");
+  EXPECT_EQ(c["restart_team"], 1);
+  EXPECT_EQ(c["own_goal"], false);
+  EXPECT_EQ(c["disallowed"], true);
+  EXPECT_EQ(j["score"], nlohmann::json::array({0, 0}));
+}
+
 TEST(ScenarioCommand, JsonHasTheCallsScoreAndStats) {
   const auto r = RunPitchlab("scenario " + Example("wall_pin") + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.out;
