@@ -13,6 +13,8 @@
 //    alternate ticks, so that test breaks a slow push into runs too short to call. A
 //    shot the keeper saves, or a ball poked past it, is not a push: the press lasts a
 //    tick or two and the keeper is not driven back.
+// The press is counted wherever the keeper is, so a push that began just outside the goal
+// area is a push on the first tick the keeper is in it.
 // It is called after RefereeConfig::goalkeeper_charge_ticks consecutive such ticks; any
 // such tick is a violation at once (Rule::ViolatingTeams), so a goal right after it is
 // disallowed (engine/referee/referee.h). A touch outside the goal area is a fair
@@ -28,8 +30,8 @@ namespace pitchlab {
 
 class GoalkeeperChargeRule : public PersistentFoulRule {
  public:
-  // Throws std::invalid_argument if goalkeeper_charge_ticks < 1 or charge_ball_distance
-  // is not > 0.
+  // Throws std::invalid_argument if goalkeeper_charge_ticks or charge_squeeze_ticks is
+  // < 1, charge_ball_distance is not > 0 or charge_knock_speed is negative.
   explicit GoalkeeperChargeRule(const RefereeConfig& config);
   const char* Name() const override { return "goalkeeper_charge"; }
   void Reset() override;

@@ -1,6 +1,8 @@
 // The common shape of the area and contact fouls: a per-team condition that must hold
-// on `persistence_ticks` consecutive ticks before it is called. A derived rule only says
-// whether a team violates the rule this tick.
+// on `persistence_ticks` consecutive ticks before it is called. A derived rule says
+// whether a team violates the rule this tick (Violates() is called exactly once per team
+// and tick, home first, so a rule may count its own runs there, as the goalkeeper
+// charge does; such a rule overrides Reset() and calls this one).
 //
 // Counting: run(t) is the number of consecutive ticks, ending with this one, in which
 // team t violated. The foul is called on the tick the run reaches persistence_ticks

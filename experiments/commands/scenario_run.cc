@@ -21,7 +21,9 @@ WorldState ScenarioStartState(const ScenarioFile& f, const MatchConfig& config,
   WorldState s = base;
   s.half = f.half - 1;
   // The second half's clock starts where the first half ends, so the match's half-time
-  // whistle (at tick TicksPerHalf) never falls inside a scenario of at most one half.
+  // whistle (at tick TicksPerHalf) falls inside a scenario only on its last tick, when
+  // it lasts the whole half (300 s): that scenario ends with the half_time (full_time)
+  // call.
   s.tick = f.half == 2 ? config.TicksPerHalf() : 0;
   s.time = static_cast<double>(s.tick) * config.Dt();
   s.score = {0, 0};

@@ -41,17 +41,24 @@ Vec2 RequiredPair(const TomlSection& s, const std::string& key, const char* what
   return *v;
 }
 
-// Inside the walls or a goal box: what the physics can hold.
+// Inside the walls, or inside a goal box (beyond a goal line only within the goal's
+// width): what the physics can hold. Centres only: a body placed against a wall is
+// pushed out by the physics.
 void CheckOnField(const TomlSection& s, const std::string& key, Vec2 p,
                   const FieldGeometry& f) {
   const double x_max = f.HalfLength() + f.goal_depth;
-  if (std::abs(p.x) <= x_max && std::abs(p.y) <= f.HalfWidth()) return;
+  const bool in_field = std::abs(p.x) <= f.HalfLength() && std::abs(p.y) <= f.HalfWidth();
+  const bool in_goal = std::abs(p.x) <= x_max && std::abs(p.y) <= f.HalfGoalWidth();
+  if (in_field || in_goal) return;
   throw std::invalid_argument(
-      s.At(key) + fmt::format("({}, {}) is off the field; allowed: |x| <= {} m, |y| <= {} m "
-                              "(field {} {} x {} m, origin at the centre)",
-                              FormatDouble(p.x), FormatDouble(p.y), FormatDouble(x_max),
-                              FormatDouble(f.HalfWidth()), f.name, FormatDouble(f.length),
-                              FormatDouble(f.width)));
+      s.At(key) +
+      fmt::format("({}, {}) is off the field; allowed: |x| <= {} m and |y| <= {} m, or "
+                  "inside a goal: |x| <= {} m and |y| <= {} m (field {} {} x {} m, "
+                  "origin at the centre)",
+                  FormatDouble(p.x), FormatDouble(p.y), FormatDouble(f.HalfLength()),
+                  FormatDouble(f.HalfWidth()), FormatDouble(x_max),
+                  FormatDouble(f.HalfGoalWidth()), f.name, FormatDouble(f.length),
+                  FormatDouble(f.width)));
 }
 
 void ReadRobots(const TomlSection& top, int team, bool poses_required,

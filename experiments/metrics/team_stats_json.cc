@@ -47,7 +47,9 @@ TeamStats TeamStatsFromJson(const nlohmann::json& j) {
   s.disallowed_goals = IntField(j, "disallowed_goals");
   const nlohmann::json& fouls = Field(j, "fouls");
   for (int k = 1; k < static_cast<int>(FoulKind::kCount); ++k) {
-    s.fouls[k] = IntField(fouls, FoulKindName(static_cast<FoulKind>(k)));
+    const char* kind = FoulKindName(static_cast<FoulKind>(k));
+    // Absent from streams written before the kind existed: never called there.
+    s.fouls[k] = fouls.contains(kind) ? IntField(fouls, kind) : 0;
   }
   s.stalemates = IntField(j, "stalemates");
   const nlohmann::json& possession = Field(j, "possession");
@@ -130,6 +132,9 @@ std::string TeamStatsJsonError(const nlohmann::json& j) {
   std::int64_t total = 0;
   for (int k = 1; k < static_cast<int>(FoulKind::kCount); ++k) {
     const std::string kind = FoulKindName(static_cast<FoulKind>(k));
+    // A kind added after the stream was written (goalkeeper_holding) is absent from
+    // older streams: it was never called there, so it counts 0.
+    if (!j.at("fouls").contains(kind)) continue;
     if (std::string e = CountError(j.at("fouls"), kind, &n); !e.empty()) {
       return "'fouls': " + e;
     }

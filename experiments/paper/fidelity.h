@@ -19,6 +19,8 @@ namespace pitchlab {
 
 // Why a figure differs: the categories a note may give.
 //  definition  our measure is not quite the paper's (possession, passes, stalemates)
+//  rules       our referee applies a league rule the paper's games did not, or not as
+//              strictly (engine/referee/RULES.md)
 //  opponent    our simurosot_default differs from the simulator's default team
 //  physics     our simulation differs from the SimuroSot simulator's
 //  strategy    our principle strategy differs from the paper's
@@ -60,7 +62,8 @@ std::vector<FidelityRow> FidelityRows(const std::vector<PaperRow>& rows,
 // "| statistic | team | paper mean | paper range | ours [95% CI] | inside? | why |".
 std::string FidelityTableMarkdown(const std::vector<FidelityRow>& rows);
 // [{"metric", "team", "paper": {"mean", "min", "max"}, "ours": {"mean", "ci95"},
-//   "inside": bool|null, "why": {"category", "evidence"}|null}, ...]
+//   "inside": bool|null, "why": {"category", "evidence"} | "not explained yet" (a row
+//   outside without a note) | null (inside, no note)}, ...]
 nlohmann::ordered_json FidelityTableJson(const std::vector<FidelityRow>& rows);
 
 }  // namespace pitchlab

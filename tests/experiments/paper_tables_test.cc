@@ -134,5 +134,18 @@ TEST(PaperTables, StatsJsonRoundTrip) {
   EXPECT_THROW(TeamStatsFromJson(nlohmann::json::object()), std::invalid_argument);
 }
 
+// Streams written before goalkeeper_holding existed have no such key: it counts 0.
+TEST(PaperTables, AFoulKindOlderStreamsDoNotHaveReadsAsZero) {
+  GameStats g = Game(3, 1, 4, 0.625, 0.25);
+  nlohmann::json j = TeamStatsJson(g[0]);
+  j["fouls"].erase("goalkeeper_holding");
+  EXPECT_EQ(TeamStatsJsonError(j), "");
+  const TeamStats back = TeamStatsFromJson(j);
+  EXPECT_EQ(back.fouls[static_cast<int>(FoulKind::kGoalkeeperHolding)], 0);
+  EXPECT_EQ(back.TotalFouls(), 1);
+  j["fouls"].erase("goalkeeper_charge");  // fouls_total no longer adds up
+  EXPECT_NE(TeamStatsJsonError(j), "");
+}
+
 }  // namespace
 }  // namespace pitchlab

@@ -136,6 +136,11 @@ TEST(ScenarioFile, ValuesOutOfRangeSayWhatIsAllowed) {
   EXPECT_TRUE(Has(e, "unknown key 'secs'") && Has(e, "seconds")) << e;
   e = Error("seconds = 1\nkickoff = \"none\"\n[ball]\npos = [3.0, 0.0]\n" + robots);
   EXPECT_TRUE(Has(e, "s.toml:4:") && Has(e, "'ball.pos'") && Has(e, "off the field")) << e;
+  // Behind an end wall beside the goal: off the field; inside the goal box: allowed.
+  e = Error("seconds = 1\nkickoff = \"none\"\n[ball]\npos = [1.2, 0.8]\n" + robots);
+  EXPECT_TRUE(Has(e, "'ball.pos'") && Has(e, "off the field")) << e;
+  e = Error("seconds = 1\nkickoff = \"none\"\n[ball]\npos = [1.2, 0.1]\n" + robots);
+  EXPECT_FALSE(Has(e, "off the field")) << e;
   e = Error("seconds = 1\nkickoff = \"none\"\n[ball]\npos = [0.0]\n" + robots);
   EXPECT_TRUE(Has(e, "'ball.pos'") && Has(e, "2 numbers")) << e;
   e = Error(kTop + Robots("home", -0.3, "wheels = [5.0, 0.0]\n") + Robots("away", 0.9));
