@@ -15,13 +15,7 @@ std::vector<std::pair<std::string, ParamValue>> LoadParamsFile(const std::string
                                                                const ParamTable& table) {
   const std::string text = ReadTextFile(path, "params file", kMaxParamsFileBytes);
 
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    throw std::invalid_argument(TomlWhere(path, e.source()) +
-                                ": invalid TOML: " + std::string(e.description()));
-  }
+  const toml::table root = ParseTomlOrThrow(text, path);
 
   const toml::table* values = &root;
   if (const toml::node* params = root.get(kParamsFileKey)) {

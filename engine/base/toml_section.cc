@@ -20,6 +20,15 @@ std::string TomlWhere(const std::string& file, const toml::source_region& region
                      std::max<unsigned>(region.begin.column, 1));
 }
 
+toml::table ParseTomlOrThrow(const std::string& text, const std::string& path) {
+  try {
+    return toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    throw std::invalid_argument(TomlWhere(path, e.source()) +
+                                ": invalid TOML: " + std::string(e.description()));
+  }
+}
+
 std::vector<std::pair<const toml::key*, const toml::node*>> KeysInFileOrder(
     const toml::table& table) {
   std::vector<std::pair<const toml::key*, const toml::node*>> items;

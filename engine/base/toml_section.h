@@ -60,6 +60,9 @@ class TomlSection {
   std::string prefix_;
 };
 
+// `text` parsed as TOML; a syntax error throws std::invalid_argument
+// "FILE:LINE:COLUMN: invalid TOML: ..." with `path` as FILE.
+toml::table ParseTomlOrThrow(const std::string& text, const std::string& path);
 // "FILE:LINE:COLUMN" of a node.
 std::string TomlWhere(const std::string& file, const toml::source_region& region);
 // "a string", "an integer", "a float", "a table", ... for messages.

@@ -410,13 +410,7 @@ ExperimentConfig ParseExperimentConfig(const std::string& text, const std::strin
     throw std::invalid_argument("--minutes: must be a finite number in [0.01, 120], got " +
                                 FormatDouble(overrides.minutes));
   }
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    throw std::invalid_argument(TomlWhere(path, e.source()) +
-                                ": invalid TOML: " + std::string(e.description()));
-  }
+  toml::table root = ParseTomlOrThrow(text, path);
   const std::int64_t file_pairs = [&] {
     const toml::node* n = root.get("pairs");
     return n != nullptr && n->is_integer() ? n->as_integer()->get() : std::int64_t{10};

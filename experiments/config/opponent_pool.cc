@@ -66,13 +66,7 @@ OpponentPool ReadOpponentPool(const std::string& path, const std::string& base_d
   } catch (const std::exception& e) {
     throw std::invalid_argument("pool file '" + path + "': " + e.what());
   }
-  toml::table root;
-  try {
-    root = toml::parse(text, file);
-  } catch (const toml::parse_error& e) {
-    throw std::invalid_argument(TomlWhere(path, e.source()) +
-                                ": invalid TOML: " + std::string(e.description()));
-  }
+  const toml::table root = ParseTomlOrThrow(text, path);
   const TomlSection top(path, root, "");
   top.CheckNoUnknownKeys({"title", "opponent"});
   OpponentPool pool;

@@ -137,13 +137,7 @@ void CheckDrivers(const TomlSection& top, int team, const ScenarioTeam& t) {
 }  // namespace
 
 ScenarioFile ParseScenarioFile(const std::string& text, const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    throw std::invalid_argument(TomlWhere(path, e.source()) +
-                                ": invalid TOML: " + std::string(e.description()));
-  }
+  const toml::table root = ParseTomlOrThrow(text, path);
   const TomlSection top(path, root, "");
   top.CheckNoUnknownKeys({"seconds", "kickoff", "seed", "half", "home_spec", "away_spec",
                           "ball", "home", "away"});
