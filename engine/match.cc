@@ -228,6 +228,7 @@ bool Match::Step() {
   facts.ball_prev = ball_prev;
   facts.ball_touch = contacts.ball_touch;
   facts.goalkeeper_contacts = contacts.goalkeeper_contacts;
+  facts.areas = CountAllAreas(facts);
 
   std::optional<Call> call = referee_.Observe(facts);
   stats_.Observe(facts, call, cmds);

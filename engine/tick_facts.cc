@@ -8,7 +8,9 @@ bool RobotInArea(const Rect& area, Vec2 pos, double robot_size) {
   return area.OverlapWithSquare(pos, half) > 0.5 * robot_size * robot_size;
 }
 
-AreaCounts CountAreas(const TickFacts& facts, int team) {
+namespace {
+
+AreaCounts CountAreasNow(const TickFacts& facts, int team) {
   const FieldGeometry& field = *facts.field;
   const WorldState& world = *facts.world;
   // A team defends the goal opposite to the one it attacks.
@@ -30,6 +32,16 @@ AreaCounts CountAreas(const TickFacts& facts, int team) {
     }
   }
   return counts;
+}
+
+}  // namespace
+
+AreaCounts CountAreas(const TickFacts& facts, int team) {
+  return facts.areas ? (*facts.areas)[team] : CountAreasNow(facts, team);
+}
+
+std::array<AreaCounts, kTeams> CountAllAreas(const TickFacts& facts) {
+  return {CountAreasNow(facts, 0), CountAreasNow(facts, 1)};
 }
 
 }  // namespace pitchlab

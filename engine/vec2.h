@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "engine/base/periodic.h"
+
 namespace pitchlab {
 
 struct Vec2 {
@@ -49,10 +51,6 @@ inline Vec2 UnitFromAngle(double angle) { return {std::cos(angle), std::sin(angl
 inline constexpr double kPi = 3.14159265358979323846;
 
 // Wraps an angle into [-pi, pi).
-inline double WrapAngle(double a) {
-  a = std::fmod(a + kPi, 2.0 * kPi);
-  if (a < 0.0) a += 2.0 * kPi;
-  return a - kPi;
-}
+inline double WrapAngle(double a) { return ReduceToPeriod(a + kPi, 2.0 * kPi) - kPi; }
 
 }  // namespace pitchlab

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/base/periodic.h"
+
 namespace pitchlab::simurosot {
 
 namespace {
@@ -12,9 +14,7 @@ constexpr double kDegreesPerRadian = 180.0 / kPi;
 
 // Degrees wrapped into [-180, 180).
 double WrapDegrees(double d) {
-  d = std::fmod(d + 180.0, 360.0);
-  if (d < 0.0) d += 360.0;
-  return d - 180.0;
+  return ReduceToPeriod(d + 180.0, 360.0) - 180.0;
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/base/periodic.h"
+
 namespace pitchlab::sample_team {
 
 namespace {
@@ -11,9 +13,7 @@ constexpr double kDegreesPerRadian = 180.0 / kPiDegrees;
 }  // namespace
 
 double WrapDegrees(double degrees) {
-  double d = std::fmod(degrees + 180.0, 360.0);
-  if (d < 0.0) d += 360.0;
-  return d - 180.0;
+  return ReduceToPeriod(degrees + 180.0, 360.0) - 180.0;
 }
 
 double DirectionDegrees(double x0, double y0, double x1, double y1) {

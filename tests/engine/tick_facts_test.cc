@@ -64,6 +64,31 @@ TEST(CountAreasTest, SecondHalfSidesSwap) {
   EXPECT_EQ(away.own_goal_area, 0);
 }
 
+TEST(CountAreasTest, CountsFilledOnceForTheTickAreTheCountsOnDemand) {
+  for (int half : {0, 1}) {
+    Scene s(half);
+    const double hl = s.config.field.HalfLength();
+    s.world.robots[kHome][0].pos = {-hl + 0.05, 0.0};
+    s.world.robots[kHome][1].pos = {hl - 0.05, 0.1};
+    s.world.robots[kAway][2].pos = {-hl + 0.25, -0.1};
+    s.world.robots[kAway][0].pos = {hl - 0.04, 0.0};
+    TickFacts facts = s.Facts();
+    ASSERT_FALSE(facts.areas.has_value());
+    const std::array<AreaCounts, kTeams> all = CountAllAreas(facts);
+    for (int t : {kHome, kAway}) {
+      const AreaCounts now = CountAreas(facts, t);
+      EXPECT_EQ(all[t].own_goal_area, now.own_goal_area);
+      EXPECT_EQ(all[t].own_goal_area_mask, now.own_goal_area_mask);
+      EXPECT_EQ(all[t].own_penalty_area, now.own_penalty_area);
+      EXPECT_EQ(all[t].opponent_goal_area, now.opponent_goal_area);
+    }
+    // Filled counts are what the rules read (Match::Step fills them once per tick).
+    facts.areas = all;
+    (*facts.areas)[kHome].own_penalty_area = 5;
+    EXPECT_EQ(CountAreas(facts, kHome).own_penalty_area, 5);
+  }
+}
+
 TEST(CountAreasTest, QuietSceneIsEmpty) {
   for (int half : {0, 1}) {
     Scene s(half);
