@@ -30,13 +30,6 @@ WheelCommand HoldLine(const TeamView& view, int robot, double line_x, double y_m
   return GoToPoint(view, robot, target, p);
 }
 
-Vec2 Repulsion(Vec2 self, Vec2 obstacle, const SkillParams& p) {
-  const Vec2 away = self - obstacle;
-  const double r = away.Norm();
-  if (r >= p.avoid_radius || r == 0.0) return {};
-  return away * (p.avoid_gain * (p.avoid_radius - r) / (p.avoid_radius * r));
-}
-
 Vec2 AvoidingDirection(const TeamView& view, int robot, Vec2 target,
                        const SkillParams& p) {
   const Vec2 self = view.us[robot].pos;

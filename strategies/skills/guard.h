@@ -20,7 +20,19 @@ Vec2 HoldLineTarget(const TeamView& view, double line_x, double y_min, double y_
 
 // The push away from a robot at `obstacle` for a robot at `self`: away from it,
 // growing linearly from 0 at avoid_radius (centre distance) to avoid_gain at contact.
-Vec2 Repulsion(Vec2 self, Vec2 obstacle, const SkillParams& p);
+// Inline: AvoidingDirection calls it for nine robots a call, most of them far.
+inline Vec2 Repulsion(Vec2 self, Vec2 obstacle, const SkillParams& p) {
+  const Vec2 away = self - obstacle;
+  // Most obstacles are far: settle those without the square root (it was most of the
+  // time of a team that steers around robots). The relative margin, far above the
+  // rounding of the square and the root, keeps this to obstacles the exact test below
+  // rejects too, so the result is the same.
+  const double far = p.avoid_radius * p.avoid_radius * (1.0 + 1e-9);
+  if (away.SquaredNorm() > far) return {};
+  const double r = away.Norm();
+  if (r >= p.avoid_radius || r == 0.0) return {};
+  return away * (p.avoid_gain * (p.avoid_radius - r) / (p.avoid_radius * r));
+}
 // The unit direction to drive in towards `target`, keeping clear of the other robots
 // (both teams): the nearest robot in the way (ahead, before the target, less than
 // avoid_radius off the straight path) is passed on a tangent to the circle of radius

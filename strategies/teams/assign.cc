@@ -59,15 +59,34 @@ double AssignmentCost(const CostMatrix& cost, const Assignment& a) {
   return total;
 }
 
+namespace {
+
+// The 24 assignments in lexicographic order, as std::next_permutation walks them (so
+// the first of equally cheap ones still wins), listed once: walking them anew on every
+// decision was ~5% of a match between two assign teams.
+const std::array<Assignment, 24>& AllAssignments() {
+  static const std::array<Assignment, 24> all = [] {
+    std::array<Assignment, 24> a{};
+    Assignment perm{1, 2, 3, 4};
+    int i = 0;
+    do a[i++] = perm;
+    while (std::next_permutation(perm.begin(), perm.end()));
+    return a;
+  }();
+  return all;
+}
+
+}  // namespace
+
 Assignment OptimalAssignment(const CostMatrix& cost, const Assignment* current,
                              double switch_cost) {
-  Assignment perm{1, 2, 3, 4};
-  Assignment best = perm;
-  double best_cost = AssignmentCost(cost, perm);
-  while (std::next_permutation(perm.begin(), perm.end())) {
-    const double c = AssignmentCost(cost, perm);
+  const std::array<Assignment, 24>& all = AllAssignments();
+  Assignment best = all[0];
+  double best_cost = AssignmentCost(cost, best);
+  for (std::size_t i = 1; i < all.size(); ++i) {
+    const double c = AssignmentCost(cost, all[i]);
     if (c < best_cost) {
-      best = perm;
+      best = all[i];
       best_cost = c;
     }
   }
