@@ -1,8 +1,8 @@
 // `pitchlab bench`: the build's signature and speed, as Stockfish's `bench`.
 //
-// A fixed set of games (every pairing of the four built-in teams, self-pairings
-// included, one side-swapped pair each, 5-minute games, fixed seeds) is played on one
-// thread. The FNV-1a of their match hashes, in order, is the build's signature: two
+// A fixed set of games (every pairing of the built-in teams -- every registered strategy
+// that is not a foreign library, in name order --, self-pairings included, one
+// side-swapped pair each, 5-minute games, fixed seeds) is played on one thread. The FNV-1a of their match hashes, in order, is the build's signature: two
 // builds that print the same signature play the same games. Each pairing's games are
 // timed right after a Box2D-only floor match (engine/floor_scene.h), so the printed
 // ratio (seconds per game / seconds per floor match, medians over repetitions) compares
@@ -28,6 +28,7 @@
 #include "experiments/play/batch_runner.h"
 #include "experiments/play/job.h"
 #include "experiments/play/play_game.h"
+#include "strategies/registry.h"
 
 namespace pitchlab {
 namespace {
@@ -36,7 +37,6 @@ constexpr std::uint64_t kBenchSeed = 20150901;  // fixed: the signature depends 
 constexpr std::uint64_t kFloorSeed = 1;
 // The reference floor's end hash for seed 1 and 300 s (Box2D 2.4.1, GCC 12, x86-64).
 constexpr std::uint64_t kReferenceFloorHash = 0x373d6c5cb09fedf1ull;
-const char* const kTeams[] = {"principle", "simurosot_default", "chaser", "wall"};
 
 struct BenchOptions {
   int reps = 3;
@@ -56,9 +56,20 @@ double Median(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// The built-in teams, by name: a strategy that takes a library (`plugin`, `simurosot`:
+// they specialise their parameters from it) is foreign and needs a file, so it is not
+// one.
+std::vector<std::string> BuiltInTeams() {
+  std::vector<std::string> names;
+  for (const StrategyInfo* info : RegisteredStrategies()) {
+    if (!info->specialise) names.push_back(info->name);
+  }
+  return names;
+}
+
 // Every pairing i <= j of the built-in teams, one pair each.
-Schedule BenchSchedule(double minutes, std::int64_t pairs) {
-  std::vector<std::string> specs(std::begin(kTeams), std::end(kTeams));
+Schedule BenchSchedule(const std::vector<std::string>& specs, double minutes,
+                       std::int64_t pairs) {
   std::vector<EncounterDef> encounters;
   const int n = static_cast<int>(specs.size());
   for (int i = 0; i < n; ++i) {
@@ -79,7 +90,8 @@ std::uint64_t FoldHash(std::uint64_t signature, std::uint64_t hash) {
 std::string Hex(std::uint64_t v) { return fmt::format("{:016x}", v); }
 
 int RunBench(const BenchOptions& o) {
-  const Schedule schedule = BenchSchedule(o.minutes, 1);
+  const std::vector<std::string> teams = BuiltInTeams();
+  const Schedule schedule = BenchSchedule(teams, o.minutes, 1);
   const int encounters = static_cast<int>(schedule.encounters().size());
   std::vector<std::vector<double>> game_s(encounters), floor_s(encounters);
   std::vector<std::uint64_t> hashes(schedule.size(), 0);
@@ -111,7 +123,7 @@ int RunBench(const BenchOptions& o) {
   // Games per second through the batch runner at 1 and 2 threads, interleaved.
   std::vector<double> speedups;
   if (o.scaling) {
-    const Schedule batch = BenchSchedule(o.minutes, 2);
+    const Schedule batch = BenchSchedule(teams, o.minutes, 2);
     auto job_at = [&](std::int64_t i) { return batch.At(i); };
     for (int rep = 0; rep < o.reps; ++rep) {
       double rate[2] = {0.0, 0.0};
@@ -143,8 +155,8 @@ int RunBench(const BenchOptions& o) {
     all_games.insert(all_games.end(), game_s[e].begin(), game_s[e].end());
     all_floors.insert(all_floors.end(), floor_s[e].begin(), floor_s[e].end());
     nlohmann::ordered_json row;
-    row["home"] = kTeams[enc.a];
-    row["away"] = kTeams[enc.b];
+    row["home"] = teams[enc.a];
+    row["away"] = teams[enc.b];
     row["seconds_per_game"] = g;
     row["floor_seconds"] = f;
     row["ratio"] = f > 0 ? g / f : 0.0;

@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 
+#include "strategies/registry.h"
 #include "tests/experiments/cli_runner.h"
 
 namespace pitchlab {
@@ -23,8 +24,15 @@ TEST(BenchCommand, SignatureIsStableAndEveryPairingIsTimedAgainstTheFloor) {
   const nlohmann::json a = Bench("--reps 1 --minutes 0.2");
   const std::string signature = a["signature"];
   EXPECT_EQ(signature.size(), 16u);
-  EXPECT_EQ(a["games"], 20);  // 10 pairings of 4 teams, self-pairings included, x 2 sides
-  ASSERT_EQ(a["pairings"].size(), 10u);
+  // Every built-in team (every registered strategy but the two foreign-library ones).
+  std::set<std::string> teams;
+  for (const StrategyInfo* info : RegisteredStrategies()) {
+    if (info->name != "plugin" && info->name != "simurosot") teams.insert(info->name);
+  }
+  ASSERT_GE(teams.size(), 9u);
+  const std::size_t n = teams.size(), pairings_expected = n * (n + 1) / 2;
+  EXPECT_EQ(a["games"], 2 * pairings_expected);  // self-pairings included, x 2 sides
+  ASSERT_EQ(a["pairings"].size(), pairings_expected);
   std::set<std::string> pairings;
   for (const auto& row : a["pairings"]) {
     pairings.insert(row["home"].get<std::string>() + "|" + row["away"].get<std::string>());
@@ -32,9 +40,11 @@ TEST(BenchCommand, SignatureIsStableAndEveryPairingIsTimedAgainstTheFloor) {
     EXPECT_GT(row["floor_seconds"].get<double>(), 0.0);
     EXPECT_GT(row["ratio"].get<double>(), 0.0);
   }
-  EXPECT_EQ(pairings.size(), 10u);
+  EXPECT_EQ(pairings.size(), pairings_expected);
+  for (const std::string& t : teams) EXPECT_TRUE(pairings.count(t + "|" + t)) << t;
   EXPECT_TRUE(pairings.count("chaser|chaser"));
   EXPECT_TRUE(pairings.count("principle|simurosot_default"));
+  EXPECT_TRUE(pairings.count("assign|zone"));
   // Played again (two repetitions), the same games give the same signature; other
   // lengths are other games.
   EXPECT_EQ(Bench("--reps 2 --minutes 0.2")["signature"], signature);
