@@ -39,6 +39,13 @@ struct MatchConfig {
   // robot, a wall or a post (Box2D's own continuous collision is off; see
   // engine/physics_world.h).
   double max_closing_per_substep = 0.008;
+  // The same for two robots (m). Two 7.5 cm squares can only pass through each other by
+  // closing more than a robot's width (75 mm) in one sub-step, and Box2D separates an
+  // overlap of a centimetre or two within a step or two; the ball's 8 mm limit, applied
+  // to robots, split every fast robot collision into up to 12 sub-steps (the ball's
+  // pairs still get theirs: a ball squeezed between two robots is bounded by its own
+  // pairs).
+  double max_robot_closing_per_substep = 0.016;
   int max_substeps = 16;         // cap on the adaptive sub-steps per decision
   int velocity_iterations = 8;   // Box2D solver iterations
   int position_iterations = 3;

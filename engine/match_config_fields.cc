@@ -211,7 +211,10 @@ std::vector<MatchField> TopLevelEntries() {
             "team decisions per second"),
       Entry(PITCHLAB_MEMBER(substeps), "[1, 64]", "", "physics sub-steps per decision"),
       Entry(PITCHLAB_MEMBER(max_closing_per_substep), "(0, 0.05]", "m",
-            "more sub-steps when a pair could close by more than this in one"),
+            "more sub-steps when the ball and a robot or a wall could close by more than this "
+            "in one"),
+      Entry(PITCHLAB_MEMBER(max_robot_closing_per_substep), "(0, 0.05]", "m",
+            "more sub-steps when two robots could close by more than this in one"),
       Entry(PITCHLAB_MEMBER(max_substeps), "[1, 256]", "",
             "cap on the adaptive sub-steps per decision"),
       Entry(PITCHLAB_MEMBER(velocity_iterations), "[1, 100]", "",

@@ -58,7 +58,7 @@ std::vector<WallSegment> FieldBoundary(const FieldGeometry& f) {
 
 PhysicsWorld::PhysicsWorld(const MatchConfig& config)
     : config_(config), world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
-  world_->SetAllowSleeping(false);
+  world_->SetAllowSleeping(true);  // robots at rest sleep: see the header
   world_->SetContinuousPhysics(false);  // see the header: sub-steps prevent tunnelling
   world_->SetSubStepping(false);
   walls_ = FieldBoundary(config.field);
@@ -144,10 +144,12 @@ void PhysicsWorld::SetState(const WorldState& s) {
       body->SetTransform(ToB2(b.pos), static_cast<float>(b.heading));
       body->SetLinearVelocity(ToB2(b.vel));
       body->SetAngularVelocity(static_cast<float>(b.angular_vel));
+      body->SetAwake(true);
     }
   }
   ball_->SetTransform(ToB2(s.ball.pos), 0.0f);
   ball_->SetLinearVelocity(ToB2(s.ball.vel));
+  ball_->SetAwake(true);
 }
 
 void PhysicsWorld::ReadState(WorldState& s) const {
@@ -178,8 +180,11 @@ void PhysicsWorld::ApplyDrive(
     for (int r = 0; r < kRobotsPerTeam; ++r) {
       b2Body* body = robots_[t][r];
       const WheelCommand& w = wheels[t][r];
-      const double angle = body->GetAngle();
-      const Vec2 fwd = UnitFromAngle(angle);
+      // The body's own rotation (Box2D keeps cos and sin of its angle in its transform,
+      // as floats): no second sin and cos per robot and sub-step (they were ~3% of a
+      // match).
+      const b2Rot& q = body->GetTransform().q;
+      const Vec2 fwd{static_cast<double>(q.c), static_cast<double>(q.s)};
       const Vec2 left{-fwd.y, fwd.x};
       const Vec2 v = FromB2(body->GetLinearVelocity());
       const double v_fwd = v.Dot(fwd), v_lat = v.Dot(left);
@@ -188,12 +193,16 @@ void PhysicsWorld::ApplyDrive(
       const double j_fwd = std::clamp(m * (v_cmd - v_fwd) * lin_gain, -max_drive, max_drive);
       const double j_lat = std::clamp(-m * v_lat, -max_lateral, max_lateral);
       const Vec2 impulse = fwd * j_fwd + left * j_lat;  // (kg m/s)
-      body->ApplyLinearImpulseToCenter(ToB2(impulse), true);
+      // A robot told to stand still is not woken by its braking impulses (applied while
+      // it is awake), so it can fall asleep once at rest (the header: Sleeping).
+      const bool wake = w.left != 0.0 || w.right != 0.0;
+      body->ApplyLinearImpulseToCenter(ToB2(impulse), wake);
       const double omega = body->GetAngularVelocity();
       const double j_ang =
           std::clamp(robot_inertia_ * (w_cmd - omega) * ang_gain, -max_turn, max_turn);
       // Angular impulse in Box2D units: kg unit^2 / s.
-      body->ApplyAngularImpulse(static_cast<float>(j_ang * kUnitsPerMeter * kUnitsPerMeter), true);
+      body->ApplyAngularImpulse(static_cast<float>(j_ang * kUnitsPerMeter * kUnitsPerMeter),
+                                wake);
     }
   }
 }
@@ -207,10 +216,14 @@ void PhysicsWorld::ApplyRollingResistance(double h) {
 }
 
 // The longest sub-step (<= h_nominal) in which no approaching pair closes by more than
-// max_closing_per_substep. Pairs too far apart to meet within h_nominal are skipped.
+// its limit: max_closing_per_substep for the ball against a robot or a wall,
+// max_robot_closing_per_substep for two robots. Pairs too far apart to meet within
+// h_nominal are skipped.
 double PhysicsWorld::SafeSubstep(double h_nominal) const {
-  const double limit = config_.max_closing_per_substep;
-  double max_closing = 0.0;  // fastest approach among pairs that can meet (m/s)
+  const double ball_limit = config_.max_closing_per_substep;
+  const double robot_limit = config_.max_robot_closing_per_substep;
+  // Fastest approach among the pairs that can meet, per kind of pair (m/s).
+  double ball_closing = 0.0, robot_closing = 0.0;
   const double ball_r = config_.ball.radius;
   const Vec2 bp = FromB2(ball_->GetPosition());
   const Vec2 bv = FromB2(ball_->GetLinearVelocity());
@@ -219,7 +232,7 @@ double PhysicsWorld::SafeSubstep(double h_nominal) const {
   // root. The 1e-6 margin makes this prefilter skip only pairs the exact test below
   // skips too, so the sub-steps are what they would be without it.
   auto consider = [&](Vec2 pa, Vec2 va, double ra, Vec2 pb, Vec2 vb, double rb, double spin,
-                      double bound) {
+                      double bound, double limit, double& max_closing) {
     const Vec2 d = pb - pa;
     const double reach = (ra + rb + bound * h_nominal + limit) * (1.0 + 1e-6);
     if (d.Dot(d) > reach * reach) return;
@@ -243,20 +256,27 @@ double PhysicsWorld::SafeSubstep(double h_nominal) const {
   const double speed = bv.Norm();
   for (int i = 0; i < kTeams * kRobotsPerTeam; ++i) {
     consider(bp, bv, ball_r, rpos[i], rvel[i], robot_bound_radius_, rspin[i],
-             speed + rspeed[i] + rspin[i]);
+             speed + rspeed[i] + rspin[i], ball_limit, ball_closing);
     for (int j = i + 1; j < kTeams * kRobotsPerTeam; ++j) {
       consider(rpos[i], rvel[i], robot_bound_radius_, rpos[j], rvel[j], robot_bound_radius_,
-               rspin[i] + rspin[j], rspeed[i] + rspeed[j] + rspin[i] + rspin[j]);
+               rspin[i] + rspin[j], rspeed[i] + rspeed[j] + rspin[i] + rspin[j], robot_limit,
+               robot_closing);
     }
   }
   // Ball against the walls and posts: its speed is the approach bound.
-  if (speed * h_nominal > limit) {
+  if (speed * h_nominal > ball_limit) {
     double wall_gap = 1e9;
     for (const WallSegment& s : walls_) wall_gap = std::min(wall_gap, PointSegmentDistance(bp, s));
-    if (wall_gap - ball_r <= speed * h_nominal + limit) max_closing = std::max(max_closing, speed);
+    if (wall_gap - ball_r <= speed * h_nominal + ball_limit) {
+      ball_closing = std::max(ball_closing, speed);
+    }
   }
-  if (max_closing * h_nominal <= limit) return h_nominal;
-  return limit / max_closing;
+  // Each kind's longest safe step; with equal limits, min(l / a, l / b) = l / max(a, b)
+  // exactly, the one-limit rule of before.
+  double h = h_nominal;
+  if (ball_closing * h_nominal > ball_limit) h = std::min(h, ball_limit / ball_closing);
+  if (robot_closing * h_nominal > robot_limit) h = std::min(h, robot_limit / robot_closing);
+  return h;
 }
 
 void PhysicsWorld::CollectContacts(StepContacts& contacts) const {

@@ -10,11 +10,19 @@
 // Tunnelling: Box2D's continuous collision (time-of-impact) is off. It costs about a
 // third of a step, and Box2D 2.4.1 bumps global counters (b2_gjkCalls, b2_toiCalls) on
 // every query, which makes threads contend. Instead each decision is cut into sub-steps
-// short enough that no approaching pair of bodies (ball-robot, robot-robot, ball-wall)
-// closes by more than MatchConfig::max_closing_per_substep in one sub-step, so the
-// ball's centre can never get past a robot's or a wall's surface. Sub-steps are only
-// added on the rare ticks where something fast is about to hit; the walls are solid
-// blocks (not thin edges), so nothing can end up behind them.
+// short enough that the ball closes on no robot, wall or post by more than
+// MatchConfig::max_closing_per_substep (8 mm) in one sub-step, so its centre can never
+// get past a surface, and no two robots close by more than max_robot_closing_per_substep
+// (16 mm: they are 75 mm wide, and the ball's 8 mm for them split fast robot crashes
+// into up to 12 sub-steps). Sub-steps are only added on the ticks where something fast
+// is about to hit; the walls are solid blocks (not thin edges), so nothing can end up
+// behind them.
+//
+// Sleeping: a robot commanded to stand still (both wheels 0) gets its drive impulses
+// without waking it, so once it and everything touching it have been at rest for
+// Box2D's 0.5 s it sleeps and costs no solver, integration or broad-phase work. Any
+// touch wakes it (Box2D's islands), a command to move wakes it, and SetState wakes every
+// body.
 #pragma once
 
 #include <array>

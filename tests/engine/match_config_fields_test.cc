@@ -156,7 +156,8 @@ TEST(MatchConfigFields, JsonKeepsItsLayout) {
       R"("latency_ticks":0},"stats":{"control_distance":0.1,"min_pass_distance":0.3,)"
       R"("shot_confirm_distance":0.1,"pin_distance":0.1,"possession":"control",)"
       R"("passes":"control","stalemates":"pinning"},"decision_hz":60.0,"substeps":1,)"
-      R"("max_closing_per_substep":0.008,"max_substeps":16,"velocity_iterations":8,)"
+      R"("max_closing_per_substep":0.008,"max_robot_closing_per_substep":0.016,)"
+      R"("max_substeps":16,"velocity_iterations":8,)"
       R"("position_iterations":3,"half_duration":300.0,"placement_jitter":0.005,)"
       R"("placement_heading_jitter":0.05})");
 }

@@ -111,9 +111,11 @@ TEST_F(RunOutputsTest, PngBesideEverySvgOrOneNoteWithoutTheTool) {
 }
 
 TEST_F(RunOutputsTest, PerfectScoreGivesOneSidedBoundAndNullNotInf) {
+  // chaser, not principle: against a team that never moves, principle drives the ball
+  // through the standing goalkeeper, and nearly every such goal is disallowed.
   const std::string cfg = Config(
       "s", "kind = \"series\"\nseed = 3\npairs = 2\nminutes = 2.0\n"
-           "[series]\nhome = \"principle\"\naway = \"idle\"\n");
+           "[series]\nhome = \"chaser\"\naway = \"idle\"\n");
   const auto r = testing::RunPitchlab("run " + cfg + " --quiet --out " + (dir_ / "o").string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const std::string json = Read(dir_ / "o" / "summary.json");
