@@ -8,14 +8,15 @@
 # (two processes share nothing, so anything below 1.0 there is the machine, not us).
 # Each run's games.jsonl must be byte-identical across thread counts (determinism).
 #   tests/benchmarks/tune_scaling_bench.sh [BUILD_DIR] [REPS] [BUDGET_GAMES]
-# defaults: build/release 3 320 (5 generations of 8 candidates x 2 pairs x 2 opponents).
+# defaults: build/release 3 320 (racing off: 5 generations of 8 candidates x 2 pairs x 2
+# opponents x 2 games; on: up to 4 pairs a candidate, raced in rounds of 2).
 set -euo pipefail
 build="${1:-build/release}" reps="${2:-3}" budget="${3:-320}"
 pitchlab="$(cd "$build" && pwd)/pitchlab"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 args=(tune --strategy principle --tune k1,halfway_x --against "simurosot_default;counter"
-      --population 8 --pairs-per-candidate 2 --budget-games "$budget" --minutes 5
+      --population 8 --budget-games "$budget" --minutes 5
       --validation-pairs 0 --seed 7 --quiet)
 probe=(match --home principle --away simurosot_default --games 8 --minutes 5 --seed 3 --quiet
        --threads 1)
@@ -25,7 +26,7 @@ median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] 
 
 echo "pitchlab tuning scaling: ${budget}-game CMA-ES runs, 5-minute games, $reps repetitions ($(nproc) cores here)"
 for mode in off on; do
-  extra=()
+  extra=(--pairs-per-candidate 2)
   [[ $mode == on ]] && extra=(--racing --pairs-per-candidate 4 --race-round-pairs 2)
   : >"$work/eff_$mode"
   : >"$work/machine_$mode"
