@@ -3,8 +3,9 @@
 # of principle against two opponents with 5-minute games, racing off and on, played on
 # 1 and on 2 threads, repetitions interleaved (1, 2, 1, 2, ...) because the machine is
 # shared and noisy. Efficiency = t(1 thread) / (2 x t(2 threads)), the median over
-# repetitions of each adjacent pair's ratio. Beside it the machine's own efficiency at
-# the same moments: the same fixed games played as one process, then as two at once
+# repetitions of each adjacent pair's ratio, and from the fastest run at each thread
+# count (interference from other work only ever adds time, so the minimums are the
+# least disturbed figures). Beside it the machine's own efficiency at the same moments: the same fixed games played as one process, then as two at once
 # (two processes share nothing, so anything below 1.0 there is the machine, not us).
 # Each run's games.jsonl must be byte-identical across thread counts (determinism).
 #   tests/benchmarks/tune_scaling_bench.sh [BUILD_DIR] [REPS] [BUDGET_GAMES]
@@ -30,6 +31,8 @@ for mode in off on; do
   [[ $mode == on ]] && extra=(--racing --pairs-per-candidate 4 --race-round-pairs 2)
   : >"$work/eff_$mode"
   : >"$work/machine_$mode"
+  : >"$work/t1_$mode"
+  : >"$work/t2_$mode"
   for rep in $(seq 1 "$reps"); do
     declare -A t=()
     for threads in 1 2; do
@@ -42,6 +45,8 @@ for mode in off on; do
     cmp -s "$work/$mode-$rep-1/games.jsonl" "$work/$mode-$rep-2/games.jsonl" ||
       { echo "racing $mode: games.jsonl differs between 1 and 2 threads" >&2; exit 1; }
     awk -v a="${t[1]}" -v b="${t[2]}" 'BEGIN { print a / (2 * b) }' >>"$work/eff_$mode"
+    echo "${t[1]}" >>"$work/t1_$mode"
+    echo "${t[2]}" >>"$work/t2_$mode"
     # The machine right now: one process alone, then two at once.
     a=$(now); "$pitchlab" "${probe[@]}" >/dev/null; b=$(now)
     one=$(elapsed "$a" "$b")
@@ -58,6 +63,10 @@ for mode in off on; do
       "$(tail -1 "$work/machine_$mode")"
     unset t
   done
-  printf 'racing %-3s: parallel efficiency %.3f (median of %d); the machine %.3f\n' "$mode" \
-    "$(median <"$work/eff_$mode")" "$reps" "$(median <"$work/machine_$mode")"
+  t1_min=$(sort -g "$work/t1_$mode" | head -1)
+  t2_min=$(sort -g "$work/t2_$mode" | head -1)
+  printf 'racing %-3s: parallel efficiency %.3f (median of %d), %.3f from the fastest runs (%.2f s / 2 x %.2f s); the machine %.3f\n' \
+    "$mode" "$(median <"$work/eff_$mode")" "$reps" \
+    "$(awk -v a="$t1_min" -v b="$t2_min" 'BEGIN { print a / (2 * b) }')" "$t1_min" "$t2_min" \
+    "$(median <"$work/machine_$mode")"
 done
