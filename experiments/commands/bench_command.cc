@@ -2,8 +2,9 @@
 //
 // A fixed set of games (every pairing of the built-in teams -- every registered strategy
 // that is not a foreign library, in name order --, self-pairings included, one
-// side-swapped pair each, 5-minute games, fixed seeds) is played on one thread. The FNV-1a of their match hashes, in order, is the build's signature: two
-// builds that print the same signature play the same games. Each pairing's games are
+// side-swapped pair each, 5-minute games, fixed seeds) is played on one thread. The
+// FNV-1a of their match hashes, in order, is the build's signature: two builds that
+// print the same signature play the same games. Each pairing's games are
 // timed right after a Box2D-only floor match (engine/floor_scene.h), so the printed
 // ratio (seconds per game / seconds per floor match, medians over repetitions) compares
 // numbers measured moments apart on the same, possibly busy, machine. `--scaling` also

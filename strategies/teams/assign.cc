@@ -63,7 +63,7 @@ namespace {
 
 // The 24 assignments in lexicographic order, as std::next_permutation walks them (so
 // the first of equally cheap ones still wins), listed once: walking them anew on every
-// decision was ~5% of a match between two assign teams.
+// decision was ~5% of the instructions of a match between two assign teams.
 const std::array<Assignment, 24>& AllAssignments() {
   static const std::array<Assignment, 24> all = [] {
     std::array<Assignment, 24> a{};

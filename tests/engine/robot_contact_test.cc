@@ -33,10 +33,13 @@ double Overlap(const BodyState& a, const BodyState& b, double size) {
   for (const BodyState* s : {&a, &b}) {
     const Vec2 u = UnitFromAngle(s->heading);
     for (const Vec2 axis : {u, Vec2{-u.y, u.x}}) {
-      double a_lo = 1e9, a_hi = -1e9, b_lo = 1e9, b_hi = -1e9;
-      for (const Vec2 p : ca) a_lo = std::min(a_lo, p.Dot(axis)), a_hi = std::max(a_hi, p.Dot(axis));
-      for (const Vec2 p : cb) b_lo = std::min(b_lo, p.Dot(axis)), b_hi = std::max(b_hi, p.Dot(axis));
-      depth = std::min(depth, std::min(a_hi, b_hi) - std::max(a_lo, b_lo));
+      auto extent = [axis](const std::array<Vec2, 4>& corners) {  // {lo, hi} along axis
+        double lo = 1e9, hi = -1e9;
+        for (const Vec2 p : corners) lo = std::min(lo, p.Dot(axis)), hi = std::max(hi, p.Dot(axis));
+        return std::array<double, 2>{lo, hi};
+      };
+      const std::array<double, 2> ea = extent(ca), eb = extent(cb);
+      depth = std::min(depth, std::min(ea[1], eb[1]) - std::max(ea[0], eb[0]));
     }
   }
   return std::max(0.0, depth);
