@@ -52,5 +52,7 @@ inline constexpr double kPi = 3.14159265358979323846;
 
 // Wraps an angle into [-pi, pi).
 inline double WrapAngle(double a) { return ReduceToPeriod(a + kPi, 2.0 * kPi) - kPi; }
+// Wraps an angle in degrees (the SimuroSot interface's unit) into [-180, 180).
+inline double WrapDegrees(double d) { return ReduceToPeriod(d + 180.0, 360.0) - 180.0; }
 
 }  // namespace pitchlab

@@ -4,18 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "engine/base/periodic.h"
-
 namespace pitchlab::simurosot {
 
 namespace {
 
 constexpr double kDegreesPerRadian = 180.0 / kPi;
-
-// Degrees wrapped into [-180, 180).
-double WrapDegrees(double d) {
-  return ReduceToPeriod(d + 180.0, 360.0) - 180.0;
-}
 
 }  // namespace
 

@@ -3,18 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/base/periodic.h"
-
 namespace pitchlab::sample_team {
 
 namespace {
 constexpr double kPiDegrees = 3.14159265358979323846;
 constexpr double kDegreesPerRadian = 180.0 / kPiDegrees;
 }  // namespace
-
-double WrapDegrees(double degrees) {
-  return ReduceToPeriod(degrees + 180.0, 360.0) - 180.0;
-}
 
 double DirectionDegrees(double x0, double y0, double x1, double y1) {
   const double dx = x1 - x0, dy = y1 - y0;

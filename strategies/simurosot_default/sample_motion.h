@@ -12,13 +12,13 @@
 // turns counter-clockwise, i.e. increases the rotation.
 #pragma once
 
+#include "engine/vec2.h"
 #include "strategies/simurosot/sdk/simurosot_api.h"
 #include "strategies/simurosot_default/sample_params.h"
 
 namespace pitchlab::sample_team {
 
-// An angle (degrees) wrapped into [-180, 180).
-double WrapDegrees(double degrees);
+// Angles (degrees) are wrapped into [-180, 180) with pitchlab::WrapDegrees (engine/vec2.h).
 // Direction from (x0, y0) to (x1, y1) in degrees, [-180, 180); 90 when they coincide
 // (the sample's choice).
 double DirectionDegrees(double x0, double y0, double x1, double y1);

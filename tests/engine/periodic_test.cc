@@ -64,12 +64,18 @@ TEST(ReduceToPeriod, GivesFmodsBitsOnRandomArguments) {
   }
 }
 
-TEST(ReduceToPeriod, WrapAngleStaysInItsRange) {
+TEST(ReduceToPeriod, WrapAngleAndWrapDegreesStayInTheirRanges) {
   for (const double a : {-7.0, -kPi, 0.0, kPi, 3.5 * kPi, 100.0}) {
     const double w = WrapAngle(a);
     EXPECT_GE(w, -kPi);
     EXPECT_LT(w, kPi);
     EXPECT_NEAR(std::remainder(w - a, 2.0 * kPi), 0.0, 1e-12);
+  }
+  for (const double d : {-540.0, -180.0, -1.0, 0.0, 180.0, 359.0, 725.0}) {
+    const double w = WrapDegrees(d);
+    EXPECT_GE(w, -180.0);
+    EXPECT_LT(w, 180.0);
+    EXPECT_NEAR(std::remainder(w - d, 360.0), 0.0, 1e-12);
   }
 }
 
