@@ -37,10 +37,13 @@ include(cmake/Dependencies.cmake)
 include(cmake/Python.cmake)  # before any target: the module needs PIC everywhere
 include(cmake/Layers.cmake)
 
+add_subdirectory(base)
 add_subdirectory(engine)
 add_subdirectory(strategies)
 add_subdirectory(optimizer)
 add_subdirectory(experiments)
+add_subdirectory(viewer)
+add_subdirectory(cli)
 if(PITCHLAB_PYTHON)
   add_subdirectory(python)
 endif()

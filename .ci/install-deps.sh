@@ -12,14 +12,14 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # The Python module (python/) and its tests: for Debian's /usr/bin/python3.
   python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest python3-pandas
-  # MPI: `mpirun -np N pitchlab ...` across ranks (experiments/cluster/).
+  # MPI: `mpirun -np N pitchlab ...` across ranks (experiments/run/mpi/).
   libopenmpi-dev openmpi-bin
   # The replay viewer's browser test (tests/viewer): headless chromium.
   chromium
   # rsvg-convert: the PNG beside every SVG plot of a run (experiments/report/png_export.h).
   librsvg2-bin
   # ffmpeg (and its ffprobe): `pitchlab view REPLAY --mp4/--gif` clips
-  # (experiments/viewer/clip_export.h) and their end-to-end test.
+  # (viewer/clip_export.h) and their end-to-end test.
   ffmpeg
 )
 # Node.js and npm for that test. A machine may already have a Node.js of its own (e.g.

@@ -19,7 +19,7 @@ pitchlab_require(fmt libfmt-dev)                  # formatted tables and message
 pitchlab_require(tomlplusplus libtomlplusplus-dev) # experiment configs, parameter files
 
 # Open MPI (Debian 'libopenmpi-dev', 'openmpi-bin'), optional: `mpirun -np N pitchlab ...`
-# spreads a run's games over ranks (experiments/cluster/). On when found; without it the
+# spreads a run's games over ranks (experiments/run/mpi/). On when found; without it the
 # build runs on one machine, as `pitchlab --version` says.
 option(PITCHLAB_MPI "Run games across MPI ranks when launched by mpirun/srun" ON)
 set(PITCHLAB_HAVE_MPI OFF)

@@ -34,6 +34,19 @@ function(pitchlab_layer name)
   set_property(GLOBAL PROPERTY PITCHLAB_LAYER_USES_${name} ${L_LAYERS})
 endfunction()
 
+# pitchlab_layer_group(<target> LAYERS <layer target>...): one name for several layers
+# (pitchlab_strategies: every team), an INTERFACE library with no code of its own that
+# links them all (whole ones whole); what uses the group may use each of them.
+function(pitchlab_layer_group name)
+  cmake_parse_arguments(G "" "" "LAYERS" ${ARGN})
+  add_library(${name} INTERFACE)
+  pitchlab_layer_links(links ${G_LAYERS})
+  target_link_libraries(${name} INTERFACE ${links})
+  set_property(GLOBAL APPEND PROPERTY PITCHLAB_LAYERS ${name})
+  set_property(GLOBAL PROPERTY PITCHLAB_LAYER_DIRS_${name} "")
+  set_property(GLOBAL PROPERTY PITCHLAB_LAYER_USES_${name} ${G_LAYERS})
+endfunction()
+
 # The link items for layers: a WHOLE_ARCHIVE layer as $<LINK_LIBRARY:WHOLE_ARCHIVE,...>.
 # Executables and tests link layers through this too.
 function(pitchlab_layer_links out)

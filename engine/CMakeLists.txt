@@ -1,5 +1,4 @@
 # engine: the headless match engine. Knows the base, Box2D and the standard library only.
-add_subdirectory(base)
 pitchlab_layer(pitchlab_engine DIRS engine engine/referee LAYERS pitchlab_base
                LIBS box2d::box2d nlohmann_json::nlohmann_json)
 # Box2D's profiling timer is defined by the engine (engine/box2d_profiling.h); naming one

@@ -14,7 +14,7 @@
 #include <optional>
 #include <string>
 
-#include "engine/base/rng.h"
+#include "base/rng.h"
 #include "engine/match_config.h"
 #include "engine/match_stats.h"
 #include "engine/referee/referee.h"

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/base/number_format.h"
+#include "base/number_format.h"
 #include "engine/match_config_fields.h"
 
 namespace pitchlab {

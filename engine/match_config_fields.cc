@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "engine/base/number_format.h"
-#include "engine/base/suggest.h"
+#include "base/number_format.h"
+#include "base/suggest.h"
 
 namespace pitchlab {
 namespace {

@@ -1,6 +1,6 @@
 // The match conditions, declared once. Every field of MatchConfig (engine/match_config.h)
 // has exactly one entry in one table (MatchFields(), in match_config_fields.cc), as
-// strategies declare their parameters (strategies/params.h): a dotted key that is the
+// strategies declare their parameters (strategies/core/params.h): a dotted key that is the
 // field's path in MatchConfig ("camera.position_noise", "field.goal_width",
 // "half_duration"), its type, unit, allowed range and a one-line help, and how to read
 // and write it. Everything else is derived from the table: ValidateMatchConfig,

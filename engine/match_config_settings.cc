@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "engine/base/number_format.h"
-#include "engine/base/suggest.h"
+#include "base/number_format.h"
+#include "base/suggest.h"
 #include "engine/match_config_fields.h"
 
 namespace pitchlab {

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/base/suggest.h"
+#include "base/suggest.h"
 #include "engine/label_name.h"
 
 namespace pitchlab {

@@ -11,9 +11,9 @@
 #include <string>
 #include <system_error>
 
-#include "engine/base/crc32.h"
-#include "engine/base/json_error.h"
-#include "engine/base/text_file.h"
+#include "base/crc32.h"
+#include "base/json_error.h"
+#include "base/text_file.h"
 #include "engine/replay_codec.h"
 
 namespace pitchlab {

@@ -30,7 +30,7 @@
 //     off 147 i32 x2  spot x, y in units of 0.1 mm (the free ball's call position;
 //             0 for other calls)
 //   trailer   8 bytes magic "PLREPEND", u64 tick count K, u64 match hash, u32 CRC-32
-//             (engine/base/crc32.h) of every byte of the file before it
+//             (base/crc32.h) of every byte of the file before it
 // Version 2 has 143-byte records (offsets 0..142 above, no rule, restart, flags or
 // spot); ReadReplay reads it with those fields at their defaults (rule and restart
 // none, restart team -1, no own goal, spot 0). Version 1 is version 2 without the
@@ -49,7 +49,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/base/text_file.h"
+#include "base/text_file.h"
 #include "engine/referee/call.h"
 #include "engine/team.h"
 #include "engine/world_state.h"
@@ -117,7 +117,7 @@ struct Replay {
 TickRecord MakeTickRecord(const WorldState& world,
                           const std::array<TeamCommand, kTeams>& cmds, const Call* call);
 
-// Binary I/O. Write goes through WriteFileAtomically (engine/base/text_file.h:
+// Binary I/O. Write goes through WriteFileAtomically (base/text_file.h:
 // a temporary file, fsync, rename; `target` says whether an existing device such as
 // /dev/null is written into rather than refused), so a failed write never leaves a half
 // file under the final name; it throws std::runtime_error naming the file when it

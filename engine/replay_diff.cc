@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "engine/base/number_format.h"
+#include "base/number_format.h"
 
 namespace pitchlab {
 namespace {

@@ -1,7 +1,7 @@
 // Tick-by-tick comparison of two recorded matches: the first tick where they differ,
 // which field and both values, so a determinism failure points at the moment things
 // went apart instead of at a final hash. Used by the engine's determinism tests and by
-// re-simulation of replays (experiments/play/replay_check.h).
+// re-simulation of replays (experiments/run/replays/replay_check.h).
 //
 // Compare quantised records (QuantiseTick, or ticks read back from a replay file): that
 // is what a replay stores, and a replay read from disk must be comparable with a fresh

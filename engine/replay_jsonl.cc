@@ -9,7 +9,7 @@
 #include <string>
 #include <system_error>
 
-#include "engine/base/number_format.h"
+#include "base/number_format.h"
 #include "engine/label_name.h"
 #include "engine/replay.h"
 #include "engine/replay_codec.h"

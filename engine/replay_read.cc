@@ -11,8 +11,8 @@
 #include <string>
 #include <system_error>
 
-#include "engine/base/crc32.h"
-#include "engine/base/json_error.h"
+#include "base/crc32.h"
+#include "base/json_error.h"
 #include "engine/replay.h"
 #include "engine/replay_codec.h"
 

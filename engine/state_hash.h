@@ -5,7 +5,7 @@
 #include <bit>
 #include <cstdint>
 
-#include "engine/base/rng.h"
+#include "base/rng.h"
 
 namespace pitchlab {
 

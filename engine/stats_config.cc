@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "engine/base/number_format.h"
-#include "engine/base/suggest.h"
+#include "base/number_format.h"
+#include "base/suggest.h"
 
 namespace pitchlab {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "engine/base/periodic.h"
+#include "base/periodic.h"
 
 namespace pitchlab {
 

@@ -1,10 +1,11 @@
-# experiments: wires everything together, one layer per folder (cmake/Layers.cmake),
-# each naming what it builds on:
-#   stats, plot, report (base) ; metrics (engine) ; play (strategies, metrics)
-#   tournament (play, stats) ; paper (metrics, stats, report) ; tune (tournament,
-#   optimizer, plot) ; config (tune) ; kinds (config, paper, report, plot) ;
-#   viewer (engine) ; cluster (play: MPI ranks) ; cli (kinds, viewer, cluster)
-foreach(part stats metrics play plot report tournament paper tune config kinds viewer
-        cluster commands)
+# experiments: what runs experiments, one layer per folder (cmake/Layers.cmake), each
+# naming what it builds on:
+#   stats, plot, report (base) ; metrics (engine) ; run (strategies, metrics: the one
+#   runner) ; run/mpi (run: MPI ranks) ; tournament (run, stats) ; paper (metrics,
+#   stats, report) ; tune (tournament, optimizer, plot) ; config (tune) ; kinds (config,
+#   paper, report, plot) ; check, scripted (run)
+# The experiment configs themselves (*.toml) and the scenarios (scenarios/) are data.
+foreach(part stats metrics run run/mpi plot report tournament paper tune config kinds check
+        scripted)
   add_subdirectory(${part})
 endforeach()

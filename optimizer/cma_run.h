@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/base/rng.h"
+#include "base/rng.h"
 
 namespace pitchlab {
 

@@ -38,7 +38,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/base/rng.h"
+#include "base/rng.h"
 #include "optimizer/cma_run.h"
 #include "optimizer/optimizer.h"
 

@@ -8,7 +8,7 @@
 #include <thread>
 #include <utility>
 
-#include "engine/base/rng.h"
+#include "base/rng.h"
 #include "optimizer/option_reader.h"
 
 namespace pitchlab {

@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/base/rng.h"
+#include "base/rng.h"
 #include "optimizer/optimizer.h"
 
 namespace pitchlab {

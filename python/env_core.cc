@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/base/rng.h"
+#include "base/rng.h"
 
 namespace pitchlab::python {
 namespace {

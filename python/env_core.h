@@ -6,7 +6,7 @@
 // team is an ExternalTeam that returns the commands it was given, the other team is a
 // strategy built from its spec by the registry. Driven with the commands a strategy
 // would have returned, it gives that strategy's game bit for bit (same hash, score and
-// statistics as PlayGame, experiments/play/play_game.h).
+// statistics as PlayGame, experiments/run/play_game.h).
 #pragma once
 
 #include <array>
@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "engine/match.h"
-#include "strategies/registry.h"
+#include "strategies/core/registry.h"
 
 namespace pitchlab::python {
 

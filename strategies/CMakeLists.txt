@@ -1,38 +1,28 @@
-# strategies: everything that plays. Each strategy registers itself by name in its own
-# .cc file; the library is linked whole (WHOLE_ARCHIVE) so the linker cannot drop those
-# self-registration objects (the trap OpenSpiel avoids with OBJECT libraries).
-pitchlab_layer(pitchlab_strategies WHOLE_ARCHIVE
-               DIRS strategies strategies/skills strategies/principle strategies/baselines
-                    strategies/simurosot strategies/simurosot_default
-                    strategies/teams
-               EXCLUDE "/team_host_main\\.cc$"
-               LAYERS pitchlab_engine pitchlab_base
-               LIBS tomlplusplus::tomlplusplus ${CMAKE_DL_LIBS})
+# strategies: everything that plays, one layer per folder, each declared in its folder:
+#   core (interface, registry, specs, parameters) <- skills <- principle <- teams;
+#   skills <- baselines; core <- foreign (library teams) <- simurosot_default.
+# Each team registers itself by name in its own .cc file, so the team layers are linked
+# whole (WHOLE_ARCHIVE): the linker cannot drop those self-registration objects (the
+# trap OpenSpiel avoids with OBJECT libraries). pitchlab_strategies is every team.
+foreach(part core skills principle teams baselines foreign simurosot_default)
+  add_subdirectory(${part})
+endforeach()
+pitchlab_layer_group(pitchlab_strategies
+                     LAYERS pitchlab_principle pitchlab_teams pitchlab_baselines
+                            pitchlab_foreign pitchlab_simurosot_default
+                            pitchlab_skills pitchlab_strategy_core)
 
-# pitchlab-team-host: runs one SimuroSot library per process (strategies/simurosot/
-# host_protocol.h), beside `pitchlab` in the build folder and when installed, where
-# the loader looks for it. It links nothing of pitchlab, so its memory limit is spent
-# on the library.
-add_executable(pitchlab-team-host ${CMAKE_CURRENT_SOURCE_DIR}/simurosot/team_host_main.cc
-                                  ${CMAKE_CURRENT_SOURCE_DIR}/simurosot/library_entry.cc)
-target_include_directories(pitchlab-team-host PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(pitchlab-team-host PRIVATE ${CMAKE_DL_LIBS})
-set_target_properties(pitchlab-team-host PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-# Whatever plays SimuroSot libraries needs the host built.
-add_dependencies(pitchlab_strategies pitchlab-team-host)
-install(TARGETS pitchlab-team-host RUNTIME DESTINATION bin)
-
-# The SDK: what a team built outside pitchlab links (strategies/plugin_sdk.h; the guide:
+# The SDK: what a team built outside pitchlab links (strategies/foreign/plugin/plugin_sdk.h; the guide:
 # strategies/README.md). A small static library of position-independent code, so that
 # it can go into a team's .so: parameter tables and values, spec text, the library
 # description format, the field's geometry. Installed with the headers and a CMake
 # package (cmake/pitchlabConfig.cmake.in): find_package(pitchlab) gives pitchlab::sdk.
 add_library(pitchlab_sdk STATIC
-            ${PROJECT_SOURCE_DIR}/strategies/params.cc
-            ${PROJECT_SOURCE_DIR}/strategies/spec.cc
-            ${PROJECT_SOURCE_DIR}/strategies/simurosot/library_description.cc
-            ${PROJECT_SOURCE_DIR}/engine/base/suggest.cc
-            ${PROJECT_SOURCE_DIR}/engine/base/number_format.cc
+            ${PROJECT_SOURCE_DIR}/strategies/core/params.cc
+            ${PROJECT_SOURCE_DIR}/strategies/core/spec.cc
+            ${PROJECT_SOURCE_DIR}/strategies/foreign/library_description.cc
+            ${PROJECT_SOURCE_DIR}/base/suggest.cc
+            ${PROJECT_SOURCE_DIR}/base/number_format.cc
             ${PROJECT_SOURCE_DIR}/engine/field_geometry.cc)
 set_target_properties(pitchlab_sdk PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME sdk)
 target_compile_features(pitchlab_sdk PUBLIC cxx_std_20)
@@ -40,14 +30,15 @@ target_include_directories(pitchlab_sdk PUBLIC
                            $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                            $<INSTALL_INTERFACE:include/pitchlab>)
 # Statics of inline functions and templates stay private to each copy of a team
-# library loaded into one process (isolate=none; strategies/simurosot/README.md).
+# library loaded into one process (isolate=none; strategies/foreign/simurosot/README.md).
 target_compile_options(pitchlab_sdk INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-fno-gnu-unique>)
 add_library(pitchlab::sdk ALIAS pitchlab_sdk)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS pitchlab_sdk EXPORT pitchlabTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-foreach(dir engine engine/base strategies strategies/simurosot strategies/simurosot/sdk)
+foreach(dir base engine strategies/core strategies/foreign strategies/foreign/plugin
+            strategies/foreign/simurosot strategies/foreign/simurosot/sdk)
   file(GLOB headers ${PROJECT_SOURCE_DIR}/${dir}/*.h)
   install(FILES ${headers} DESTINATION include/pitchlab/${dir})
 endforeach()

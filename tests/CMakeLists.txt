@@ -2,8 +2,11 @@
 # it. Test names are discovered so ctest lists each test on its own.
 include(GoogleTest)
 
+# The tests mirror the tree: tests/<module>/ (and its subfolders) test <module>/, one
+# executable per module.
 function(pitchlab_add_test_module module)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
+  list(FILTER sources EXCLUDE REGEX "/node_modules/")
   if(NOT sources)
     return()
   endif()
@@ -18,23 +21,29 @@ function(pitchlab_add_test_module module)
                        PROPERTIES LABELS ${module})
 endfunction()
 
+pitchlab_add_test_module(base pitchlab_base)
 pitchlab_add_test_module(engine pitchlab_engine)
-pitchlab_add_test_module(strategies pitchlab_strategies)
+pitchlab_add_test_module(strategies pitchlab_strategies pitchlab_team_build)
 pitchlab_add_test_module(optimizer pitchlab_optimizer)
-pitchlab_add_test_module(experiments pitchlab_cli)
+pitchlab_add_test_module(experiments pitchlab_kinds pitchlab_run_mpi pitchlab_check
+                         pitchlab_scripted)
+pitchlab_add_test_module(cli pitchlab_cli)
+pitchlab_add_test_module(viewer pitchlab_viewer pitchlab_run)
 
 if(PITCHLAB_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 
 # End-to-end tests run the real command line.
-if(TARGET experiments_tests)
-  add_dependencies(experiments_tests pitchlab)
-endif()
+foreach(module experiments strategies cli viewer)
+  if(TARGET ${module}_tests)
+    add_dependencies(${module}_tests pitchlab)
+  endif()
+endforeach()
 
 # A SimuroSot-style strategy library of our own (C, the v1.5a interface), built as a
 # plain shared object so the tests can load and play it like any old team DLL.
-add_library(simurosot_sample_team MODULE ${PROJECT_SOURCE_DIR}/strategies/plugins/sample_team.c)
+add_library(simurosot_sample_team MODULE ${PROJECT_SOURCE_DIR}/strategies/examples/sample_team/sample_team.c)
 target_include_directories(simurosot_sample_team PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(simurosot_sample_team PROPERTIES PREFIX "" OUTPUT_NAME sample_team
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
@@ -47,7 +56,7 @@ target_link_libraries(example_keeper_striker PRIVATE pitchlab::sdk)
 set_target_properties(example_keeper_striker PROPERTIES PREFIX "" OUTPUT_NAME keeper_striker
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
-# Test teams for the loader's isolation (tests/strategies/libs/test_team.c): one small
+# Test teams for the loader's isolation (tests/strategies/foreign/libs/test_team.c): one small
 # library per behaviour, chosen by one constant, in <build>/test_teams/team_<name>.so;
 # and team_not_a_library.so, a text file. Built without sanitizers, so that a crash is
 # the crash it is (a sanitizer would turn a null write into an abort).
@@ -61,16 +70,16 @@ set(test_team_targets "")
 while(test_team_behaviours)
   list(POP_FRONT test_team_behaviours name define)
   add_library(pitchlab_test_team_${name} MODULE
-              ${CMAKE_CURRENT_SOURCE_DIR}/strategies/libs/test_team.c)
+              ${CMAKE_CURRENT_SOURCE_DIR}/strategies/foreign/libs/test_team.c)
   if(NOT define STREQUAL "NONE")
     target_compile_definitions(pitchlab_test_team_${name} PRIVATE ${define})
   endif()
   list(APPEND test_team_targets pitchlab_test_team_${name})
 endwhile()
 add_library(pitchlab_test_team_throw MODULE
-            ${CMAKE_CURRENT_SOURCE_DIR}/strategies/libs/test_team_throw.cc)
+            ${CMAKE_CURRENT_SOURCE_DIR}/strategies/foreign/libs/test_team_throw.cc)
 list(APPEND test_team_targets pitchlab_test_team_throw)
-# C++ plugins that fail (tests/strategies/libs/test_plugin.cc): plugin_<name>.so.
+# C++ plugins that fail (tests/strategies/foreign/libs/test_plugin.cc): plugin_<name>.so.
 set(test_plugin_targets "")
 foreach(behaviour plain NONE segfault PLUGIN_SEGFAULT throw PLUGIN_THROW loop PLUGIN_LOOP nan PLUGIN_NAN)
   if(behaviour MATCHES "^[a-z]")
@@ -78,7 +87,7 @@ foreach(behaviour plain NONE segfault PLUGIN_SEGFAULT throw PLUGIN_THROW loop PL
     continue()
   endif()
   add_library(pitchlab_test_plugin_${name} MODULE
-              ${CMAKE_CURRENT_SOURCE_DIR}/strategies/libs/test_plugin.cc)
+              ${CMAKE_CURRENT_SOURCE_DIR}/strategies/foreign/libs/test_plugin.cc)
   target_link_libraries(pitchlab_test_plugin_${name} PRIVATE pitchlab::sdk)
   if(NOT behaviour STREQUAL "NONE")
     target_compile_definitions(pitchlab_test_plugin_${name} PRIVATE ${behaviour})
@@ -99,14 +108,14 @@ foreach(target IN LISTS test_team_targets)
   set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME ${output}
                         LIBRARY_OUTPUT_DIRECTORY ${PITCHLAB_TEST_TEAMS_DIR})
 endforeach()
-configure_file(${CMAKE_CURRENT_SOURCE_DIR}/strategies/libs/not_a_library.so.txt
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/strategies/foreign/libs/not_a_library.so.txt
                ${PITCHLAB_TEST_TEAMS_DIR}/team_not_a_library.so COPYONLY)
 if(TARGET isolation_bench)
   add_dependencies(isolation_bench simurosot_sample_team)
   target_compile_definitions(isolation_bench PRIVATE
     PITCHLAB_SAMPLE_TEAM_SO="$<TARGET_FILE:simurosot_sample_team>")
 endif()
-foreach(module strategies experiments)
+foreach(module strategies experiments cli viewer)
   if(TARGET ${module}_tests)
     add_dependencies(${module}_tests ${test_team_targets} ${test_plugin_targets}
                      simurosot_sample_team example_keeper_striker)
@@ -129,7 +138,7 @@ add_test(NAME sdk_out_of_tree
 set_tests_properties(sdk_out_of_tree PROPERTIES TIMEOUT 120 LABELS sdk)
 
 add_subdirectory(fuzz)
-add_subdirectory(cluster)
+add_subdirectory(experiments/run/mpi)
 
 # Every committed result whose games are committed is verified as fishtest verifies its
 # workers: every line's checksum and fields, and 2 games (chosen from the run's seed)

@@ -4,7 +4,7 @@
 #include "engine/match_config_json.h"
 #include "experiments/config/experiment_config.h"
 #include "experiments/tune/tune.h"
-#include "strategies/registry.h"
+#include "strategies/core/registry.h"
 
 namespace pitchlab {
 namespace {

@@ -9,22 +9,22 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/base/number_format.h"
-#include "engine/base/text_file.h"
+#include "base/number_format.h"
+#include "base/text_file.h"
 #include "experiments/config/config_sections.h"
 #include "experiments/config/experiment_config.h"
 #include "experiments/config/opponent_pool.h"
-#include "engine/base/toml_section.h"
-#include "experiments/play/job.h"
+#include "base/toml_section.h"
+#include "experiments/run/job.h"
 #include "experiments/stats/sprt.h"
 #include "experiments/tune/tune_def.h"
 #include "experiments/tune/tune_space.h"
 #include "optimizer/optimizer.h"
-#include "strategies/display_name.h"
-#include "strategies/params.h"
-#include "strategies/registry.h"
-#include "strategies/spec.h"
-#include "engine/base/suggest.h"
+#include "strategies/core/display_name.h"
+#include "strategies/core/params.h"
+#include "strategies/core/registry.h"
+#include "strategies/core/spec.h"
+#include "base/suggest.h"
 
 namespace pitchlab {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/base/toml_section.h"
+#include "base/toml_section.h"
 #include "engine/match_config_fields.h"
 #include "experiments/config/experiment_config.h"
 

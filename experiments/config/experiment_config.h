@@ -31,7 +31,7 @@
 #include <vector>
 
 #include "engine/match_config.h"
-#include "experiments/play/replay_selection.h"
+#include "experiments/run/replays/replay_selection.h"
 #include "experiments/tune/tune.h"
 
 namespace pitchlab {
@@ -123,7 +123,7 @@ struct ExperimentConfig {
   // The folder every relative input path in the config's specs (params=, lib=) is read
   // from: the absolute folder of `path` ("" when a command made it: the current
   // directory). --set values replace keys of the file, so theirs too. In no record:
-  // specs keep their paths as written (strategies/registry.h).
+  // specs keep their paths as written (strategies/core/registry.h).
   std::string base_dir;
   std::string name;     // its stem: the default output folder is results/NAME
   std::string command;  // the command line that made it, when a command did
@@ -140,7 +140,7 @@ struct ExperimentConfig {
   TuneDef tune;  // kind "tune": every TuneDef field; match, seed, pairs set from above
   SprtSection sprt;
   // Games whose replay is kept in OUT/replays (kinds series, tournament, sweep), e.g.
-  // "own_goals" or "first:5" (experiments/play/replay_selection.h); default none.
+  // "own_goals" or "first:5" (experiments/run/replays/replay_selection.h); default none.
   ReplaySelection keep_replays;
 };
 

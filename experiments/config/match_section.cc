@@ -2,8 +2,8 @@
 // settings of the match-condition table (engine/match_config_fields.h).
 #include <stdexcept>
 
-#include "engine/base/number_format.h"
-#include "engine/base/suggest.h"
+#include "base/number_format.h"
+#include "base/suggest.h"
 #include "experiments/config/config_sections.h"
 #include "experiments/config/match_flags.h"
 

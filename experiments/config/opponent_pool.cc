@@ -8,13 +8,13 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "engine/base/number_format.h"
-#include "engine/base/text_file.h"
-#include "engine/base/toml_section.h"
+#include "base/number_format.h"
+#include "base/text_file.h"
+#include "base/toml_section.h"
 #include "experiments/config/config_sections.h"
-#include "strategies/display_name.h"
-#include "strategies/registry.h"
-#include "strategies/spec.h"
+#include "strategies/core/display_name.h"
+#include "strategies/core/registry.h"
+#include "strategies/core/spec.h"
 
 namespace pitchlab {
 namespace {

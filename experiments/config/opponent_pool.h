@@ -4,7 +4,7 @@
 //
 //   title = "strong opponents"      # optional, free text
 //   [[opponent]]
-//   spec = "principle"              # required: a strategy spec (strategies/spec.h)
+//   spec = "principle"              # required: a strategy spec (strategies/core/spec.h)
 //   weight = 2.0                    # optional, > 0, default 1
 //   [[opponent]]
 //   spec = "principle(params=../results/tune_principle/best.toml,name=tuned)"
@@ -40,7 +40,7 @@ struct OpponentPool {
 };
 
 // Reads the pool file `path` named from the folder `base_dir` (absolute, or "" for the
-// current directory; strategies/registry.h PathInBase). Every spec is checked against
+// current directory; strategies/core/registry.h PathInBase). Every spec is checked against
 // the registry. Throws std::invalid_argument starting "FILE:LINE:COLUMN: " for bad
 // TOML, an unknown key, a missing spec, a bad weight, a spec that does not resolve, two
 // opponents with the same name, no opponent or more than kMaxPoolOpponents; and

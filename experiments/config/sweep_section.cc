@@ -9,11 +9,11 @@
 #include <functional>
 #include <stdexcept>
 
-#include "engine/base/number_format.h"
+#include "base/number_format.h"
 #include "experiments/config/config_sections.h"
 #include "experiments/config/opponent_pool.h"
-#include "strategies/registry.h"
-#include "strategies/spec.h"
+#include "strategies/core/registry.h"
+#include "strategies/core/spec.h"
 
 namespace pitchlab {
 namespace {

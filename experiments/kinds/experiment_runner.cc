@@ -8,8 +8,8 @@
 #include <iostream>
 #include <thread>
 
-#include "engine/base/folder_lock.h"
-#include "engine/base/text_file.h"
+#include "base/folder_lock.h"
+#include "base/text_file.h"
 #include "experiments/kinds/games_csv.h"
 #include "experiments/report/manifest.h"
 #include "experiments/report/png_export.h"
@@ -74,7 +74,7 @@ nlohmann::ordered_json Seeds(const ExperimentConfig& config) {
            ? "per seed set of the tuning run (experiments/tune/tune_objective.h); every "
              "game's seed is in games.jsonl"
            : "pair p of the encounter between entrants a < b plays with SeedFor(run_seed, "
-             "(b(b-1)/2 + a) * 2^32 + p) (experiments/play/job.h); every game's seed is in "
+             "(b(b-1)/2 + a) * 2^32 + p) (experiments/run/job.h); every game's seed is in "
              "games.jsonl"}};
   if (config.kind == ExperimentKind::kSweep && config.sweep.design == "lhs") {
     seeds["lhs"] = "Latin hypercube drawn from Rng(SeedFor(run_seed, 0x4C48535F53574545))";

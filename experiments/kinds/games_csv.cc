@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "engine/base/csv.h"
-#include "experiments/play/stream_reader.h"
+#include "base/csv.h"
+#include "experiments/run/stream/stream_reader.h"
 
 namespace pitchlab {
 namespace {

@@ -8,9 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/base/json_number.h"
-#include "engine/base/suggest.h"
-#include "engine/base/toml_section.h"
+#include "base/json_number.h"
+#include "base/suggest.h"
+#include "base/toml_section.h"
 
 namespace pitchlab {
 namespace {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "engine/base/json_number.h"
-#include "strategies/spec.h"
+#include "base/json_number.h"
+#include "strategies/core/spec.h"
 
 namespace pitchlab {
 namespace {

@@ -3,7 +3,7 @@
 // All are pure, deterministic functions of their arguments (no tables built at run
 // time, no global state).
 //
-// Accuracy (checked in tests/experiments/stats_distributions_test.cc):
+// Accuracy (checked in tests/experiments/stats/stats_distributions_test.cc):
 // - NormalCdf: 0.5 * erfc(-x / sqrt 2) from the C library; relative error ~1e-15, also
 //   far in the tails (no cancellation, unlike 0.5 * (1 + erf)).
 // - NormalQuantile: Acklam's rational approximation (relative error < 1.15e-9) followed

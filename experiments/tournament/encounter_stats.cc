@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "engine/base/json_number.h"
+#include "base/json_number.h"
 #include "experiments/metrics/team_metrics.h"
 #include "experiments/metrics/team_stats_json.h"
 

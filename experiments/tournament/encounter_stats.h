@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/play/job.h"
+#include "experiments/run/job.h"
 #include "experiments/stats/intervals.h"
 #include "experiments/tournament/encounter_tally.h"
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "engine/base/json_number.h"
-#include "experiments/play/game_outcome.h"
+#include "base/json_number.h"
+#include "experiments/run/game_outcome.h"
 #include "experiments/stats/elo.h"
 #include "experiments/stats/distributions.h"
 
@@ -43,7 +43,7 @@ void EncounterTally::Add(const Job& job, const nlohmann::ordered_json& game) {
 
 namespace {
 
-// Non-finite numbers are null in JSON (engine/base/json_number.h); an interval from one
+// Non-finite numbers are null in JSON (base/json_number.h); an interval from one
 // pair (no variance to speak of) is [null, null]: unbounded.
 nlohmann::ordered_json IntervalJson(stats::Interval i, bool known = true) {
   if (!known) return {nullptr, nullptr};

@@ -1,7 +1,7 @@
 // Running tallies of one encounter (entrant a against entrant b), fed game by game in
 // job order: W/D/L from a's side, the pentanomial counts of the pairs, the goal
 // difference per pair and the forfeits of each side. A forfeited game is a loss for the
-// team that forfeited whatever the score (experiments/play/game_outcome.h); its goal
+// team that forfeited whatever the score (experiments/run/game_outcome.h); its goal
 // difference is the score as it stood. Constant memory whatever the number of games.
 #pragma once
 
@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiments/play/job.h"
+#include "experiments/run/job.h"
 #include "experiments/stats/pentanomial.h"
 #include "experiments/stats/trinomial.h"
 
@@ -28,7 +28,7 @@ struct EncounterSummary;
 
 class EncounterTally {
  public:
-  // `game` is a game line (experiments/play/game_stream.h) of this encounter.
+  // `game` is a game line (experiments/run/stream/game_stream.h) of this encounter.
   void Add(const Job& job, const nlohmann::ordered_json& game);
   const stats::Trinomial& games() const { return games_; }
   const stats::Pentanomial& pairs() const { return pairs_; }

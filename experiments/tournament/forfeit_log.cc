@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "experiments/play/game_outcome.h"
+#include "experiments/run/game_outcome.h"
 
 namespace pitchlab {
 

@@ -1,4 +1,4 @@
-// The forfeits of a run, per entrant (experiments/play/game_outcome.h), for summaries:
+// The forfeits of a run, per entrant (experiments/run/game_outcome.h), for summaries:
 // how many games each entrant forfeited and why, the reasons grouped by their text
 // (with the first game and tick of each). Fed game by game in job order, so its output
 // is the same whatever the thread count and whether games were resumed.
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/play/job.h"
+#include "experiments/run/job.h"
 
 namespace pitchlab {
 

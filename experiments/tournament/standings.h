@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/play/job.h"
+#include "experiments/run/job.h"
 #include "experiments/tournament/encounter_tally.h"
 
 namespace pitchlab {

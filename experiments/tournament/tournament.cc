@@ -6,10 +6,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "engine/base/csv.h"
-#include "strategies/display_name.h"
+#include "base/csv.h"
+#include "strategies/core/display_name.h"
 #include "engine/match_config_json.h"
-#include "experiments/play/game_run.h"
+#include "experiments/run/game_run.h"
 #include "experiments/stats/ratings.h"
 #include "experiments/tournament/standings.h"
 

@@ -1,6 +1,6 @@
 // Tournaments: round robin (every pair of entrants) or gauntlet (candidates against a
 // pool), `pairs` side-swapped pairs of games per encounter, on the one runner
-// (experiments/play/game_run.h). In the output folder the run writes
+// (experiments/run/game_run.h). In the output folder the run writes
 //   games.jsonl     every game, in job order (also the checkpoint: rerun to resume)
 //   replays/        job-<index>.pitchreplay of the games `keep_replays` selects
 // and returns its summary (encounters and ratings) and crosstable as data, which the
@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "engine/match_config.h"
-#include "experiments/play/job.h"
-#include "experiments/play/replay_selection.h"
+#include "experiments/run/job.h"
+#include "experiments/run/replays/replay_selection.h"
 #include "experiments/tournament/encounter_tally.h"
 #include "experiments/tournament/forfeit_log.h"
 
@@ -23,7 +23,7 @@ namespace pitchlab {
 struct TournamentDef {
   std::vector<std::string> entrants;  // strategy specs
   // The folder their relative paths are read from (the config's, absolute; "" = the
-  // current directory: strategies/registry.h).
+  // current directory: strategies/core/registry.h).
   std::string base_dir;
   std::int64_t pairs = 10;
   std::uint64_t seed = 1;
@@ -40,7 +40,7 @@ struct TournamentDef {
 struct TournamentResult {
   std::vector<std::string> entrants;
   // What tables, plots and the text show for each entrant: its name= (a short name,
-  // strategies/display_name.h), else its spec.
+  // strategies/core/display_name.h), else its spec.
   std::vector<std::string> names;
   std::vector<EncounterDef> encounters;
   std::vector<EncounterTally> tallies;  // one per encounter

@@ -98,7 +98,7 @@ struct TuneOpponent {
 struct TuneDef {
   std::string strategy = "principle";  // registry name of the strategy to tune
   // The folder relative paths in `strategy` and the opponents' specs are read from
-  // (the config's, absolute; "" = the current directory: strategies/registry.h).
+  // (the config's, absolute; "" = the current directory: strategies/core/registry.h).
   std::string base_dir;
   // The parameters to tune, in this order; ignored when tune_all.
   std::vector<TunedParam> tune;

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "experiments/play/job.h"
+#include "experiments/run/job.h"
 #include "experiments/tune/tune.h"
 #include "experiments/tune/tune_space.h"
 

@@ -7,9 +7,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include "engine/base/rng.h"
-#include "experiments/play/game_outcome.h"
-#include "experiments/play/job.h"
+#include "base/rng.h"
+#include "experiments/run/game_outcome.h"
+#include "experiments/run/job.h"
 #include "experiments/stats/elo.h"
 #include "experiments/stats/intervals.h"
 

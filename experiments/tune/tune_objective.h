@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "engine/match_config.h"
-#include "experiments/play/game_run.h"
-#include "experiments/play/job.h"
+#include "experiments/run/game_run.h"
+#include "experiments/run/job.h"
 
 namespace pitchlab {
 
@@ -71,7 +71,7 @@ struct ObjectiveEstimate {
 ObjectiveEstimate EstimateObjective(TuneObjective objective, const PairTable& table,
                                     const std::vector<double>& weights);
 
-// Plays a tuning run's games on its GameRun (experiments/play/game_run.h): every game
+// Plays a tuning run's games on its GameRun (experiments/run/game_run.h): every game
 // the run asks for gets the next stream number; games already in the stream are taken
 // from it (after checking their seed and teams), the rest are played.
 class GamePlayer {
@@ -85,7 +85,7 @@ class GamePlayer {
   PairTable Play(const EntrantPtr& subject, const std::vector<EntrantPtr>& opponents,
                  std::uint64_t seed_set, std::int64_t first_pair, std::int64_t pairs);
   // The same for several subjects on the same seeds as ONE job list (a generation's
-  // candidates, experiments/play/game_run.h GameRun::Play(parts)): subject s's games
+  // candidates, experiments/run/game_run.h GameRun::Play(parts)): subject s's games
   // follow subject s - 1's, numbered and seeded exactly as Play once per subject, in
   // turn, would; so no thread or rank idles at the end of each subject's games.
   // result[s] is subject s's table.

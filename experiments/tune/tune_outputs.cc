@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "experiments/plot/line_chart.h"
-#include "engine/base/csv.h"
+#include "base/csv.h"
 
 namespace pitchlab {
 std::string TraceJsonl(const std::vector<TraceEntry>& trace,

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/base/json_number.h"
+#include "base/json_number.h"
 #include "experiments/tune/tune_objective.h"
 
 namespace pitchlab {

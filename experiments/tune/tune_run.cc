@@ -8,8 +8,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "engine/base/rng.h"
-#include "experiments/play/game_run.h"
+#include "base/rng.h"
+#include "experiments/run/game_run.h"
 #include "experiments/tune/tune.h"
 #include "experiments/tune/tune_def.h"
 #include "experiments/tune/tune_objective.h"
@@ -19,7 +19,7 @@
 #include "experiments/tune/tune_validation.h"
 #include "optimizer/optimizer.h"
 #include "optimizer/racing.h"
-#include "strategies/params_file.h"
+#include "strategies/core/params_file.h"
 
 namespace pitchlab {
 namespace {

@@ -8,9 +8,9 @@
 #include <set>
 #include <stdexcept>
 
-#include "engine/base/number_format.h"
-#include "strategies/registry.h"
-#include "engine/base/suggest.h"
+#include "base/number_format.h"
+#include "strategies/core/registry.h"
+#include "base/suggest.h"
 
 namespace pitchlab {
 namespace {

@@ -1,5 +1,5 @@
 // The search space of a tuning run, built from the strategy's declared parameter table
-// (strategies/params.h): one dimension per tuned parameter, with the declared range
+// (strategies/core/params.h): one dimension per tuned parameter, with the declared range
 // (or a narrower override), the declared scale (linear / log) and integer cells for
 // integer (and tunable bool, as 0/1) parameters. Also the fixed values, the start point
 // and the strategy definition of a point (typed values, never through spec text).
@@ -11,8 +11,8 @@
 
 #include "experiments/tune/tune.h"
 #include "optimizer/search_space.h"
-#include "strategies/params.h"
-#include "strategies/registry.h"
+#include "strategies/core/params.h"
+#include "strategies/core/registry.h"
 
 namespace pitchlab {
 

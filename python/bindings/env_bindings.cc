@@ -9,8 +9,8 @@
 #include <cstdio>
 
 #include "engine/match_config_fields.h"
-#include "experiments/play/game_stream.h"
-#include "experiments/play/play_game.h"
+#include "experiments/run/stream/game_stream.h"
+#include "experiments/run/play_game.h"
 #include "python/bindings/bindings.h"
 #include "python/env_core.h"
 

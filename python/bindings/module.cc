@@ -3,7 +3,7 @@
 
 #include <pybind11/pybind11.h>
 
-#include "engine/base/rng.h"
+#include "base/rng.h"
 #include "python/env_core.h"
 
 namespace pitchlab::python {
@@ -22,7 +22,7 @@ PYBIND11_MODULE(_pitchlab, m) {
   m.attr("ACTION_SIZE") = python::kActionSize;
   m.attr("ROBOTS_PER_TEAM") = kRobotsPerTeam;
   m.def("seed_for", &SeedFor, py::arg("seed"), py::arg("index"),
-        "The seed derivation every run uses (engine/base/rng.h): the seed of pair k of a "
+        "The seed derivation every run uses (base/rng.h): the seed of pair k of a "
         "run with seed S is seed_for(S, k); a match gives its home team "
         "seed_for(seed, 2) and its away team seed_for(seed, 3).");
   python::BindView(m);

@@ -1,6 +1,6 @@
 // Teams written in Python (class MyTeam(pitchlab.Team): def decide(self, view): ...),
 // registered by name so that any run can play them: register_team("mine", MyTeam)
-// adds the strategy "mine" to the registry (strategies/registry.h), whose factory makes
+// adds the strategy "mine" to the registry (strategies/core/registry.h), whose factory makes
 // a MyTeam() and wraps it in a PyTeam, the C++ Team the engine calls.
 //
 // The GIL: games are played on TBB workers while the calling thread waits with the GIL
@@ -15,7 +15,7 @@
 #include <mutex>
 
 #include "python/bindings/bindings.h"
-#include "strategies/registry.h"
+#include "strategies/core/registry.h"
 
 namespace pitchlab::python {
 namespace py = pybind11;

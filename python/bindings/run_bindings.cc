@@ -1,13 +1,13 @@
 // Runs from Python: an experiment config (file or text) run by RunExperiment exactly as
 // `pitchlab run` does, and a game stream read by the C++ reader, every line's checksum
-// checked (experiments/play/stream_reader.h). The package (python/pitchlab/runs.py)
+// checked (experiments/run/stream/stream_reader.h). The package (python/pitchlab/runs.py)
 // turns them into result objects and a pandas DataFrame.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include "experiments/config/experiment_config.h"
 #include "experiments/kinds/experiment_runner.h"
-#include "experiments/play/stream_reader.h"
+#include "experiments/run/stream/stream_reader.h"
 #include "python/bindings/bindings.h"
 
 namespace pitchlab::python {

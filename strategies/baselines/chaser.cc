@@ -3,7 +3,7 @@
 // and kicks it towards the opponents' goal, all at once (so they crowd it).
 #include <algorithm>
 
-#include "strategies/registry.h"
+#include "strategies/core/registry.h"
 #include "strategies/skills/skills.h"
 
 namespace pitchlab {

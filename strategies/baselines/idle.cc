@@ -1,6 +1,6 @@
 // `idle`: every robot stands still. The null opponent: a match against it shows what
 // a strategy does when nobody resists.
-#include "strategies/registry.h"
+#include "strategies/core/registry.h"
 
 namespace pitchlab {
 namespace {

@@ -2,8 +2,8 @@
 // new wheel speeds, uniform in +-speed_scale x max_wheel_speed, from a pitchlab::Rng
 // seeded in Reset(seed): the same seed gives the same commands. A noise floor for
 // ratings, and a fuzzer for the engine.
-#include "engine/base/rng.h"
-#include "strategies/registry.h"
+#include "base/rng.h"
+#include "strategies/core/registry.h"
 
 namespace pitchlab {
 namespace {

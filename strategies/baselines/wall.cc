@@ -5,7 +5,7 @@
 // (one defender in the goal area, at most three in the penalty area).
 #include <algorithm>
 
-#include "strategies/registry.h"
+#include "strategies/core/registry.h"
 #include "strategies/skills/skills.h"
 
 namespace pitchlab {

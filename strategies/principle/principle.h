@@ -22,7 +22,7 @@
 #include "strategies/principle/principle_params.h"
 #include "strategies/principle/role_assignment.h"
 #include "strategies/principle/tactic.h"
-#include "strategies/strategy.h"
+#include "strategies/core/strategy.h"
 
 namespace pitchlab {
 

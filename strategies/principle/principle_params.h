@@ -10,7 +10,7 @@
 // calibrated in pitchlab matches (see principle_params.cc for the notes).
 #pragma once
 
-#include "strategies/params.h"
+#include "strategies/core/params.h"
 #include "strategies/skills/skill_params.h"
 
 namespace pitchlab {

@@ -1,5 +1,5 @@
 // The SimuroSot sample team's motion helpers, re-implemented in its own style: plain
-// functions on the SimuroSot structures (strategies/simurosot/sdk/simurosot_api.h), in
+// functions on the SimuroSot structures (strategies/foreign/simurosot/sdk/simurosot_api.h), in
 // inches, degrees and wheel units, writing a robot's velocityLeft/velocityRight.
 // Written after reading the simulator's sample Strategy.cpp (SimuroSot v1.5a) as public
 // FIRA team repositories keep it; not copied. Differences from the original, all
@@ -13,7 +13,7 @@
 #pragma once
 
 #include "engine/vec2.h"
-#include "strategies/simurosot/sdk/simurosot_api.h"
+#include "strategies/foreign/simurosot/sdk/simurosot_api.h"
 #include "strategies/simurosot_default/sample_params.h"
 
 namespace pitchlab::sample_team {

@@ -11,7 +11,7 @@
 // (fieldBounds.top - y, inches), as the sample measures its shuttle bands.
 #pragma once
 
-#include "strategies/params.h"
+#include "strategies/core/params.h"
 
 namespace pitchlab::sample_team {
 

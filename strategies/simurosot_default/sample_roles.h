@@ -26,7 +26,7 @@
 //     referee gives a penalty for a second robot there).
 #pragma once
 
-#include "strategies/simurosot/sdk/simurosot_api.h"
+#include "strategies/foreign/simurosot/sdk/simurosot_api.h"
 #include "strategies/simurosot_default/sample_params.h"
 
 namespace pitchlab::sample_team {

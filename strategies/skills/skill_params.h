@@ -14,7 +14,7 @@
 
 #include <string_view>
 
-#include "strategies/params.h"
+#include "strategies/core/params.h"
 
 namespace pitchlab {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "strategies/registry.h"
+#include "strategies/core/registry.h"
 #include "strategies/skills/skills.h"
 
 namespace pitchlab {

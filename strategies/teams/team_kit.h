@@ -16,7 +16,7 @@
 
 #include "strategies/principle/behaviours.h"
 #include "strategies/principle/principle_params.h"
-#include "strategies/strategy.h"
+#include "strategies/core/strategy.h"
 
 namespace pitchlab {
 

@@ -14,9 +14,9 @@
 
 #include "engine/match.h"
 #include "engine/physics_world.h"
-#include "experiments/play/batch_runner.h"
-#include "experiments/play/job.h"
-#include "strategies/registry.h"
+#include "experiments/run/batch_runner.h"
+#include "experiments/run/job.h"
+#include "strategies/core/registry.h"
 
 #include <box2d/box2d.h>
 

@@ -1,4 +1,4 @@
-// The per-tick cost of isolation: the sample SimuroSot team (strategies/plugins/
+// The per-tick cost of isolation: the sample SimuroSot team (strategies/examples/sample_team/
 // sample_team.c) against `idle` in 1-minute matches, its library loaded in-process
 // (isolate=none) and in a pitchlab-team-host child (isolate=process, the default).
 // Printed at the end: both in µs per tick and the difference, which is what running one
@@ -12,7 +12,7 @@
 #include <string>
 
 #include "engine/match.h"
-#include "strategies/registry.h"
+#include "strategies/core/registry.h"
 
 namespace pitchlab {
 namespace {

@@ -15,7 +15,7 @@
 #include <sstream>
 #include <string>
 
-#include "engine/base/text_file.h"
+#include "base/text_file.h"
 #include "engine/toolchain.h"
 #include "tests/engine/scenarios.h"
 #include "tests/engine/tick_diff.h"

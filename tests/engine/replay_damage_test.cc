@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/base/rng.h"
-#include "engine/base/text_file.h"
+#include "base/rng.h"
+#include "base/text_file.h"
 #include "engine/replay.h"
 #include "tests/engine/replay_test_util.h"
 

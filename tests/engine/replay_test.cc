@@ -15,7 +15,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/base/crc32.h"
+#include "base/crc32.h"
 #include "tests/engine/replay_test_util.h"
 
 namespace pitchlab {

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/base/rng.h"
+#include "base/rng.h"
 #include "engine/replay.h"
 
 namespace pitchlab::testing {

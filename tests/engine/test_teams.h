@@ -5,7 +5,7 @@
 #include <string>
 
 #include "engine/match.h"
-#include "engine/base/rng.h"
+#include "base/rng.h"
 #include "engine/team.h"
 
 namespace pitchlab::testing {

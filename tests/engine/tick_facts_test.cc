@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/engine/referee_test_util.h"
+#include "tests/engine/referee/referee_test_util.h"
 
 namespace pitchlab {
 namespace {

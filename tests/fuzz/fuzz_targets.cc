@@ -4,12 +4,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "engine/base/crc32.h"
-#include "engine/base/text_file.h"
+#include "base/crc32.h"
+#include "base/text_file.h"
 #include "engine/replay.h"
 #include "experiments/config/experiment_config.h"
-#include "experiments/play/stream_record.h"
-#include "strategies/registry.h"
+#include "experiments/run/stream/stream_record.h"
+#include "strategies/core/registry.h"
 #include "tests/engine/replay_test_util.h"
 
 namespace pitchlab::fuzz {

@@ -17,7 +17,7 @@
 #include <iostream>
 #include <string>
 
-#include "engine/base/rng.h"
+#include "base/rng.h"
 #include "tests/fuzz/fuzz_targets.h"
 
 namespace pitchlab::fuzz {

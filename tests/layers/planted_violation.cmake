@@ -1,5 +1,5 @@
 # Copies the code folders to WORK, plants `#include "experiments/tune/tune.h"` in
-# engine/match.cc (the engine may use the base only) and "strategies/registry.h" in
+# engine/match.cc (the engine may use the base only) and "strategies/core/registry.h" in
 # optimizer/optimizer.cc, runs the layer checker on the copy and passes only when it fails
 # naming both files; then checks the unchanged copy passes.
 file(REMOVE_RECURSE ${WORK})
@@ -12,7 +12,7 @@ if(NOT clean_rc EQUAL 0)
   message(FATAL_ERROR "the unchanged copy should pass:\n${clean_out}${clean_err}")
 endif()
 file(APPEND ${WORK}/engine/match.cc "\n#include \"experiments/tune/tune.h\"\n")
-file(APPEND ${WORK}/optimizer/optimizer.cc "\n#include \"strategies/registry.h\"\n")
+file(APPEND ${WORK}/optimizer/optimizer.cc "\n#include \"strategies/core/registry.h\"\n")
 execute_process(COMMAND ${CMAKE_COMMAND} -DLAYERS=${LAYERS} -DSOURCE=${WORK} -P ${CHECKER}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 set(all "${out}${err}")
@@ -21,7 +21,7 @@ if(rc EQUAL 0)
 endif()
 foreach(expected
         "engine/match.cc: pitchlab_engine may not include \"experiments/tune/tune.h\""
-        "optimizer/optimizer.cc: pitchlab_optimizer may not include \"strategies/registry.h\"")
+        "optimizer/optimizer.cc: pitchlab_optimizer may not include \"strategies/core/registry.h\"")
   string(FIND "${all}" "${expected}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "expected the checker to report\n  ${expected}\ngot:\n${all}")

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "engine/base/rng.h"
+#include "base/rng.h"
 #include "optimizer/racing.h"
 
 namespace pitchlab {

@@ -10,7 +10,7 @@
 #include <numbers>
 #include <vector>
 
-#include "engine/base/rng.h"
+#include "base/rng.h"
 #include "optimizer/optimizer.h"
 
 namespace pitchlab::testing {

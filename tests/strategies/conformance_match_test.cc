@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "engine/match.h"
-#include "strategies/audited_team.h"
-#include "strategies/registry.h"
-#include "tests/strategies/simurosot_test_util.h"
+#include "strategies/core/audited_team.h"
+#include "strategies/core/registry.h"
+#include "tests/strategies/foreign/simurosot_test_util.h"
 
 namespace pitchlab {
 namespace {

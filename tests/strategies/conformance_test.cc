@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "strategies/registry.h"
-#include "tests/strategies/simurosot_test_util.h"
+#include "strategies/core/registry.h"
+#include "tests/strategies/foreign/simurosot_test_util.h"
 #include "tests/strategies/test_views.h"
 
 namespace pitchlab {

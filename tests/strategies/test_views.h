@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "engine/field_geometry.h"
-#include "engine/base/rng.h"
+#include "base/rng.h"
 #include "engine/team.h"
 
 namespace pitchlab::test {

@@ -18,7 +18,7 @@
 #include <cstdint>
 #include <numbers>
 
-#include "strategies/plugin_sdk.h"
+#include "strategies/foreign/plugin/plugin_sdk.h"
 
 namespace {
 

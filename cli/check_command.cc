@@ -1,0 +1,33 @@
+// `pitchlab check --strategy SPEC`: conformance checks and a short match report
+// (experiments/check/strategy_check.h). Exit 1 when a check fails.
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.h"
+#include "experiments/check/strategy_check.h"
+
+namespace pitchlab {
+
+CommandRunner AddCheckCommand(CLI::App& app) {
+  auto o = std::make_shared<CheckOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "check", "Check a strategy as the built-in teams are checked (finite, bounded, "
+               "labelled, reproducible) and report what looks wrong in a few games");
+  cmd->add_option("--strategy", o->spec, "The spec to check, e.g. plugin(lib=team.so)")
+      ->required();
+  cmd->add_option("--games", o->games, "Games (alternately at home and away)")
+      ->capture_default_str();
+  cmd->add_option("--minutes", o->minutes, "Minutes per game")->capture_default_str();
+  cmd->add_option("--opponent", o->opponent, "The opponent's spec")->capture_default_str();
+  cmd->add_option("--reference", o->reference,
+                  "The built-in team the match report compares with")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Seed of the first pair of games")->capture_default_str();
+  return [o] {
+    const CheckReport r = CheckStrategy(*o);
+    std::cout << r.text;
+    return r.failures.empty() ? 0 : 1;
+  };
+}
+
+}  // namespace pitchlab

@@ -1,0 +1,106 @@
+// `pitchlab scenario FILE.toml [--json] [--replay FILE]`: plays a scripted situation
+// (experiments/scripted/scenario_file.h; experiments/README.md, "Scenarios") with a
+// referee that remembers nothing from before it, and prints every call the referee
+// makes: tick, time, kind, team, the rule that made it, the restart and whose it is
+// (and a free ball's spot), the score after it, own-goal and disallowed flags. With
+// --json one object {"scenario", "seconds", "calls": [...], "score": [h, a], "stats":
+// {"home", "away"} (as `pitchlab match --json` has them), "ticks", "hash"}.
+// Deterministic: the same file prints the same bytes.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "engine/replay_calls.h"
+#include "cli/commands.h"
+#include "experiments/scripted/scenario_run.h"
+#include "experiments/metrics/team_stats_json.h"
+
+namespace pitchlab {
+namespace {
+
+struct ScenarioOptions {
+  std::string file;
+  std::string replay;
+  bool json = false;
+};
+
+const char* StartText(const ScenarioFile& f) {
+  if (!f.kickoff_team) return "in play";
+  return *f.kickoff_team == kHome ? "home kick-off" : "away kick-off";
+}
+
+void PrintText(const ScenarioFile& f, const ScenarioOutcome& out,
+               const std::vector<CallEntry>& calls) {
+  const ReplayHeader& h = out.replay.header;
+  std::cout << fmt::format("scenario {}: {} s ({} ticks) from {}, half {}, seed {}\n",
+                           f.path, f.seconds, out.replay.ticks.size(), StartText(f), f.half,
+                           f.seed);
+  std::cout << fmt::format("home: {}\naway: {}\n", h.home_name, h.away_name);
+  std::cout << fmt::format("{} call(s)\n", calls.size());
+  for (const CallEntry& c : calls) std::cout << "  " << CallText(c) << "\n";
+  if (out.result.forfeit) {
+    std::cout << fmt::format("{} forfeited at tick {}: {}\n",
+                             out.result.forfeit->team == kHome ? "home" : "away",
+                             out.result.forfeit->tick, out.result.forfeit->reason);
+  }
+  std::cout << fmt::format("final score {} - {}\nmatch hash {:016x}\n", out.result.score[0],
+                           out.result.score[1], out.result.hash);
+}
+
+void PrintJson(const ScenarioFile& f, const ScenarioOutcome& out,
+               const std::vector<CallEntry>& calls) {
+  nlohmann::ordered_json j;
+  j["scenario"] = f.path;
+  j["seconds"] = f.seconds;
+  j["ticks"] = out.replay.ticks.size();
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const CallEntry& c : calls) list.push_back(CallJson(c));
+  j["calls"] = list;
+  j["score"] = {out.result.score[0], out.result.score[1]};
+  j["stats"] = {{"home", TeamStatsJson(out.result.stats.team[kHome])},
+                {"away", TeamStatsJson(out.result.stats.team[kAway])}};
+  j["hash"] = fmt::format("{:016x}", out.result.hash);
+  if (out.result.forfeit) {
+    j["forfeit"] = {{"team", out.result.forfeit->team},
+                    {"tick", out.result.forfeit->tick},
+                    {"reason", out.result.forfeit->reason}};
+  }
+  std::cout << j.dump(2) << "\n";
+}
+
+int RunScenarioCommand(const ScenarioOptions& o) {
+  const ScenarioFile f = ReadScenarioFile(o.file);
+  const ScenarioOutcome out = RunScenario(f);
+  const std::vector<CallEntry> calls = CallsOf(out.replay.ticks);
+  if (!o.replay.empty()) WriteReplay(out.replay, o.replay, WriteTarget::kAlsoDevice);
+  if (o.json) {
+    PrintJson(f, out, calls);
+  } else {
+    PrintText(f, out, calls);
+    if (!o.replay.empty()) std::cout << "replay written to " << o.replay << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+CommandRunner AddScenarioCommand(CLI::App& app) {
+  auto o = std::make_shared<ScenarioOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "scenario",
+      "Play a scripted situation from a TOML file (ball and robot poses, held wheels or "
+      "specs) and list every referee call: rule, restart, score, flags");
+  // No CLI::ExistingFile: the reader's error names the file and what is wrong.
+  cmd->add_option("file", o->file, "Scenario file (experiments/README.md, Scenarios)")
+      ->required();
+  cmd->add_flag("--json", o->json,
+                "Print one JSON object {calls, score, stats, ...} instead of text");
+  cmd->add_option("--replay", o->replay,
+                  "Write the scenario's replay to this file (read by 'pitchlab replay' "
+                  "and 'pitchlab view')");
+  return [o] { return RunScenarioCommand(*o); };
+}
+
+}  // namespace pitchlab

@@ -1,0 +1,117 @@
+// kind = "sprt": a candidate against a baseline on side-swapped pairs until the SPRT
+// (experiments/stats/sprt.h) decides, checked after every complete pair, or `pairs`
+// pairs were played. The decision depends only on the games before it, so a resumed or
+// rerun test stops at the same pair.
+#include <fmt/format.h>
+
+#include "engine/match_config_json.h"
+#include "experiments/kinds/experiment_runner.h"
+#include "experiments/run/game_run.h"
+#include "experiments/report/markdown.h"
+#include "experiments/stats/sprt.h"
+#include "experiments/tournament/encounter_tally.h"
+#include "experiments/tournament/standings.h"
+
+namespace pitchlab {
+namespace {
+
+nlohmann::ordered_json SprtJson(const SprtSection& s, const stats::SprtResult& r) {
+  return {{"elo0", s.elo0},
+          {"elo1", s.elo1},
+          {"alpha", s.alpha},
+          {"beta", s.beta},
+          {"llr", r.llr},
+          {"lower_bound", r.lower_bound},
+          {"upper_bound", r.upper_bound},
+          {"result", stats::DecisionName(r.status)}};
+}
+
+std::string Markdown(const ExperimentConfig& c, const EncounterTally& tally,
+                     const stats::SprtResult& r, const nlohmann::ordered_json& summary) {
+  const SprtSection& s = c.sprt;
+  std::string md = fmt::format(
+      "SPRT of `{}` (candidate) against `{}`: elo0 = {}, elo1 = {}, alpha = {}, beta = {}, "
+      "at most {} pairs of {:g}-minute games, seed {}.\n\n",
+      s.candidate, s.baseline, s.elo0, s.elo1, s.alpha, s.beta, c.pairs, c.minutes, c.seed);
+  md += fmt::format(
+      "**{}** after {} pairs: LLR {:.3f} (bounds {:.3f}, {:.3f}).\n\n",
+      r.status == stats::SprtStatus::kContinue ? "undecided (maximum reached)"
+                                               : std::string("accepted ") + stats::ToString(r.status),
+      tally.pairs().Pairs(), r.llr, r.lower_bound, r.upper_bound);
+  const stats::Pentanomial& p = tally.pairs();
+  md += MarkdownTable(
+      {"W-D-L", "pentanomial [LL, LD+DL, WL+LW+DD, WD+DW, WW]", "score", "Elo"},
+      {{fmt::format("{}-{}-{}", tally.games().wins, tally.games().draws, tally.games().losses),
+        fmt::format("[{}, {}, {}, {}, {}]", p.counts[0], p.counts[1], p.counts[2], p.counts[3],
+                    p.counts[4]),
+        WithIntervalOf(summary, "score"), WithIntervalOf(summary, "elo")}});
+  return md;
+}
+
+std::string Text(const SprtSection& s, const EncounterTally& tally,
+                 const stats::SprtResult& r, const nlohmann::ordered_json& summary) {
+  const stats::Pentanomial& p = tally.pairs();
+  std::string out = fmt::format(
+      "SPRT elo0={} elo1={} alpha={} beta={}: {} after {} pairs\n", s.elo0, s.elo1, s.alpha,
+      s.beta,
+      r.status == stats::SprtStatus::kContinue ? "undecided (maximum reached)"
+                                               : std::string("accepted ") + stats::ToString(r.status),
+      p.Pairs());
+  out += fmt::format(
+      "LLR {:.3f} (bounds {:.3f}, {:.3f}); W-D-L {}-{}-{}; pentanomial [{}, {}, {}, {}, {}]\n",
+      r.llr, r.lower_bound, r.upper_bound, tally.games().wins, tally.games().draws,
+      tally.games().losses, p.counts[0], p.counts[1], p.counts[2], p.counts[3], p.counts[4]);
+  if (summary.contains("elo")) out += "Elo " + WithIntervalOf(summary, "elo") + "\n";
+  return out;
+}
+
+}  // namespace
+
+KindOutput RunSprtKind(const ExperimentConfig& c, const RunOptions& o) {
+  const SprtSection& s = c.sprt;
+  const stats::SprtConfig config{s.elo0, s.elo1, s.alpha, s.beta};
+  stats::ValidateSprtConfig(config);
+  const std::vector<EntrantPtr> entrants = MakeEntrants({s.candidate, s.baseline}, c.base_dir);
+  const Schedule schedule(entrants, RoundRobin(2), c.pairs, c.seed,
+                          std::make_shared<const MatchConfig>(c.match));
+  nlohmann::ordered_json run;
+  run["kind"] = "sprt";
+  run["candidate"] = entrants[0]->def->resolved;
+  run["baseline"] = entrants[1]->def->resolved;
+  run["elo0"] = s.elo0;
+  run["elo1"] = s.elo1;
+  run["alpha"] = s.alpha;
+  run["beta"] = s.beta;
+  run["max_pairs"] = c.pairs;
+  run["seed"] = c.seed;
+  run["match"] = MatchConfigJsonObject(c.match);
+
+  const stats::Sprt sprt(config);
+  EncounterTally tally;
+  stats::SprtResult result;
+  result.lower_bound = sprt.lower_bound();
+  result.upper_bound = sprt.upper_bound();
+  auto status = [&] {
+    return fmt::format("{} LLR {:.2f} [{:.2f}, {:.2f}]", EncounterStatus(tally), result.llr,
+                       result.lower_bound, result.upper_bound);
+  };
+  const GamesPlayed g = PlaySchedule(
+      schedule, run, {o.out_dir, "", c.keep_replays, o.threads, {"max_pairs"}, {}}, o.progress, "sprt",
+      [&](const Job& job, const nlohmann::ordered_json& game) {
+        tally.Add(job, game);
+        if (job.side == 1) result = sprt.Evaluate(tally.pairs());
+        return result.status == stats::SprtStatus::kContinue;
+      },
+      status);
+
+  KindOutput out;
+  out.games_played = g.played;
+  out.games_resumed = g.resumed;
+  out.summary = EncounterJson(s.candidate, s.baseline, tally);
+  out.summary["sprt"] = SprtJson(s, result);
+  out.markdown = Markdown(c, tally, result, out.summary);
+  out.text = Text(s, tally, result, out.summary);
+  return out;
+}
+
+}  // namespace pitchlab

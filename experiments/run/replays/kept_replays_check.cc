@@ -1,0 +1,63 @@
+#include "experiments/run/replays/kept_replays_check.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+#include <stdexcept>
+
+#include "engine/replay.h"
+
+namespace pitchlab {
+namespace {
+
+// N of "job-N.pitchreplay", or -1 for any other name.
+std::int64_t JobNumber(const std::string& name) {
+  const std::string prefix = "job-", suffix = ".pitchreplay";
+  if (!name.starts_with(prefix) || !name.ends_with(suffix)) return -1;
+  const char* begin = name.data() + prefix.size();
+  const char* end = name.data() + name.size() - suffix.size();
+  std::int64_t n = -1;
+  const auto [ptr, ec] = std::from_chars(begin, end, n);
+  return ec == std::errc() && ptr == end && begin != end ? n : -1;
+}
+
+}  // namespace
+
+KeptReplaysReport CheckKeptReplays(const std::string& dir,
+                                   const std::vector<std::string>& hashes) {
+  KeptReplaysReport report;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return report;
+  std::vector<std::string> names;  // sorted: the report's order is the same every time
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    names.push_back(e.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  for (const std::string& name : names) {
+    const std::int64_t job = JobNumber(name);
+    if (job < 0) continue;
+    const std::string path = dir + "/" + name;
+    ++report.checked;
+    if (job >= static_cast<std::int64_t>(hashes.size())) {
+      report.problems.push_back(fmt::format("{}: the stream has no game {}", path, job));
+      continue;
+    }
+    try {
+      const Replay replay = ReadReplay(path);
+      const std::string hash = fmt::format("{:016x}", replay.match_hash);
+      if (hash != hashes[static_cast<std::size_t>(job)]) {
+        report.problems.push_back(
+            fmt::format("{}: match hash {}, but game {} in the stream "
+                        "has hash {}",
+                        path, hash, job, hashes[job]));
+      }
+    } catch (const std::runtime_error& e) {
+      report.problems.push_back(e.what());
+    }
+  }
+  return report;
+}
+
+}  // namespace pitchlab

@@ -1,0 +1,214 @@
+// `pitchlab scenario` (cli/scenario_command.cc): scripted situations
+// give the calls the rules say, deterministically; --json has the documented fields;
+// --replay writes a replay that `pitchlab replay` lists with the calls' rules.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "engine/replay_calls.h"
+#include "experiments/scripted/scenario_run.h"
+#include "tests/cli/cli_runner.h"
+#include "tests/test_dir.h"
+
+namespace pitchlab {
+namespace {
+
+using testing::Contains;
+using testing::FreshTestDir;
+using testing::RunPitchlab;
+using testing::WriteConfig;
+
+std::string Example(const std::string& name) {
+  return std::string(PITCHLAB_SOURCE_DIR) + "/experiments/scenarios/" + name + ".toml";
+}
+
+// Everyone idle, parked off the ball's path; the ball rolls into the away goal.
+const char* kEmptyGoal = R"(seconds = 1.0
+kickoff = "none"
+[ball]
+pos = [0.85, 0.0]
+vel = [1.5, 0.0]
+[[home]]
+pos = [-1.0, 0.0]
+heading = 0.0
+[[home]]
+pos = [-0.3, 0.5]
+heading = 0.0
+[[home]]
+pos = [-0.3, -0.5]
+heading = 0.0
+[[home]]
+pos = [-0.5, 0.2]
+heading = 0.0
+[[home]]
+pos = [-0.5, -0.2]
+heading = 0.0
+[[away]]
+pos = [0.6, 0.6]
+heading = 3.1416
+[[away]]
+pos = [0.3, 0.5]
+heading = 3.1416
+[[away]]
+pos = [0.3, -0.5]
+heading = 3.1416
+[[away]]
+pos = [0.5, -0.6]
+heading = 3.1416
+[[away]]
+pos = [0.2, 0.0]
+heading = 3.1416
+)";
+
+TEST(Scenario, ABallIntoAnEmptyGoalIsOneGoalAndAKickOffForTheConceder) {
+  const ScenarioOutcome out = RunScenario(ParseScenarioFile(kEmptyGoal, "goal.toml"));
+  const std::vector<CallEntry> calls = CallsOf(out.replay.ticks);
+  ASSERT_EQ(calls.size(), 1u) << (calls.empty() ? "" : CallText(calls[1]));
+  const CallEntry& c = calls[0];
+  EXPECT_EQ(c.kind, CallKind::kGoal);
+  EXPECT_EQ(c.team, kHome);
+  EXPECT_EQ(c.rule, CallRule::kGoal);
+  EXPECT_FALSE(c.own_goal);
+  EXPECT_EQ(c.restart, RestartKind::kKickOff);
+  EXPECT_EQ(c.restart_team, kAway);
+  EXPECT_EQ(c.score_after, (std::array<int, kTeams>{1, 0}));
+  EXPECT_EQ(out.result.score, (std::array<int, kTeams>{1, 0}));
+  EXPECT_EQ(out.replay.ticks.size(), 60u);
+  EXPECT_EQ(out.replay.ticks.front().tick, 1);
+}
+
+TEST(Scenario, ABallPinnedByHeldWheelsIsAWallPinFreeBallNotAStalemate) {
+  const ScenarioOutcome out = RunScenario(ReadScenarioFile(Example("wall_pin")));
+  const std::vector<CallEntry> calls = CallsOf(out.replay.ticks);
+  ASSERT_GE(calls.size(), 1u);
+  const CallEntry& c = calls[0];
+  EXPECT_EQ(c.kind, CallKind::kFreeBall) << CallText(c);
+  EXPECT_EQ(c.rule, CallRule::kWallPin) << CallText(c);
+  EXPECT_EQ(c.restart, RestartKind::kFreeBall);
+  EXPECT_EQ(c.restart_team, -1);
+  EXPECT_GT(c.spot.y, 0.8);  // against the top wall
+  EXPECT_TRUE(Contains(CallText(c), "rule wall_pin")) << CallText(c);
+}
+
+TEST(Scenario, AStillBallIsAStalemateFreeBall) {
+  const ScenarioOutcome out = RunScenario(ReadScenarioFile(Example("stalemate")));
+  const std::vector<CallEntry> calls = CallsOf(out.replay.ticks);
+  ASSERT_EQ(calls.size(), 1u);
+  EXPECT_EQ(calls[0].kind, CallKind::kFreeBall);
+  EXPECT_EQ(calls[0].rule, CallRule::kStalemate);
+  EXPECT_NEAR(calls[0].spot.x, -0.3, 1e-9);
+  EXPECT_NEAR(calls[0].spot.y, 0.4, 1e-9);
+}
+
+TEST(Scenario, AKickOffForTheTeamTheFileNames) {
+  const ScenarioFile f =
+      ParseScenarioFile("seconds = 0.5\nkickoff = \"away\"\nhalf = 2\n", "k.toml");
+  const ScenarioOutcome out = RunScenario(f);
+  ASSERT_FALSE(out.replay.ticks.empty());
+  const TickRecord& first = out.replay.ticks.front();
+  EXPECT_EQ(first.half, 1);
+  EXPECT_EQ(first.game_state, GameState::kPlaceKick);  // idle teams: nobody touches it
+  EXPECT_EQ(first.tick, MatchConfig{}.TicksPerHalf() + 1);
+}
+
+TEST(Scenario, SameFileSameOutcome) {
+  const ScenarioFile f = ReadScenarioFile(Example("keeper_push"));
+  const ScenarioOutcome a = RunScenario(f);
+  const ScenarioOutcome b = RunScenario(f);
+  EXPECT_EQ(a.result.hash, b.result.hash);
+  EXPECT_EQ(a.replay.ticks, b.replay.ticks);
+}
+
+// The league's example: keeper and ball rammed into the goal. The keeper touched the
+// ball last, yet the goal is the attackers', disallowed for their push.
+TEST(ScenarioCommand, AGoalRammedInThroughTheGoalkeeperIsDisallowed) {
+  const auto r = RunPitchlab("scenario " + Example("keeper_push_goal") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.at("calls").size(), 1u) << r.out;
+  const auto& c = j["calls"][0];
+  EXPECT_EQ(c["kind"], "disallowed_goal");
+  EXPECT_EQ(c["team"], 0);
+  EXPECT_EQ(c["foul"], "goalkeeper_charge");
+  EXPECT_EQ(c["restart"], "goal_kick");
+  EXPECT_EQ(c["restart_team"], 1);
+  EXPECT_EQ(c["own_goal"], false);
+  EXPECT_EQ(c["disallowed"], true);
+  EXPECT_EQ(j["score"], nlohmann::json::array({0, 0}));
+}
+
+TEST(ScenarioCommand, JsonHasTheCallsScoreAndStats) {
+  const auto r = RunPitchlab("scenario " + Example("wall_pin") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.at("calls").is_array());
+  ASSERT_GE(j["calls"].size(), 1u);
+  const auto& c = j["calls"][0];
+  for (const char* key : {"tick", "time", "kind", "team", "foul", "rule", "restart",
+                          "restart_team", "spot", "score", "own_goal", "disallowed"}) {
+    EXPECT_TRUE(c.contains(key)) << key;
+  }
+  EXPECT_EQ(c["kind"], "free_ball");
+  EXPECT_EQ(c["rule"], "wall_pin");
+  EXPECT_EQ(c["restart"], "free_ball");
+  EXPECT_EQ(c["restart_team"], -1);
+  EXPECT_EQ(c["spot"].size(), 2u);
+  EXPECT_EQ(j.at("score").size(), 2u);
+  for (const char* side : {"home", "away"}) {
+    for (const char* key : {"goals", "own_goals", "disallowed_goals", "fouls", "stalemates"}) {
+      EXPECT_TRUE(j.at("stats").at(side).contains(key)) << side << " " << key;
+    }
+  }
+  EXPECT_EQ(j.at("hash").get<std::string>().size(), 16u);
+  // Deterministic: the same file prints the same bytes.
+  EXPECT_EQ(RunPitchlab("scenario " + Example("wall_pin") + " --json").out, r.out);
+}
+
+TEST(ScenarioCommand, ReplayOfTheScenarioListsTheCallsWithTheirRules) {
+  const auto dir = FreshTestDir("scenario_command");
+  const std::string file = (dir / "pin.pitchreplay").string();
+  const auto s = RunPitchlab("scenario " + Example("wall_pin") + " --replay " + file);
+  ASSERT_EQ(s.exit_code, 0) << s.out;
+  EXPECT_TRUE(Contains(s.out, "rule wall_pin")) << s.out;
+  EXPECT_TRUE(Contains(s.out, "restart free_ball for nobody at (")) << s.out;
+  const auto r = RunPitchlab("replay " + file);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(Contains(r.out, "free_ball  team -  rule wall_pin")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "score 0-0")) << r.out;
+  const auto e = RunPitchlab("replay " + file + " --jsonl -");
+  ASSERT_EQ(e.exit_code, 0);
+  std::istringstream lines(e.out);
+  std::string line;
+  int with_rule = 0;
+  while (std::getline(lines, line)) {
+    const auto j = nlohmann::json::parse(line);
+    if (j.contains("call")) {
+      EXPECT_TRUE(j.contains("rule") && j.contains("restart") && j.contains("restart_team") &&
+                  j.contains("own_goal"))
+          << line;
+      with_rule += j["rule"] == "wall_pin" ? 1 : 0;
+    }
+  }
+  EXPECT_GE(with_rule, 1);
+  // The viewer reads it too.
+  const auto v = RunPitchlab("view " + file + " --out " + (dir / "pin.html").string());
+  EXPECT_EQ(v.exit_code, 0) << v.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "pin.html"));
+}
+
+TEST(ScenarioCommand, ABadFileFailsNamingFileLineAndKey) {
+  const auto dir = FreshTestDir("scenario_command");
+  const std::string path =
+      WriteConfig(dir, "bad", "seconds = 1.0\nkickoff = \"sideways\"\n");
+  const auto r = RunPitchlab("scenario " + path, true);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(Contains(r.out, path + ":2:")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "kickoff")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "none")) << r.out;
+}
+
+}  // namespace
+}  // namespace pitchlab
