@@ -13,8 +13,9 @@ namespace pitchlab {
 
 std::string TomlWhere(const std::string& file, const toml::source_region& region) {
   // A value from the command line (`pitchlab run --set KEY=VALUE`, parsed with the
-  // source name "--set KEY") is named by its flag: it has no line in the file.
-  if (region.path != nullptr && region.path->starts_with("--set ")) return *region.path;
+  // source name "--set KEY"; a shortcut command's flag, "--entrants") is named by its
+  // flag: it has no line in the file.
+  if (region.path != nullptr && region.path->starts_with("--")) return *region.path;
   // A table that is absent from the file has no position: point at its start.
   return fmt::format("{}:{}:{}", file, std::max<unsigned>(region.begin.line, 1),
                      std::max<unsigned>(region.begin.column, 1));

@@ -228,4 +228,8 @@ CommandRunner AddBenchCommand(CLI::App& app) {
   return [o] { return RunBench(*o); };
 }
 
+namespace {
+PITCHLAB_REGISTER_COMMAND("bench", 90, AddBenchCommand);
+}  // namespace
+
 }  // namespace pitchlab

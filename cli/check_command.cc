@@ -30,4 +30,8 @@ CommandRunner AddCheckCommand(CLI::App& app) {
   };
 }
 
+namespace {
+PITCHLAB_REGISTER_COMMAND("check", 10, AddCheckCommand);
+}  // namespace
+
 }  // namespace pitchlab

@@ -1,15 +1,44 @@
+// The app: every registered command and every kind's shortcut, parsed once; under
+// mpirun rank 0 runs the command and the other ranks serve its games.
+#include <algorithm>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 
 #include "base/text_file.h"
-#include "experiments/run/mpi/cluster.h"
 #include "cli/commands.h"
-#include "cli/config_command.h"
+#include "experiments/run/mpi/cluster.h"
 
 namespace pitchlab {
-
 namespace {
+
+struct Registered {
+  std::string name;
+  int rank;
+  CommandAdder add;
+};
+
+std::vector<Registered>& Registry() {
+  static std::vector<Registered> commands;
+  return commands;
+}
+
+std::string& InvocationText() {
+  static std::string text;
+  return text;
+}
+
+// POSIX shell quoting: bare when safe, else in single quotes.
+std::string ShellWord(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                        "0123456789_-./=:,+@%") == std::string::npos) {
+    return s;
+  }
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
 
 int RunCommand(int argc, char** argv) {
   SetInvocation(argc, argv);
@@ -17,26 +46,21 @@ int RunCommand(int argc, char** argv) {
   app.set_version_flag("--version",
                        std::string("pitchlab " PITCHLAB_VERSION "\n") + ClusterVersionText());
   app.require_subcommand(1);
+  std::vector<Registered> registered = Registry();
+  std::sort(registered.begin(), registered.end(), [](const Registered& a, const Registered& b) {
+    return std::tie(a.rank, a.name) < std::tie(b.rank, b.name);
+  });
   std::vector<std::pair<CLI::App*, CommandRunner>> commands;
-  auto add = [&](CommandRunner (*adder)(CLI::App&)) {
+  auto add = [&](CommandAdder adder) {
     const std::size_t before = app.get_subcommands({}).size();
     CommandRunner run = adder(app);
     commands.emplace_back(app.get_subcommands({})[before], std::move(run));
   };
-  add(AddMatchCommand);
-  add(AddStrategiesCommand);
-  add(AddConditionsCommand);
-  add(AddReplayCommand);
-  add(AddTournamentCommand);
-  add(AddTestCommand);
-  add(AddTuneCommand);
-  add(AddRunCommand);
-  add(AddViewCommand);
-  add(AddSimuroSotCommand);
-  add(AddCheckCommand);
-  add(AddVerifyCommand);
-  add(AddBenchCommand);
-  add(AddScenarioCommand);
+  // The run family first (run, then each kind's shortcut), then the rest by rank.
+  auto it = registered.begin();
+  for (; it != registered.end() && it->rank <= 0; ++it) add(it->add);
+  AddKindCommands(app, &commands);
+  for (; it != registered.end(); ++it) add(it->add);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -68,6 +92,19 @@ int RunCommand(int argc, char** argv) {
 }
 
 }  // namespace
+
+bool RegisterCommand(const char* name, int rank, CommandAdder add) {
+  Registry().push_back({name, rank, add});
+  return true;
+}
+
+const std::string& Invocation() { return InvocationText(); }
+
+void SetInvocation(int argc, char** argv) {
+  std::string text = "pitchlab";
+  for (int i = 1; i < argc; ++i) text += " " + ShellWord(argv[i]);
+  InvocationText() = text;
+}
 
 // Under mpirun or srun (experiments/run/mpi/cluster.h) rank 0 runs the command and the
 // other ranks serve its games; otherwise nothing differs from a plain run.

@@ -1,29 +1,33 @@
-// The pitchlab command line: one CLI11 app with a subcommand per file in this folder.
+// The pitchlab command line: one CLI11 app with a subcommand per file in this folder,
+// each registering itself (PITCHLAB_REGISTER_COMMAND), and a shortcut command per
+// experiment kind that declares one (kind_commands.cc). The flags commands share are
+// defined once (shared_flags.h).
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
 
 namespace pitchlab {
 
 // Parses argv and runs the chosen subcommand; returns the process exit code.
 int RunCli(int argc, char** argv);
 
-// Each subcommand registers its options on `app` and returns the function to run.
+// Each subcommand adds itself and its options to `app` and returns what runs it.
 using CommandRunner = std::function<int()>;
-CommandRunner AddMatchCommand(CLI::App& app);
-CommandRunner AddReplayCommand(CLI::App& app);
-CommandRunner AddStrategiesCommand(CLI::App& app);
-CommandRunner AddTournamentCommand(CLI::App& app);
-CommandRunner AddTestCommand(CLI::App& app);
-CommandRunner AddTuneCommand(CLI::App& app);
-CommandRunner AddRunCommand(CLI::App& app);
-CommandRunner AddViewCommand(CLI::App& app);
-CommandRunner AddConditionsCommand(CLI::App& app);
-CommandRunner AddSimuroSotCommand(CLI::App& app);
-CommandRunner AddCheckCommand(CLI::App& app);
-CommandRunner AddVerifyCommand(CLI::App& app);
-CommandRunner AddBenchCommand(CLI::App& app);
-CommandRunner AddScenarioCommand(CLI::App& app);
+using CommandAdder = CommandRunner (*)(CLI::App& app);
+
+// Registers a command; `rank` orders `pitchlab --help` (lower first; ties by name).
+bool RegisterCommand(const char* name, int rank, CommandAdder add);
+// The shortcut commands of the experiment kinds (kind_commands.cc): name -> runner.
+void AddKindCommands(CLI::App& app,
+                     std::vector<std::pair<CLI::App*, CommandRunner>>* commands);
+
+// The command line pitchlab was started with, shell-quoted (for manifests).
+const std::string& Invocation();
+void SetInvocation(int argc, char** argv);
+
+#define PITCHLAB_REGISTER_COMMAND(name, rank, adder) \
+  [[maybe_unused]] static const bool kCommandRegistered = ::pitchlab::RegisterCommand(name, rank, adder)
 
 }  // namespace pitchlab

@@ -11,6 +11,7 @@
 
 #include "engine/match_config_fields.h"
 #include "cli/commands.h"
+#include "cli/shared_flags.h"
 
 namespace pitchlab {
 namespace {
@@ -90,8 +91,12 @@ CommandRunner AddConditionsCommand(CLI::App& app) {
       "conditions",
       "List every match condition (field geometry, robot, ball, referee, camera, timing, "
       "physics) with unit, default, allowed range and meaning");
-  cmd->add_flag("--json", *json, "Print the list as JSON");
+  AddJsonFlag(cmd, json.get(), "Print the list as JSON");
   return [json] { return RunConditions(*json); };
 }
+
+namespace {
+PITCHLAB_REGISTER_COMMAND("conditions", 70, AddConditionsCommand);
+}  // namespace
 
 }  // namespace pitchlab

@@ -76,4 +76,8 @@ CommandRunner AddReplayCommand(CLI::App& app) {
   return [o] { return RunReplay(*o); };
 }
 
+namespace {
+PITCHLAB_REGISTER_COMMAND("replay", 40, AddReplayCommand);
+}  // namespace
+
 }  // namespace pitchlab

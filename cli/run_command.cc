@@ -1,18 +1,20 @@
 // `pitchlab run experiments/NAME.toml`: runs one experiment config and writes
-// results/NAME/ (or --out). --pairs and --minutes shrink it for a quick look (the
-// tuning budgets too); --set KEY=VALUE and --seed N override any key of the file.
+// results/NAME/ (or --out). --pairs and --minutes shrink it for a quick look (what a kind
+// sizes by pairs too); --set KEY=VALUE and --seed N override any key of the file;
+// --dry-run checks it and prints the resolved config; --keys lists every key.
 #include <algorithm>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
-#include "cli/cli_checks.h"
-#include "cli/commands.h"
-#include "cli/config_command.h"
-#include "experiments/config/experiment_config.h"
+#include "base/suggest.h"
 #include "base/text_file.h"
+#include "cli/commands.h"
+#include "cli/run_report.h"
+#include "cli/shared_flags.h"
 #include "experiments/kinds/experiment_runner.h"
+#include "experiments/kinds/kinds_doc.h"
 #include "experiments/kinds/seeds_summary.h"
+#include "experiments/report/manifest.h"
 
 namespace pitchlab {
 namespace {
@@ -22,29 +24,29 @@ struct RunCommandOptions {
   std::string out;
   int threads = 0;
   std::int64_t pairs = 0;
-  double minutes = 0.0;
+  std::string minutes;
   std::vector<std::string> match;  // --match KEY=VALUE over the config's [match]
   std::vector<std::string> set;    // --set KEY=VALUE over any key of the config
   std::string seed;                // --seed N (as --set seed=N)
   std::vector<std::string> seeds;  // --seeds 1,2,3: one run per seed
   bool quiet = false;
+  bool json = false;
+  bool dry_run = false;
+  std::string keys;  // --keys [KIND]
+  bool keys_given = false;
+  bool markdown = false;
 };
 
-void PrintOutcome(const RunOutcome& r) {
-  std::cout << r.markdown << "\n";
-  std::cout << "report: " << r.out_dir << "/summary.md  (" << r.games_played
-            << " games played";
-  if (r.games_resumed > 0)
-    std::cout << ", " << r.games_resumed << " resumed from games.jsonl";
-  std::cout << ")\nfiles:";
-  for (const std::string& f : r.files) std::cout << " " << f;
-  std::cout << "\n";
+void PrintOutcome(const RunOutcome& r, const ExperimentConfig& config, bool json) {
+  if (json) {
+    std::cout << r.summary[config.kind_name()].dump(2) << "\n";
+    return;
+  }
+  std::cout << r.markdown << "\n" << RunReportLines(r);
 }
 
 // --seeds: one run per seed into OUT/seed-N, then OUT/seeds.md and seeds.json.
 int RunSeeds(const RunCommandOptions& o, const ConfigOverrides& base) {
-  std::vector<SeedRun> runs;
-  std::string out, name, kind;
   // Every seed's config is checked before any game.
   std::vector<ExperimentConfig> configs;
   for (const std::string& seed : o.seeds) {
@@ -55,9 +57,8 @@ int RunSeeds(const RunCommandOptions& o, const ConfigOverrides& base) {
     overrides.set.push_back("seed=" + seed);
     configs.push_back(LoadExperimentConfig(o.config, overrides));
   }
-  out = o.out.empty() ? "results/" + configs.front().name : o.out;
-  name = configs.front().name;
-  kind = ExperimentKindName(configs.front().kind);
+  const std::string out = o.out.empty() ? "results/" + configs.front().name : o.out;
+  std::vector<SeedRun> runs;
   for (const ExperimentConfig& config : configs) {
     SeedRun run;
     run.seed = config.seed;
@@ -73,75 +74,118 @@ int RunSeeds(const RunCommandOptions& o, const ConfigOverrides& base) {
     std::cout << ")\n";
     runs.push_back(std::move(run));
   }
-  const auto [json, md] = SeedsSummary(name, kind, runs);
+  const auto [json, md] = SeedsSummary(configs.front().name, configs.front().kind_name(), runs);
   WriteFileAtomically(out + "/seeds.json", json.dump(2) + "\n");
   WriteFileAtomically(out + "/seeds.md", md);
   std::cout << "\n" << md << "\ncombined: " << out << "/seeds.md, " << out << "/seeds.json\n";
   return 0;
 }
 
+int PrintKeys(const RunCommandOptions& o) {
+  if (o.markdown) {
+    std::cout << ConfigKeysMarkdown();
+    return 0;
+  }
+  if (o.keys.empty()) {
+    std::cout << KindKeysText(nullptr);
+    return 0;
+  }
+  const Kind* kind = FindKind(o.keys);
+  if (kind == nullptr) {
+    throw std::invalid_argument("--keys: unknown kind '" + o.keys + "' (one of " +
+                                JoinNames(KindNames()) + ")");
+  }
+  std::cout << KindKeysText(kind);
+  return 0;
+}
+
 int RunRunCommand(const RunCommandOptions& o) {
+  if (o.keys_given || o.markdown) return PrintKeys(o);
+  if (o.config.empty()) {
+    throw std::invalid_argument("run: give an experiment config, e.g. "
+                                "experiments/quick_look.toml (or --keys to list every key)");
+  }
   ConfigOverrides overrides;
   overrides.pairs = o.pairs;
-  overrides.minutes = o.minutes;
+  overrides.minutes = o.minutes.empty() ? 0.0 : std::stod(o.minutes);
   overrides.match = o.match;
   overrides.set = o.set;
   if (!o.seed.empty()) overrides.set.push_back("seed=" + o.seed);
   if (!o.seeds.empty()) return RunSeeds(o, overrides);
   // Everything is validated here, before any game.
   const ExperimentConfig config = LoadExperimentConfig(o.config, overrides);
+  if (o.dry_run) {
+    const nlohmann::ordered_json resolved = ResolvedConfigJson(config);
+    nlohmann::ordered_json j = {{"config_hash", ConfigHash(resolved)}, {"resolved", resolved}};
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
   RunOptions options;
   options.out_dir = o.out.empty() ? "results/" + config.name : o.out;
   options.threads = o.threads;
   options.progress = !o.quiet;
-  PrintOutcome(RunExperiment(config, options));
+  PrintOutcome(RunExperiment(config, options), config, o.json);
   return 0;
 }
 
-}  // namespace
+std::string KindsFooter() {
+  std::string out = "\nKinds (kind = \"...\" in a config; `--keys KIND` lists its keys):\n";
+  for (const Kind* k : Kinds()) {
+    out += "  " + std::string(k->name()) + ": " + std::string(k->summary()) + "\n";
+  }
+  return out;
+}
 
 CommandRunner AddRunCommand(CLI::App& app) {
   auto o = std::make_shared<RunCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "run",
-      "Run an experiment config (TOML; kinds series, tournament, sweep, tune) and write "
-      "manifest, data, summary and plots to results/NAME/. Rerun to resume.");
-  cmd->add_option("config", o->config,
-                  "Experiment config, e.g. experiments/quick_look.toml")
-      ->required();
-  cmd->add_option("--out", o->out, "Output folder (default: results/<config file stem>)");
-  cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")
-      ->check(CLI::Range(0, 1024));
+      "Run an experiment config (TOML; every kind: " + JoinNames(KindNames()) +
+          ") and write manifest, data, summary and plots to results/NAME/. Rerun to "
+          "resume.");
+  cmd->footer(KindsFooter());
+  cmd->add_option("config", o->config, "Experiment config, e.g. experiments/quick_look.toml");
+  AddOutFlag(cmd, &o->out, "Output folder (default: results/<config file stem>)");
+  AddThreadsFlag(cmd, &o->threads);
   cmd->add_option("--pairs", o->pairs,
                   "Override the config's pairs (quick look); a tuning run's budget_games, "
                   "reeval_pairs and validation_pairs shrink by the same factor")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{10000000}));
-  cmd->add_option("--minutes", o->minutes,
-                  "Override the config's match minutes (quick look)")
-      ->check(FiniteRange(0.01, 120.0));
+  AddMinutesFlag(cmd, &o->minutes, "Override the config's match minutes (quick look)");
   AddMatchFlag(cmd, &o->match)
       ->description(
           "Override the config's [match] condition KEY with VALUE (repeatable), e.g. "
           "camera.position_noise=0.002; `pitchlab conditions` lists every key");
-  cmd->add_option("--set", o->set,
-                  "Override any config KEY (dotted, e.g. tune.budget_games=200, "
-                  "tournament.entrants='[\"chaser\", \"wall\"]') with a TOML VALUE "
-                  "(repeatable); checked as the file's keys are, a path in it read from the "
-                  "config's folder")
-      ->type_name("KEY=VALUE")
-      ->allow_extra_args(false);
-  cmd->add_option("--seed", o->seed, "Override the config's run seed (as --set seed=N)")
-      ->check(UnsignedDecimal());
+  AddSetFlag(cmd, &o->set);
+  CLI::Option* seed = AddSeedFlag(cmd, &o->seed, "Override the config's run seed (as --set seed=N)");
   CLI::Option* seeds =
       cmd->add_option("--seeds", o->seeds,
                       "Run once per seed (comma-separated), each into OUT/seed-N, with "
                       "OUT/seeds.md and seeds.json side by side")
           ->delimiter(',')
           ->allow_extra_args(false)
-          ->check(UnsignedDecimal());
-  seeds->excludes(cmd->get_option("--seed"));
-  cmd->add_flag("--quiet", o->quiet, "No progress on stderr");
-  return [o] { return RunRunCommand(*o); };
+          ->check(SeedText());
+  seeds->excludes(seed);
+  AddQuietFlag(cmd, &o->quiet);
+  AddJsonFlag(cmd, &o->json, "Print the kind's summary as one JSON object instead of summary.md");
+  cmd->add_flag("--dry-run", o->dry_run,
+                "Check the config (every key, every spec) and print its resolved form and "
+                "hash; play nothing, write nothing");
+  cmd->add_option("--keys", o->keys,
+                  "List every config key (of KIND, or of every kind): type, default, "
+                  "range, meaning; no config needed")
+      ->expected(0, 1)
+      ->each([o](const std::string&) { o->keys_given = true; })
+      ->type_name("[KIND]");
+  cmd->add_flag("--markdown", o->markdown,
+                "With --keys: print the reference page of every key (docs/config.md)");
+  return [o, cmd] {
+    o->keys_given = o->keys_given || cmd->get_option("--keys")->count() > 0;
+    return RunRunCommand(*o);
+  };
 }
 
+PITCHLAB_REGISTER_COMMAND("run", 0, AddRunCommand);
+
+}  // namespace
 }  // namespace pitchlab

@@ -14,6 +14,7 @@
 
 #include "engine/replay_calls.h"
 #include "cli/commands.h"
+#include "cli/shared_flags.h"
 #include "experiments/scripted/scenario_run.h"
 #include "experiments/metrics/team_stats_json.h"
 
@@ -95,12 +96,15 @@ CommandRunner AddScenarioCommand(CLI::App& app) {
   // No CLI::ExistingFile: the reader's error names the file and what is wrong.
   cmd->add_option("file", o->file, "Scenario file (experiments/README.md, Scenarios)")
       ->required();
-  cmd->add_flag("--json", o->json,
-                "Print one JSON object {calls, score, stats, ...} instead of text");
+  AddJsonFlag(cmd, &o->json, "Print one JSON object {calls, score, stats, ...} instead of text");
   cmd->add_option("--replay", o->replay,
                   "Write the scenario's replay to this file (read by 'pitchlab replay' "
                   "and 'pitchlab view')");
   return [o] { return RunScenarioCommand(*o); };
 }
+
+namespace {
+PITCHLAB_REGISTER_COMMAND("scenario", 20, AddScenarioCommand);
+}  // namespace
 
 }  // namespace pitchlab

@@ -42,4 +42,8 @@ CommandRunner AddSimuroSotCommand(CLI::App& app) {
   };
 }
 
+namespace {
+PITCHLAB_REGISTER_COMMAND("simurosot", 80, AddSimuroSotCommand);
+}  // namespace
+
 }  // namespace pitchlab

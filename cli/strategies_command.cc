@@ -11,6 +11,7 @@
 
 #include "base/number_format.h"
 #include "cli/commands.h"
+#include "cli/shared_flags.h"
 #include "strategies/core/registry.h"
 #include "strategies/foreign/library_strategy.h"
 
@@ -80,11 +81,15 @@ CommandRunner AddStrategiesCommand(CLI::App& app) {
   auto lib = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand(
       "strategies", "List every registered strategy with its parameter table");
-  cmd->add_flag("--json", *json, "Print the list as JSON");
+  AddJsonFlag(cmd, json.get(), "Print the list as JSON");
   cmd->add_option("--lib", *lib,
                   "A team library (.so): list only the strategy that plays it, with the "
                   "parameters the library declares");
   return [json, lib] { return RunStrategies(*json, *lib); };
 }
+
+namespace {
+PITCHLAB_REGISTER_COMMAND("strategies", 60, AddStrategiesCommand);
+}  // namespace
 
 }  // namespace pitchlab

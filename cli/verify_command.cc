@@ -12,7 +12,7 @@
 #include <stdexcept>
 
 #include "base/text_file.h"
-#include "cli/cli_checks.h"
+#include "cli/shared_flags.h"
 #include "cli/commands.h"
 #include "experiments/run/stream/stream_verify.h"
 
@@ -133,12 +133,13 @@ CommandRunner AddVerifyCommand(CLI::App& app) {
   cmd->add_option("--games", o->games, "Games to play again (all when the run has fewer)")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000000}))
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed,
-                  "Seed that chooses the games (default: the run's seed)")
-      ->check(UnsignedDecimal());
-  cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")
-      ->check(CLI::Range(0, 1024));
+  AddSeedFlag(cmd, &o->seed, "Seed that chooses the games (default: the run's seed)");
+  AddThreadsFlag(cmd, &o->threads);
   return [o] { return RunVerify(*o); };
 }
+
+namespace {
+PITCHLAB_REGISTER_COMMAND("verify", 30, AddVerifyCommand);
+}  // namespace
 
 }  // namespace pitchlab

@@ -129,4 +129,8 @@ CommandRunner AddViewCommand(CLI::App& app) {
   return [o] { return RunView(*o); };
 }
 
+namespace {
+PITCHLAB_REGISTER_COMMAND("view", 50, AddViewCommand);
+}  // namespace
+
 }  // namespace pitchlab

@@ -5,7 +5,7 @@
 # In the build tree the package is <build>/python/pitchlab (PYTHONPATH=<build>/python);
 # `cmake --install` puts it in PITCHLAB_PYTHON_INSTALL_DIR under the prefix.
 pitchlab_layer(pitchlab_python DIRS python
-               LAYERS pitchlab_kinds pitchlab_run pitchlab_strategies pitchlab_engine
+               LAYERS pitchlab_experiment_kinds pitchlab_run pitchlab_strategies pitchlab_engine
                       pitchlab_base
                LIBS TBB::tbb)
 

@@ -4,11 +4,16 @@
 
 #include "base/number_format.h"
 #include "base/suggest.h"
-#include "experiments/config/config_sections.h"
-#include "experiments/config/match_flags.h"
+#include "experiments/config/match_section.h"
 
 namespace pitchlab {
 namespace {
+
+constexpr const char* kHalfDurationKey = "half_duration";
+constexpr const char* kLengthIsMinutes =
+    "the match length is set by minutes (the whole match, two equal halves; "
+    "half_duration = minutes * 30 s is recorded, never set): write minutes = N at the "
+    "config's top level, or give --minutes N";
 
 // The value of the scalar `node` at `key` (in the section `s`) for `f`: its TOML type
 // must be the entry's and its value in range.
@@ -43,13 +48,13 @@ MatchFieldValue TomlValue(const TomlSection& s, const std::string& key,
 // the table ("" or "camera.").
 void CollectSettings(const std::string& file, const toml::table& t,
                      const std::string& path, const std::string& prefix,
-                     std::vector<MatchSetting>& out, bool* sets_half_duration) {
+                     std::vector<MatchSetting>& out) {
   const TomlSection s(file, t, path);
   for (const auto& [k, node] : KeysInFileOrder(t)) {
     const std::string name(k->str());
     const std::string key = prefix + name;
     if (const toml::table* sub = node->as_table()) {
-      CollectSettings(file, *sub, path + "." + name, key + ".", out, sets_half_duration);
+      CollectSettings(file, *sub, path + "." + name, key + ".", out);
       continue;
     }
     const MatchField* f = FindMatchField(key);
@@ -57,8 +62,11 @@ void CollectSettings(const std::string& file, const toml::table& t,
       throw std::invalid_argument(TomlWhere(file, k->source()) + ": unknown key 'match." +
                                   key + "' in [match]; " + UnknownMatchFieldHint(key));
     }
+    if (f->key == kHalfDurationKey) {
+      throw std::invalid_argument(TomlWhere(file, k->source()) + ": key 'match." + key +
+                                  "': " + kLengthIsMinutes);
+    }
     out.push_back({f, TomlValue(s, name, *node, *f)});
-    if (f->key == "half_duration") *sets_half_duration = true;
   }
 }
 
@@ -72,67 +80,35 @@ std::vector<MatchSetting> ParseMatchFlags(const std::vector<std::string>& flags)
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("--match " + flag + ": " + e.what());
     }
+    if (out.back().field->key == kHalfDurationKey) {
+      throw std::invalid_argument("--match " + flag + ": " + kLengthIsMinutes);
+    }
   }
   return out;
 }
 
-bool SetsHalfDuration(const std::vector<MatchSetting>& settings) {
-  for (const MatchSetting& s : settings) {
-    if (s.field->key == "half_duration") return true;
-  }
-  return false;
-}
-
-MatchConfig MatchWithFlags(MatchConfig base, const std::vector<std::string>& flags,
-                           double* minutes, bool minutes_given) {
-  const std::vector<MatchSetting> settings = ParseMatchFlags(flags);
-  base.half_duration = *minutes * 30.0;
-  const bool sets_length = SetsHalfDuration(settings);
-  if (sets_length && minutes_given) {
-    throw std::invalid_argument(
-        "--minutes and --match half_duration=... both set the match length; give one");
-  }
-  ApplyMatchSettings(base, settings);
-  ValidateMatchConfig(base);
-  if (sets_length) *minutes = base.half_duration / 30.0;
-  return base;
-}
-
-void ReadMatch(const TomlSection& top, const ConfigOverrides& o, ExperimentConfig& c) {
+MatchSection ReadMatchSection(const TomlSection& top, const std::vector<std::string>& flags,
+                              double minutes_override) {
   const std::string& file = top.file();
   std::vector<MatchSetting> settings;
-  bool file_half_duration = false;
   const toml::table* m = top.Table("match");
-  if (m != nullptr) CollectSettings(file, *m, "match", "", settings, &file_half_duration);
-  if (file_half_duration && top.Has("minutes")) {
-    throw std::invalid_argument(top.At("minutes") +
-                                "give either minutes or [match] half_duration, not both");
-  }
-  c.minutes = top.Double("minutes", 10.0, 0.01, 120.0);
-  const std::vector<MatchSetting> flags = ParseMatchFlags(o.match);
-  if (SetsHalfDuration(flags) && o.minutes > 0) {
-    throw std::invalid_argument(
-        "--minutes and --match half_duration=... both set the match length; give one");
-  }
-  const bool sets_length = file_half_duration || SetsHalfDuration(flags);
+  if (m != nullptr) CollectSettings(file, *m, "match", "", settings);
+  MatchSection out;
+  out.minutes = top.Double("minutes", 10.0, 0.01, 120.0);
+  if (minutes_override > 0) out.minutes = minutes_override;
   // The command line's settings after the file's: the same key is overridden.
-  settings.insert(settings.end(), flags.begin(), flags.end());
-  if (o.minutes > 0) c.minutes = o.minutes;
-  c.match = MatchConfig{};
-  c.match.half_duration = c.minutes * 30.0;
-  ApplyMatchSettings(c.match, settings);
-  if (o.minutes > 0) {
-    c.match.half_duration = o.minutes * 30.0;  // the quick-look knob wins
-  } else if (sets_length) {
-    c.minutes = c.match.half_duration / 30.0;
-  }
+  const std::vector<MatchSetting> from_flags = ParseMatchFlags(flags);
+  settings.insert(settings.end(), from_flags.begin(), from_flags.end());
+  ApplyMatchSettings(out.match, settings);
+  out.match.half_duration = out.minutes * 30.0;
   try {
-    ValidateMatchConfig(c.match);
+    ValidateMatchConfig(out.match);
   } catch (const std::invalid_argument& e) {
     const std::string where =
         m != nullptr ? TomlWhere(file, m->source()) : TomlWhere(file, {});
     throw std::invalid_argument(where + ": [match]: " + e.what());
   }
+  return out;
 }
 
 }  // namespace pitchlab

@@ -11,7 +11,7 @@
 #include "base/number_format.h"
 #include "base/text_file.h"
 #include "base/toml_section.h"
-#include "experiments/config/config_sections.h"
+#include "experiments/config/key_table.h"
 #include "strategies/core/display_name.h"
 #include "strategies/core/registry.h"
 #include "strategies/core/spec.h"
@@ -88,7 +88,7 @@ OpponentPool ReadOpponentPool(const std::string& path, const std::string& base_d
     o.CheckNoUnknownKeys({"spec", "weight"});
     const std::string written = o.RequiredString("spec", "the opponent's strategy spec");
     // Checked where it was written (the pool's folder), then rebased.
-    CheckedSpec(o, "spec", written, pool_dir);
+    CheckedSpecAt(o, "spec", written, pool_dir);
     PoolOpponent entry;
     try {
       entry.spec = RebaseSpecPaths(written, pool_dir, base_dir);
@@ -135,7 +135,7 @@ OpponentList ReadOpponentList(const TomlSection& s, const std::string& base_dir)
     }
     return out;
   }
-  out.specs = CheckedSpecs(s, "opponents", 1, base_dir);
+  out.specs = CheckedSpecsAt(s, "opponents", 1, base_dir);
   out.weights = s.Doubles("weights");
   if (out.weights.empty()) out.weights.assign(out.specs.size(), 1.0);
   if (out.weights.size() != out.specs.size()) {

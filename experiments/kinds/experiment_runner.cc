@@ -17,26 +17,10 @@
 namespace pitchlab {
 namespace {
 
-KindOutput RunKind(const ExperimentConfig& config, const RunOptions& options) {
-  switch (config.kind) {
-    case ExperimentKind::kSeries:
-      return RunSeriesKind(config, options);
-    case ExperimentKind::kTournament:
-      return RunTournamentKind(config, options);
-    case ExperimentKind::kSweep:
-      return RunSweepKind(config, options);
-    case ExperimentKind::kTune:
-      return RunTuneKind(config, options);
-    case ExperimentKind::kSprt:
-      return RunSprtKind(config, options);
-  }
-  throw std::logic_error("run: unknown experiment kind");
-}
-
 // summary.json and the head of summary.md: what every kind's report starts with.
 void Summarize(const ExperimentConfig& config, const std::string& config_hash,
                const KindOutput& k, RunOutcome* r) {
-  const std::string kind = ExperimentKindName(config.kind);
+  const std::string kind = config.kind_name();
   r->summary["type"] = "pitchlab_summary";
   r->summary["name"] = config.name;
   r->summary["kind"] = kind;
@@ -66,28 +50,12 @@ std::vector<std::string> FolderFiles(const std::string& dir) {
   return files;
 }
 
-nlohmann::ordered_json Seeds(const ExperimentConfig& config) {
-  nlohmann::ordered_json seeds = {
-      {"run_seed", config.seed},
-      {"game_seeds",
-       config.kind == ExperimentKind::kTune
-           ? "per seed set of the tuning run (experiments/tune/tune_objective.h); every "
-             "game's seed is in games.jsonl"
-           : "pair p of the encounter between entrants a < b plays with SeedFor(run_seed, "
-             "(b(b-1)/2 + a) * 2^32 + p) (experiments/run/job.h); every game's seed is in "
-             "games.jsonl"}};
-  if (config.kind == ExperimentKind::kSweep && config.sweep.design == "lhs") {
-    seeds["lhs"] = "Latin hypercube drawn from Rng(SeedFor(run_seed, 0x4C48535F53574545))";
-  }
-  return seeds;
-}
-
 ManifestInput Manifest(const ExperimentConfig& config, const RunOptions& options,
                        const nlohmann::ordered_json& resolved, const RunOutcome& r) {
   ManifestInput m;
   m.config_path = config.path;
   m.resolved_config = resolved;
-  m.seeds = Seeds(config);
+  m.seeds = config.kind->SeedsJson(*config.section, config.seed);
   m.threads = options.threads;
   m.threads_used = options.threads > 0 ? options.threads
                                        : static_cast<int>(std::thread::hardware_concurrency());
@@ -132,22 +100,40 @@ void WritePngs(const std::string& dir,
 }  // namespace
 
 RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& options) {
-  if (options.out_dir.empty())
-    throw std::invalid_argument("run: the output folder must not be empty");
   // Wall time is measured for the manifest only; it never reaches a result.
   const auto start = std::chrono::steady_clock::now();
   const nlohmann::ordered_json resolved = ResolvedConfigJson(config);
+  RunContext ctx = config.Context(options.out_dir, options.threads, options.progress);
+  ctx.replay_dir = options.replay_dir;
+  if (options.out_dir.empty()) {
+    // Nothing written: the kind's outputs are only returned.
+    if (!config.keep_replays.SelectsNothing() && options.replay_dir.empty()) {
+      throw std::invalid_argument("keep_replays '" + config.keep_replays.text() +
+                                  "' needs a folder for the replays (give one)");
+    }
+    const KindOutput k = config.kind->Run(*config.section, ctx);
+    RunOutcome r;
+    r.games_played = k.games_played;
+    r.games_resumed = k.games_resumed;
+    r.text = k.text;
+    r.console_json = k.console_json;
+    Summarize(config, ConfigHash(resolved), k, &r);
+    r.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return r;
+  }
   std::filesystem::create_directories(options.out_dir);
   // One run per folder at a time; what a killed run left half-written goes.
   const FolderLock lock(options.out_dir);
   RemoveStaleTempFiles(options.out_dir);
-  const KindOutput k = RunKind(config, options);
+  const KindOutput k = config.kind->Run(*config.section, ctx);
 
   RunOutcome r;
   r.out_dir = options.out_dir;
   r.games_played = k.games_played;
   r.games_resumed = k.games_resumed;
   r.text = k.text;
+  r.console_json = k.console_json;
   Summarize(config, ConfigHash(resolved), k, &r);
   // This is the one place that writes a result folder's files (the stream and the
   // replays aside, which the runner writes as games are played).

@@ -19,25 +19,17 @@
 #include <utility>
 #include <vector>
 
-#include "experiments/config/experiment_config.h"
+#include "experiments/kinds/experiment_config.h"
 
 namespace pitchlab {
 
 struct RunOptions {
-  std::string out_dir;   // required
-  int threads = 0;       // 0 = all cores
-  bool progress = true;  // progress on stderr
-};
-
-// What one kind's runner produced (before the common files are written).
-struct KindOutput {
-  nlohmann::ordered_json summary;  // the kind's part of summary.json
-  std::string markdown;            // the body of summary.md
-  std::string text;                // the console report (what the kind's command prints)
-  // Further files to write: name in the output folder -> text (plots, CSV).
-  std::vector<std::pair<std::string, std::string>> files;
-  std::int64_t games_played = 0;
-  std::int64_t games_resumed = 0;
+  // The result folder; "" = nothing written (nothing resumed): the run's outputs are only
+  // returned (`pitchlab match` without --out). A kind that needs a folder refuses "".
+  std::string out_dir;
+  std::string replay_dir;  // kept replays; "" = out_dir + "/replays"
+  int threads = 0;         // 0 = all cores
+  bool progress = true;    // progress on stderr
 };
 
 struct RunOutcome {
@@ -45,6 +37,7 @@ struct RunOutcome {
   nlohmann::ordered_json summary;  // as summary.json
   std::string markdown;            // as summary.md
   std::string text;                // the kind's console report
+  nlohmann::ordered_json console_json;  // what its shortcut prints with --json
   std::vector<std::string> files;  // every file written, sorted
   std::int64_t games_played = 0;
   std::int64_t games_resumed = 0;
@@ -54,12 +47,5 @@ struct RunOutcome {
 // Runs `config` into options.out_dir (created). Throws std::invalid_argument for a bad
 // config or a checkpoint of another run, std::runtime_error for I/O errors.
 RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& options);
-
-// The kinds (one file each).
-KindOutput RunSeriesKind(const ExperimentConfig& config, const RunOptions& options);
-KindOutput RunTournamentKind(const ExperimentConfig& config, const RunOptions& options);
-KindOutput RunSweepKind(const ExperimentConfig& config, const RunOptions& options);
-KindOutput RunTuneKind(const ExperimentConfig& config, const RunOptions& options);
-KindOutput RunSprtKind(const ExperimentConfig& config, const RunOptions& options);
 
 }  // namespace pitchlab

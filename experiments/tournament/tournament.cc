@@ -53,13 +53,13 @@ nlohmann::ordered_json RatingsJson(const TournamentResult& r, const std::string&
 
 namespace {
 
-void CheckDef(const TournamentDef& def) {
+void CheckDef(const TournamentDef& def, const RunContext& run) {
   if (def.entrants.size() < 2) {
     throw std::invalid_argument("tournament: needs at least two entrants; got " +
                                 std::to_string(def.entrants.size()));
   }
-  if (def.pairs < 1) throw std::invalid_argument("tournament: --pairs must be at least 1");
-  ValidateMatchConfig(def.match);
+  if (run.pairs < 1) throw std::invalid_argument("tournament: --pairs must be at least 1");
+  ValidateMatchConfig(run.match);
   const std::string anchor = def.anchor.empty() ? def.entrants.back() : def.anchor;
   if (std::find(def.entrants.begin(), def.entrants.end(), anchor) == def.entrants.end()) {
     throw std::invalid_argument("tournament: anchor '" + anchor + "' is not an entrant");
@@ -67,7 +67,7 @@ void CheckDef(const TournamentDef& def) {
 }
 
 // Everything that defines the games: the stream's header.
-nlohmann::ordered_json RunJson(const TournamentDef& def,
+nlohmann::ordered_json RunJson(const TournamentDef& def, const RunContext& ctx,
                                const std::vector<EntrantPtr>& entrants) {
   nlohmann::ordered_json resolved = nlohmann::ordered_json::array();
   for (const EntrantPtr& e : entrants) resolved.push_back(e->def->resolved);
@@ -78,17 +78,17 @@ nlohmann::ordered_json RunJson(const TournamentDef& def,
   run["entrants"] = specs;
   run["resolved"] = resolved;
   run["candidates"] = def.gauntlet ? def.candidates : 0;
-  run["pairs"] = def.pairs;
-  run["seed"] = def.seed;
-  run["match"] = nlohmann::ordered_json::parse(MatchConfigJson(def.match));
+  run["pairs"] = ctx.pairs;
+  run["seed"] = ctx.seed;
+  run["match"] = nlohmann::ordered_json::parse(MatchConfigJson(ctx.match));
   return run;
 }
 
 }  // namespace
 
-TournamentResult RunTournament(const TournamentDef& def) {
-  CheckDef(def);
-  const std::vector<EntrantPtr> entrants = MakeEntrants(def.entrants, def.base_dir);
+TournamentResult RunTournament(const TournamentDef& def, const RunContext& run) {
+  CheckDef(def, run);
+  const std::vector<EntrantPtr> entrants = MakeEntrants(def.entrants, run.base_dir);
   if (const std::string e = DuplicateEntrantError(entrants); !e.empty()) {
     throw std::invalid_argument("tournament: " + e);  // before any game
   }
@@ -100,13 +100,13 @@ TournamentResult RunTournament(const TournamentDef& def) {
   r.encounters = def.gauntlet ? Gauntlet(static_cast<int>(def.entrants.size()), def.candidates)
                               : RoundRobin(static_cast<int>(def.entrants.size()));
   r.tallies.resize(r.encounters.size());
-  const Schedule schedule(entrants, r.encounters, def.pairs, def.seed,
-                          std::make_shared<const MatchConfig>(def.match));
+  const Schedule schedule(entrants, r.encounters, run.pairs, run.seed,
+                          std::make_shared<const MatchConfig>(run.match));
 
   auto standings = [&] { return StandingsText(r.names, r.encounters, r.tallies); };
   const GamesPlayed g = PlaySchedule(
-      schedule, RunJson(def, entrants), {def.out_dir, "", def.keep_replays, def.threads, {"pairs"}, {"entrants", "resolved"}},
-      def.progress, "tournament",
+      schedule, RunJson(def, run, entrants), run.RunnerOptions({"pairs"}, {"entrants", "resolved"}),
+      run.progress, "tournament",
       [&](const Job& job, const nlohmann::ordered_json& game) {
         r.tallies[job.encounter].Add(job, game);
         const EncounterDef& e = r.encounters[static_cast<std::size_t>(job.encounter)];
@@ -140,9 +140,9 @@ TournamentResult RunTournament(const TournamentDef& def) {
   r.summary["encounters"] = encounters;
   r.summary["ratings"] = RatingsJson(r, anchor);
   r.summary["anchor"] = anchor;
-  r.summary["pairs_per_encounter"] = def.pairs;
-  r.summary["minutes"] = def.match.half_duration / 30.0;
-  r.summary["seed"] = def.seed;
+  r.summary["pairs_per_encounter"] = run.pairs;
+  r.summary["minutes"] = run.match.half_duration / 30.0;
+  r.summary["seed"] = run.seed;
   if (!r.forfeits.empty()) r.summary["forfeits"] = r.forfeits.Json(r.entrants);
   return r;
 }

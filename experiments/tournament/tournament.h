@@ -14,27 +14,19 @@
 
 #include "engine/match_config.h"
 #include "experiments/run/job.h"
-#include "experiments/run/replays/replay_selection.h"
+#include "experiments/run/run_context.h"
 #include "experiments/tournament/encounter_tally.h"
 #include "experiments/tournament/forfeit_log.h"
 
 namespace pitchlab {
 
+// Who plays whom; the run's seed, size, match conditions and output folder are its
+// RunContext's (experiments/run/run_context.h: keep_replays needs an output folder).
 struct TournamentDef {
   std::vector<std::string> entrants;  // strategy specs
-  // The folder their relative paths are read from (the config's, absolute; "" = the
-  // current directory: strategies/core/registry.h).
-  std::string base_dir;
-  std::int64_t pairs = 10;
-  std::uint64_t seed = 1;
   bool gauntlet = false;
   int candidates = 1;  // gauntlet: the first `candidates` entrants
   std::string anchor;  // entrant whose rating is 0 ("" = the last entrant)
-  MatchConfig match;
-  int threads = 0;
-  std::string out_dir;  // "" = no files
-  bool progress = true;
-  ReplaySelection keep_replays;  // needs out_dir; default: none
 };
 
 struct TournamentResult {
@@ -56,7 +48,7 @@ struct TournamentResult {
 // Plays (or resumes) the tournament and writes its files. Throws std::invalid_argument
 // for a bad definition (fewer than two entrants, a bad spec, pairs < 1, replays to keep
 // without an output folder) before any game.
-TournamentResult RunTournament(const TournamentDef& def);
+TournamentResult RunTournament(const TournamentDef& def, const RunContext& run);
 
 // The standings and crosstable as text, then the forfeits (if any).
 std::string TournamentTable(const TournamentResult& r);

@@ -78,7 +78,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/match_config.h"
+#include "experiments/run/run_context.h"
 
 namespace pitchlab {
 
@@ -95,11 +95,12 @@ struct TuneOpponent {
   double weight = 1.0;
 };
 
+// What is tuned, against whom and how; the run's seed, its pairs per candidate and
+// opponent (RunContext::pairs), its match conditions, the folder relative paths in the
+// specs are read from, and how it runs (threads, output folder, progress) are its
+// RunContext's (experiments/run/run_context.h).
 struct TuneDef {
   std::string strategy = "principle";  // registry name of the strategy to tune
-  // The folder relative paths in `strategy` and the opponents' specs are read from
-  // (the config's, absolute; "" = the current directory: strategies/core/registry.h).
-  std::string base_dir;
   // The parameters to tune, in this order; ignored when tune_all.
   std::vector<TunedParam> tune;
   bool tune_all = false;  // every tunable parameter of the table, in table order
@@ -127,18 +128,13 @@ struct TuneDef {
   double step = 0.3;   // initial step, normalized (CMA-ES sigma0)
   // Games the search may play in total (search + re-evaluation); validation is extra.
   std::int64_t budget_games = 400;
-  std::int64_t pairs_per_candidate = 4;  // side-swapped pairs per opponent per candidate
-  std::int64_t reeval_pairs = 0;  // pairs per opponent per re-evaluation (0 = same)
+  // Pairs per opponent per re-evaluation (0 = the run's pairs per candidate).
+  std::int64_t reeval_pairs = 0;
   // Racing: play a batch's pairs in rounds of race_round_pairs and stop playing
   // candidates clearly worse than the batch leader (one-sided z test, racing.h).
   bool racing = false;
   std::int64_t race_round_pairs = 2;
   double race_z = 1.645;
-  std::uint64_t seed = 1;  // run seed: every game seed derives from it
-  MatchConfig match;
-  int threads = 0;      // 0 = all cores
-  std::string out_dir;  // "" = no files (and no resume)
-  bool progress = true;
   std::int64_t validation_pairs = 40;  // pairs per validation encounter (0 = none)
   // SPRT of the head-to-head best vs defaults (logistic Elo, pentanomial).
   double sprt_elo0 = 0.0, sprt_elo1 = 10.0, sprt_alpha = 0.05, sprt_beta = 0.05;
@@ -165,12 +161,12 @@ struct TuneResult {
 // stream's header and the tune part of the resolved experiment config. Threads,
 // progress and the output folder are left out (they change no result). Throws
 // std::invalid_argument as RunTune does for a bad definition.
-nlohmann::ordered_json TuneRunJson(const TuneDef& def);
+nlohmann::ordered_json TuneRunJson(const TuneDef& def, const RunContext& run);
 
 // Runs (or resumes) the tuning. Throws std::invalid_argument naming the field for a bad
 // definition (unknown strategy or parameter with "did you mean", bad bounds, no opponent,
 // bad weight, unknown objective or algorithm, budget too small for one candidate...)
 // before any game, and std::runtime_error for I/O errors or a stream of another run.
-TuneResult RunTune(const TuneDef& def);
+TuneResult RunTune(const TuneDef& def, const RunContext& run);
 
 }  // namespace pitchlab

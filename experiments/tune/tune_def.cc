@@ -11,7 +11,7 @@
 
 namespace pitchlab {
 
-void CheckTuneDef(const TuneDef& d) {
+void CheckTuneDef(const TuneDef& d, const RunContext& run) {
   const auto bad = [](const std::string& m) { throw std::invalid_argument(m); };
   if (d.opponents.empty()) bad("against: no opponent; give at least one spec");
   for (const TuneOpponent& o : d.opponents) {
@@ -30,9 +30,8 @@ void CheckTuneDef(const TuneDef& d) {
   }
   if (d.budget_games < 1)
     bad("budget_games: must be >= 1, got " + std::to_string(d.budget_games));
-  if (d.pairs_per_candidate < 1) {
-    bad("pairs_per_candidate: must be >= 1, got " +
-        std::to_string(d.pairs_per_candidate));
+  if (run.pairs < 1) {
+    bad("pairs_per_candidate: must be >= 1, got " + std::to_string(run.pairs));
   }
   if (d.reeval_pairs < 0) bad("reeval_pairs: must be >= 0 (0 = pairs_per_candidate)");
   if (d.validation_pairs < 0) bad("validation_pairs: must be >= 0 (0 = no validation)");
@@ -41,13 +40,13 @@ void CheckTuneDef(const TuneDef& d) {
   if (d.race_round_pairs < 1) bad("race_round_pairs: must be >= 1");
   if (!(d.race_z >= 0.0) || !std::isfinite(d.race_z))
     bad("race_z: must be a finite number >= 0");
-  if (d.threads < 0) bad("threads: must be >= 0 (0 = all cores)");
+  if (run.threads < 0) bad("threads: must be >= 0 (0 = all cores)");
   if (d.population < 0) bad("population: must be >= 0 (0 = the algorithm's default)");
-  ValidateMatchConfig(d.match);
+  ValidateMatchConfig(run.match);
   stats::ValidateSprtConfig({d.sprt_elo0, d.sprt_elo1, d.sprt_alpha, d.sprt_beta});
 }
 
-nlohmann::ordered_json TuneRunJson(const TuneDef& d, const TuneSpace& ts,
+nlohmann::ordered_json TuneRunJson(const TuneDef& d, const RunContext& run, const TuneSpace& ts,
                                const std::vector<EntrantPtr>& opponents) {
   nlohmann::ordered_json j;
   j["kind"] = "tune";
@@ -88,18 +87,18 @@ nlohmann::ordered_json TuneRunJson(const TuneDef& d, const TuneSpace& ts,
   j["population"] = d.population;
   j["step"] = d.step;
   j["budget_games"] = d.budget_games;
-  j["pairs_per_candidate"] = d.pairs_per_candidate;
+  j["pairs_per_candidate"] = run.pairs;
   j["reeval_pairs"] = d.reeval_pairs;
   j["racing"] = d.racing;
   j["race_round_pairs"] = d.race_round_pairs;
   j["race_z"] = d.race_z;
-  j["seed"] = d.seed;
+  j["seed"] = run.seed;
   j["validation_pairs"] = d.validation_pairs;
   j["sprt"] = {{"elo0", d.sprt_elo0},
                {"elo1", d.sprt_elo1},
                {"alpha", d.sprt_alpha},
                {"beta", d.sprt_beta}};
-  j["match"] = nlohmann::ordered_json::parse(MatchConfigJson(d.match));
+  j["match"] = nlohmann::ordered_json::parse(MatchConfigJson(run.match));
   return j;
 }
 

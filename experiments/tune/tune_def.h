@@ -18,10 +18,11 @@ inline constexpr double kMaxHallOfFameWeight = 1e6;
 
 // Throws std::invalid_argument naming the field for a value out of range (opponents and
 // weights, hall of fame, budget, pairs, racing, validation, threads, population, match, SPRT).
-void CheckTuneDef(const TuneDef& def);
+void CheckTuneDef(const TuneDef& def, const RunContext& run);
 
 // TuneRunJson (tune.h) of a definition whose space and opponents are already built.
-nlohmann::ordered_json TuneRunJson(const TuneDef& def, const TuneSpace& space,
+nlohmann::ordered_json TuneRunJson(const TuneDef& def, const RunContext& run,
+                                   const TuneSpace& space,
                                    const std::vector<EntrantPtr>& opponents);
 
 }  // namespace pitchlab

@@ -94,23 +94,26 @@ struct BatchValues {
 // the games' player, and what the loop records.
 class TuneLoop {
  public:
-  explicit TuneLoop(const TuneDef& def)
-      : def_(def), objective_(ParseTuneObjective(def.objective)), ts_(BuildTuneSpace(def)) {
+  TuneLoop(const TuneDef& def, const RunContext& run)
+      : def_(def),
+        run_(run),
+        objective_(ParseTuneObjective(def.objective)),
+        ts_(BuildTuneSpace(def, run.base_dir)) {
     for (const TuneOpponent& o : def.opponents) {
-      opponents_.push_back(MakeEntrant(o.spec, def.base_dir));
+      opponents_.push_back(MakeEntrant(o.spec, run.base_dir));
       weights_.push_back(o.weight);
     }
     start_ = MakeEntrant(ts_.DefFor(ts_.start));
     const std::int64_t m = static_cast<std::int64_t>(opponents_.size());
-    candidate_games_ = 2 * def.pairs_per_candidate * m;
-    reeval_pairs_ = def.reeval_pairs > 0 ? def.reeval_pairs : def.pairs_per_candidate;
+    candidate_games_ = 2 * run.pairs * m;
+    reeval_pairs_ = def.reeval_pairs > 0 ? def.reeval_pairs : run.pairs;
     reeval_games_ = 2 * reeval_pairs_ * m;
     hall_ = def.hall_of_fame > 0;
   }
 
   const TuneSpace& space() const { return ts_; }
   const std::vector<EntrantPtr>& opponents() const { return opponents_; }
-  nlohmann::ordered_json Header() const { return TuneRunJson(def_, ts_, opponents_); }
+  nlohmann::ordered_json Header() const { return TuneRunJson(def_, run_, ts_, opponents_); }
   // The most games the run plays (progress only: a hall of fame's validation plays the
   // champions kept at the end, at most hall_of_fame).
   std::int64_t TotalGames() const {
@@ -151,6 +154,7 @@ class TuneLoop {
                                  std::int64_t used) const;
 
   const TuneDef& def_;
+  const RunContext& run_;
   TuneObjective objective_;
   TuneSpace ts_;
   std::vector<EntrantPtr> opponents_;
@@ -181,11 +185,11 @@ std::unique_ptr<Optimizer> TuneLoop::MakeTheOptimizer() const {
         "budget_games: {} games do not pay for the two candidates a search needs at the "
         "least ({} games each: {} pairs x 2 games x {} opponent(s)); give at least {}, or "
         "lower pairs_per_candidate",
-        def_.budget_games, candidate_games_, def_.pairs_per_candidate, opponents_.size(),
+        def_.budget_games, candidate_games_, run_.pairs, opponents_.size(),
         2 * candidate_games_));
   }
   oo.budget = std::max<std::int64_t>(1, def_.budget_games / candidate_games_);
-  oo.seed = SeedFor(def_.seed, 0x0F7ull);
+  oo.seed = SeedFor(run_.seed, 0x0F7ull);
   oo.initial = ts_.space.Encode(ts_.start);
   oo.step = def_.step;
   oo.population = def_.population;
@@ -397,7 +401,7 @@ bool TuneLoop::Generation(Optimizer* opt, std::int64_t gen, std::int64_t* used) 
   const OpponentSet set = CurrentSet();
   const std::int64_t before = player_->next_job();
   const BatchValues est =
-      EvaluateBatch(batch, set, SearchSeedSet(def_.seed, gen), def_.pairs_per_candidate);
+      EvaluateBatch(batch, set, SearchSeedSet(run_.seed, gen), run_.pairs);
   std::vector<Evaluation> evals;
   double batch_best = -kInf;
   for (std::size_t c = 0; c < batch.size(); ++c) {
@@ -422,7 +426,7 @@ bool TuneLoop::Generation(Optimizer* opt, std::int64_t gen, std::int64_t* used) 
   for (const Candidate& c : leaders) {
     if (c.id != again[0].id) again.push_back(c);
   }
-  const BatchValues re = EvaluateBatch(again, set, ReevalSeedSet(def_.seed, gen), reeval_pairs_);
+  const BatchValues re = EvaluateBatch(again, set, ReevalSeedSet(run_.seed, gen), reeval_pairs_);
   for (std::size_t c = 0; c < again.size(); ++c) {
     opt->Tell({again[c]}, {ToEvaluation(re.all[c])});
     Trace("reeval", gen, again[c], re.all[c], hall_ ? re.pool[c].value : kNaN);
@@ -480,7 +484,7 @@ nlohmann::ordered_json TuneLoop::Summary(const TuneResult& r, const Optimizer& o
 
 TuneResult TuneLoop::Run(GameRun* run, Progress* progress) {
   progress_ = progress;
-  player_ = std::make_unique<GamePlayer>(run, std::make_shared<const MatchConfig>(def_.match));
+  player_ = std::make_unique<GamePlayer>(run, std::make_shared<const MatchConfig>(run_.match));
   std::unique_ptr<Optimizer> opt = MakeTheOptimizer();
   std::int64_t used = 0;
   for (std::int64_t gen = 0; !opt->Done() && Generation(opt.get(), gen, &used); ++gen) {
@@ -521,7 +525,7 @@ TuneResult TuneLoop::Run(GameRun* run, Progress* progress) {
     }
     plan.objective = objective_;
     plan.pairs = def_.validation_pairs;
-    plan.run_seed = def_.seed;
+    plan.run_seed = run_.seed;
     plan.sprt = {def_.sprt_elo0, def_.sprt_elo1, def_.sprt_alpha, def_.sprt_beta};
     r.validation = RunValidation(plan, player_.get(), &trace_);
   }
@@ -540,23 +544,19 @@ TuneResult TuneLoop::Run(GameRun* run, Progress* progress) {
 
 }  // namespace
 
-nlohmann::ordered_json TuneRunJson(const TuneDef& def) {
-  CheckTuneDef(def);
-  return TuneLoop(def).Header();
+nlohmann::ordered_json TuneRunJson(const TuneDef& def, const RunContext& run) {
+  CheckTuneDef(def, run);
+  return TuneLoop(def, run).Header();
 }
 
-TuneResult RunTune(const TuneDef& def) {
-  CheckTuneDef(def);
-  TuneLoop loop(def);
-  Progress progress("tune " + loop.space().strategy, loop.TotalGames(), def.progress);
-  GameRunOptions options;
-  options.out_dir = def.out_dir;
-  options.threads = def.threads;
+TuneResult RunTune(const TuneDef& def, const RunContext& ctx) {
+  CheckTuneDef(def, ctx);
+  TuneLoop loop(def, ctx);
+  Progress progress("tune " + loop.space().strategy, loop.TotalGames(), ctx.progress);
   // A larger budget extends a finished run: the search games both budgets play are kept
   // (game_run.h), and from the first game that differs (the smaller run's validation,
   // or an algorithm whose schedule depends on its budget) the run plays on.
-  options.growable = {"budget_games"};
-  GameRun run(loop.Header(), options);
+  GameRun run(loop.Header(), ctx.RunnerOptions({"budget_games"}));
   run.ShowProgress(&progress);
   TuneResult r = loop.Run(&run, &progress);
   progress.Finish();

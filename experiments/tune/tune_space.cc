@@ -248,10 +248,10 @@ void SetStart(const TuneDef& def, TuneSpace& ts) {
 
 // `def.strategy` is a registry name or a spec (a library's strategy needs its lib=, and
 // its table is the library's: the resolved definition's, not the registered one).
-TuneSpace BuildTuneSpace(const TuneDef& def) {
+TuneSpace BuildTuneSpace(const TuneDef& def, const std::string& base_dir) {
   FindTunedStrategy(ParseSpec(def.strategy).name);
   TuneSpace ts;
-  ts.defaults = ResolveStrategy(def.strategy, def.base_dir);
+  ts.defaults = ResolveStrategy(def.strategy, base_dir);
   ts.strategy = ts.defaults.info->name;
   ts.table = ts.defaults.info->params;
   AddDimensions(def, AddFixed(def, ts), ts);

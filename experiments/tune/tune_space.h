@@ -47,7 +47,7 @@ struct TuneSpace {
 // names: an unknown strategy or parameter, a parameter that is not tunable, tuned twice
 // or both tuned and fixed, bounds outside the declared range or not lo < hi, a start
 // value outside the bounds, nothing to tune.
-TuneSpace BuildTuneSpace(const TuneDef& def);
+TuneSpace BuildTuneSpace(const TuneDef& def, const std::string& base_dir);
 
 // Command-line forms.
 //   ParseTuneList("k1,possession_distance=0.05:0.2")  (name[=lo:hi], comma separated;

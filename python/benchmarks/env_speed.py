@@ -4,7 +4,7 @@ rSim (23-27x real time per environment).
 
     PYTHONPATH=build/release/python /usr/bin/python3 python/benchmarks/env_speed.py
 
-Prints, for the same match (5 minutes of play unless --seconds; the driven team against
+Prints, for the same match (5 minutes of play unless --minutes; the driven team against
 simurosot_default):
   engine    one match played by the C++ runner on one thread (ticks/s)
   Env       pitchlab.Env.step with random actions, n = 1 (steps/s)
@@ -47,15 +47,15 @@ def rate(label, steps, seconds, per_env=None):
     return steps / seconds
 
 
-def engine(opponent, seconds, repeat):
+def engine(opponent, minutes, repeat):
     t = time.perf_counter()
     for i in range(repeat):
-        pitchlab.play_match("idle", opponent, seed=i + 1, seconds=seconds)
-    return rate("engine (C++, 1 thread)", repeat * seconds * HZ, time.perf_counter() - t)
+        pitchlab.play_match("idle", opponent, seed=i + 1, minutes=minutes)
+    return rate("engine (C++, 1 thread)", repeat * minutes * 60 * HZ, time.perf_counter() - t)
 
 
-def single_env(opponent, seconds, steps):
-    env = pitchlab.Env(opponent=opponent, seconds=seconds)
+def single_env(opponent, minutes, steps):
+    env = pitchlab.Env(opponent=opponent, minutes=minutes)
     actions = np.random.default_rng(0).uniform(-1, 1, (1024, 5, 2))
     env.reset(seed=1)
     t = time.perf_counter()
@@ -65,8 +65,8 @@ def single_env(opponent, seconds, steps):
     return rate("Env, n=1", steps, time.perf_counter() - t)
 
 
-def vector_env(opponent, seconds, n, steps):
-    venv = pitchlab.VectorEnv(n, opponent=opponent, seconds=seconds)
+def vector_env(opponent, minutes, n, steps):
+    venv = pitchlab.VectorEnv(n, opponent=opponent, minutes=minutes)
     actions = np.random.default_rng(0).uniform(-1, 1, (16, n, 5, 2))
     venv.reset(seed=1)
     t = time.perf_counter()
@@ -76,15 +76,15 @@ def vector_env(opponent, seconds, n, steps):
                 time.perf_counter() - t, per_env=n)
 
 
-def team_cost(opponent, seconds, repeat):
+def team_cost(opponent, minutes, repeat):
     pitchlab.register_team("bench_still", StandStill)
     pitchlab.register_team("bench_rusher", Rusher)
-    ticks = seconds * HZ * repeat
+    ticks = minutes * 60 * HZ * repeat
     times = {}
     for spec in ["idle", "bench_still", "bench_rusher"]:
         t = time.perf_counter()
         for i in range(repeat):
-            pitchlab.play_match(spec, opponent, seed=i + 1, seconds=seconds)
+            pitchlab.play_match(spec, opponent, seed=i + 1, minutes=minutes)
         times[spec] = time.perf_counter() - t
     for spec, label in [("bench_still", "returns zeros"), ("bench_rusher", "numpy policy")]:
         cost = (times[spec] - times["idle"]) / ticks * 1e6
@@ -96,20 +96,20 @@ def team_cost(opponent, seconds, repeat):
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--opponent", default="simurosot_default")
-    p.add_argument("--seconds", type=float, default=300.0)
+    p.add_argument("--minutes", type=float, default=5.0)
     p.add_argument("--steps", type=int, default=20000, help="Env steps (n = 1)")
     p.add_argument("--vector-steps", type=int, default=600, help="VectorEnv steps")
     p.add_argument("--n", type=int, default=64)
     a = p.parse_args()
     import os
     print(f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f} at the start")
-    print(f"pitchlab from Python: driven team vs {a.opponent}, {a.seconds:g} s matches, "
+    print(f"pitchlab from Python: driven team vs {a.opponent}, {a.minutes:g}-minute matches, "
           f"{HZ:g} decisions per second; rSoccer's rSim: 23-27x real time per environment")
-    engine(a.opponent, a.seconds, 2)
-    single_env(a.opponent, a.seconds, a.steps)
-    vector_env(a.opponent, a.seconds, 1, a.steps)
-    vector_env(a.opponent, a.seconds, a.n, a.vector_steps)
-    team_cost(a.opponent, min(a.seconds, 60.0), 2)
+    engine(a.opponent, a.minutes, 2)
+    single_env(a.opponent, a.minutes, a.steps)
+    vector_env(a.opponent, a.minutes, 1, a.steps)
+    vector_env(a.opponent, a.minutes, a.n, a.vector_steps)
+    team_cost(a.opponent, min(a.minutes, 1.0), 2)
 
 
 if __name__ == "__main__":

@@ -5,7 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "experiments/config/experiment_config.h"
+#include "experiments/kinds/experiment_config.h"
 #include "experiments/kinds/experiment_runner.h"
 #include "experiments/run/stream/stream_reader.h"
 #include "python/bindings/bindings.h"
@@ -16,7 +16,7 @@ namespace {
 
 py::dict Outcome(const ExperimentConfig& config, const RunOutcome& r) {
   py::dict d;
-  d["kind"] = ExperimentKindName(config.kind);
+  d["kind"] = config.kind_name();
   d["out_dir"] = r.out_dir;
   d["summary"] = r.summary.dump();  // JSON text: json.loads keeps uint64 seeds exact
   d["markdown"] = r.markdown;

@@ -20,17 +20,19 @@ _RESTART_CALLS = {"goal", "disallowed_goal", "foul", "goal_area_stalemate", "fre
                   "half_time"}
 
 
-def match_settings(seconds=None, match=None, match_config=None):
-    """KEY=VALUE settings (engine/match_config_fields.h): `seconds` is the whole match
-    (two halves); `match` a dict of dotted keys; keyword names use '__' for '.'
+def match_settings(minutes=None, match=None, match_config=None):
+    """KEY=VALUE settings (engine/match_config_fields.h): `minutes` is the match length,
+    the whole match of two halves (the one unit of length everywhere, as the command
+    line's --minutes); `match` a dict of dotted keys; keyword names use '__' for '.'
     (camera__position_noise=0.002)."""
     items = dict(match or {})
     for key, value in (match_config or {}).items():
         items[key.replace("__", ".")] = value
-    if seconds is not None:
-        if "half_duration" in items:
-            raise ValueError("give seconds or half_duration, not both")
-        items["half_duration"] = float(seconds) / 2.0
+    if "half_duration" in items:
+        raise ValueError("the match length is minutes (the whole match, two halves); "
+                         "half_duration = minutes * 30 s is never set directly")
+    if minutes is not None:
+        items["half_duration"] = float(minutes) * 30.0
     return [f"{k}={_text(v)}" for k, v in items.items()]
 
 
@@ -58,7 +60,7 @@ class _Spaces:
 class Env(_Spaces, _EnvBase):
     """One match with one team driven by step(action).
 
-    Env(opponent="simurosot_default", seconds=300, control="home",
+    Env(opponent="simurosot_default", minutes=5, control="home",
         reward="goal_difference", action_units="normalised", max_steps=None,
         match=None, **match_config)
     """
@@ -66,11 +68,11 @@ class Env(_Spaces, _EnvBase):
     metadata = {"render_modes": []}
     render_mode = None
 
-    def __init__(self, opponent="simurosot_default", seconds=300, control="home",
+    def __init__(self, opponent="simurosot_default", minutes=5.0, control="home",
                  reward="goal_difference", action_units="normalised", max_steps=None,
                  match=None, **match_config):
         self._setup = _core.GameSetup(opponent, control,
-                                      match_settings(seconds, match, match_config),
+                                      match_settings(minutes, match, match_config),
                                       action_units)
         self._game = _core.Game(self._setup)
         self._make_spaces(self._setup, action_units)
@@ -140,7 +142,7 @@ class Env(_Spaces, _EnvBase):
 class VectorEnv(_Spaces):
     """n matches stepped together on TBB workers with the GIL released.
 
-    VectorEnv(n, opponent=..., seconds=..., control=..., reward=..., action_units=...,
+    VectorEnv(n, opponent=..., minutes=..., control=..., reward=..., action_units=...,
               match=None, **match_config)
     reset(seed=S) seeds game i with S + i (gymnasium's convention; a list gives each its
     own); step(actions) takes (n, 5, 2) and returns batched (n, ...) arrays. A game that
@@ -150,11 +152,11 @@ class VectorEnv(_Spaces):
 
     metadata = {"render_modes": [], "autoreset_mode": "same-step"}
 
-    def __init__(self, n, opponent="simurosot_default", seconds=300, control="home",
+    def __init__(self, n, opponent="simurosot_default", minutes=5.0, control="home",
                  reward="goal_difference", action_units="normalised", match=None,
                  **match_config):
         self._setup = _core.GameSetup(opponent, control,
-                                      match_settings(seconds, match, match_config),
+                                      match_settings(minutes, match, match_config),
                                       action_units)
         self._batch = _core.Batch(self._setup, int(n))
         self.num_envs = int(n)

@@ -123,10 +123,10 @@ def tune(strategy, params, opponents, seed=1, pairs=4, minutes=2.0, out="results
                      out, threads, progress, f"tune(strategy={strategy!r})")
 
 
-def play_match(home, away, seed=1, seconds=300, match=None, **match_config):
+def play_match(home, away, seed=1, minutes=5.0, match=None, **match_config):
     """One game played by the C++ runner, as its games.jsonl line (a dict)."""
     return json.loads(_core.play_match(home, away, int(seed),
-                                       match_settings(seconds, match, match_config)))
+                                       match_settings(minutes, match, match_config)))
 
 
 def _flatten(record, prefix, out):

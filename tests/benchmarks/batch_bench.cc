@@ -44,16 +44,18 @@ std::string Scratch(const std::string& name) {
       .string();
 }
 
-TournamentDef Fixed(int threads, const std::string& out) {
+// The fixed tournament and its run context.
+std::pair<TournamentDef, RunContext> Fixed(int threads, const std::string& out) {
   TournamentDef def;
   def.entrants = {"principle", "simurosot_default", "chaser", "wall"};
-  def.pairs = kThroughputPairs;
-  def.seed = 2024;
-  def.match.half_duration = kThroughputMinutes * 30.0;
-  def.threads = threads;
-  def.out_dir = out;  // a real run streams its games to disk
-  def.progress = false;
-  return def;
+  RunContext run;
+  run.pairs = kThroughputPairs;
+  run.seed = 2024;
+  run.match.half_duration = kThroughputMinutes * 30.0;
+  run.threads = threads;
+  run.out_dir = out;  // a real run streams its games to disk
+  run.progress = false;
+  return {def, run};
 }
 
 // User + system CPU time of every thread of this process (s).
@@ -82,7 +84,8 @@ void BM_Tournament(benchmark::State& state) {
     state.ResumeTiming();
     const double cpu0 = ProcessCpuSeconds();
     const auto start = std::chrono::steady_clock::now();
-    const TournamentResult r = RunTournament(Fixed(threads, out));
+    const auto [def, run] = Fixed(threads, out);
+    const TournamentResult r = RunTournament(def, run);
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double cpu = ProcessCpuSeconds() - cpu0;
@@ -129,13 +132,14 @@ void BM_Spin(benchmark::State& state) {
 int RssChild(std::int64_t games, const std::string& dir) {
   TournamentDef def;
   def.entrants = {"chaser", "wall"};
-  def.pairs = games / 2;
-  def.seed = 7;
-  def.match.half_duration = kRssMinutes * 30.0;
-  def.out_dir = dir;
-  def.progress = false;
+  RunContext run;
+  run.pairs = games / 2;
+  run.seed = 7;
+  run.match.half_duration = kRssMinutes * 30.0;
+  run.out_dir = dir;
+  run.progress = false;
   std::filesystem::remove_all(dir);
-  const TournamentResult r = RunTournament(def);
+  const TournamentResult r = RunTournament(def, run);
   std::filesystem::remove_all(dir);
   return r.games_played == games ? 0 : 3;
 }

@@ -7,7 +7,7 @@
 #include "base/crc32.h"
 #include "base/text_file.h"
 #include "engine/replay.h"
-#include "experiments/config/experiment_config.h"
+#include "experiments/kinds/experiment_config.h"
 #include "experiments/run/stream/stream_record.h"
 #include "strategies/core/registry.h"
 #include "tests/engine/replay_test_util.h"

@@ -8,7 +8,7 @@ import pitchlab
 
 
 def test_spaces_reset_step_close():
-    env = pitchlab.Env(opponent="chaser", seconds=1)
+    env = pitchlab.Env(opponent="chaser", minutes=1 / 60)
     assert env.observation_space.shape == (pitchlab.OBS_SIZE,) == (70,)
     assert env.action_space.shape == (5, 2)
     assert float(env.action_space.high.max()) == 1.0
@@ -33,7 +33,7 @@ def test_bad_arguments_are_explained():
         pitchlab.Env(opponent="nosuch")
     with pytest.raises(ValueError, match="half_duration|camera"):
         pitchlab.Env(match={"camera.position_noise": -1})
-    env = pitchlab.Env(opponent="idle", seconds=1)
+    env = pitchlab.Env(opponent="idle", minutes=1 / 60)
     with pytest.raises(RuntimeError, match="reset"):
         env.step(np.zeros(10))
     env.reset(seed=1)
@@ -42,7 +42,7 @@ def test_bad_arguments_are_explained():
 
 
 def test_random_policy_episode():
-    env = pitchlab.Env(opponent="simurosot_default", seconds=2,
+    env = pitchlab.Env(opponent="simurosot_default", minutes=2 / 60,
                        reward={"goal": 1, "concede": -1, "ball_progress": 0.1,
                                "approach": 0.05, "energy": 0.001})
     env.action_space.seed(3)
@@ -60,7 +60,7 @@ def test_random_policy_episode():
 
 
 def test_max_steps_truncates():
-    env = pitchlab.Env(opponent="idle", seconds=2, max_steps=10)
+    env = pitchlab.Env(opponent="idle", minutes=2 / 60, max_steps=10)
     env.reset(seed=1)
     for _ in range(9):
         assert not env.step(np.zeros(10))[3]
@@ -82,10 +82,10 @@ def drive(strategy_spec, opponent, seed, control="home", **kw):
 @pytest.mark.parametrize("control", ["home", "away"])
 def test_same_hash_as_the_cpp_match(control):
     seed = 13643275168281164826  # a uint64 beyond int64
-    got = drive("principle", "simurosot_default", seed, control=control, seconds=6)
+    got = drive("principle", "simurosot_default", seed, control=control, minutes=6 / 60)
     home, away = (("principle", "simurosot_default") if control == "home"
                   else ("simurosot_default", "principle"))
-    want = pitchlab.play_match(home, away, seed=seed, seconds=6)
+    want = pitchlab.play_match(home, away, seed=seed, minutes=6 / 60)
     assert got["hash"] == want["hash"]
     assert list(got["score"]) == want["score"]
     assert got["ticks"] == 360
@@ -95,16 +95,16 @@ def test_same_hash_with_camera_noise_and_latency():
     # The camera's noise is drawn as the match draws it: observing changes nothing.
     match = {"camera.position_noise": 0.003, "camera.heading_noise": 0.02,
              "camera.latency_ticks": 2}
-    got = drive("chaser", "principle", 7, seconds=3, match=match)
-    want = pitchlab.play_match("chaser", "principle", seed=7, seconds=3, match=match)
+    got = drive("chaser", "principle", 7, minutes=3 / 60, match=match)
+    want = pitchlab.play_match("chaser", "principle", seed=7, minutes=3 / 60, match=match)
     assert got["hash"] == want["hash"]
 
 
 def test_reset_without_seed_continues_the_seeded_episodes():
-    env = pitchlab.Env(opponent="chaser", seconds=1)
+    env = pitchlab.Env(opponent="chaser", minutes=1 / 60)
     env.reset(seed=9)
     _, info = env.reset()
     assert info["seed"] == pitchlab.seed_for(9, 1)
-    a, _ = pitchlab.Env(opponent="chaser", seconds=1).reset(seed=info["seed"])
+    a, _ = pitchlab.Env(opponent="chaser", minutes=1 / 60).reset(seed=info["seed"])
     b, _ = env.reset(seed=info["seed"])
     np.testing.assert_array_equal(a, b)

@@ -47,15 +47,15 @@ def test_registered_like_any_strategy():
 
 def test_python_team_plays_the_cpp_teams_game():
     # Standing still from Python is `idle`: the same match, bit for bit.
-    a = pitchlab.play_match("py_still", "chaser", seed=3, seconds=4)
-    b = pitchlab.play_match("idle", "chaser", seed=3, seconds=4)
+    a = pitchlab.play_match("py_still", "chaser", seed=3, minutes=4 / 60)
+    b = pitchlab.play_match("idle", "chaser", seed=3, minutes=4 / 60)
     assert a["hash"] == b["hash"] and a["score"] == b["score"]
     assert a["home"] == "py_still"
 
 
 def test_python_team_in_a_tournament(tmp_path):
     r = pitchlab.tournament(entrants=["py_rusher", "chaser", "py_still"], pairs=1,
-                            minutes=0.05, seed=2, out=str(tmp_path / "t"), threads=2)
+                            minutes=3 / 60, seed=2, out=str(tmp_path / "t"), threads=2)
     assert r.kind == "tournament" and r.games_played == 6
     assert "tournament" in r.summary
     df = r.games()
@@ -63,12 +63,12 @@ def test_python_team_in_a_tournament(tmp_path):
     assert set(df["home"]) == {"py_rusher", "chaser", "py_still"}
     # Deterministic: the same run again gives the same games.
     again = pitchlab.tournament(entrants=["py_rusher", "chaser", "py_still"], pairs=1,
-                                minutes=0.05, seed=2, out=str(tmp_path / "u"), threads=1)
+                                minutes=3 / 60, seed=2, out=str(tmp_path / "u"), threads=1)
     assert list(again.games()["hash"]) == list(df["hash"])
 
 
 def test_python_team_as_the_envs_opponent():
-    env = pitchlab.Env(opponent="py_rusher", seconds=1)
+    env = pitchlab.Env(opponent="py_rusher", minutes=1 / 60)
     env.reset(seed=1)
     terminated = False
     while not terminated:
@@ -77,7 +77,7 @@ def test_python_team_as_the_envs_opponent():
 
 def test_an_exception_in_decide_reaches_python():
     with pytest.raises(RuntimeError, match="py_broken.*decide.*no such robot"):
-        pitchlab.play_match("py_broken", "idle", seed=1, seconds=1)
+        pitchlab.play_match("py_broken", "idle", seed=1, minutes=1 / 60)
 
 
 def test_a_simurosot_library_runs_in_its_host_from_python():
@@ -89,5 +89,5 @@ def test_a_simurosot_library_runs_in_its_host_from_python():
     if not os.path.exists(lib):
         pytest.skip("no sample_team.so in the build tree")
     assert os.environ["PITCHLAB_TEAM_HOST"].endswith("pitchlab-team-host")
-    game = pitchlab.play_match(f'simurosot(lib="{lib}")', "idle", seed=1, seconds=1)
+    game = pitchlab.play_match(f'simurosot(lib="{lib}")', "idle", seed=1, minutes=1 / 60)
     assert "forfeit" not in game

@@ -5,10 +5,10 @@ import pitchlab
 
 
 def test_vector_env_equals_single_envs():
-    n, seed, seconds = 3, 40, 1  # 60 ticks: the run below crosses one auto-reset
+    n, seed, minutes = 3, 40, 1 / 60  # 60 ticks: the run below crosses one auto-reset
     reward = {"goal": 1, "concede": -1, "ball_progress": 0.2, "approach": 0.1}
-    venv = pitchlab.VectorEnv(n, opponent="chaser", seconds=seconds, reward=reward)
-    envs = [pitchlab.Env(opponent="chaser", seconds=seconds, reward=reward)
+    venv = pitchlab.VectorEnv(n, opponent="chaser", minutes=minutes, reward=reward)
+    envs = [pitchlab.Env(opponent="chaser", minutes=minutes, reward=reward)
             for _ in range(n)]
     assert venv.observation_space.shape == (n, 70)
     assert venv.action_space.shape == (n, 5, 2)

@@ -10,7 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "experiments/config/experiment_config.h"
+#include "engine/match_config.h"
+#include "experiments/kinds/sweep/sweep_section.h"
 #include "experiments/run/job.h"
 #include "strategies/core/registry.h"
 

@@ -57,7 +57,7 @@ std::array<double, 3> Value(const nlohmann::ordered_json& enc, const std::string
 
 
 Heatmap HeatmapOf(const SweepTable& t, const Headline& h, int q) {
-  const SweepSection& w = t.config.sweep;
+  const SweepSection& w = t.sweep;
   Heatmap m;
   m.title = fmt::format("{} vs {}", h.label, w.opponents[q]);
   m.x_label = w.params[1].name;
@@ -74,7 +74,7 @@ Heatmap HeatmapOf(const SweepTable& t, const Headline& h, int q) {
 LineChart ChartOf(const SweepTable& t, const Headline& h, std::size_t k, bool lhs,
                   const std::vector<int>& group, const std::vector<PooledValue>* pooled,
                   std::optional<double> mark) {
-  const SweepSection& w = t.config.sweep;
+  const SweepSection& w = t.sweep;
   LineChart chart;
   chart.title = fmt::format("{} against {} (95% intervals)", h.label, w.params[k].name);
   chart.x_label = w.params[k].name;
@@ -119,7 +119,7 @@ LineChart ChartOf(const SweepTable& t, const Headline& h, std::size_t k, bool lh
 std::vector<int> GroupPoints(const SweepTable& t, int g) {
   std::vector<int> out;
   for (std::size_t p = 0; p < t.points.size(); ++p) {
-    if (t.config.sweep.design != "slices" || t.points[p].slice == g) {
+    if (t.sweep.design != "slices" || t.points[p].slice == g) {
       out.push_back(static_cast<int>(p));
     }
   }
@@ -128,7 +128,7 @@ std::vector<int> GroupPoints(const SweepTable& t, int g) {
 
 // The mark of parameter k: its own, or in a slices design the base value.
 std::optional<double> MarkOf(const SweepTable& t, std::size_t k) {
-  const SweepParam& p = t.config.sweep.params[k];
+  const SweepParam& p = t.sweep.params[k];
   if (p.mark) return p.mark;
   if (!t.base_values.empty()) return t.base_values[k];
   return std::nullopt;
@@ -136,7 +136,7 @@ std::optional<double> MarkOf(const SweepTable& t, std::size_t k) {
 
 // Groups along one parameter: (parameter index) per group.
 std::vector<std::size_t> Groups(const SweepTable& t) {
-  const SweepSection& w = t.config.sweep;
+  const SweepSection& w = t.sweep;
   std::vector<std::size_t> out;
   if (w.design == "slices") {
     for (std::size_t k = 0; k < w.params.size(); ++k) out.push_back(k);
@@ -157,7 +157,7 @@ std::string PooledText(const PooledValue& v) {
 // "## The answer": per group the best value, the values within noise of it, the mark,
 // the bound and the resolution; with several opponents, the pooled table.
 std::string AnswerMarkdown(const SweepTable& t, const SweepAnswer& a) {
-  const SweepSection& w = t.config.sweep;
+  const SweepSection& w = t.sweep;
   const bool pooled = w.opponents.size() > 1;
   std::string md;
   if (!a.best.empty()) {
@@ -238,7 +238,7 @@ std::string PointsJsonl(const SweepTable& t) {
 }
 
 std::string PointsCsv(const SweepTable& t) {
-  const SweepSection& w = t.config.sweep;
+  const SweepSection& w = t.sweep;
   std::string csv = "point";
   for (const SweepParam& p : w.params) csv += "," + p.name;
   csv += ",opponent,pairs,games,wins,draws,losses";
@@ -265,7 +265,7 @@ std::string PointsCsv(const SweepTable& t) {
 }
 
 SweepAnswer AnswerSweep(const SweepTable& t) {
-  const SweepSection& w = t.config.sweep;
+  const SweepSection& w = t.sweep;
   SweepAnswer a;
   for (std::size_t p = 0; p < t.points.size(); ++p) {
     a.goal_diff.push_back(PoolRows(t.rows[p], w.weights, "goal_diff"));
@@ -281,7 +281,7 @@ SweepAnswer AnswerSweep(const SweepTable& t) {
 }
 
 nlohmann::ordered_json AnswerJson(const SweepTable& t, const SweepAnswer& a) {
-  const SweepSection& w = t.config.sweep;
+  const SweepSection& w = t.sweep;
   nlohmann::ordered_json j;
   const std::vector<double> shares = NormalisedWeights(w.weights);
   nlohmann::ordered_json weights = nlohmann::ordered_json::array();
@@ -309,7 +309,7 @@ nlohmann::ordered_json AnswerJson(const SweepTable& t, const SweepAnswer& a) {
 
 std::vector<std::pair<std::string, std::string>> SweepPlots(const SweepTable& t,
                                                             const SweepAnswer& a) {
-  const SweepSection& w = t.config.sweep;
+  const SweepSection& w = t.sweep;
   const bool lhs = w.design == "lhs";
   const bool slices = w.design == "slices";
   const std::size_t n_opp = w.opponents.size();
@@ -340,8 +340,8 @@ std::vector<std::pair<std::string, std::string>> SweepPlots(const SweepTable& t,
 
 std::string SweepMarkdown(const SweepTable& t, const SweepAnswer& a,
                           const std::vector<std::string>& plots) {
-  const ExperimentConfig& c = t.config;
-  const SweepSection& w = c.sweep;
+  const RunContext& c = t.run;
+  const SweepSection& w = t.sweep;
   std::vector<std::string> names;
   for (const SweepParam& p : w.params) names.push_back(p.name);
   std::string md = fmt::format(

@@ -9,14 +9,16 @@
 #include <utility>
 #include <vector>
 
-#include "experiments/config/experiment_config.h"
+#include "experiments/kinds/sweep/sweep_section.h"
 #include "experiments/kinds/sweep/sweep_best.h"
 #include "experiments/kinds/sweep/sweep_points.h"
+#include "experiments/run/run_context.h"
 
 namespace pitchlab {
 
 struct SweepTable {
-  const ExperimentConfig& config;
+  const SweepSection& sweep;
+  const RunContext& run;
   const std::vector<SweepPoint>& points;
   // rows[point][opponent]: {"point", "values", "opponent", "spec", the encounter's
   // statistics (EncounterStats::Json without "a"/"b")}.

@@ -242,6 +242,7 @@ bool GameStream::Extends(const nlohmann::ordered_json& was_header,
   if (!grown.contains("run") || !grown["run"].is_object()) return false;
   const nlohmann::ordered_json& run = header.at("run");
   for (const std::string& key : growable_) {
+    if (!grown["run"].contains(key)) continue;  // a key this run's kind may leave out
     nlohmann::ordered_json& was = grown["run"][key];
     const nlohmann::ordered_json& now = run.value(key, nlohmann::ordered_json());
     if (was.is_number_integer() && now.is_number_integer() &&
@@ -253,6 +254,7 @@ bool GameStream::Extends(const nlohmann::ordered_json& was_header,
   }
   bool said = false;
   for (const std::string& key : appendable_) {
+    if (!grown["run"].contains(key)) continue;
     nlohmann::ordered_json& was = grown["run"][key];
     const nlohmann::ordered_json& now = run.value(key, nlohmann::ordered_json());
     if (!was.is_array() || !now.is_array() || was.size() >= now.size()) continue;

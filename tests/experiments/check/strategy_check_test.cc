@@ -59,7 +59,7 @@ TEST(StrategyCheckTest, ALibrarysParametersAreTunable) {
   TuneDef def;
   def.strategy = Example();
   def.tune_all = true;
-  const TuneSpace ts = BuildTuneSpace(def);
+  const TuneSpace ts = BuildTuneSpace(def, "");
   EXPECT_EQ(ts.Names(), (std::vector<std::string>{"speed", "approach", "keeper_line",
                                                   "defend_depth", "turn_gain"}));
   EXPECT_NE(ts.SpecFor(ts.start).find("plugin(lib="), std::string::npos);

@@ -14,7 +14,8 @@
 #include "base/number_format.h"
 #include "engine/match_config_fields.h"
 #include "engine/match_config_json.h"
-#include "experiments/config/experiment_config.h"
+#include "experiments/kinds/experiment_config.h"
+#include "experiments/kinds/sweep/sweep_section.h"
 #include "tests/cli/cli_runner.h"
 
 namespace pitchlab {
@@ -78,10 +79,13 @@ TEST(MatchTable, EveryKeyOfTheTableIsAccepted) {
     if (f.type == MatchFieldType::kInteger) v = f.InRange(d + 1) ? d + 1 : d - 1;
     SetMatchField(expected, f, v);
   }
-  std::string toml = "kind = \"series\"\n";
+  // The match length is the top level's minutes, never half_duration itself.
+  std::string toml = "kind = \"series\"\nminutes = " +
+                     FormatDouble(expected.half_duration / 30.0) + "\n";
   std::string top, groups;
   const nlohmann::ordered_json json = MatchConfigJsonObject(expected);
   for (const auto& [key, value] : json.items()) {
+    if (key == "half_duration") continue;
     if (value.is_object()) {
       groups += "[match." + key + "]\n";
       for (const auto& [k, v] : value.items()) groups += k + " = " + v.dump() + "\n";
@@ -91,8 +95,8 @@ TEST(MatchTable, EveryKeyOfTheTableIsAccepted) {
   }
   toml += "[match]\n" + top + groups + "[series]\nhome = \"chaser\"\naway = \"wall\"\n";
   const ExperimentConfig c = Parse(toml);
+  expected.half_duration = c.minutes * 30.0;  // minutes * 30 s, to the last bit
   EXPECT_TRUE(c.match == expected) << MatchConfigJson(c.match);
-  EXPECT_EQ(c.minutes, expected.half_duration / 30.0);  // half_duration sets the length
 }
 
 TEST(MatchTable, ErrorsHavePositionKeyAllowedAndSuggestion) {
@@ -145,21 +149,23 @@ TEST(MatchTable, StatsDefinitionsByName) {
                 "integer");
 }
 
-TEST(MatchTable, MinutesOrHalfDurationNotBoth) {
-  const ExperimentConfig c =
-      Parse(std::string(kSeries) + "[match]\nhalf_duration = 45\n");
+// The match length has one unit: minutes, the whole match. half_duration (s per
+// half) is recorded, never set: in [match] and in --match it is refused, naming minutes.
+TEST(MatchTable, TheMatchLengthIsMinutesOnly) {
+  const ExperimentConfig c = Parse("minutes = 1.5\n" + std::string(kSeries));
   EXPECT_EQ(c.match.half_duration, 45.0);
   EXPECT_EQ(c.minutes, 1.5);
-  const std::string e =
-      ErrorOf("minutes = 3\n" + std::string(kSeries) + "[match]\nhalf_duration = 45\n");
-  EXPECT_HAS(
-      e, "exp.toml:1:11: key 'minutes': give either minutes or [match] half_duration");
-  // --minutes, the quick-look knob, wins over the file's half_duration.
+  const std::string e = ErrorOf(std::string(kSeries) + "[match]\nhalf_duration = 45\n");
+  EXPECT_HAS(e, "exp.toml:6:1: key 'match.half_duration': the match length is set by "
+                "minutes (the whole match, two equal halves");
+  EXPECT_HAS(e, "write minutes = N");
+  // --minutes, the quick-look knob, wins over the file's minutes.
   ConfigOverrides o;
   o.minutes = 0.5;
-  EXPECT_EQ(Parse(std::string(kSeries) + "[match]\nhalf_duration = 45\n", o)
-                .match.half_duration,
-            15.0);
+  EXPECT_EQ(Parse("minutes = 1.5\n" + std::string(kSeries), o).match.half_duration, 15.0);
+  o.match = {"half_duration=60"};
+  EXPECT_HAS(ErrorOf(kSeries, o),
+             "--match half_duration=60: the match length is set by minutes");
 }
 
 TEST(MatchTable, CommandLineOverridesTheFile) {
@@ -178,9 +184,6 @@ TEST(MatchTable, CommandLineOverridesTheFile) {
   EXPECT_HAS(ErrorOf(kSeries, o),
              "--match camera.position_noise=0.3: match condition "
              "'camera.position_noise' must be a number in [0, 0.1] (m), got 0.3");
-  o.match = {"half_duration=60"};
-  o.minutes = 1;
-  EXPECT_HAS(ErrorOf(kSeries, o), "--minutes and --match half_duration");
 }
 
 constexpr const char* kMatchSweep =
@@ -191,9 +194,9 @@ TEST(MatchTable, SweepsOverMatchConditionsAreCheckedAgainstTheTable) {
   const ExperimentConfig c =
       Parse(std::string(kMatchSweep) +
             "name = \"match.camera.latency_ticks\"\nmin = 0\nmax = 4\nstep = 2\n");
-  ASSERT_EQ(c.sweep.params.size(), 1u);
-  EXPECT_TRUE(c.sweep.params[0].IsMatchCondition());
-  EXPECT_TRUE(c.sweep.params[0].integer);
+  ASSERT_EQ(c.Section<SweepSection>().params.size(), 1u);
+  EXPECT_TRUE(c.Section<SweepSection>().params[0].IsMatchCondition());
+  EXPECT_TRUE(c.Section<SweepSection>().params[0].integer);
   std::string e =
       ErrorOf(std::string(kMatchSweep) + "name = \"match.camera.positon_noise\"\n");
   EXPECT_HAS(e, "exp.toml:6:8: key 'sweep.params[0].name': unknown match condition");

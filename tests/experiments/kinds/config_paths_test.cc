@@ -13,7 +13,9 @@
 #include <string>
 
 #include "base/text_file.h"
-#include "experiments/config/experiment_config.h"
+#include "experiments/kinds/experiment_config.h"
+#include "experiments/tournament/tournament.h"
+#include "experiments/kinds/series/series_section.h"
 #include "tests/cli/cli_runner.h"
 #include "tests/test_dir.h"
 
@@ -94,7 +96,7 @@ TEST(ConfigPaths, TheLoaderResolvesAgainstTheConfigsFolder) {
   const fs::path dir = SeriesBesideItsParams();
   const ExperimentConfig c = LoadExperimentConfig((dir / "cfg" / "series.toml").string());
   EXPECT_EQ(c.base_dir, fs::absolute(dir / "cfg").lexically_normal().string());
-  EXPECT_EQ(c.series.home, "chaser(params=p.toml)");
+  EXPECT_EQ(c.Section<SeriesSection>().home, "chaser(params=p.toml)");
   const nlohmann::ordered_json j = ResolvedConfigJson(c);
   ASSERT_TRUE(j["resolved"].contains("chaser(params=p.toml)")) << j.dump();
   EXPECT_TRUE(Contains(j["resolved"]["chaser(params=p.toml)"].get<std::string>(),
@@ -183,7 +185,7 @@ TEST(ConfigPaths, EveryCommittedConfigLoadsFromAnotherDirectory) {
   EXPECT_GE(configs, 5);
   const ExperimentConfig rr =
       LoadExperimentConfig((experiments / "round_robin.toml").string());
-  EXPECT_EQ(rr.tournament.entrants.at(1),
+  EXPECT_EQ(rr.Section<TournamentDef>().entrants.at(1),
             "principle(params=../results/tune_principle/best.toml)");
 }
 

@@ -9,7 +9,9 @@
 #include <string>
 
 #include "base/text_file.h"
-#include "experiments/config/experiment_config.h"
+#include "experiments/kinds/experiment_config.h"
+#include "experiments/tune/tune.h"
+#include "experiments/tournament/tournament.h"
 #include "tests/cli/cli_runner.h"
 
 namespace pitchlab {
@@ -45,7 +47,7 @@ TEST(ConfigSet, ReplacesTopLevelSectionAndMatchKeys) {
            "match.camera.position_noise=0.002", "title=plain words"};
   const ExperimentConfig c = Parse(kTour, o);
   EXPECT_EQ(c.seed, 7u);
-  EXPECT_EQ(c.tournament.entrants, (std::vector<std::string>{"chaser", "idle"}));
+  EXPECT_EQ(c.Section<TournamentDef>().entrants, (std::vector<std::string>{"chaser", "idle"}));
   EXPECT_DOUBLE_EQ(c.match.camera.position_noise, 0.002);
   EXPECT_EQ(c.title, "plain words");  // not a TOML value: taken as a string
   EXPECT_EQ(c.pairs, 3);
@@ -85,18 +87,18 @@ TEST(ConfigQuickLook, PairsShrinkTheTuningBudgets) {
   ConfigOverrides o;
   o.pairs = 1;
   const ExperimentConfig c = Parse(kTune, o);
-  EXPECT_EQ(c.tune.pairs_per_candidate, 1);
-  EXPECT_EQ(c.tune.budget_games, 100);
-  EXPECT_EQ(c.tune.reeval_pairs, 2);
-  EXPECT_EQ(c.tune.validation_pairs, 10);
+  EXPECT_EQ(c.pairs, 1);
+  EXPECT_EQ(c.Section<TuneDef>().budget_games, 100);
+  EXPECT_EQ(c.Section<TuneDef>().reeval_pairs, 2);
+  EXPECT_EQ(c.Section<TuneDef>().validation_pairs, 10);
   // --set wins over the scaling; larger --pairs scale nothing.
   o.set = {"tune.validation_pairs=3"};
-  EXPECT_EQ(Parse(kTune, o).tune.validation_pairs, 3);
-  EXPECT_EQ(Parse(kTune, o).tune.budget_games, 100);
+  EXPECT_EQ(Parse(kTune, o).Section<TuneDef>().validation_pairs, 3);
+  EXPECT_EQ(Parse(kTune, o).Section<TuneDef>().budget_games, 100);
   ConfigOverrides more;
   more.pairs = 8;
-  EXPECT_EQ(Parse(kTune, more).tune.budget_games, 400);
-  EXPECT_EQ(Parse(kTune, more).tune.validation_pairs, 40);
+  EXPECT_EQ(Parse(kTune, more).Section<TuneDef>().budget_games, 400);
+  EXPECT_EQ(Parse(kTune, more).Section<TuneDef>().validation_pairs, 40);
 }
 
 TEST(ConfigSet, RunCommandTakesSetAndSeed) {
@@ -172,11 +174,13 @@ TEST(TuneMessages, TooSmallBudgetAndOneValidationPairAreExplained) {
   r = testing::RunPitchlab(
       "tune --tune k1 --against wall --budget-games 80 --validation-pairs 1 --out " + out, true);
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.out.find("must be 0 (no validation) or a whole number from 2"),
+  // The config key's rule, named by the flag that gave it.
+  EXPECT_NE(r.out.find("--validation-pairs: key 'tune.validation_pairs': must be 0 (no "
+                       "validation) or 2 or more"),
             std::string::npos)
       << r.out;
   r = testing::RunPitchlab("tune --help");
-  EXPECT_NE(r.out.find("0 or [2 - 1000000]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("0 = no validation, else 2 or more"), std::string::npos) << r.out;
 }
 
 }  // namespace

@@ -6,7 +6,8 @@
 #include <string>
 
 #include "engine/match_config_json.h"
-#include "experiments/config/experiment_config.h"
+#include "experiments/kinds/experiment_config.h"
+#include "experiments/kinds/series/series_section.h"
 
 namespace pitchlab {
 namespace {
@@ -65,7 +66,7 @@ TEST(ConfigValidation, MissingRequired) {
 
 TEST(ConfigValidation, BadChoiceAndBadSpecAndSweepParameter) {
   const std::string kind = ErrorOf("kind = \"sweeep\"\n");
-  EXPECT_NE(kind.find("must be one of series, tournament, sweep, tune"),
+  EXPECT_NE(kind.find("must be one of series, sprt, sweep, tournament, tune"),
             std::string::npos)
       << kind;
   EXPECT_NE(kind.find("did you mean 'sweep'"), std::string::npos) << kind;
@@ -133,7 +134,7 @@ TEST(ConfigValidation, KeepReplaysIsASelectionWithItsPosition) {
   const std::string tune = ErrorOf(
       "kind = \"tune\"\nkeep_replays = \"all\"\n"
       "[tune]\nparams = [\"k1\"]\nopponents = [\"chaser\"]\n");
-  EXPECT_NE(tune.find("series, tournament and sweep"), std::string::npos) << tune;
+  EXPECT_NE(tune.find("keep_replays is for kinds series, sprt, sweep, tournament"), std::string::npos) << tune;
   const ExperimentConfig ok = ParseExperimentConfig(
       "kind = \"series\"\nkeep_replays = \"own_goals\"\n"
       "[series]\nhome = \"chaser\"\naway = \"wall\"\n",
@@ -186,7 +187,7 @@ TEST(ConfigDefaults, OverridesReplaceSizeKnobs) {
       "x.toml", o);
   EXPECT_EQ(c.pairs, 3);
   EXPECT_DOUBLE_EQ(c.minutes, 0.5);
-  EXPECT_EQ(c.series.prefix_pairs, 3);  // clipped to the run
+  EXPECT_EQ(c.Section<SeriesSection>().prefix_pairs, 3);  // clipped to the run
   EXPECT_DOUBLE_EQ(c.match.half_duration, 15.0);
 }
 

@@ -25,17 +25,25 @@ std::string FreshDir(const std::string& name) {
   return dir;
 }
 
-TournamentDef SmallTournament(const std::string& out, int threads) {
+// A tournament and its run context.
+struct SmallRun {
   TournamentDef def;
-  def.entrants = {"chaser", "random(interval=20)", "wall"};
-  def.pairs = 2;
-  def.seed = 42;
-  def.match.half_duration = 4.0;  // 2 x 4 s games keep the test fast
-  def.threads = threads;
-  def.out_dir = out;
-  def.progress = false;
-  return def;
+  RunContext run;
+};
+
+SmallRun SmallTournament(const std::string& out, int threads) {
+  SmallRun t;
+  t.def.entrants = {"chaser", "random(interval=20)", "wall"};
+  t.run.pairs = 2;
+  t.run.seed = 42;
+  t.run.match.half_duration = 4.0;  // 2 x 4 s games keep the test fast
+  t.run.threads = threads;
+  t.run.out_dir = out;
+  t.run.progress = false;
+  return t;
 }
+
+TournamentResult RunTournament(const SmallRun& t) { return pitchlab::RunTournament(t.def, t.run); }
 
 std::shared_ptr<const MatchConfig> AnyMatch() {
   return std::make_shared<const MatchConfig>();
@@ -145,8 +153,8 @@ TEST(Tournament, AStreamOfADifferentRunIsRefusedAndLeftAlone) {
   const std::string dir = FreshDir("other");
   RunTournament(SmallTournament(dir, 2));
   const std::string before = Slurp(dir + "/games.jsonl");
-  TournamentDef other = SmallTournament(dir, 2);
-  other.pairs = 1;  // more pairs would extend the run (run_extend_test.cc); fewer never
+  SmallRun other = SmallTournament(dir, 2);
+  other.run.pairs = 1;  // more pairs would extend the run (run_extend_test.cc); fewer never
   try {
     RunTournament(other);
     FAIL() << "expected a refusal";
@@ -158,11 +166,11 @@ TEST(Tournament, AStreamOfADifferentRunIsRefusedAndLeftAlone) {
 }
 
 TEST(Tournament, BadEntrantsFailBeforeAnyGame) {
-  TournamentDef def = SmallTournament(FreshDir("bad"), 1);
-  def.entrants = {"chaser", "chaserr"};
+  SmallRun def = SmallTournament(FreshDir("bad"), 1);
+  def.def.entrants = {"chaser", "chaserr"};
   EXPECT_THROW(RunTournament(def), std::invalid_argument);
-  EXPECT_FALSE(std::filesystem::exists(def.out_dir + "/games.jsonl"));
-  def.entrants = {"chaser"};
+  EXPECT_FALSE(std::filesystem::exists(def.run.out_dir + "/games.jsonl"));
+  def.def.entrants = {"chaser"};
   EXPECT_THROW(RunTournament(def), std::invalid_argument);
 }
 

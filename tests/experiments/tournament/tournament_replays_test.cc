@@ -36,24 +36,33 @@ std::vector<nlohmann::ordered_json> GameLines(const std::string& path) {
 }
 
 // chaser scores against idle within seconds: games with goals beyond the first job.
-TournamentDef Def(const std::string& out, const std::string& keep, int threads) {
+struct TournamentRun {
   TournamentDef def;
-  def.entrants = {"chaser", "idle"};
-  def.pairs = 3;
-  def.seed = 5;
-  def.match.half_duration = 8.0;
-  def.threads = threads;
-  def.out_dir = out;
-  def.progress = false;
-  def.keep_replays = ReplaySelection::Parse(keep);
-  return def;
+  RunContext run;
+};
+
+TournamentRun Def(const std::string& out, const std::string& keep, int threads) {
+  TournamentRun t;
+  t.def.entrants = {"chaser", "idle"};
+  t.run.pairs = 3;
+  t.run.seed = 5;
+  t.run.match.half_duration = 8.0;
+  t.run.threads = threads;
+  t.run.out_dir = out;
+  t.run.progress = false;
+  t.run.keep_replays = ReplaySelection::Parse(keep);
+  return t;
+}
+
+TournamentResult RunTournament(const TournamentRun& t) {
+  return pitchlab::RunTournament(t.def, t.run);
 }
 
 TEST(KeptReplays, TheSelectedGamesReplaysHaveTheirHashesInGamesJsonl) {
   const std::string dir = FreshDir("sel");
   // Game 0 by its index; the others only for a disallowed goal (with this seed and
   // these teams some games have one, some do not).
-  const TournamentDef def = Def(dir, "first:1,disallowed", 2);
+  const TournamentRun def = Def(dir, "first:1,disallowed", 2);
   const TournamentResult r = RunTournament(def);
   const auto games = GameLines(dir + "/games.jsonl");
   ASSERT_EQ(games.size(), 6u);
@@ -61,7 +70,7 @@ TEST(KeptReplays, TheSelectedGamesReplaysHaveTheirHashesInGamesJsonl) {
   for (const auto& g : games) {
     const std::int64_t job = g["job"].get<std::int64_t>();
     const std::string path = KeptReplayPath(dir + "/replays", job);
-    const bool selected = def.keep_replays.Selects(job, FactsOf(g));
+    const bool selected = def.run.keep_replays.Selects(job, FactsOf(g));
     ASSERT_EQ(std::filesystem::exists(path), selected) << path;
     if (!selected) continue;
     ++kept;
@@ -96,7 +105,7 @@ TEST(KeptReplays, AResumedRunWritesTheMissingOnesIdenticalToAFreshRun) {
 }
 
 TEST(KeptReplays, NeedAnOutputFolderAndAMatchingHash) {
-  TournamentDef def = Def("", "own_goals", 1);
+  TournamentRun def = Def("", "own_goals", 1);
   EXPECT_THROW(RunTournament(def), std::invalid_argument);
   const std::string dir = FreshDir("hash");
   Job job;

@@ -12,13 +12,14 @@
 #include <vector>
 
 #include "base/text_file.h"
-#include "experiments/config/experiment_config.h"
+#include "experiments/kinds/experiment_config.h"
 #include "experiments/run/game_run.h"
 #include "experiments/tune/tune.h"
 #include "experiments/tune/tune_objective.h"
 #include "experiments/tune/tune_recommend.h"
 #include "optimizer/optimizer.h"
 #include "tests/test_dir.h"
+#include "tests/experiments/tune/tune_test_def.h"
 
 namespace pitchlab {
 namespace {
@@ -47,8 +48,8 @@ std::string TempDir(const std::string& name) {
 
 // A cheap run: chaser's two keeper parameters against idle and random, 12 s games, one
 // pair per candidate and opponent, a few generations; hall of fame of `n`.
-TuneDef HofDef(const std::string& out, std::int64_t n) {
-  TuneDef d;
+testing::TestTune HofDef(const std::string& out, std::int64_t n) {
+  testing::TestTune d;
   d.strategy = "chaser";
   d.tune = {{"keeper_line", {}, {}}, {"keeper_reach", {}, {}}};
   d.opponents = {{"idle", 1.0}, {"random", 1.0}};
@@ -70,7 +71,7 @@ TuneDef HofDef(const std::string& out, std::int64_t n) {
   return d;
 }
 
-TuneResult RunAndWrite(const TuneDef& d) {
+TuneResult RunAndWrite(const testing::TestTune& d) {
   TuneResult r = RunTune(d);
   for (const auto& [name, text] : r.files) WriteFileAtomically(d.out_dir + "/" + name, text);
   WriteFileAtomically(d.out_dir + "/summary.json", r.summary.dump(2) + "\n");
@@ -120,7 +121,7 @@ Hall HallOfTrace(const std::string& out) {
 // stable opponent index; no more than N play at once; every file says so.
 TEST(TuneHallOfFameTest, ChampionsJoinWithStableSeedIndicesAndTheCapHolds) {
   const std::string out = TempDir("cap");
-  const TuneDef d = HofDef(out, 1);
+  const testing::TestTune d = HofDef(out, 1);
   const TuneResult r = RunAndWrite(d);
   const Hall h = HallOfTrace(out);
   ASSERT_GE(h.admitted, 2) << "this run is meant to admit (and so drop) champions";
@@ -237,7 +238,7 @@ TEST(TuneHallOfFameTest, ChampionsJoinWithStableSeedIndicesAndTheCapHolds) {
 
 TEST(TuneHallOfFameTest, OneAndTwoThreadsAndAResumeGiveTheSameFiles) {
   const std::string a = TempDir("t1"), b = TempDir("t2"), c = TempDir("resumed");
-  TuneDef d1 = HofDef(a, 2), d2 = HofDef(b, 2);
+  testing::TestTune d1 = HofDef(a, 2), d2 = HofDef(b, 2);
   d1.threads = 1;
   d2.threads = 2;
   const TuneResult full = RunAndWrite(d1);
@@ -264,7 +265,7 @@ TEST(TuneHallOfFameTest, OneAndTwoThreadsAndAResumeGiveTheSameFiles) {
   ExpectSameFiles(a, c, "after resume");
   // Another hall (size or weight) is another run: the stream is refused, untouched.
   const std::string before = ReadFile(c + "/games.jsonl");
-  TuneDef other = HofDef(c, 3);
+  testing::TestTune other = HofDef(c, 3);
   EXPECT_THROW(RunAndWrite(other), std::runtime_error);
   other = HofDef(c, 2);
   other.hall_of_fame_weight = 1.0;
@@ -287,12 +288,12 @@ TEST(TuneHallOfFameTest, ZeroIsTheRunWithoutTheKey) {
   const ExperimentConfig absent = ParseExperimentConfig(config, "absent.toml");
   const ExperimentConfig zero = ParseExperimentConfig(
       config + "hall_of_fame = 0\nhall_of_fame_weight = 3.0\n", "zero.toml");
-  EXPECT_EQ(zero.tune.hall_of_fame, 0);
-  EXPECT_EQ(TuneRunJson(absent.tune).dump(), TuneRunJson(zero.tune).dump());
-  EXPECT_FALSE(TuneRunJson(absent.tune).contains("hall_of_fame"));
+  EXPECT_EQ(zero.Section<TuneDef>().hall_of_fame, 0);
+  EXPECT_EQ(TuneRunJson(testing::FromConfig(absent)).dump(), TuneRunJson(testing::FromConfig(zero)).dump());
+  EXPECT_FALSE(TuneRunJson(testing::FromConfig(absent)).contains("hall_of_fame"));
   const std::string a = TempDir("absent"), b = TempDir("zero");
-  TuneDef da = absent.tune, db = zero.tune;
-  for (TuneDef* d : {&da, &db}) {
+  testing::TestTune da = testing::FromConfig(absent), db = testing::FromConfig(zero);
+  for (testing::TestTune* d : {&da, &db}) {
     d->threads = 2;
     d->progress = false;
   }
@@ -429,7 +430,7 @@ TEST(TuneHallOfFameTest, ConfigErrorsNameThePlaceAndTheKey) {
   e = error("hall_of_fam = 2\n");
   EXPECT_NE(e.find("did you mean 'hall_of_fame'"), std::string::npos) << e;
   // RunTune checks a definition made in code the same way.
-  TuneDef d = HofDef("", -1);
+  testing::TestTune d = HofDef("", -1);
   EXPECT_THROW(RunTune(d), std::invalid_argument);
   d = HofDef("", 1);
   d.hall_of_fame_weight = 0.0;

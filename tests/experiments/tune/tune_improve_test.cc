@@ -5,12 +5,13 @@
 #include <string>
 
 #include "experiments/tune/tune.h"
+#include "tests/experiments/tune/tune_test_def.h"
 
 namespace pitchlab {
 namespace {
 
 TEST(TuneImproveTest, BadStartImprovesOnFreshSeeds) {
-  TuneDef d;
+  testing::TestTune d;
   d.strategy = "principle";
   d.tune = {{"k1", {}, {}}, {"max_speed", {}, {}}, {"kick_speed", {}, {}}};
   // k1 = 0.05 (fitness almost only by goal distance), slow robots, soft kicks: about

@@ -9,11 +9,12 @@
 #include <string>
 
 #include "base/text_file.h"
-#include "experiments/config/experiment_config.h"
+#include "experiments/kinds/experiment_config.h"
 #include "experiments/tune/tune.h"
 #include "experiments/tune/tune_space.h"
 #include "tests/cli/cli_runner.h"
 #include "tests/test_dir.h"
+#include "tests/experiments/tune/tune_test_def.h"
 
 namespace pitchlab {
 namespace {
@@ -46,22 +47,22 @@ TEST(TunePool, APoolFileIsTheRunWithItsOpponentsListed) {
   const ExperimentConfig pooled = ParseExperimentConfig(
       std::string(kTuneHead) + "pool = \"../pools/cheap.toml\"\n",
       (dir / "exp" / "pooled.toml").string());
-  ASSERT_EQ(pooled.tune.opponents.size(), 2u);
-  EXPECT_EQ(pooled.tune.opponents[0].spec, "idle");
-  EXPECT_EQ(pooled.tune.opponents[0].weight, 2.0);
-  EXPECT_EQ(pooled.tune.opponents[1].spec, "chaser(params=../results/keeper.toml)");
-  EXPECT_EQ(pooled.tune.opponents[1].weight, 1.0);
+  ASSERT_EQ(pooled.Section<TuneDef>().opponents.size(), 2u);
+  EXPECT_EQ(pooled.Section<TuneDef>().opponents[0].spec, "idle");
+  EXPECT_EQ(pooled.Section<TuneDef>().opponents[0].weight, 2.0);
+  EXPECT_EQ(pooled.Section<TuneDef>().opponents[1].spec, "chaser(params=../results/keeper.toml)");
+  EXPECT_EQ(pooled.Section<TuneDef>().opponents[1].weight, 1.0);
   const ExperimentConfig listed = ParseExperimentConfig(
       std::string(kTuneHead) +
           "opponents = [\"idle\", \"chaser(params=../results/keeper.toml)\"]\n"
           "weights = [2.0, 1.0]\n",
       (dir / "exp" / "listed.toml").string());
-  EXPECT_EQ(TuneRunJson(pooled.tune).dump(), TuneRunJson(listed.tune).dump());
+  EXPECT_EQ(TuneRunJson(testing::FromConfig(pooled)).dump(), TuneRunJson(testing::FromConfig(listed)).dump());
   // Played: the same games and files.
-  TuneDef a = pooled.tune, b = listed.tune;
+  testing::TestTune a = testing::FromConfig(pooled), b = testing::FromConfig(listed);
   a.out_dir = (dir / "a").string();
   b.out_dir = (dir / "b").string();
-  for (TuneDef* d : {&a, &b}) {
+  for (testing::TestTune* d : {&a, &b}) {
     d->threads = 2;
     d->progress = false;
   }

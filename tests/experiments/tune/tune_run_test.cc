@@ -16,6 +16,7 @@
 #include "experiments/tune/tune.h"
 #include "experiments/run/game_run.h"
 #include "experiments/tune/tune_objective.h"
+#include "tests/experiments/tune/tune_test_def.h"
 
 namespace pitchlab {
 namespace {
@@ -39,8 +40,8 @@ std::string TempDir(const std::string& name) {
 }
 
 // A small, fast run: two principle parameters against simurosot_default, 12 s games.
-TuneDef SmallDef(const std::string& out) {
-  TuneDef d;
+testing::TestTune SmallDef(const std::string& out) {
+  testing::TestTune d;
   d.strategy = "principle";
   d.tune = {{"k1", {}, {}}, {"swap_margin", {}, {}}};
   d.opponents = {{"simurosot_default", 1.0}};
@@ -60,7 +61,7 @@ TuneDef SmallDef(const std::string& out) {
 }
 
 // RunTune, and its files written as the experiment runner writes them.
-TuneResult RunAndWrite(const TuneDef& d) {
+TuneResult RunAndWrite(const testing::TestTune& d) {
   TuneResult r = RunTune(d);
   for (const auto& [name, text] : r.files) WriteFileAtomically(d.out_dir + "/" + name, text);
   WriteFileAtomically(d.out_dir + "/summary.json", r.summary.dump(2) + "\n");
@@ -111,7 +112,7 @@ TEST(TuneRunTest, PairSeedIsTheSeedOfTheGauntletsGames) {
 
 TEST(TuneRunTest, CommonSeedsInABatchFreshSeedsForReevaluationAndValidation) {
   const std::string out = TempDir("crn");
-  const TuneDef d = SmallDef(out);
+  const testing::TestTune d = SmallDef(out);
   const TuneResult r = RunAndWrite(d);
   ASSERT_EQ(r.summary["search"]["generations"].get<int>(), 2);
   // Every seed the run could use, by role.
@@ -183,7 +184,7 @@ TEST(TuneRunTest, ResumeFromACutStreamGivesIdenticalFiles) {
         << f << " differs after resume";
   }
   // A different definition refuses the stream and leaves it alone.
-  TuneDef other = SmallDef(b);
+  testing::TestTune other = SmallDef(b);
   other.seed = 8;
   const std::string before = ReadFile(b + "/games.jsonl");
   EXPECT_THROW(RunAndWrite(other), std::runtime_error);
@@ -194,7 +195,7 @@ TEST(TuneRunTest, ResumeFromACutStreamGivesIdenticalFiles) {
 
 TEST(TuneRunTest, ThreadCountChangesNothing) {
   const std::string a = TempDir("t1"), b = TempDir("t2");
-  TuneDef d1 = SmallDef(a), d2 = SmallDef(b);
+  testing::TestTune d1 = SmallDef(a), d2 = SmallDef(b);
   d1.threads = 1;
   d2.threads = 2;
   d1.racing = d2.racing = true;  // racing decisions too
@@ -260,7 +261,7 @@ TEST(TuneRunTest, OneJobListForManySubjectsIsTheStreamOfOnePlayEach) {
 }
 
 TEST(TuneRunTest, BadDefinitionsFailBeforeAnyGame) {
-  TuneDef d = SmallDef("");
+  testing::TestTune d = SmallDef("");
   d.opponents.clear();
   EXPECT_THROW(RunAndWrite(d), std::invalid_argument);
   d = SmallDef("");

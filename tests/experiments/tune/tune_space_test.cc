@@ -9,13 +9,14 @@
 
 #include "strategies/core/params_file.h"
 #include "strategies/core/registry.h"
+#include "tests/experiments/tune/tune_test_def.h"
 
 namespace pitchlab {
 namespace {
 
-std::string ErrorOf(const TuneDef& def) {
+std::string ErrorOf(const testing::TestTune& def) {
   try {
-    BuildTuneSpace(def);
+    BuildTuneSpace(def, def.base_dir);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
@@ -23,10 +24,10 @@ std::string ErrorOf(const TuneDef& def) {
 }
 
 TEST(TuneSpaceTest, BoundsAndScalesComeFromTheTable) {
-  TuneDef def;
+  testing::TestTune def;
   def.strategy = "principle";
   def.tune = {{"k1", {}, {}}, {"possession_distance", {}, {}}, {"position_gain", {}, {}}};
-  const TuneSpace ts = BuildTuneSpace(def);
+  const TuneSpace ts = BuildTuneSpace(def, def.base_dir);
   const ParamTable& table = *FindStrategy("principle")->params;
   ASSERT_EQ(ts.space.size(), 3u);
   EXPECT_EQ(ts.space[0].name, "k1");
@@ -45,10 +46,10 @@ TEST(TuneSpaceTest, BoundsAndScalesComeFromTheTable) {
 }
 
 TEST(TuneSpaceTest, IntegerParameterGetsIntegerCells) {
-  TuneDef def;
+  testing::TestTune def;
   def.strategy = "random";
   def.tune = {{"interval", 10.0, 13.0}};
-  const TuneSpace ts = BuildTuneSpace(def);
+  const TuneSpace ts = BuildTuneSpace(def, def.base_dir);
   ASSERT_EQ(ts.space.size(), 1u);
   EXPECT_TRUE(ts.space[0].integer);
   // Four integers 10..13, each a quarter of [0, 1].
@@ -63,12 +64,12 @@ TEST(TuneSpaceTest, IntegerParameterGetsIntegerCells) {
 }
 
 TEST(TuneSpaceTest, FixAllStartAndSpecText) {
-  TuneDef def;
+  testing::TestTune def;
   def.strategy = "principle";
   def.tune_all = true;
   def.fixed = {{"k1", "0.6"}};
   def.start = {{"swap_margin", "0.2"}};
-  const TuneSpace ts = BuildTuneSpace(def);
+  const TuneSpace ts = BuildTuneSpace(def, def.base_dir);
   const ParamTable& table = *FindStrategy("principle")->params;
   std::size_t tunable = 0;
   for (const ParamSpec& s : table) tunable += s.tunable && s.IsNumber();
@@ -87,7 +88,7 @@ TEST(TuneSpaceTest, FixAllStartAndSpecText) {
 }
 
 TEST(TuneSpaceTest, BadInputNamesTheFieldAndWhatIsAllowed) {
-  TuneDef def;
+  testing::TestTune def;
   def.strategy = "principle";
   def.tune = {{"possesion_distance", {}, {}}};
   std::string e = ErrorOf(def);

@@ -1,11 +1,11 @@
 // kind = "sprt": a candidate against a baseline on side-swapped pairs until the SPRT
 // (experiments/stats/sprt.h) decides, checked after every complete pair, or `pairs`
 // pairs were played. The decision depends only on the games before it, so a resumed or
-// rerun test stops at the same pair.
+// rerun test stops at the same pair. Its shortcut: `pitchlab test`.
 #include <fmt/format.h>
 
 #include "engine/match_config_json.h"
-#include "experiments/kinds/experiment_runner.h"
+#include "experiments/kinds/kind_of.h"
 #include "experiments/run/game_run.h"
 #include "experiments/report/markdown.h"
 #include "experiments/stats/sprt.h"
@@ -14,6 +14,15 @@
 
 namespace pitchlab {
 namespace {
+
+// A sequential test of a candidate against a baseline on side-swapped pairs, as
+// fishtest runs it: pairs are played until the log-likelihood ratio of the pentanomial
+// results crosses a bound, or `pairs` pairs were played.
+struct SprtSection {
+  std::string candidate, baseline;  // strategy specs (required)
+  double elo0 = 0.0, elo1 = 20.0;   // logistic Elo under H0 and H1
+  double alpha = 0.05, beta = 0.05;
+};
 
 nlohmann::ordered_json SprtJson(const SprtSection& s, const stats::SprtResult& r) {
   return {{"elo0", s.elo0},
@@ -26,9 +35,8 @@ nlohmann::ordered_json SprtJson(const SprtSection& s, const stats::SprtResult& r
           {"result", stats::DecisionName(r.status)}};
 }
 
-std::string Markdown(const ExperimentConfig& c, const EncounterTally& tally,
+std::string Markdown(const SprtSection& s, const RunContext& c, const EncounterTally& tally,
                      const stats::SprtResult& r, const nlohmann::ordered_json& summary) {
-  const SprtSection& s = c.sprt;
   std::string md = fmt::format(
       "SPRT of `{}` (candidate) against `{}`: elo0 = {}, elo1 = {}, alpha = {}, beta = {}, "
       "at most {} pairs of {:g}-minute games, seed {}.\n\n",
@@ -65,10 +73,60 @@ std::string Text(const SprtSection& s, const EncounterTally& tally,
   return out;
 }
 
-}  // namespace
+class SprtKind final : public KindOf<SprtSection> {
+ public:
+  std::string_view name() const override { return "sprt"; }
+  std::string_view summary() const override {
+    return "an SPRT of a candidate against a baseline on side-swapped pairs, as fishtest "
+           "runs it: pairs until the log-likelihood ratio crosses a bound (or `pairs`)";
+  }
+  const KindShortcut* shortcut() const override {
+    static const KindShortcut s = [] {
+      KindShortcut k;
+      k.command = "test";
+      k.description =
+          "SPRT of a candidate against a baseline on side-swapped pairs (fishtest-style); "
+          "rerun the same command to resume";
+      k.config_name = "test";
+      k.pairs = 2000;
+      k.pairs_flag = "--max-pairs";
+      k.pairs_help = "Stop undecided after this many pairs";
+      k.default_out = [](const ExperimentConfig&) { return std::string("results/test"); };
+      return k;
+    }();
+    return &s;
+  }
 
-KindOutput RunSprtKind(const ExperimentConfig& c, const RunOptions& o) {
-  const SprtSection& s = c.sprt;
+ protected:
+  const KeyTable<SprtSection>& keys() const override {
+    static const KeyTable<SprtSection> t = [] {
+      KeyTable<SprtSection> k;
+      k.Spec("candidate", &SprtSection::candidate, "the candidate's strategy spec")
+          .FlagRequired();
+      k.Spec("baseline", &SprtSection::baseline, "the baseline's strategy spec")
+          .FlagRequired();
+      k.Number("elo0", &SprtSection::elo0, 0.0, -1000, 1000, "logistic Elo under H0");
+      k.Number("elo1", &SprtSection::elo1, 20.0, -1000, 1000, "logistic Elo under H1");
+      k.Number("alpha", &SprtSection::alpha, 0.05, 1e-6, 0.5, "false-positive rate");
+      k.Number("beta", &SprtSection::beta, 0.05, 1e-6, 0.5, "false-negative rate");
+      return k;
+    }();
+    return t;
+  }
+  void Check(const TomlSection& s, const SectionReading&, SprtSection& t) const override {
+    try {
+      stats::ValidateSprtConfig({t.elo0, t.elo1, t.alpha, t.beta});
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(s.At("elo1") + e.what());
+    }
+  }
+  std::vector<std::string> SpecsOf(const SprtSection& s) const override {
+    return {s.candidate, s.baseline};
+  }
+  KindOutput RunSection(const SprtSection& s, const RunContext& c) const override;
+};
+
+KindOutput SprtKind::RunSection(const SprtSection& s, const RunContext& c) const {
   const stats::SprtConfig config{s.elo0, s.elo1, s.alpha, s.beta};
   stats::ValidateSprtConfig(config);
   const std::vector<EntrantPtr> entrants = MakeEntrants({s.candidate, s.baseline}, c.base_dir);
@@ -96,7 +154,7 @@ KindOutput RunSprtKind(const ExperimentConfig& c, const RunOptions& o) {
                        result.lower_bound, result.upper_bound);
   };
   const GamesPlayed g = PlaySchedule(
-      schedule, run, {o.out_dir, "", c.keep_replays, o.threads, {"max_pairs"}, {}}, o.progress, "sprt",
+      schedule, run, c.RunnerOptions({"max_pairs"}), c.progress, "sprt",
       [&](const Job& job, const nlohmann::ordered_json& game) {
         tally.Add(job, game);
         if (job.side == 1) result = sprt.Evaluate(tally.pairs());
@@ -109,9 +167,13 @@ KindOutput RunSprtKind(const ExperimentConfig& c, const RunOptions& o) {
   out.games_resumed = g.resumed;
   out.summary = EncounterJson(s.candidate, s.baseline, tally);
   out.summary["sprt"] = SprtJson(s, result);
-  out.markdown = Markdown(c, tally, result, out.summary);
+  out.markdown = Markdown(s, c, tally, result, out.summary);
   out.text = Text(s, tally, result, out.summary);
   return out;
 }
+
+PITCHLAB_REGISTER_KIND(SprtKind);
+
+}  // namespace
 
 }  // namespace pitchlab

@@ -1,6 +1,5 @@
-// The [sweep] section of experiment configs (config_sections.h): the swept strategy,
-// its opponents, the design and the swept parameters, each a numeric parameter of the
-// strategy or a numeric match condition ("match.KEY").
+// The swept parameters of the [sweep] section (sweep_section.h), each a numeric
+// parameter of the strategy or a numeric match condition ("match.KEY").
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -10,8 +9,8 @@
 #include <stdexcept>
 
 #include "base/number_format.h"
-#include "experiments/config/config_sections.h"
-#include "experiments/config/opponent_pool.h"
+#include "engine/match_config_fields.h"
+#include "experiments/kinds/sweep/sweep_section.h"
 #include "strategies/core/registry.h"
 #include "strategies/core/spec.h"
 
@@ -191,26 +190,9 @@ void CheckMatchCorners(const TomlSection& s, const std::vector<SweepParam>& para
 
 }  // namespace
 
-void ReadSweep(const TomlSection& s, ExperimentConfig& c) {
-  s.CheckNoUnknownKeys(
-      {"strategy", "opponents", "weights", "pool", "design", "samples", "params"});
-  SweepSection& w = c.sweep;
-  w.strategy = CheckedSpec(s, "strategy",
-                           s.RequiredString("strategy", "the swept strategy's spec"),
-                           c.base_dir);
-  OpponentList opponents = ReadOpponentList(s, c.base_dir);
-  w.opponents = std::move(opponents.specs);
-  w.weights = std::move(opponents.weights);
-  w.pool = std::move(opponents.pool);
-  w.design = s.Choice("design", "grid", {"grid", "lhs", "slices"});
+void ReadSweepParams(const TomlSection& s, const std::string& base_dir, SweepSection& w) {
   const bool lhs = w.design == "lhs";
   const bool slices = w.design == "slices";
-  w.samples =
-      static_cast<int>(s.Int("samples", 10, 2, static_cast<std::int64_t>(kMaxSweepPoints)));
-  if (!lhs && s.Has("samples")) {
-    throw std::invalid_argument(
-        s.At("samples") + "only a Latin hypercube (design = \"lhs\") takes samples");
-  }
   const std::vector<const toml::table*> tables = s.Tables("params");
   if (tables.empty()) {
     throw std::invalid_argument(s.Where("params") + ": missing required key '" +
@@ -226,7 +208,7 @@ void ReadSweep(const TomlSection& s, ExperimentConfig& c) {
   }
   const Spec base = ParseSpec(w.strategy);
   // The resolved table: a library's strategy sweeps the parameters its library declares.
-  const StrategyDef resolved = ResolveStrategy(w.strategy, c.base_dir);
+  const StrategyDef resolved = ResolveStrategy(w.strategy, base_dir);
   const StrategyInfo* info = resolved.info;
   for (std::size_t i = 0; i < tables.size(); ++i) {
     SweepParam p;
@@ -278,7 +260,28 @@ void ReadSweep(const TomlSection& s, ExperimentConfig& c) {
                                        points, kMaxSweepPoints));
     }
   }
-  CheckMatchCorners(s, w.params, c.match);
+}
+
+void CheckSweepMatch(const TomlSection& s, const SweepSection& w, const MatchConfig& base) {
+  CheckMatchCorners(s, w.params, base);
+}
+
+nlohmann::ordered_json SweepParamsJson(const std::vector<SweepParam>& ps) {
+  nlohmann::ordered_json params = nlohmann::ordered_json::array();
+  for (const SweepParam& p : ps) {
+    nlohmann::ordered_json q;
+    q["name"] = p.name;
+    q["min"] = p.min;
+    q["max"] = p.max;
+    q["step"] = p.step;
+    q["count"] = p.count;
+    q["values"] = p.values;
+    q["integer"] = p.integer;
+    if (p.mark) q["mark"] = *p.mark;
+    if (!p.mark_label.empty()) q["mark_label"] = p.mark_label;
+    params.push_back(q);
+  }
+  return params;
 }
 
 }  // namespace pitchlab

@@ -1,13 +1,10 @@
-// kind = "tune": RunTune (experiments/tune/tune.h) into the output folder (it writes
-// games.jsonl); its trace, best.toml, validation.json and convergence.svg go out with
-// the kind's output, and summary.md is made here.
+#include "experiments/kinds/tune/tune_report.h"
+
 #include <fmt/format.h>
 
-
 #include "base/number_format.h"
-#include "experiments/report/markdown.h"
-#include "experiments/kinds/experiment_runner.h"
 #include "experiments/kinds/tune/tune_changes.h"
+#include "experiments/report/markdown.h"
 #include "strategies/core/params.h"
 #include "strategies/core/spec.h"
 
@@ -155,16 +152,7 @@ std::string Text(const TuneDef& d, const TuneResult& r) {
 
 }  // namespace
 
-KindOutput RunTuneKind(const ExperimentConfig& c, const RunOptions& o) {
-  TuneDef def = c.tune;
-  def.seed = c.seed;
-  def.pairs_per_candidate = c.pairs;
-  def.match = c.match;
-  def.threads = o.threads;
-  def.out_dir = o.out_dir;
-  def.progress = o.progress;
-  const TuneResult r = RunTune(def);
-
+KindOutput TuneOutput(const TuneDef& def, const RunContext& c, const TuneResult& r) {
   KindOutput out;
   out.games_played = r.games_played;
   out.games_resumed = r.games_resumed;
@@ -174,22 +162,22 @@ KindOutput RunTuneKind(const ExperimentConfig& c, const RunOptions& o) {
   md += fmt::format(
       "Tuning `{}` with {} ({} objective), {} pairs per candidate and opponent, "
       "{:g}-minute games, budget {} games, seed {}.\n\n",
-      def.strategy, def.algorithm, def.objective, def.pairs_per_candidate, c.minutes,
-      def.budget_games, def.seed);
+      def.strategy, def.algorithm, def.objective, c.pairs, c.minutes,
+      def.budget_games, c.seed);
   md += fmt::format("Best (re-evaluated, {} games): {} = {} [{}, {}]\n\n", r.best_games,
                     def.objective, Fixed2(r.best_value), Fixed2(r.best_lo),
                     Fixed2(r.best_hi));
   md += "Best spec: `" + r.best_spec + "`\n\nStart spec: `" + r.start_spec + "`\n\n";
   md += TuneChangeMarkdown(r.best, r.summary);
   md += "\nExact values: best.toml.\n";
-  md += "\nLoad it as `" + UseSpec(def.strategy, o.out_dir) + "`.\n\n";
+  md += "\nLoad it as `" + UseSpec(def.strategy, c.out_dir) + "`.\n\n";
   if (r.summary.contains("hall_of_fame")) md += HallOfFameMarkdown(r.summary["hall_of_fame"]);
   if (!r.validation.is_null()) {
     md += ValidationMarkdown(r.validation);
   }
   md += "![convergence](convergence.svg)\n\nTrace: trace.csv / trace.jsonl.\n";
   out.text = Text(def, r);
-  out.text += "use: " + UseSpec(def.strategy, o.out_dir) + "\n";
+  out.text += "use: " + UseSpec(def.strategy, c.out_dir) + "\n";
   return out;
 }
 

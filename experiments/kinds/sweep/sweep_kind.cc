@@ -8,7 +8,8 @@
 
 
 #include "engine/match_config_json.h"
-#include "experiments/kinds/experiment_runner.h"
+#include "experiments/config/opponent_pool.h"
+#include "experiments/kinds/kind_of.h"
 #include "experiments/kinds/sweep/sweep_points.h"
 #include "experiments/kinds/sweep/sweep_report.h"
 #include "experiments/run/game_run.h"
@@ -19,10 +20,10 @@ namespace pitchlab {
 namespace {
 
 // Everything that defines the games: the stream's header.
-nlohmann::ordered_json SweepHeader(const ExperimentConfig& c, const StrategyDef& base,
+nlohmann::ordered_json SweepHeader(const SweepSection& w, const RunContext& c,
+                                   const StrategyDef& base,
                                    const std::vector<SweepPoint>& points,
                                    const std::vector<EntrantPtr>& entrants) {
-  const SweepSection& w = c.sweep;
   const int n_points = static_cast<int>(points.size());
   const int n_opp = static_cast<int>(w.opponents.size());
   nlohmann::ordered_json run;
@@ -54,10 +55,88 @@ nlohmann::ordered_json SweepHeader(const ExperimentConfig& c, const StrategyDef&
   return run;
 }
 
-}  // namespace
+class SweepKind final : public KindOf<SweepSection> {
+ public:
+  std::string_view name() const override { return "sweep"; }
+  std::string_view summary() const override {
+    return "every point of a grid or Latin hypercube over a strategy's parameters and "
+           "match conditions against opponents: points.csv, curves and heatmaps";
+  }
+  nlohmann::ordered_json SeedsJson(const KindSection& s, std::uint64_t seed) const override {
+    nlohmann::ordered_json j = Kind::SeedsJson(s, seed);
+    if (Of(s).design == "lhs") {
+      j["lhs"] = "Latin hypercube drawn from Rng(SeedFor(run_seed, 0x4C48535F53574545))";
+    }
+    return j;
+  }
 
-KindOutput RunSweepKind(const ExperimentConfig& c, const RunOptions& o) {
-  const SweepSection& w = c.sweep;
+ protected:
+  const KeyTable<SweepSection>& keys() const override {
+    static const KeyTable<SweepSection> t = [] {
+      KeyTable<SweepSection> k;
+      k.Spec("strategy", &SweepSection::strategy, "the swept strategy's spec");
+      k.Custom("opponents", KeyType::kSpecList,
+               "the opponents' specs (or a pool file: pool)",
+               [](const TomlSection& s, const KeyContext& ctx, SweepSection& w) {
+                 OpponentList o = ReadOpponentList(s, ctx.base_dir);
+                 w.opponents = std::move(o.specs);
+                 w.weights = std::move(o.weights);
+                 w.pool = std::move(o.pool);
+               },
+               [](const SweepSection& w) { return nlohmann::ordered_json(w.opponents); })
+          .Required();
+      k.Custom("weights", KeyType::kNumberList,
+               "one per opponent, > 0 (1 each when absent): their shares of the pooled "
+               "result",
+               nullptr, [](const SweepSection& w) { return nlohmann::ordered_json(w.weights); })
+          .ReadBy("opponents");
+      k.Custom("pool", KeyType::kString,
+               "an opponent pool file (experiments/config/opponent_pool.h) instead of "
+               "opponents, read from the config's folder",
+               nullptr, [](const SweepSection& w) { return nlohmann::ordered_json(w.pool); })
+          .ReadBy("opponents");
+      k.Choice("design", &SweepSection::design, "grid", {"grid", "lhs", "slices"},
+               "grid (1 or 2 parameters), lhs (a Latin hypercube of samples points) or "
+               "slices (each parameter's grid alone, the others at the strategy's values)");
+      k.Custom("samples", KeyType::kInteger, "lhs: the number of points",
+               [](const TomlSection& s, const KeyContext&, SweepSection& w) {
+                 w.samples = static_cast<int>(
+                     s.Int("samples", 10, 2, static_cast<std::int64_t>(kMaxSweepPoints)));
+                 if (w.design != "lhs" && s.Has("samples")) {
+                   throw std::invalid_argument(
+                       s.At("samples") +
+                       "only a Latin hypercube (design = \"lhs\") takes samples");
+                 }
+               },
+               [](const SweepSection& w) {
+                 return nlohmann::ordered_json(w.design == "lhs" ? w.samples : 0);
+               })
+          .DefaultText("10")
+          .Range(2, kMaxSweepPoints);
+      k.Custom("params", KeyType::kTableList,
+               "one [[sweep.params]] table per swept parameter: name (a numeric parameter "
+               "or match.KEY), min and max with step or count, or values; mark, mark_label",
+               [](const TomlSection& s, const KeyContext& ctx, SweepSection& w) {
+                 ReadSweepParams(s, ctx.base_dir, w);
+               },
+               [](const SweepSection& w) { return SweepParamsJson(w.params); })
+          .Required();
+      return k;
+    }();
+    return t;
+  }
+  void Check(const TomlSection& s, const SectionReading& r, SweepSection& w) const override {
+    CheckSweepMatch(s, w, r.config.match);
+  }
+  std::vector<std::string> SpecsOf(const SweepSection& w) const override {
+    std::vector<std::string> specs = w.opponents;
+    specs.insert(specs.begin(), w.strategy);
+    return specs;
+  }
+  KindOutput RunSection(const SweepSection& w, const RunContext& c) const override;
+};
+
+KindOutput SweepKind::RunSection(const SweepSection& w, const RunContext& c) const {
   const StrategyDef base = ResolveStrategy(w.strategy, c.base_dir);
   const std::vector<SweepPoint> points = SweepPoints(w, base, c.match, c.seed);
   const int n_points = static_cast<int>(points.size());
@@ -74,8 +153,8 @@ KindOutput RunSweepKind(const ExperimentConfig& c, const RunOptions& o) {
   std::vector<EncounterStats> stats(schedule.encounters().size());
   KindOutput out;
   const GamesPlayed g = PlaySchedule(
-      schedule, SweepHeader(c, base, points, entrants), {o.out_dir, "", c.keep_replays, o.threads, {"pairs"}, {"entrants", "resolved"}},
-      o.progress, "sweep", [&](const Job& job, const nlohmann::ordered_json& game) {
+      schedule, SweepHeader(w, c, base, points, entrants),
+      c.RunnerOptions({"pairs"}, {"entrants", "resolved"}), c.progress, "sweep", [&](const Job& job, const nlohmann::ordered_json& game) {
         stats[job.encounter].Add(job, game);
         return true;
       });
@@ -83,7 +162,7 @@ KindOutput RunSweepKind(const ExperimentConfig& c, const RunOptions& o) {
   out.games_resumed = g.resumed;
 
   // rows[point][opponent]
-  SweepTable table{c, points, {}, {}};
+  SweepTable table{w, c, points, {}, {}};
   if (w.design == "slices") table.base_values = BaseValues(w.params, base);
   auto& rows = table.rows;
   rows.assign(
@@ -138,5 +217,9 @@ KindOutput RunSweepKind(const ExperimentConfig& c, const RunOptions& o) {
   out.markdown = SweepMarkdown(table, answer, plots);
   return out;
 }
+
+PITCHLAB_REGISTER_KIND(SweepKind);
+
+}  // namespace
 
 }  // namespace pitchlab

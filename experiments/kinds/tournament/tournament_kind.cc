@@ -1,13 +1,16 @@
 // kind = "tournament": RunTournament (experiments/tournament/tournament.h) plus the
-// crosstable, the ratings plot and summary.md.
+// crosstable, the ratings plot and summary.md. Its shortcut: `pitchlab tournament`.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "base/suggest.h"
+#include "experiments/kinds/kind_of.h"
 #include "experiments/plot/interval_chart.h"
 #include "experiments/report/markdown.h"
-#include "experiments/kinds/experiment_runner.h"
 #include "experiments/tournament/tournament.h"
+#include "strategies/core/display_name.h"
 
 namespace pitchlab {
 namespace {
@@ -31,23 +34,84 @@ std::string ForfeitsMarkdown(const TournamentResult& r) {
   return md + MarkdownTable({"entrant", "games", "reason", "first"}, rows);
 }
 
-}  // namespace
+class TournamentKind final : public KindOf<TournamentDef> {
+ public:
+  std::string_view name() const override { return "tournament"; }
+  std::string_view summary() const override {
+    return "a round robin (or gauntlet) between strategy specs: crosstable, Elo with "
+           "intervals, ratings";
+  }
+  const KindShortcut* shortcut() const override {
+    static const KindShortcut s = [] {
+      KindShortcut k;
+      k.command = "tournament";
+      k.description =
+          "Round robin (or gauntlet) between strategies: crosstable, Elo with "
+          "intervals, ratings. Rerun the same command to resume an interrupted run.";
+      k.config_name = "tournament";
+      k.default_out = [](const ExperimentConfig&) { return std::string("results/tournament"); };
+      return k;
+    }();
+    return &s;
+  }
 
-KindOutput RunTournamentKind(const ExperimentConfig& c, const RunOptions& o) {
-  TournamentDef def;
-  def.entrants = c.tournament.entrants;
-  def.base_dir = c.base_dir;
-  def.pairs = c.pairs;
-  def.seed = c.seed;
-  def.gauntlet = c.tournament.gauntlet;
-  def.candidates = c.tournament.candidates;
-  def.anchor = c.tournament.anchor;
-  def.match = c.match;
-  def.threads = o.threads;
-  def.out_dir = o.out_dir;
-  def.progress = o.progress;
-  def.keep_replays = c.keep_replays;
-  const TournamentResult r = RunTournament(def);
+ protected:
+  const KeyTable<TournamentDef>& keys() const override {
+    static const KeyTable<TournamentDef> t = [] {
+      KeyTable<TournamentDef> k;
+      k.SpecList("entrants", &TournamentDef::entrants, 2, "the entrants' strategy specs")
+          .FlagRequired()
+          .Flag("--entrants", "Strategy specs separated by ';'");
+      k.Bool("gauntlet", &TournamentDef::gauntlet, false,
+             "a gauntlet: the first `candidates` entrants play every other entrant")
+          .Flag("--gauntlet",
+                "Gauntlet: the first --candidates entrants play every other entrant");
+      k.Integer("candidates", &TournamentDef::candidates, 1, 1, kMaxScheduleEntrants - 1,
+                "gauntlet: how many of the first entrants are candidates (at most all but "
+                "one)");
+      k.String("anchor", &TournamentDef::anchor, "",
+               "the entrant rated 0 (\"\" = the last one)")
+          .JsonAs([](const TournamentDef& t) {
+            return nlohmann::ordered_json(t.anchor.empty() ? t.entrants.back() : t.anchor);
+          });
+      return k;
+    }();
+    return t;
+  }
+  void Check(const TomlSection& s, const SectionReading& r, TournamentDef& t) const override {
+    if (const std::string e = DuplicateEntrantError(MakeEntrants(t.entrants, r.config.base_dir));
+        !e.empty()) {
+      throw std::invalid_argument(s.At("entrants") + e);
+    }
+    for (std::size_t i = 0; i < t.entrants.size(); ++i) {
+      for (std::size_t j = 0; j < i; ++j) {
+        if (DisplayName(t.entrants[i]) == DisplayName(t.entrants[j])) {
+          throw std::invalid_argument(s.At("entrants") + "entrants " + std::to_string(j + 1) +
+                                      " and " + std::to_string(i + 1) + " have the same name '" +
+                                      DisplayName(t.entrants[i]) +
+                                      "'; every entrant's name= must differ");
+        }
+      }
+    }
+    const std::int64_t most = static_cast<std::int64_t>(t.entrants.size()) - 1;
+    if (t.candidates > most) {
+      throw std::invalid_argument(s.At("candidates") +
+                                  fmt::format("must be an integer in [1, {}], got {}", most,
+                                              t.candidates));
+    }
+    if (!t.anchor.empty() &&
+        std::find(t.entrants.begin(), t.entrants.end(), t.anchor) == t.entrants.end()) {
+      throw std::invalid_argument(s.At("anchor") + "must be one of the entrants (" +
+                                  JoinNames(t.entrants) + "); got '" + t.anchor + "'" +
+                                  SuggestionSuffix(t.anchor, t.entrants));
+    }
+  }
+  std::vector<std::string> SpecsOf(const TournamentDef& t) const override { return t.entrants; }
+  KindOutput RunSection(const TournamentDef& t, const RunContext& c) const override;
+};
+
+KindOutput TournamentKind::RunSection(const TournamentDef& def, const RunContext& c) const {
+  const TournamentResult r = RunTournament(def, c);
 
   KindOutput out;
   out.games_played = r.games_played;
@@ -57,7 +121,7 @@ KindOutput RunTournamentKind(const ExperimentConfig& c, const RunOptions& o) {
   out.text = TournamentTable(r);
   if (r.replays_kept > 0) {
     out.text += fmt::format("replays: {} game(s) selected by '{}', in {}/replays/job-<index>.pitchreplay\n",
-                            r.replays_kept, c.keep_replays.text(), o.out_dir);
+                            r.replays_kept, c.keep_replays.text(), c.out_dir);
   }
 
   // Ratings, best first (stable: ties keep the entrants' order).
@@ -91,7 +155,7 @@ KindOutput RunTournamentKind(const ExperimentConfig& c, const RunOptions& o) {
   std::string& md = out.markdown;
   md += fmt::format(
       "{} with {} entrants, {} pairs per encounter of {:g}-minute games, seed {}.\n\n",
-      c.tournament.gauntlet ? "Gauntlet" : "Round robin", c.tournament.entrants.size(),
+      def.gauntlet ? "Gauntlet" : "Round robin", def.entrants.size(),
       c.pairs, c.minutes, c.seed);
   md += "## Ratings (maximum-likelihood Elo, anchored on `" +
         r.summary["anchor"].get<std::string>() + "` = 0)\n\n";
@@ -128,5 +192,9 @@ KindOutput RunTournamentKind(const ExperimentConfig& c, const RunOptions& o) {
   md += ForfeitsMarkdown(r);
   return out;
 }
+
+PITCHLAB_REGISTER_KIND(TournamentKind);
+
+}  // namespace
 
 }  // namespace pitchlab

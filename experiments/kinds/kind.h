@@ -1,0 +1,125 @@
+// Experiment kinds: what `pitchlab run CONFIG` runs. Each kind lives in its own folder
+// (experiments/kinds/<kind>/) and registers itself by name, as strategies do, with the
+// table of its section's keys (experiments/config/key_table.h); nothing else in
+// pitchlab names a kind. A config file says `kind = "NAME"` and holds the section
+// [NAME]; the loader (experiment_config.h) reads the keys every kind shares and hands
+// the section to its kind. A kind may also declare a shortcut command that runs it from
+// flags instead of a file (`pitchlab tournament --entrants ...`): its flags are its
+// keys' (cli/kind_commands.cc).
+//
+// Adding a kind = one folder with a .cc that defines a KindOf<Section> (kind_of.h) and
+// registers it (PITCHLAB_REGISTER_KIND), and a CMakeLists.txt declaring its layer.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "base/toml_section.h"
+#include "experiments/config/key_table.h"
+#include "experiments/run/run_context.h"
+
+namespace pitchlab {
+
+struct ExperimentConfig;  // experiment_config.h
+
+// What a kind's run produced, before the experiment runner writes the folder's common
+// files (experiment_runner.h).
+struct KindOutput {
+  nlohmann::ordered_json summary;  // the kind's part of summary.json
+  std::string markdown;            // the body of summary.md
+  std::string text;                // the console report (what its shortcut prints)
+  // What its shortcut prints with --json (null: the summary).
+  nlohmann::ordered_json console_json;
+  // Further files to write: name in the output folder -> text (plots, CSV).
+  std::vector<std::pair<std::string, std::string>> files;
+  std::int64_t games_played = 0;
+  std::int64_t games_resumed = 0;
+};
+
+// A kind's section, read and validated: each kind's own struct (SectionOf<S>).
+struct KindSection {
+  virtual ~KindSection() = default;
+};
+template <class S>
+struct SectionOf final : KindSection {
+  S value;
+};
+
+// What reading a section may need besides the section: the config with its shared keys
+// read, and how the command line resized it.
+struct SectionReading {
+  const ExperimentConfig& config;
+  std::int64_t file_pairs = 0;      // the file's pairs (before --pairs)
+  std::int64_t pairs_override = 0;  // --pairs (0 = none)
+  std::vector<std::string> set_keys;  // the keys --set gave
+  bool Given(const std::string& key) const {
+    for (const std::string& k : set_keys) {
+      if (k == key) return true;
+    }
+    return false;
+  }
+};
+
+// The command that runs a kind from flags (`pitchlab NAME --KEY VALUE ...`).
+struct KindShortcut {
+  std::string command;      // the subcommand
+  std::string description;  // its --help line
+  std::string config_name;  // the run's name in summaries and manifests
+  // The shared keys' defaults for this command.
+  std::int64_t pairs = 10;
+  double minutes = 10.0;
+  std::string pairs_flag = "--pairs";
+  std::string pairs_help = "Side-swapped pairs of games per encounter";
+  // The output folder without --out (null or "" = none: the run writes nothing).
+  std::function<std::string(const ExperimentConfig&)> default_out;
+  // Flags that have a default of their own in this command: flag -> text.
+  std::vector<std::pair<std::string, std::string>> flag_defaults;
+};
+
+class Kind {
+ public:
+  virtual ~Kind() = default;
+  virtual std::string_view name() const = 0;
+  virtual std::string_view summary() const = 0;  // one line for help and docs
+  // The section's keys in table order.
+  virtual std::vector<const KeyInfo*> Keys() const = 0;
+  // Reads and validates the section `s` (an empty table when the file has none).
+  // Throws std::invalid_argument "FILE:LINE:COLUMN: key '...': ...".
+  virtual std::shared_ptr<const KindSection> Read(const TomlSection& s,
+                                                  const SectionReading& r) const = 0;
+  // The section's part of the resolved config (the run's identity); `c` holds the
+  // shared keys.
+  virtual nlohmann::ordered_json Resolved(const KindSection& s,
+                                          const ExperimentConfig& c) const = 0;
+  // The strategy specs it names, in order (each resolved in the resolved config).
+  virtual std::vector<std::string> Specs(const KindSection& s) const = 0;
+  virtual KindOutput Run(const KindSection& s, const RunContext& ctx) const = 0;
+
+  // Whether `keep_replays` applies to its runs.
+  virtual bool keeps_replays() const { return true; }
+  // The manifest's words on how its games' seeds derive from the run seed.
+  virtual nlohmann::ordered_json SeedsJson(const KindSection& s, std::uint64_t seed) const;
+  // Its shortcut command, if it has one.
+  virtual const KindShortcut* shortcut() const { return nullptr; }
+};
+
+// Registers `kind` (at static initialization: PITCHLAB_REGISTER_KIND). Two kinds of one
+// name are a programming error (std::logic_error).
+bool RegisterKind(std::unique_ptr<Kind> kind);
+// The kind `name`, or null.
+const Kind* FindKind(std::string_view name);
+// Every kind, by name.
+std::vector<const Kind*> Kinds();
+std::vector<std::string> KindNames();
+
+#define PITCHLAB_REGISTER_KIND(Type) \
+  [[maybe_unused]] static const bool kRegistered##Type = ::pitchlab::RegisterKind(std::make_unique<Type>())
+
+}  // namespace pitchlab
