@@ -142,4 +142,8 @@ std::vector<double> CmaesOptimizer::CurrentBest() const {
   return x;
 }
 
+namespace {
+PITCHLAB_REGISTER_OPTIMIZER("cmaes", CmaesOptimizer);
+}  // namespace
+
 }  // namespace pitchlab

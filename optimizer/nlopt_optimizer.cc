@@ -237,4 +237,17 @@ std::string NloptOptimizer::end_reason() const {
   return bridge_->end_reason;
 }
 
+namespace {
+// Every NLopt algorithm of the table, each under its own name.
+[[maybe_unused]] const bool kRegisteredNlopt = [] {
+  for (const std::string& name : NloptOptimizerNames()) {
+    RegisterOptimizer(name, [](const std::string& n, const OptimizerOptions& o)
+                                -> std::unique_ptr<Optimizer> {
+      return std::make_unique<NloptOptimizer>(n, o);
+    });
+  }
+  return true;
+}();
+}  // namespace
+
 }  // namespace pitchlab

@@ -120,6 +120,15 @@ class Optimizer {
   bool exhausted_ = false;  // NextBatch returned nothing: the algorithm has ended
 };
 
+// The registry: each algorithm registers itself by name in its own .cc file
+// (PITCHLAB_REGISTER_OPTIMIZER), as strategies and experiment kinds do; the optimizer
+// library is linked whole so that the linker keeps those registrations.
+using OptimizerFactory =
+    std::unique_ptr<Optimizer> (*)(const std::string& name, const OptimizerOptions& options);
+// Registers `make` under `name` (at static initialization). Two algorithms of one name
+// are a programming error (std::logic_error).
+bool RegisterOptimizer(const std::string& name, OptimizerFactory make);
+
 // Creates an algorithm by registry name (see OptimizerNames()). Throws
 // std::invalid_argument for an unknown name (listing every allowed name) or invalid
 // options.
@@ -129,5 +138,10 @@ std::unique_ptr<Optimizer> MakeOptimizer(const std::string& name,
 // nlopt_gn_esch, nlopt_gn_isres, nlopt_gn_mlsl, nlopt_ln_bobyqa, nlopt_ln_cobyla,
 // nlopt_ln_neldermead, nlopt_ln_sbplx, random, spsa.
 std::vector<std::string> OptimizerNames();
+
+#define PITCHLAB_REGISTER_OPTIMIZER(name, Type)                                      \
+  [[maybe_unused]] static const bool kRegistered##Type = ::pitchlab::RegisterOptimizer( \
+      name, [](const std::string&, const ::pitchlab::OptimizerOptions& o)            \
+                -> std::unique_ptr<::pitchlab::Optimizer> { return std::make_unique<Type>(o); })
 
 }  // namespace pitchlab

@@ -1,36 +1,42 @@
-// The registry of algorithms by name. Explicit (no self-registering statics): the
-// optimizer is a static library, and a linker drops objects nothing refers to.
-#include <algorithm>
+// The algorithms by name (optimizer.h): a function-local map filled by each algorithm's
+// registration at static initialization, read-only afterwards.
+#include <map>
 #include <stdexcept>
 
-#include "optimizer/cmaes.h"
-#include "optimizer/nlopt_optimizer.h"
 #include "optimizer/optimizer.h"
-#include "optimizer/random_search.h"
-#include "optimizer/spsa.h"
 
 namespace pitchlab {
+namespace {
+
+std::map<std::string, OptimizerFactory>& Registry() {
+  static std::map<std::string, OptimizerFactory> algorithms;
+  return algorithms;
+}
+
+}  // namespace
+
+bool RegisterOptimizer(const std::string& name, OptimizerFactory make) {
+  if (!Registry().emplace(name, make).second) {
+    throw std::logic_error("optimizer '" + name + "' is registered twice");
+  }
+  return true;
+}
 
 std::vector<std::string> OptimizerNames() {
-  std::vector<std::string> names = {"cmaes", "grid", "random", "spsa"};
-  for (const auto& n : NloptOptimizerNames()) names.push_back(n);
-  std::sort(names.begin(), names.end());
+  std::vector<std::string> names;
+  for (const auto& [name, make] : Registry()) names.push_back(name);
   return names;
 }
 
 std::unique_ptr<Optimizer> MakeOptimizer(const std::string& name,
                                          const OptimizerOptions& options) {
-  if (name == "cmaes") return std::make_unique<CmaesOptimizer>(options);
-  if (name == "spsa") return std::make_unique<SpsaOptimizer>(options);
-  if (name == "random") return std::make_unique<RandomSearch>(options);
-  if (name == "grid") return std::make_unique<GridSearch>(options);
-  const auto nlopt = NloptOptimizerNames();
-  if (std::find(nlopt.begin(), nlopt.end(), name) != nlopt.end()) {
-    return std::make_unique<NloptOptimizer>(name, options);
+  const auto it = Registry().find(name);
+  if (it == Registry().end()) {
+    std::string list;
+    for (const auto& n : OptimizerNames()) list += (list.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown optimizer '" + name + "' (allowed: " + list + ")");
   }
-  std::string list;
-  for (const auto& n : OptimizerNames()) list += (list.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown optimizer '" + name + "' (allowed: " + list + ")");
+  return it->second(name, options);
 }
 
 }  // namespace pitchlab

@@ -76,4 +76,9 @@ std::vector<std::vector<double>> GridSearch::NextBatch() {
   return batch;
 }
 
+namespace {
+PITCHLAB_REGISTER_OPTIMIZER("random", RandomSearch);
+PITCHLAB_REGISTER_OPTIMIZER("grid", GridSearch);
+}  // namespace
+
 }  // namespace pitchlab

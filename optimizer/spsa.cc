@@ -61,4 +61,8 @@ void SpsaOptimizer::Update(const std::vector<std::vector<double>>& /*points*/,
   ++k_;
 }
 
+namespace {
+PITCHLAB_REGISTER_OPTIMIZER("spsa", SpsaOptimizer);
+}  // namespace
+
 }  // namespace pitchlab
