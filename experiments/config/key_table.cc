@@ -1,5 +1,7 @@
 #include "experiments/config/key_table.h"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
@@ -42,8 +44,12 @@ const char* KeyTypeName(KeyType type) {
 std::string FormatDefaultNumber(double v) { return FormatDouble(v); }
 
 std::string KeyInfo::Allowed() const {
+  // Integers as integers (FormatDouble writes 1e+07).
+  const auto number = [&](double v) {
+    return type == KeyType::kInteger ? fmt::format("{:.0f}", v) : FormatDouble(v);
+  };
   const std::string range = has_range ? std::string(" in ") + (lo_open ? "(" : "[") +
-                                            FormatDouble(lo) + ", " + FormatDouble(hi) + "]"
+                                            number(lo) + ", " + number(hi) + "]"
                                       : "";
   switch (type) {
     case KeyType::kInteger:

@@ -1,0 +1,123 @@
+// The shortcut commands are `run` of a config made from flags (cli/kind_commands.cc) and
+// the flags commands share are checked once (cli/shared_flags.h): every command refuses
+// the same bad input the same way, naming the flag, before anything is written; the
+// committed configs resolve to the hashes their results record; docs/config.md is the
+// page the key tables make.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "tests/cli/cli_runner.h"
+#include "tests/test_dir.h"
+
+namespace pitchlab {
+namespace {
+
+using testing::RunPitchlab;
+
+#define EXPECT_HAS(text, part) \
+  EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
+
+std::string Slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(KindCommands, EmptyOrHollowEntrantListsAreClearErrorsNotCrashes) {
+  const std::filesystem::path dir = testing::FreshTestDir("kind_commands");
+  for (const char* list : {"''", "';'", "'chaser;;wall'", "' ; chaser'"}) {
+    const auto r = RunPitchlab(std::string("tournament --entrants ") + list +
+                                   " --pairs 1 --minutes 0.1 --quiet --out " +
+                                   (dir / "t").string(),
+                               true);
+    EXPECT_EQ(r.exit_code, 1) << list << "\n" << r.out;
+    EXPECT_HAS(r.out, "pitchlab: error: --entrants");
+    EXPECT_HAS(r.out, "empty item");
+    EXPECT_FALSE(std::filesystem::exists(dir / "t" / "games.jsonl")) << list;
+  }
+  // One entrant is read, then refused by the key's own rule.
+  const auto one = RunPitchlab("tournament --entrants chaser --quiet --out " +
+                                   (dir / "t").string(),
+                               true);
+  EXPECT_EQ(one.exit_code, 1);
+  EXPECT_HAS(one.out, "--entrants: key 'tournament.entrants': needs at least 2 entries, got 1");
+}
+
+TEST(KindCommands, ANegativeOrHugeSeedIsRefusedByEveryCommand) {
+  for (const std::string cmd :
+       {"match --home chaser --away idle", "tournament --entrants 'chaser;idle'",
+        "test --candidate chaser --baseline idle",
+        "tune --tune keeper_line --strategy chaser --against idle --budget-games 40",
+        "run experiments/quick_look.toml", "verify results/round_robin"}) {
+    for (const char* seed : {"-1", "9223372036854775808", "1x", ""}) {
+      const auto r = RunPitchlab(cmd + " --seed '" + seed + "'", true, PITCHLAB_SOURCE_DIR);
+      EXPECT_NE(r.exit_code, 0) << cmd << " --seed " << seed;
+      EXPECT_HAS(r.out, "--seed");
+    }
+  }
+}
+
+TEST(KindCommands, MinutesMustBeAFiniteNumberInRangeEverywhere) {
+  for (const std::string cmd :
+       {"match --home chaser --away idle", "tournament --entrants 'chaser;idle'",
+        "test --candidate chaser --baseline idle", "run experiments/quick_look.toml"}) {
+    for (const char* minutes : {"nan", "inf", "0", "121", "-1", "1e"}) {
+      const auto r = RunPitchlab(cmd + " --minutes " + minutes, true, PITCHLAB_SOURCE_DIR);
+      EXPECT_NE(r.exit_code, 0) << cmd << " --minutes " << minutes;
+      EXPECT_HAS(r.out, "--minutes");
+    }
+  }
+}
+
+TEST(KindCommands, AKeysRuleIsTheFlagsRuleAndTheErrorNamesBoth) {
+  const auto r = RunPitchlab(
+      "test --candidate chaser --baseline idle --alpha 0.7 --quiet --out /nonexistent/x", true);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_HAS(r.out, "--alpha: key 'sprt.alpha': must be a number in [1e-06, 0.5], got 0.7");
+  const auto set = RunPitchlab(
+      "test --candidate chaser --baseline idle --set sprt.alpha=0.7 --quiet --out /x", true);
+  EXPECT_HAS(set.out, "--set sprt.alpha: key 'sprt.alpha': must be a number in [1e-06, 0.5]");
+}
+
+// The committed configs resolve to the hash of the config their result was made from:
+// the reader is the same reader (summary.json holds the hash).
+TEST(KindCommands, CommittedConfigsKeepTheirHashes) {
+  int checked = 0;
+  for (const auto& e : std::filesystem::directory_iterator(
+           std::filesystem::path(PITCHLAB_SOURCE_DIR) / "results")) {
+    const std::filesystem::path summary = e.path() / "summary.json";
+    const std::filesystem::path config = std::filesystem::path(PITCHLAB_SOURCE_DIR) /
+                                         "experiments" / (e.path().filename().string() + ".toml");
+    if (!std::filesystem::exists(summary) || !std::filesystem::exists(config)) continue;
+    const auto want = nlohmann::json::parse(Slurp(summary))["config_hash"];
+    const auto r = RunPitchlab("run experiments/" + config.filename().string() + " --dry-run",
+                               false, PITCHLAB_SOURCE_DIR);
+    ASSERT_EQ(r.exit_code, 0) << config;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["config_hash"], want) << config;
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);
+}
+
+TEST(KindCommands, TheKeysReferenceIsTheCommittedPage) {
+  const auto r = RunPitchlab("run --keys --markdown");
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out, Slurp(std::filesystem::path(PITCHLAB_SOURCE_DIR) / "docs" / "config.md"))
+      << "docs/config.md is stale: regenerate it with `pitchlab run --keys --markdown > "
+         "docs/config.md`";
+  const auto one = RunPitchlab("run --keys sweep");
+  EXPECT_HAS(one.out, "[sweep]");
+  EXPECT_HAS(one.out, "design");
+  const auto bad = RunPitchlab("run --keys sweeep", true);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_HAS(bad.out, "unknown kind 'sweeep'");
+}
+
+}  // namespace
+}  // namespace pitchlab
