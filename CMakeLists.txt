@@ -48,10 +48,10 @@ if(PITCHLAB_PYTHON)
   add_subdirectory(python)
 endif()
 
-# The declared layers, for the include test (tests/layers/).
-pitchlab_write_layers(${PROJECT_BINARY_DIR}/layers.txt)
-
 if(PITCHLAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The declared layers (the tests' folders too), for the include test (tests/layers/).
+pitchlab_write_layers(${PROJECT_BINARY_DIR}/layers.txt)

@@ -34,6 +34,16 @@ function(pitchlab_layer name)
   set_property(GLOBAL PROPERTY PITCHLAB_LAYER_USES_${name} ${L_LAYERS})
 endfunction()
 
+# pitchlab_layer_check(<name> DIRS <folder>... [LAYERS <layer target>...]): folders of
+# code that are no library -- tests, examples, test teams -- declared for the include
+# test only, so that no folder of code escapes it.
+function(pitchlab_layer_check name)
+  cmake_parse_arguments(C "" "" "DIRS;LAYERS" ${ARGN})
+  set_property(GLOBAL APPEND PROPERTY PITCHLAB_LAYERS ${name})
+  set_property(GLOBAL PROPERTY PITCHLAB_LAYER_DIRS_${name} ${C_DIRS})
+  set_property(GLOBAL PROPERTY PITCHLAB_LAYER_USES_${name} ${C_LAYERS})
+endfunction()
+
 # pitchlab_layer_group(<target> LAYERS <layer target>...): one name for several layers
 # (pitchlab_strategies: every team), an INTERFACE library with no code of its own that
 # links them all (whole ones whole); what uses the group may use each of them.

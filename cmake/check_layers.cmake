@@ -1,10 +1,14 @@
 # Checks every #include "..." of pitchlab's code against the declared layers
 # (cmake/Layers.cmake). Run as
 #   cmake -DLAYERS=<build>/layers.txt -DSOURCE=<tree> -P cmake/check_layers.cmake
-# Each .h/.cc/.c under a layer's folders may include headers of its own layer and of the
-# layers it uses (transitively); a header of any other layer is a violation. Headers not
-# under any layer's folder (third-party, generated) are not checked. Prints every
-# violation as "FILE: <layer> may not include "X" (layer <other>); it may use: ..."
+# Every .h/.cc/.c of the tree (but build/, node_modules/ and .git/) belongs to the layer
+# of its deepest declared folder, and a file in no declared folder is a violation: every
+# folder of code is in some layer, tests, examples and tools included. A file may
+# include headers of its own layer and of the layers it uses (transitively); a header of
+# any other layer is a violation. Headers in no layer's folder (third-party, generated)
+# are not checked. Prints every violation as
+#   "FILE: <layer> may not include "X" (layer <other>); it may use: ..."
+#   "FOLDER: code in no declared layer (...)"
 # and fails when there is one.
 cmake_minimum_required(VERSION 3.25)
 if(NOT LAYERS OR NOT SOURCE)
@@ -16,9 +20,12 @@ set(all_dirs "")
 foreach(line IN LISTS lines)
   string(REPLACE "|" ";" parts "${line}")
   list(GET parts 0 layer)
-  list(GET parts 1 dirs)
   list(LENGTH parts n)
+  set(dirs "")
   set(uses "")
+  if(n GREATER 1)
+    list(GET parts 1 dirs)
+  endif()
   if(n GREATER 2)
     list(GET parts 2 uses)
   endif()
@@ -47,36 +54,41 @@ function(owner_of dir out)
   set(${out} "${best}" PARENT_SCOPE)
 endfunction()
 
+file(GLOB_RECURSE files RELATIVE ${SOURCE} ${SOURCE}/*.h ${SOURCE}/*.cc ${SOURCE}/*.c)
+list(FILTER files EXCLUDE REGEX "(^|/)(build|node_modules|\\.git)/")
 set(violations 0)
 set(checked 0)
-foreach(d IN LISTS all_dirs)
-  file(GLOB files ${SOURCE}/${d}/*.h ${SOURCE}/${d}/*.cc ${SOURCE}/${d}/*.c)
-  foreach(f IN LISTS files)
-    file(RELATIVE_PATH rel ${SOURCE} ${f})
-    get_filename_component(fdir ${rel} DIRECTORY)
-    owner_of(${fdir} layer)
-    if(NOT layer STREQUAL LAYER_OF_${d})
-      continue()  # a deeper folder's file: checked with its own layer
-    endif()
-    math(EXPR checked "${checked} + 1")
-    file(STRINGS ${f} includes REGEX "^[ \t]*#[ \t]*include[ \t]*\"")
-    foreach(inc IN LISTS includes)
-      string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([^\"]+)\".*$" "\\1" header "${inc}")
-      get_filename_component(hdir ${header} DIRECTORY)
-      if(hdir STREQUAL "")
-        continue()  # a generated header beside the build
-      endif()
-      owner_of(${hdir} other)
-      if(other STREQUAL "" OR other STREQUAL layer OR other IN_LIST USES_${layer})
-        continue()
-      endif()
-      string(REPLACE ";" ", " may "${USES_${layer}}")
-      message("${rel}: ${layer} may not include \"${header}\" (layer ${other}); it may use: ${may}")
+set(unowned "")
+foreach(rel IN LISTS files)
+  get_filename_component(fdir ${rel} DIRECTORY)
+  owner_of("${fdir}" layer)
+  if(layer STREQUAL "")
+    if(NOT fdir IN_LIST unowned)
+      list(APPEND unowned "${fdir}")
+      message("${fdir}: code in no declared layer (declare its folder with pitchlab_layer or "
+              "pitchlab_layer_check in a CMakeLists.txt: cmake/Layers.cmake)")
       math(EXPR violations "${violations} + 1")
-    endforeach()
+    endif()
+    continue()
+  endif()
+  math(EXPR checked "${checked} + 1")
+  file(STRINGS ${SOURCE}/${rel} includes REGEX "^[ \t]*#[ \t]*include[ \t]*\"")
+  foreach(inc IN LISTS includes)
+    string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([^\"]+)\".*$" "\\1" header "${inc}")
+    get_filename_component(hdir ${header} DIRECTORY)
+    if(hdir STREQUAL "")
+      continue()  # a generated header beside the build, or a team's own header
+    endif()
+    owner_of(${hdir} other)
+    if(other STREQUAL "" OR other STREQUAL layer OR other IN_LIST USES_${layer})
+      continue()
+    endif()
+    string(REPLACE ";" ", " may "${USES_${layer}}")
+    message("${rel}: ${layer} may not include \"${header}\" (layer ${other}); it may use: ${may}")
+    math(EXPR violations "${violations} + 1")
   endforeach()
 endforeach()
 if(violations GREATER 0)
-  message(FATAL_ERROR "${violations} include(s) cross the declared layers (cmake/Layers.cmake)")
+  message(FATAL_ERROR "${violations} layer violation(s) (cmake/Layers.cmake)")
 endif()
-message("layers: ${checked} files, every include within its layer's declared uses")
+message("layers: ${checked} files, every one in a declared layer, every include within its layer's uses")

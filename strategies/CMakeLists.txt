@@ -7,6 +7,9 @@
 foreach(part core skills principle teams baselines foreign simurosot_default)
   add_subdirectory(${part})
 endforeach()
+# The examples (a C++ plugin against the SDK, a SimuroSot-style C team) build against
+# the SDK's headers only: declared for the include test.
+pitchlab_layer_check(pitchlab_examples DIRS strategies/examples LAYERS pitchlab_foreign)
 pitchlab_layer_group(pitchlab_strategies
                      LAYERS pitchlab_principle pitchlab_teams pitchlab_baselines
                             pitchlab_foreign pitchlab_simurosot_default

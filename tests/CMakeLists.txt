@@ -3,7 +3,24 @@
 include(GoogleTest)
 
 # The tests mirror the tree: tests/<module>/ (and its subfolders) test <module>/, one
-# executable per module.
+# executable per module. Each module's folder is declared for the include test too
+# (cmake/Layers.cmake): a test includes what it tests, and the helpers of tests/ itself.
+pitchlab_layer_check(pitchlab_tests DIRS tests)
+pitchlab_layer_check(pitchlab_tests_base DIRS tests/base LAYERS pitchlab_base pitchlab_tests)
+pitchlab_layer_check(pitchlab_tests_engine DIRS tests/engine LAYERS pitchlab_engine pitchlab_tests)
+pitchlab_layer_check(pitchlab_tests_strategies DIRS tests/strategies
+                     LAYERS pitchlab_strategies pitchlab_team_build pitchlab_tests)
+pitchlab_layer_check(pitchlab_tests_optimizer DIRS tests/optimizer
+                     LAYERS pitchlab_optimizer pitchlab_tests)
+pitchlab_layer_check(pitchlab_tests_experiments DIRS tests/experiments
+                     LAYERS pitchlab_experiment_kinds pitchlab_run_mpi pitchlab_check
+                            pitchlab_scripted pitchlab_tests_strategies pitchlab_tests)
+pitchlab_layer_check(pitchlab_tests_cli DIRS tests/cli LAYERS pitchlab_cli pitchlab_tests)
+pitchlab_layer_check(pitchlab_tests_viewer DIRS tests/viewer
+                     LAYERS pitchlab_viewer pitchlab_run pitchlab_tests)
+pitchlab_layer_check(pitchlab_tests_fuzz DIRS tests/fuzz
+                     LAYERS pitchlab_cli pitchlab_tests_engine pitchlab_tests)
+pitchlab_layer_check(pitchlab_tests_benchmarks DIRS tests/benchmarks LAYERS pitchlab_cli)
 function(pitchlab_add_test_module module)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
   list(FILTER sources EXCLUDE REGEX "/node_modules/")

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "strategies/core/registry.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 
 namespace pitchlab {
 namespace {

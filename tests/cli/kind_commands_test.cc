@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 #include "tests/test_dir.h"
 
 namespace pitchlab {

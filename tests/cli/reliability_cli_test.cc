@@ -19,7 +19,7 @@
 #include "base/folder_lock.h"
 #include "base/text_file.h"
 #include "experiments/run/stream/stream_reader.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 #include "tests/test_dir.h"
 
 namespace pitchlab {

@@ -10,7 +10,7 @@
 
 #include "engine/replay_calls.h"
 #include "experiments/scripted/scenario_run.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 #include "tests/test_dir.h"
 
 namespace pitchlab {

@@ -9,7 +9,7 @@
 
 #include "base/text_file.h"
 #include "strategies/core/registry.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 #include "tests/test_dir.h"
 
 namespace pitchlab {

@@ -12,7 +12,7 @@
 #include "base/text_file.h"
 #include "experiments/run/stream/stream_record.h"
 #include "experiments/run/stream/stream_verify.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 #include "tests/test_dir.h"
 
 namespace pitchlab {

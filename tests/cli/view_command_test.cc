@@ -17,7 +17,7 @@
 #include "engine/replay.h"
 #include "viewer/page_server.h"
 #include "viewer/viewer_page.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 
 namespace pitchlab {
 namespace {

@@ -1,7 +1,8 @@
-# The layers are enforced: `layers_includes` fails when any file of engine/, strategies/,
-# optimizer/ or experiments/ includes a header of a layer it does not declare
+# The layers are enforced: `layers_includes` fails when any file of code (every folder:
+# the libraries, the command line, the viewer, Python, the examples and the tests) is in
+# no declared layer or includes a header of a layer it does not declare
 # (cmake/Layers.cmake), and `layers_planted_violation` shows that check failing on a copy
-# of the tree with one forbidden include planted in the engine.
+# of the tree with forbidden includes and an undeclared folder planted.
 add_test(NAME layers_includes
          COMMAND ${CMAKE_COMMAND} -DLAYERS=${PROJECT_BINARY_DIR}/layers.txt
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)

@@ -20,7 +20,7 @@
 #include "experiments/report/external_tool.h"
 #include "viewer/clip_frame.h"
 #include "viewer/viewer_page.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 #include "tests/test_dir.h"
 
 namespace pitchlab {

@@ -12,7 +12,7 @@
 #include "base/text_file.h"
 #include "experiments/tune/tune_space.h"
 #include "strategies/core/spec.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 
 namespace pitchlab {
 namespace {

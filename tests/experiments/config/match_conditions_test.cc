@@ -16,7 +16,7 @@
 #include "engine/match_config_json.h"
 #include "experiments/kinds/experiment_config.h"
 #include "experiments/kinds/sweep/sweep_section.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 
 namespace pitchlab {
 namespace {

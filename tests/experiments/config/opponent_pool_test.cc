@@ -9,7 +9,7 @@
 
 #include "base/text_file.h"
 #include "experiments/config/opponent_pool.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 #include "tests/test_dir.h"
 
 namespace pitchlab {

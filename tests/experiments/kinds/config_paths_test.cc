@@ -16,7 +16,7 @@
 #include "experiments/kinds/experiment_config.h"
 #include "experiments/tournament/tournament.h"
 #include "experiments/kinds/series/series_section.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 #include "tests/test_dir.h"
 
 namespace pitchlab {

@@ -12,7 +12,7 @@
 #include "experiments/kinds/experiment_config.h"
 #include "experiments/tune/tune.h"
 #include "experiments/tournament/tournament.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 
 namespace pitchlab {
 namespace {

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/text_file.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 #include "tests/test_dir.h"
 
 namespace pitchlab {

@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "base/text_file.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 #include "tests/test_dir.h"
 
 namespace pitchlab {

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "base/text_file.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 #include "tests/test_dir.h"
 
 namespace pitchlab {

@@ -12,7 +12,7 @@
 #include "base/text_file.h"
 #include "experiments/run/job.h"
 #include "experiments/tournament/tournament.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 
 namespace pitchlab {
 namespace {

@@ -14,7 +14,7 @@
 #include "base/text_file.h"
 #include "experiments/run/stream/stream_reader.h"
 #include "experiments/run/stream/stream_record.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 #include "tests/test_dir.h"
 
 namespace pitchlab {

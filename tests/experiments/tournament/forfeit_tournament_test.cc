@@ -17,7 +17,7 @@
 #include "base/text_file.h"
 #include "experiments/run/job.h"
 #include "experiments/run/play_game.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 #include "tests/strategies/foreign/test_team_libs.h"
 
 namespace pitchlab {

@@ -13,7 +13,7 @@
 #include "engine/replay.h"
 #include "experiments/run/replays/kept_replays.h"
 #include "experiments/tournament/tournament.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 
 namespace pitchlab {
 namespace {

@@ -12,7 +12,7 @@
 #include "experiments/kinds/experiment_config.h"
 #include "experiments/tune/tune.h"
 #include "experiments/tune/tune_space.h"
-#include "tests/cli/cli_runner.h"
+#include "tests/cli_runner.h"
 #include "tests/test_dir.h"
 #include "tests/experiments/tune/tune_test_def.h"
 
