@@ -10,7 +10,7 @@ namespace pitchlab {
 
 // A differential-drive robot: a square body with two wheels on a common axle.
 //
-// Drive model (applied before every physics sub-step, see engine/drive_model.h):
+// Drive model (applied before every physics sub-step, PhysicsWorld::ApplyDrive in engine/physics_world.cc):
 // the wheel speed commands are clamped to +-max_wheel_speed and turned into a commanded
 // forward speed v* = (vl + vr) / 2 and turn rate w* = (vr - vl) / wheel_track. The motors
 // push the body towards them like DC motors do: force = mass * (v* - v) / linear_tau and

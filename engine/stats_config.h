@@ -7,8 +7,8 @@
 // chosen ones are recorded with the match config (summary JSON, manifests, replays) and
 // in the metric table's definition text (experiments/metrics/team_metrics.h).
 //
-// Defaults: the definitions closest to the paper's text (Guarnizo et al. 2015,
-// /work/shared/paper.md):
+// Defaults: the definitions closest to the paper's text (Guarnizo et al. 2015, as
+// strategies/principle/README.md quotes it):
 //  - possession kControl: "the minimal distance between the robot and the ball, where it
 //    is possible for the robot to shoot the ball". control_distance 0.10 m is that
 //    distance for this robot and ball: contact is at half a robot plus the ball radius,

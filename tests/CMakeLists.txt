@@ -202,3 +202,11 @@ if(PITCHLAB_PYTHON)
     endforeach()
   endif()
 endif()
+
+# Every path named in a comment or a document exists, and none is outside the
+# repository (tests/docs/check_paths.py).
+find_program(PITCHLAB_PYTHON3 NAMES python3)
+add_test(NAME docs_paths_exist
+         COMMAND ${PITCHLAB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_paths.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_paths_exist PROPERTIES LABELS docs)

@@ -1,4 +1,4 @@
-// `pitchlab run`: runs one experiment config (experiments/config/experiment_config.h)
+// `pitchlab run`: runs one experiment config (experiments/kinds/experiment_config.h)
 // and writes its folder:
 //   manifest.json  provenance: git state, config hash, resolved config, seeds,
 //                  dependency versions, threads, machine, wall time (NOT reproducible)

@@ -1,5 +1,5 @@
 // Current standings of a run in a few words, for the progress line of long runs
-// (experiments/progress.h): they must fit beside the counts on a 100-column terminal.
+// (experiments/run/progress.h): they must fit beside the counts on a 100-column terminal.
 #pragma once
 
 #include <cstddef>
