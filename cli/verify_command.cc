@@ -5,16 +5,13 @@
 // any problem.
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "base/text_file.h"
 #include "cli/shared_flags.h"
 #include "cli/commands.h"
-#include "experiments/run/stream/stream_verify.h"
+#include "experiments/run/stream/folder_verify.h"
 
 namespace pitchlab {
 namespace {
@@ -26,72 +23,14 @@ struct VerifyCommandOptions {
   int threads = 0;
 };
 
-// Where the run read its specs' relative paths from: the manifest's "specs_folder"
-// (the config's folder, relative to the run's), "" (the current directory) without one.
-std::string SpecsFolder(const std::string& dir) {
-  const std::string path = dir + "/manifest.json";
-  if (!std::filesystem::exists(path)) return "";
-  const auto m = nlohmann::json::parse(ReadTextFile(path, "manifest"), nullptr, false);
-  if (m.is_discarded() || !m.is_object() || !m.contains("specs_folder") ||
-      !m["specs_folder"].is_string()) {
-    return "";
-  }
-  std::error_code ec;
-  return (std::filesystem::absolute(dir, ec) / m["specs_folder"].get<std::string>())
-      .lexically_normal()
-      .string();
-}
-
-// The manifest's game count against the stream's (a manifest is written when a run is
-// complete, so the two agree for every finished run).
-void CheckManifest(const std::string& dir, VerifyReport* report) {
-  const std::string path = dir + "/manifest.json";
-  if (!std::filesystem::exists(path)) return;
-  const auto m = nlohmann::json::parse(ReadTextFile(path, "manifest"), nullptr, false);
-  if (m.is_discarded() || !m.is_object() || !m.contains("games") ||
-      !m["games"].is_object()) {
-    report->problems.push_back(path + ": not a pitchlab manifest (no 'games')");
-    return;
-  }
-  const auto& g = m["games"];
-  if (!g.value("played", nlohmann::json()).is_number_integer() ||
-      !g.value("resumed", nlohmann::json()).is_number_integer()) {
-    report->problems.push_back(path +
-                               ": 'games.played' and 'games.resumed' must be integers");
-    return;
-  }
-  const std::int64_t total =
-      g["played"].get<std::int64_t>() + g["resumed"].get<std::int64_t>();
-  if (total != report->games) {
-    report->problems.push_back(
-        fmt::format("{}: says the run has {} games, games.jsonl holds {}", path, total,
-                    report->games));
-  }
-}
-
 int RunVerify(const VerifyCommandOptions& o) {
-  const bool is_dir = std::filesystem::is_directory(o.dir);
-  const std::string dir =
-      is_dir ? o.dir : std::filesystem::path(o.dir).parent_path().string();
-  const std::string stream = is_dir ? o.dir + "/games.jsonl" : o.dir;
-  if (!std::filesystem::exists(stream)) {
-    throw std::runtime_error(
-        "'" + o.dir +
-        "' has no games.jsonl: nothing to verify (a run's folder keeps its games "
-        "there; a folder whose games were not kept, such as a committed tuning run's, "
-        "can only "
-        "be checked by running its config again)");
-  }
   VerifyOptions options;
   options.games = o.games;
   options.threads = o.threads;
-  if (is_dir) {
-    options.replay_dir = o.dir + "/replays";
-    options.specs_dir = SpecsFolder(o.dir);
-  }
   if (!o.seed.empty()) options.seed = std::stoull(o.seed);
-  VerifyReport report = VerifyStream(stream, options);
-  if (is_dir) CheckManifest(dir, &report);
+  const FolderVerification v = VerifyRunFolder(o.dir, options);
+  const VerifyReport& report = v.report;
+  const std::string& stream = v.stream;
   std::cout << fmt::format("{}: {} games, every line's checksum and fields checked\n",
                            stream, report.games);
   std::cout << fmt::format(

@@ -1,0 +1,23 @@
+// Verifying a run's folder (`pitchlab verify DIR`): its game stream as VerifyStream
+// checks it (stream_verify.h), its kept replays, and its manifest's game count against
+// the stream's (a manifest is written when a run is complete, so the two agree for every
+// finished run). The specs' relative paths are read from the folder the manifest names
+// ("specs_folder": the config's, relative to the run's).
+#pragma once
+
+#include <string>
+
+#include "experiments/run/stream/stream_verify.h"
+
+namespace pitchlab {
+
+struct FolderVerification {
+  std::string stream;  // the games.jsonl verified
+  VerifyReport report;
+};
+
+// `target` is a run's folder or a games.jsonl. `options`' replay_dir and specs_dir are
+// filled in from the folder. Throws std::runtime_error when there is no stream to verify.
+FolderVerification VerifyRunFolder(const std::string& target, VerifyOptions options);
+
+}  // namespace pitchlab
