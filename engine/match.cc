@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/seed_streams.h"
 #include "engine/match_config_json.h"
 #include "engine/physics_world.h"
 #include "engine/referee/restart_placement.h"
@@ -55,21 +56,21 @@ Match::Match(const MatchConfig& config, Team& home, Team& away, std::uint64_t se
     : config_((ValidateMatchConfig(config), config)),
       teams_{&home, &away},
       seed_(seed),
-      camera_rng_(SeedFor(seed, 1)),
-      placement_rng_(SeedFor(seed, 4)),
+      camera_rng_(SeedFor(seed, kCameraNoiseStream)),
+      placement_rng_(SeedFor(seed, kRestartPlacementStream)),
       physics_(std::make_unique<PhysicsWorld>(config_)),
       referee_(config_),
       stats_(config_.stats, {home.Labels(), away.Labels()},
              config_.ball.rolling_deceleration),
       ticks_per_half_(config_.TicksPerHalf()) {
   try {
-    home.Reset(SeedFor(seed, 2));
+    home.Reset(SeedFor(seed, kHomeTeamStream));
   } catch (const TeamFailure& e) {
     Forfeited(kHome, e);
   }
   if (!finished_) {
     try {
-      away.Reset(SeedFor(seed, 3));
+      away.Reset(SeedFor(seed, kAwayTeamStream));
     } catch (const TeamFailure& e) {
       Forfeited(kAway, e);
     }

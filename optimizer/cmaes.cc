@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/seed_streams.h"
 #include "optimizer/option_reader.h"
 
 namespace pitchlab {
@@ -13,7 +14,7 @@ double ReflectIntoUnit(double g) {
 }
 
 CmaesOptimizer::CmaesOptimizer(const OptimizerOptions& options)
-    : Optimizer(options), rng_(SeedFor(options.seed, 0x636D61ull /* "cma" */)) {
+    : Optimizer(options), rng_(SeedFor(options.seed, kCmaesStream)) {
   OptionReader reader("cmaes", options.algorithm_options);
   const std::string mode = reader.Choice("restarts", "ipop", {"none", "ipop", "bipop"});
   mode_ = mode == "none" ? Restarts::kNone

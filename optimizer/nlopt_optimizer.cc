@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "base/rng.h"
+#include "base/seed_streams.h"
 #include "optimizer/option_reader.h"
 
 namespace pitchlab {
@@ -183,7 +184,7 @@ NloptOptimizer::NloptOptimizer(const std::string& name, const OptimizerOptions& 
 
   bridge_ = std::make_unique<Bridge>(std::move(opt));
   bridge_->start = InitialPoint();
-  bridge_->seed = SeedFor(options.seed, 0x6E6C6F7074ull /* "nlopt" */);
+  bridge_->seed = SeedFor(options.seed, kNloptStream);
   bridge_->opt.set_min_objective(&Bridge::Objective, bridge_.get());
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/seed_streams.h"
 #include "optimizer/option_reader.h"
 
 namespace pitchlab {
@@ -23,7 +24,7 @@ std::int64_t PowCapped(std::int64_t p, int d, std::int64_t cap) {
 }  // namespace
 
 RandomSearch::RandomSearch(const OptimizerOptions& options)
-    : Optimizer(options), rng_(SeedFor(options.seed, 0x72616E64ull /* "rand" */)) {
+    : Optimizer(options), rng_(SeedFor(options.seed, kRandomSearchStream)) {
   OptionReader("random", options.algorithm_options).CheckAllUsed();
   batch_ = options.population > 0 ? options.population : kDefaultBatch;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/seed_streams.h"
 #include "optimizer/option_reader.h"
 
 namespace pitchlab {
@@ -13,7 +14,7 @@ double Clip(double v) { return std::clamp(v, 0.0, 1.0); }
 }  // namespace
 
 SpsaOptimizer::SpsaOptimizer(const OptimizerOptions& options)
-    : Optimizer(options), rng_(SeedFor(options.seed, 0x73707361ull /* "spsa" */)) {
+    : Optimizer(options), rng_(SeedFor(options.seed, kSpsaStream)) {
   OptionReader reader("spsa", options.algorithm_options);
   const double c_end = reader.Double("c_end", options.step, 1e-12, 1.0);
   const double r_end = reader.Double("r_end", 0.002, 0.0, 1e12);

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "base/folder_lock.h"
+#include "base/seed_streams.h"
 #include "base/text_file.h"
 #include "experiments/kinds/games_csv.h"
 #include "experiments/report/manifest.h"
@@ -77,7 +78,8 @@ nlohmann::ordered_json Seeds(const ExperimentConfig& config) {
              "(b(b-1)/2 + a) * 2^32 + p) (experiments/run/job.h); every game's seed is in "
              "games.jsonl"}};
   if (config.kind == ExperimentKind::kSweep && config.sweep.design == "lhs") {
-    seeds["lhs"] = "Latin hypercube drawn from Rng(SeedFor(run_seed, 0x4C48535F53574545))";
+    seeds["lhs"] = fmt::format(
+        "Latin hypercube drawn from Rng(SeedFor(run_seed, 0x{:X}))", kLhsStream);
   }
   return seeds;
 }

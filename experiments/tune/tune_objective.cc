@@ -8,20 +8,13 @@
 #include <stdexcept>
 
 #include "base/rng.h"
+#include "base/seed_streams.h"
 #include "experiments/run/game_outcome.h"
 #include "experiments/run/job.h"
 #include "experiments/stats/elo.h"
 #include "experiments/stats/intervals.h"
 
 namespace pitchlab {
-namespace {
-
-// Stream tags of the run seed (arbitrary distinct constants).
-constexpr std::uint64_t kSearchStream = 0x5EA4C4ull;
-constexpr std::uint64_t kReevalStream = 0x4EE7A1ull;
-constexpr std::uint64_t kValidationStream = 0x7A11DAull;
-
-}  // namespace
 
 TuneObjective ParseTuneObjective(const std::string& text) {
   if (text == "score") return TuneObjective::kScore;
@@ -44,14 +37,15 @@ const char* TuneObjectiveName(TuneObjective objective) {
 }
 
 std::uint64_t SearchSeedSet(std::uint64_t run_seed, std::int64_t generation) {
-  return SeedFor(SeedFor(run_seed, kSearchStream),
+  return SeedFor(SeedFor(run_seed, kTuneSearchStream),
                  static_cast<std::uint64_t>(generation));
 }
 std::uint64_t ReevalSeedSet(std::uint64_t run_seed, std::int64_t round) {
-  return SeedFor(SeedFor(run_seed, kReevalStream), static_cast<std::uint64_t>(round));
+  return SeedFor(SeedFor(run_seed, kTuneReevalStream), static_cast<std::uint64_t>(round));
 }
 std::uint64_t ValidationSeedSet(std::uint64_t run_seed, int which) {
-  return SeedFor(SeedFor(run_seed, kValidationStream), static_cast<std::uint64_t>(which));
+  return SeedFor(SeedFor(run_seed, kTuneValidationStream),
+                 static_cast<std::uint64_t>(which));
 }
 std::uint64_t PairSeed(std::uint64_t seed_set, std::int64_t pair, int opponent) {
   return SeedFor(seed_set, PairIndex(0, opponent + 1, pair));

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "base/rng.h"
+#include "base/seed_streams.h"
 #include "experiments/run/game_run.h"
 #include "experiments/tune/tune.h"
 #include "experiments/tune/tune_def.h"
@@ -185,7 +186,7 @@ std::unique_ptr<Optimizer> TuneLoop::MakeTheOptimizer() const {
         2 * candidate_games_));
   }
   oo.budget = std::max<std::int64_t>(1, def_.budget_games / candidate_games_);
-  oo.seed = SeedFor(def_.seed, 0x0F7ull);
+  oo.seed = SeedFor(def_.seed, kTuneOptimizerStream);
   oo.initial = ts_.space.Encode(ts_.start);
   oo.step = def_.step;
   oo.population = def_.population;

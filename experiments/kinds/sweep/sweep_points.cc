@@ -10,6 +10,7 @@
 
 #include "base/number_format.h"
 #include "base/rng.h"
+#include "base/seed_streams.h"
 #include "engine/match_config_fields.h"
 #include "strategies/core/params.h"
 
@@ -23,11 +24,6 @@ double Clean(double v) { return std::strtod(fmt::format("{:.12g}", v).c_str(), n
 double Finish(const SweepParam& p, double v) {
   return p.integer ? std::round(v) : Clean(v);
 }
-
-// The stream of the run seed reserved for drawing Latin hypercubes. Game seeds use
-// SeedFor(seed, pair index) (job.h): encounter * 2^32 + pair, and this number's low 32
-// bits (0x53574545, about 1.4e9) are more than any run's pairs (at most 10^7).
-constexpr std::uint64_t kLhsStream = 0x4C48535F53574545ull;  // "LHS_SWEE"
 
 }  // namespace
 

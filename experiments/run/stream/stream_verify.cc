@@ -10,6 +10,7 @@
 
 #include "base/json_error.h"
 #include "base/rng.h"
+#include "base/seed_streams.h"
 #include "engine/match_config_fields.h"
 #include "engine/match_config_json.h"
 #include "experiments/run/batch_runner.h"
@@ -21,9 +22,6 @@ namespace pitchlab {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-// The stream of the choosing seed reserved for verification ("VERIFY").
-constexpr std::uint64_t kVerifyStream = 0x564552494659ull;
 
 // The definitions the header names for the specs its lines use: a line names a team as
 // the run named it (e.g. "principle(params=best.toml)"), the header also holds what
