@@ -1,11 +1,11 @@
 #include "engine/match_config_fields.h"
 
-#include <charconv>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
-#include <system_error>
 
 #include "base/number_format.h"
+#include "base/parse_number.h"
 #include "base/suggest.h"
 
 namespace pitchlab {
@@ -14,13 +14,13 @@ namespace {
 double ParseBound(std::string_view text, std::string_view key) {
   while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
   while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
-  double v = 0.0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (r.ec != std::errc() || r.ptr != text.data() + text.size()) {
+  // Non-finite accepted: an open-ended range may be declared with inf.
+  const std::optional<double> v = ParseDouble(text, NonFinite::kAccept);
+  if (!v) {
     throw std::logic_error("match field " + Quote(key) + ": bad range bound " +
                            Quote(text));
   }
-  return v;
+  return *v;
 }
 
 // An entry from its declaration. `range` is written as users read it: "[lo, hi]",

@@ -1,10 +1,11 @@
 // Reading and writing match conditions by their table entries (match_config_fields.h).
-#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <stdexcept>
-#include <system_error>
 
 #include "base/number_format.h"
+#include "base/parse_number.h"
 #include "base/suggest.h"
 #include "engine/match_config_fields.h"
 
@@ -73,23 +74,14 @@ void SetMatchField(MatchConfig& config, const MatchField& f,
 
 MatchFieldValue ParseMatchField(const MatchField& f, std::string_view text) {
   if (f.IsNamed()) return std::string(text);
-  const char* first = text.data();
-  const char* last = text.data() + text.size();
-  if (!text.empty() && text[0] == '+') ++first;  // from_chars takes no '+'
   if (f.type == MatchFieldType::kInteger) {
-    long long i = 0;
-    const auto r = std::from_chars(first, last, i);
-    if (text.empty() || r.ec != std::errc() || r.ptr != last) {
-      Fail(f, Quote(text) + " (not an integer)");
-    }
-    return static_cast<double>(i);
+    const std::optional<std::int64_t> i = ParseInt64(text);
+    if (!i) Fail(f, Quote(text) + " (not an integer)");
+    return static_cast<double>(*i);
   }
-  double d = 0.0;
-  const auto r = std::from_chars(first, last, d);
-  if (text.empty() || r.ec != std::errc() || r.ptr != last || !std::isfinite(d)) {
-    Fail(f, Quote(text) + " (not a number)");
-  }
-  return d;
+  const std::optional<double> d = ParseDouble(text);
+  if (!d) Fail(f, Quote(text) + " (not a number)");
+  return *d;
 }
 
 void SetMatchField(MatchConfig& config, std::string_view key, std::string_view text) {

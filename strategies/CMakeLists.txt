@@ -15,7 +15,7 @@ pitchlab_layer_group(pitchlab_strategies
 # The SDK: what a team built outside pitchlab links (strategies/foreign/plugin/plugin_sdk.h; the guide:
 # strategies/README.md). A small static library of position-independent code, so that
 # it can go into a team's .so: parameter tables and values, spec text, the library
-# description format, the field's geometry. Installed with the headers and a CMake
+# description format, numbers from text, the field's geometry. Installed with the headers and a CMake
 # package (cmake/pitchlabConfig.cmake.in): find_package(pitchlab) gives pitchlab::sdk.
 add_library(pitchlab_sdk STATIC
             ${PROJECT_SOURCE_DIR}/strategies/core/params.cc
@@ -23,6 +23,7 @@ add_library(pitchlab_sdk STATIC
             ${PROJECT_SOURCE_DIR}/strategies/foreign/library_description.cc
             ${PROJECT_SOURCE_DIR}/base/suggest.cc
             ${PROJECT_SOURCE_DIR}/base/number_format.cc
+            ${PROJECT_SOURCE_DIR}/base/parse_number.cc
             ${PROJECT_SOURCE_DIR}/engine/field_geometry.cc)
 set_target_properties(pitchlab_sdk PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME sdk)
 target_compile_features(pitchlab_sdk PUBLIC cxx_std_20)

@@ -1,11 +1,11 @@
 #include "strategies/core/params.h"
 
-#include <charconv>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
-#include <system_error>
 
 #include "base/number_format.h"
+#include "base/parse_number.h"
 #include "strategies/core/spec.h"
 #include "base/suggest.h"
 
@@ -339,25 +339,16 @@ ParamValue ParseParamValue(std::string_view owner, const ParamSpec& spec,
     throw std::invalid_argument(Prefix(owner, spec.name) + " must be " +
                                 DescribeAllowed(spec) + ", got " + Quote(text));
   };
-  const char* first = text.data();
-  const char* last = text.data() + text.size();
   switch (spec.type) {
     case ParamType::kDouble: {
-      // from_chars does not take a leading '+', which people do write.
-      if (!text.empty() && text[0] == '+') ++first;
-      double d = 0.0;
-      const auto r = std::from_chars(first, last, d);
-      if (r.ec != std::errc() || r.ptr != last || text.empty() || !std::isfinite(d)) {
-        return fail();
-      }
-      return CheckParamValue(owner, spec, d);
+      const std::optional<double> d = ParseDouble(text);
+      if (!d) return fail();
+      return CheckParamValue(owner, spec, *d);
     }
     case ParamType::kInt: {
-      if (!text.empty() && text[0] == '+') ++first;
-      std::int64_t i = 0;
-      const auto r = std::from_chars(first, last, i);
-      if (r.ec != std::errc() || r.ptr != last || text.empty()) return fail();
-      return CheckParamValue(owner, spec, i);
+      const std::optional<std::int64_t> i = ParseInt64(text);
+      if (!i) return fail();
+      return CheckParamValue(owner, spec, *i);
     }
     case ParamType::kBool:
       if (text == "true") return true;
