@@ -1,9 +1,10 @@
 #include "optimizer/option_reader.h"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
+#include <cstdint>
+#include <optional>
 #include <stdexcept>
+
+#include "base/parse_number.h"
 
 namespace pitchlab {
 
@@ -25,14 +26,9 @@ double OptionReader::Double(const std::string& key, double fallback, double lo,
   if (!text) return fallback;
   const std::string allowed =
       "a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text->c_str(), &end);
-  if (text->empty() || *end != '\0' || errno != 0 || !std::isfinite(v) || v < lo ||
-      v > hi) {
-    Fail(key, *text, allowed);
-  }
-  return v;
+  const std::optional<double> v = ParseDouble(*text);
+  if (!v || *v < lo || *v > hi) Fail(key, *text, allowed);
+  return *v;
 }
 
 long long OptionReader::Int(const std::string& key, long long fallback, long long lo,
@@ -41,13 +37,9 @@ long long OptionReader::Int(const std::string& key, long long fallback, long lon
   if (!text) return fallback;
   const std::string allowed =
       "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  errno = 0;
-  char* end = nullptr;
-  const long long v = std::strtoll(text->c_str(), &end, 10);
-  if (text->empty() || *end != '\0' || errno != 0 || v < lo || v > hi) {
-    Fail(key, *text, allowed);
-  }
-  return v;
+  const std::optional<std::int64_t> v = ParseInt64(*text);
+  if (!v || *v < lo || *v > hi) Fail(key, *text, allowed);
+  return *v;
 }
 
 std::string OptionReader::Choice(const std::string& key, const std::string& fallback,

@@ -4,11 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
 #include "base/number_format.h"
+#include "base/parse_number.h"
 #include "strategies/core/registry.h"
 #include "base/suggest.h"
 
@@ -33,16 +34,6 @@ std::vector<std::string> Split(const std::string& text, char sep) {
   }
   out.push_back(Trim(item));
   return out;
-}
-
-// Strict number parsing: the whole text must be a finite number.
-bool ParseNumber(const std::string& text, double* out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || !std::isfinite(v)) return false;
-  *out = v;
-  return true;
 }
 
 std::vector<std::string> TunableNames(const ParamTable& table) {
@@ -276,14 +267,15 @@ std::vector<TunedParam> ParseTuneList(const std::string& text, bool* all) {
     p.name = Trim(item.substr(0, eq));
     if (eq != std::string::npos) {
       const std::vector<std::string> b = Split(item.substr(eq + 1), ':');
-      double lo = 0, hi = 0;
-      if (b.size() != 2 || !ParseNumber(b[0], &lo) || !ParseNumber(b[1], &hi)) {
+      const std::optional<double> lo = b.size() == 2 ? ParseDouble(b[0]) : std::nullopt;
+      const std::optional<double> hi = b.size() == 2 ? ParseDouble(b[1]) : std::nullopt;
+      if (!lo || !hi) {
         throw std::invalid_argument(
             "--tune: '" + item +
             "': bounds must be two numbers, name=lo:hi (e.g. k1=0.2:0.9)");
       }
-      p.lo = lo;
-      p.hi = hi;
+      p.lo = *lo;
+      p.hi = *hi;
     }
     out.push_back(p);
   }
@@ -332,14 +324,14 @@ std::vector<TuneOpponent> ParseOpponents(const std::string& text) {
     const auto colon = item.rfind(':');
     const auto paren = item.rfind(')');
     if (colon != std::string::npos && (paren == std::string::npos || colon > paren)) {
-      double w = 0;
       const std::string wt = Trim(item.substr(colon + 1));
-      if (!ParseNumber(wt, &w) || !(w > 0)) {
+      const std::optional<double> w = ParseDouble(wt);
+      if (!w || !(*w > 0)) {
         throw std::invalid_argument("--against: '" + item + "': the weight '" + wt +
                                     "' must be a positive number (spec[:weight])");
       }
       o.spec = Trim(item.substr(0, colon));
-      o.weight = w;
+      o.weight = *w;
     }
     out.push_back(o);
   }
