@@ -5,8 +5,10 @@
 #include <tbb/task_arena.h>
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
+#include "base/parse_number.h"
 #include "experiments/run/play_game.h"
 
 namespace pitchlab {
@@ -38,18 +40,13 @@ void WriteKeptReplay(const Job& job, std::uint64_t expected_hash, const std::str
 
 std::uint64_t GameHash(const nlohmann::ordered_json& game) {
   const std::string hex = game.at("hash").get<std::string>();
-  std::size_t used = 0;
-  std::uint64_t v = 0;
-  try {
-    v = std::stoull(hex, &used, 16);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (hex.size() != 16 || used != hex.size()) {
+  const std::optional<std::uint64_t> v =
+      hex.size() == 16 ? ParseHex64(hex) : std::nullopt;
+  if (!v) {
     throw std::invalid_argument("game line: 'hash' must be 16 hex digits; got '" + hex +
                                 "'");
   }
-  return v;
+  return *v;
 }
 
 void MissingReplays::Visit(const Job& job, const nlohmann::ordered_json& game) {

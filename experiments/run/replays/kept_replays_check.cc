@@ -3,24 +3,29 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
+#include <optional>
 #include <stdexcept>
+#include <string_view>
 
+#include "base/parse_number.h"
 #include "engine/replay.h"
 
 namespace pitchlab {
 namespace {
 
-// N of "job-N.pitchreplay", or -1 for any other name.
+// N of "job-N.pitchreplay" (N digits only), or -1 for any other name.
 std::int64_t JobNumber(const std::string& name) {
-  const std::string prefix = "job-", suffix = ".pitchreplay";
+  const std::string_view prefix = "job-", suffix = ".pitchreplay";
   if (!name.starts_with(prefix) || !name.ends_with(suffix)) return -1;
-  const char* begin = name.data() + prefix.size();
-  const char* end = name.data() + name.size() - suffix.size();
-  std::int64_t n = -1;
-  const auto [ptr, ec] = std::from_chars(begin, end, n);
-  return ec == std::errc() && ptr == end && begin != end ? n : -1;
+  const std::optional<std::uint64_t> n = ParseUint64(std::string_view(name).substr(
+      prefix.size(), name.size() - prefix.size() - suffix.size()));
+  if (!n || *n > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
+    return -1;
+  }
+  return static_cast<std::int64_t>(*n);
 }
 
 }  // namespace

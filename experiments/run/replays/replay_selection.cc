@@ -1,10 +1,12 @@
 #include "experiments/run/replays/replay_selection.h"
 
 #include <algorithm>
-#include <cctype>
-#include <charconv>
+#include <cstdint>
 #include <iterator>
+#include <limits>
 #include <stdexcept>
+
+#include "base/parse_number.h"
 
 namespace pitchlab {
 namespace {
@@ -34,16 +36,13 @@ std::vector<std::string> Split(const std::string& s, char sep) {
   throw std::invalid_argument("keep_replays '" + text + "': " + why + "; " + kAllowed);
 }
 
-// A non-negative integer, or nullopt.
+// A non-negative integer written with digits only (no sign), or nullopt.
 std::optional<std::int64_t> Count(const std::string& s) {
-  if (s.empty() ||
-      !std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); })) {
+  const std::optional<std::uint64_t> v = ParseUint64(s);
+  if (!v || *v > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
     return std::nullopt;
   }
-  std::int64_t v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
-  return v;
+  return static_cast<std::int64_t>(*v);
 }
 
 bool IsCount(const std::string& s) { return Count(s).has_value(); }
