@@ -9,9 +9,11 @@ pitchlab_layer(pitchlab_foreign WHOLE_ARCHIVE
 
 # pitchlab-team-host: runs one team library per process (host_protocol.h), beside
 # `pitchlab` in the build folder and when installed, where the loader looks for it. It
-# links nothing of pitchlab, so its memory limit is spent on the library.
+# links nothing of pitchlab but the number parser (base/parse_number.cc, no
+# dependencies), so its memory limit is spent on the library.
 add_executable(pitchlab-team-host ${CMAKE_CURRENT_SOURCE_DIR}/team_host_main.cc
-                                  ${CMAKE_CURRENT_SOURCE_DIR}/library_entry.cc)
+                                  ${CMAKE_CURRENT_SOURCE_DIR}/library_entry.cc
+                                  ${PROJECT_SOURCE_DIR}/base/parse_number.cc)
 target_include_directories(pitchlab-team-host PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(pitchlab-team-host PRIVATE ${CMAKE_DL_LIBS})
 set_target_properties(pitchlab-team-host PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

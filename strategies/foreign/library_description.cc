@@ -1,7 +1,8 @@
 #include "strategies/foreign/library_description.h"
 
-#include <cstdlib>
 #include <stdexcept>
+
+#include "base/parse_number.h"
 
 namespace pitchlab::simurosot {
 namespace {
@@ -47,8 +48,10 @@ ParamSpec ReadParam(const std::vector<std::string>& f, const std::string& where)
   ParamSpec p;
   p.name = f[1];
   p.type = TypeNamed(f[2], where + " (parameter '" + f[1] + "')");
-  p.min = std::strtod(f[4].c_str(), nullptr);
-  p.max = std::strtod(f[5].c_str(), nullptr);
+  // Non-finite accepted: a bool's or a string's bounds are ignored, and a SimuroSot
+  // library may leave them at anything (ExactNumber writes inf and nan as such).
+  p.min = ParseDoubleOrThrow(f[4], "parameter '" + f[1] + "': min", NonFinite::kAccept);
+  p.max = ParseDoubleOrThrow(f[5], "parameter '" + f[1] + "': max", NonFinite::kAccept);
   p.unit = f[6];
   p.tunable = f[7] == "1" && p.type != ParamType::kString;
   p.scale = f[8] == "log" ? Scale::kLog : Scale::kLinear;

@@ -3,11 +3,12 @@
 #include <dlfcn.h>
 
 #include <cstdio>
-#include <cstdlib>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "base/parse_number.h"
 #include "strategies/foreign/exception_message.h"
 #include "strategies/foreign/library_description.h"
 
@@ -106,8 +107,14 @@ std::string SetSimuroSotParams(const LibraryEntry& lib, const std::string& text)
     const std::size_t eq = line.find('=');
     if (eq == std::string::npos) continue;
     const std::string name = line.substr(0, eq), value = line.substr(eq + 1);
-    const double v = value == "true" ? 1.0 : value == "false" ? 0.0 : std::strtod(value.c_str(), nullptr);
-    if (lib.set_param(name.c_str(), v) != 0) {
+    const std::optional<double> v = value == "true"    ? 1.0
+                                    : value == "false" ? 0.0
+                                                       : ParseDouble(value);
+    if (!v) {
+      return "SimuroSotSetParam takes a number; the value of " + name + " is '" + value +
+             "'";
+    }
+    if (lib.set_param(name.c_str(), *v) != 0) {
       return "SimuroSotSetParam refused " + name + " = " + value;
     }
   }

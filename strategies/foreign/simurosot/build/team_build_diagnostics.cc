@@ -3,11 +3,17 @@
 #include <fmt/format.h>
 
 #include <cctype>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <string_view>
+
+#include "base/parse_number.h"
 
 namespace pitchlab {
 namespace {
@@ -34,7 +40,13 @@ bool ParseDiagnostic(const std::string& s, Diagnostic* d) {
   for (int k = 1; k >= 0; --k) {
     const std::string::size_type colon = where.rfind(':');
     if (colon == std::string::npos) return false;
-    numbers[k] = std::atoi(where.c_str() + colon + 1);
+    // gcc writes LINE and COL as plain digits; anything else is not a location.
+    const std::optional<std::uint64_t> n =
+        ParseUint64(std::string_view(where).substr(colon + 1));
+    if (!n || *n > static_cast<std::uint64_t>(std::numeric_limits<int>::max())) {
+      return false;
+    }
+    numbers[k] = static_cast<int>(*n);
     where.resize(colon);
   }
   d->file = where;
