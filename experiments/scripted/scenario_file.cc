@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "base/number_format.h"
+#include "base/paths.h"
 #include "base/text_file.h"
 #include "base/toml_section.h"
 #include "engine/match_config.h"

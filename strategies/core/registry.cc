@@ -3,11 +3,11 @@
 #include "strategies/core/display_name.h"
 
 #include <algorithm>
-#include <filesystem>
 #include <map>
 #include <stdexcept>
 
 #include "strategies/core/params_file.h"
+#include "base/paths.h"
 #include "base/suggest.h"
 
 namespace pitchlab {
@@ -229,20 +229,6 @@ std::vector<const StrategyInfo*> RegisteredStrategies() {
 const StrategyInfo* FindStrategy(std::string_view name) {
   const auto it = Registry().find(name);
   return it == Registry().end() ? nullptr : &it->second;
-}
-
-std::string PathInBase(const std::string& base_dir, const std::string& path) {
-  const std::filesystem::path p(path);
-  if (base_dir.empty() || path.empty() || p.is_absolute()) return path;
-  return (std::filesystem::path(base_dir) / p).lexically_normal().string();
-}
-
-std::string BaseDirOf(const std::string& config) {
-  if (config.empty()) return "";
-  return std::filesystem::absolute(std::filesystem::path(config))
-      .lexically_normal()
-      .parent_path()
-      .string();
 }
 
 StrategyDef ResolveStrategy(std::string_view spec, const std::string& base_dir) {

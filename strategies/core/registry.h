@@ -13,9 +13,10 @@
 // are read relative to the spec's base folder: the folder of the config file that
 // names the spec (experiments/config), or the current directory for a spec given on
 // the command line or through the Python API (base ""). An absolute path is used as
-// it is. The texts of a definition keep each path as written and never contain the
-// base folder, so a run's records do not depend on where it was started; what a file
-// holds enters the resolved text instead (a params file's values, a library's hash).
+// it is (PathInBase, base/paths.h: included here, as every user of specs needs it).
+// The texts of a definition keep each path as written and never contain the base
+// folder, so a run's records do not depend on where it was started; what a file holds
+// enters the resolved text instead (a params file's values, a library's hash).
 //
 // Registration runs during static initialisation, before main; afterwards the registry
 // is read-only, so any thread may create strategies.
@@ -27,6 +28,7 @@
 #include <string_view>
 #include <vector>
 
+#include "base/paths.h"
 #include "strategies/core/params.h"
 #include "strategies/core/spec.h"
 #include "strategies/core/strategy.h"
@@ -96,13 +98,6 @@ struct StrategyDef {
   std::unique_ptr<Strategy> Make() const;
 };
 using StrategyDefPtr = std::shared_ptr<const StrategyDef>;
-
-// `path` as read from the base folder `base_dir`: unchanged when it is absolute or
-// `base_dir` is "" (the current directory), else base_dir/path, lexically normalised.
-std::string PathInBase(const std::string& base_dir, const std::string& path);
-// The base folder of the specs a config file names: the absolute folder of `config`
-// ("" when `config` is "": no file, the current directory).
-std::string BaseDirOf(const std::string& config);
 
 // Parses and validates `spec` (nested strategies included) without creating anything;
 // its relative paths are read from `base_dir` (PathInBase; "" = the current

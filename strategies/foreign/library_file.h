@@ -8,7 +8,8 @@
 namespace pitchlab::simurosot {
 
 // `lib` made absolute (a bare name means the current directory, not the loader's search
-// path; a spec's lib= is joined to its base folder first: PathInBase, registry.h). Throws std::invalid_argument naming it when it is empty, missing or not a file;
+// path; a spec's lib= is joined to its base folder first: PathInBase, base/paths.h).
+// Throws std::invalid_argument naming it when it is empty, missing or not a file;
 // `what` prefixes the message.
 std::string LibraryPath(const std::string& lib, const std::string& what);
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "base/paths.h"
 #include "strategies/foreign/library_file.h"
 
 namespace pitchlab::simurosot {

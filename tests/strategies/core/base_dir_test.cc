@@ -33,16 +33,6 @@ fs::path FolderWithParams() {
   return fs::absolute(dir).lexically_normal();
 }
 
-TEST(BaseDirTest, PathInBaseJoinsOnlyRelativePaths) {
-  EXPECT_EQ(PathInBase("", "a/b.toml"), "a/b.toml");
-  EXPECT_EQ(PathInBase("/cfg", "/abs/b.toml"), "/abs/b.toml");
-  EXPECT_EQ(PathInBase("/cfg/experiments", "../results/b.toml"), "/cfg/results/b.toml");
-  EXPECT_EQ(PathInBase("/cfg", "./b.toml"), "/cfg/b.toml");
-  EXPECT_EQ(BaseDirOf(""), "");
-  EXPECT_EQ(BaseDirOf("/a/b/c.toml"), "/a/b");
-  EXPECT_EQ(BaseDirOf("c.toml"), fs::current_path().lexically_normal().string());
-}
-
 TEST(BaseDirTest, AParamsFileIsReadFromTheBaseFolderAndWrittenAsGiven) {
   const fs::path dir = FolderWithParams();
   const StrategyDef d = ResolveStrategy("chaser(params=p.toml)", dir.string());
