@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "base/parse_number.h"
 #include "base/suggest.h"
 #include "base/text_file.h"
 #include "cli/commands.h"
@@ -107,7 +108,7 @@ int RunRunCommand(const RunCommandOptions& o) {
   }
   ConfigOverrides overrides;
   overrides.pairs = o.pairs;
-  overrides.minutes = o.minutes.empty() ? 0.0 : std::stod(o.minutes);
+  overrides.minutes = o.minutes.empty() ? 0.0 : ParseDoubleOrThrow(o.minutes, "--minutes");
   overrides.match = o.match;
   overrides.set = o.set;
   if (!o.seed.empty()) overrides.set.push_back("seed=" + o.seed);

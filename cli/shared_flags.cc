@@ -1,50 +1,17 @@
 #include "cli/shared_flags.h"
 
-#include <charconv>
-#include <cmath>
-#include <cstdlib>
 #include <optional>
 
 #include "base/number_format.h"
+#include "base/parse_number.h"
 
 namespace pitchlab {
-namespace {
-
-// The whole of `text` as a finite double, or none.
-std::optional<double> WholeDouble(const std::string& text) {
-  if (text.empty() || text.front() == ' ' || text.back() == ' ') return std::nullopt;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-// The whole of `text` as a decimal integer, or none.
-std::optional<std::int64_t> WholeInt(const std::string& text) {
-  std::int64_t v = 0;
-  const char* first = text.data();
-  const char* last = text.data() + text.size();
-  if (first != last && *first == '+') ++first;
-  const auto [ptr, ec] = std::from_chars(first, last, v, 10);
-  if (text.empty() || ec != std::errc() || ptr != last) return std::nullopt;
-  return v;
-}
-
-std::optional<std::uint64_t> WholeUnsigned(const std::string& text) {
-  std::uint64_t v = 0;
-  const char* last = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), last, v, 10);
-  if (text.empty() || ec != std::errc() || ptr != last) return std::nullopt;
-  return v;
-}
-
-}  // namespace
 
 CLI::Validator FiniteRange(double lo, double hi) {
   const std::string allowed = "[" + FormatDouble(lo) + ", " + FormatDouble(hi) + "]";
   return CLI::Validator(
       [lo, hi, allowed](std::string& text) -> std::string {
-        const std::optional<double> v = WholeDouble(text);
+        const std::optional<double> v = ParseDouble(text);
         if (!v) return "must be a finite number in " + allowed + ", got '" + text + "'";
         if (*v < lo || *v > hi) return "must be in " + allowed + ", got " + text;
         return "";
@@ -56,7 +23,7 @@ CLI::Validator PositiveUpTo(double hi) {
   const std::string allowed = "(0, " + FormatDouble(hi) + "]";
   return CLI::Validator(
       [hi, allowed](std::string& text) -> std::string {
-        const std::optional<double> v = WholeDouble(text);
+        const std::optional<double> v = ParseDouble(text);
         if (!v) return "must be a finite number in " + allowed + ", got '" + text + "'";
         if (!(*v > 0.0) || *v > hi) return "must be in " + allowed + ", got " + text;
         return "";
@@ -68,7 +35,7 @@ CLI::Validator WholeRange(std::int64_t lo, std::int64_t hi) {
   const std::string allowed = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   return CLI::Validator(
       [lo, hi, allowed](std::string& text) -> std::string {
-        const std::optional<std::int64_t> v = WholeInt(text);
+        const std::optional<std::int64_t> v = ParseInt64(text);
         if (!v || *v < lo || *v > hi) {
           return "must be a whole number in " + allowed + ", got '" + text + "'";
         }
@@ -81,7 +48,7 @@ CLI::Validator WholeRange(std::int64_t lo, std::int64_t hi) {
 CLI::Validator SeedText() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        const std::optional<std::uint64_t> v = WholeUnsigned(text);
+        const std::optional<std::uint64_t> v = ParseUint64(text);
         if (!v || *v > kMaxRunSeed) {
           return "must be a whole number from 0 to " + std::to_string(kMaxRunSeed) +
                  ", got '" + text + "'";

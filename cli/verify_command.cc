@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "base/parse_number.h"
 #include "cli/shared_flags.h"
 #include "cli/commands.h"
 #include "experiments/run/stream/folder_verify.h"
@@ -27,7 +28,7 @@ int RunVerify(const VerifyCommandOptions& o) {
   VerifyOptions options;
   options.games = o.games;
   options.threads = o.threads;
-  if (!o.seed.empty()) options.seed = std::stoull(o.seed);
+  if (!o.seed.empty()) options.seed = ParseUint64OrThrow(o.seed, "--seed");
   const FolderVerification v = VerifyRunFolder(o.dir, options);
   const VerifyReport& report = v.report;
   const std::string& stream = v.stream;

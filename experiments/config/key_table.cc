@@ -1,3 +1,4 @@
+#include "base/paths.h"
 #include "experiments/config/key_table.h"
 
 #include <fmt/format.h>

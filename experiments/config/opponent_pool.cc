@@ -1,3 +1,4 @@
+#include "base/paths.h"
 #include "experiments/config/opponent_pool.h"
 
 #include <toml++/toml.h>

@@ -40,7 +40,7 @@ struct OpponentPool {
 };
 
 // Reads the pool file `path` named from the folder `base_dir` (absolute, or "" for the
-// current directory; strategies/core/registry.h PathInBase). Every spec is checked against
+// current directory; base/paths.h PathInBase). Every spec is checked against
 // the registry. Throws std::invalid_argument starting "FILE:LINE:COLUMN: " for bad
 // TOML, an unknown key, a missing spec, a bad weight, a spec that does not resolve, two
 // opponents with the same name, no opponent or more than kMaxPoolOpponents; and

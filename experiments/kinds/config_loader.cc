@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "base/number_format.h"
+#include "base/paths.h"
 #include "base/suggest.h"
 #include "base/text_file.h"
 #include "base/toml_section.h"

@@ -3,9 +3,10 @@
 // without --out, and prints the games' table (series_console.h).
 #include <fmt/format.h>
 
-#include <charconv>
 #include <optional>
 
+#include "base/parse_number.h"
+#include "base/paths.h"
 #include "engine/match_config_json.h"
 #include "engine/replay.h"
 #include "experiments/kinds/kind_of.h"
@@ -45,14 +46,6 @@ std::string Record(const nlohmann::ordered_json& enc) {
   return fmt::format("{} games: {} wins, {} draws, {} losses for the home spec",
                      enc["games"].get<std::int64_t>(), enc["wins"].get<std::int64_t>(),
                      enc["draws"].get<std::int64_t>(), enc["losses"].get<std::int64_t>());
-}
-
-// `text` as a whole decimal number, if it is one (the reader checks it then).
-std::optional<std::int64_t> WholeNumber(const std::string& text) {
-  std::int64_t v = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return v;
 }
 
 // The games' statistics from the home spec's side, for the console report.
@@ -133,7 +126,7 @@ const KeyTable<SeriesSection>& SeriesKind::keys() const {
         .FlagForm("N", [](const std::string& text) {
           // The pairs that hold them, so that `--games 2N --seed S` plays the games of
           // `pitchlab tournament --entrants 'A;B' --pairs N --seed S`.
-          const auto n = WholeNumber(text);
+          const std::optional<std::int64_t> n = ParseInt64(text);
           if (!n || *n < 1 || *n > 2 * kMaxPairs) {
             throw std::invalid_argument(fmt::format(
                 "must be a whole number of games in [1, {}], got '{}'", 2 * kMaxPairs, text));

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 
+#include "base/seed_streams.h"
 #include "engine/match_config_json.h"
 #include "experiments/config/opponent_pool.h"
 #include "experiments/kinds/kind_of.h"
@@ -65,7 +66,8 @@ class SweepKind final : public KindOf<SweepSection> {
   nlohmann::ordered_json SeedsJson(const KindSection& s, std::uint64_t seed) const override {
     nlohmann::ordered_json j = Kind::SeedsJson(s, seed);
     if (Of(s).design == "lhs") {
-      j["lhs"] = "Latin hypercube drawn from Rng(SeedFor(run_seed, 0x4C48535F53574545))";
+      j["lhs"] = fmt::format("Latin hypercube drawn from Rng(SeedFor(run_seed, 0x{:X}))",
+                             kLhsStream);
     }
     return j;
   }
