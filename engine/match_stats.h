@@ -11,6 +11,8 @@
 //  fouls[k]         fouls of kind k (FoulKind, Call::foul) called against the team: its
 //                   kFoul calls, plus the foul behind each of its disallowed goals (the
 //                   restart is that foul's, so the foul is called then).
+//  fouls_total      the sum of fouls[k] over every kind (TotalFouls()): derived, not
+//                   stored.
 //  stalemates       stalemates (kFreeBall and kGoalAreaStalemate calls) charged to the
 //                   team by StatsConfig::stalemates (engine/stats_config.h):
 //                   - "pinning" (default): to each team with a robot whose centre is
@@ -105,19 +107,26 @@
 
 namespace pitchlab {
 
+// Counts by FoulKind (index 0, kNone, stays 0), and shares (0..1) by label name.
+using FoulCounts = std::array<int, static_cast<int>(FoulKind::kCount)>;
+using LabelShares = std::map<std::string, double>;
+
+// Each statistic has its row in TeamStatFields() (engine/team_stat_fields.h): the JSON,
+// the MPI wire encoding and the metric table iterate that table.
 struct TeamStats {
   int goals = 0;
   int own_goals = 0;
   int disallowed_goals = 0;
-  std::array<int, static_cast<int>(FoulKind::kCount)> fouls{};
+  FoulCounts fouls{};
   int stalemates = 0;
   double possession = 0.0;
   int passes = 0;
   int shots = 0;
-  std::map<std::string, double> mode_share;
-  std::map<std::string, double> role_share;
+  LabelShares mode_share;
+  LabelShares role_share;
 
   int TotalFouls() const;
+  bool operator==(const TeamStats&) const = default;
 };
 
 struct MatchStats {
