@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/team_stat_fields.h"
+
 namespace pitchlab {
 namespace {
 
@@ -22,12 +24,31 @@ int IntField(const nlohmann::json& j, const std::string& key) {
   return v.get<int>();
 }
 
-std::map<std::string, double> ShareField(const nlohmann::json& j, const std::string& key) {
+double NumberField(const nlohmann::json& j, const std::string& key) {
+  const nlohmann::json& v = Field(j, key);
+  if (!v.is_number()) {
+    throw std::invalid_argument("team statistics: '" + key + "' must be a number");
+  }
+  return v.get<double>();
+}
+
+FoulCounts FoulCountsField(const nlohmann::json& j, const std::string& key) {
+  const nlohmann::json& counts = Field(j, key);
+  FoulCounts out{};
+  for (int k = 1; k < static_cast<int>(FoulKind::kCount); ++k) {
+    const char* kind = FoulKindName(static_cast<FoulKind>(k));
+    // Absent from streams written before the kind existed: never called there.
+    out[k] = counts.contains(kind) ? IntField(counts, kind) : 0;
+  }
+  return out;
+}
+
+LabelShares ShareField(const nlohmann::json& j, const std::string& key) {
   const nlohmann::json& v = Field(j, key);
   if (!v.is_object()) {
     throw std::invalid_argument("team statistics: '" + key + "' must be an object");
   }
-  std::map<std::string, double> out;
+  LabelShares out;
   for (const auto& [name, share] : v.items()) {
     if (!share.is_number()) {
       throw std::invalid_argument("team statistics: '" + key + "." + name +
@@ -42,45 +63,53 @@ std::map<std::string, double> ShareField(const nlohmann::json& j, const std::str
 
 TeamStats TeamStatsFromJson(const nlohmann::json& j) {
   TeamStats s;
-  s.goals = IntField(j, "goals");
-  s.own_goals = IntField(j, "own_goals");
-  s.disallowed_goals = IntField(j, "disallowed_goals");
-  const nlohmann::json& fouls = Field(j, "fouls");
-  for (int k = 1; k < static_cast<int>(FoulKind::kCount); ++k) {
-    const char* kind = FoulKindName(static_cast<FoulKind>(k));
-    // Absent from streams written before the kind existed: never called there.
-    s.fouls[k] = fouls.contains(kind) ? IntField(fouls, kind) : 0;
+  for (const TeamStatField& f : TeamStatFields()) {
+    const std::string key(f.key);
+    switch (f.type) {
+      case TeamStatType::kCount:
+        s.*f.count = IntField(j, key);
+        break;
+      case TeamStatType::kShare:
+        s.*f.share = NumberField(j, key);
+        break;
+      case TeamStatType::kFoulCounts:
+        s.*f.fouls = FoulCountsField(j, key);
+        break;
+      case TeamStatType::kFoulTotal:
+        break;  // derived from the counts it sums
+      case TeamStatType::kLabelShares:
+        s.*f.shares = ShareField(j, key);
+        break;
+    }
   }
-  s.stalemates = IntField(j, "stalemates");
-  const nlohmann::json& possession = Field(j, "possession");
-  if (!possession.is_number()) {
-    throw std::invalid_argument("team statistics: 'possession' must be a number");
-  }
-  s.possession = possession.get<double>();
-  s.passes = IntField(j, "passes");
-  s.shots = IntField(j, "shots");
-  s.mode_share = ShareField(j, "mode_share");
-  s.role_share = ShareField(j, "role_share");
   return s;
 }
 
 nlohmann::ordered_json TeamStatsJson(const TeamStats& s) {
   nlohmann::ordered_json j;
-  j["goals"] = s.goals;
-  j["own_goals"] = s.own_goals;
-  j["disallowed_goals"] = s.disallowed_goals;
-  nlohmann::ordered_json fouls = nlohmann::ordered_json::object();
-  for (int k = 1; k < static_cast<int>(FoulKind::kCount); ++k) {
-    fouls[FoulKindName(static_cast<FoulKind>(k))] = s.fouls[k];
+  for (const TeamStatField& f : TeamStatFields()) {
+    const std::string key(f.key);
+    switch (f.type) {
+      case TeamStatType::kCount:
+      case TeamStatType::kFoulTotal:
+        j[key] = f.CountOf(s);
+        break;
+      case TeamStatType::kShare:
+        j[key] = s.*f.share;
+        break;
+      case TeamStatType::kFoulCounts: {
+        nlohmann::ordered_json counts = nlohmann::ordered_json::object();
+        for (int k = 1; k < static_cast<int>(FoulKind::kCount); ++k) {
+          counts[FoulKindName(static_cast<FoulKind>(k))] = (s.*f.fouls)[k];
+        }
+        j[key] = counts;
+        break;
+      }
+      case TeamStatType::kLabelShares:
+        j[key] = s.*f.shares;
+        break;
+    }
   }
-  j["fouls"] = fouls;
-  j["fouls_total"] = s.TotalFouls();
-  j["stalemates"] = s.stalemates;
-  j["possession"] = s.possession;
-  j["passes"] = s.passes;
-  j["shots"] = s.shots;
-  j["mode_share"] = s.mode_share;
-  j["role_share"] = s.role_share;
   return j;
 }
 
@@ -101,6 +130,47 @@ std::string CountError(const nlohmann::json& j, const std::string& key,
   return "";
 }
 
+// The counts by kind at `key`; `total` gets their sum (in 64 bits: each count may be
+// as large as kMaxCount).
+std::string FoulCountsError(const nlohmann::json& j, const std::string& key,
+                            std::int64_t* total) {
+  if (!j.contains(key) || !j.at(key).is_object()) {
+    return "'" + key + "' must be an object of counts by kind";
+  }
+  *total = 0;
+  for (int k = 1; k < static_cast<int>(FoulKind::kCount); ++k) {
+    const std::string kind = FoulKindName(static_cast<FoulKind>(k));
+    // A kind added after the stream was written (goalkeeper_holding) is absent from
+    // older streams: it was never called there, so it counts 0.
+    if (!j.at(key).contains(kind)) continue;
+    std::int64_t n = 0;
+    if (std::string e = CountError(j.at(key), kind, &n); !e.empty()) {
+      return "'" + key + "': " + e;
+    }
+    *total += n;
+  }
+  return "";
+}
+
+// A total must be the sum of the counts it adds up, which are under the key of the
+// kFoulCounts row of the same member.
+std::string FoulTotalError(const nlohmann::json& j, const TeamStatField& total_field) {
+  for (const TeamStatField& f : TeamStatFields()) {
+    if (f.type != TeamStatType::kFoulCounts || f.fouls != total_field.fouls) continue;
+    std::int64_t total = 0;
+    if (std::string e = FoulCountsError(j, std::string(f.key), &total); !e.empty()) {
+      return e;
+    }
+    const nlohmann::json& v = j.at(std::string(total_field.key));
+    if (v.get<std::int64_t>() != total) {
+      return "'" + std::string(total_field.key) + "' is " + v.dump() + " but the " +
+             std::string(total_field.label) + " by kind add up to " +
+             std::to_string(total);
+    }
+  }
+  return "";
+}
+
 std::string ShareError(const nlohmann::json& v, const std::string& key) {
   if (!v.is_number() || !(v.get<double>() >= 0.0 && v.get<double>() <= 1.0)) {
     return "'" + key + "' must be a number in [0, 1], got " + v.dump();
@@ -117,37 +187,40 @@ std::string SharesError(const nlohmann::json& j, const std::string& key) {
   return "";
 }
 
+// What is wrong with the value of `f` in `j`, its range as a count aside.
+std::string ValueError(const nlohmann::json& j, const TeamStatField& f) {
+  const std::string key(f.key);
+  switch (f.type) {
+    case TeamStatType::kCount:
+      return "";
+    case TeamStatType::kShare:
+      if (!j.contains(key)) return "missing key '" + key + "'";
+      return ShareError(j.at(key), key);
+    case TeamStatType::kFoulCounts: {
+      std::int64_t total = 0;
+      return FoulCountsError(j, key, &total);
+    }
+    case TeamStatType::kFoulTotal:
+      return FoulTotalError(j, f);
+    case TeamStatType::kLabelShares:
+      return SharesError(j, key);
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string TeamStatsJsonError(const nlohmann::json& j) {
   if (!j.is_object()) return "must be an object, got " + std::string(j.type_name());
-  std::int64_t n = 0;
-  for (const char* key : {"goals", "own_goals", "disallowed_goals", "fouls_total",
-                          "stalemates", "passes", "shots"}) {
-    if (std::string e = CountError(j, key, &n); !e.empty()) return e;
+  // Every count's range first (a total is compared with its parts only once it is a
+  // count), then everything else; each pass in table order.
+  for (const TeamStatField& f : TeamStatFields()) {
+    if (!f.IsCount()) continue;
+    std::int64_t n = 0;
+    if (std::string e = CountError(j, std::string(f.key), &n); !e.empty()) return e;
   }
-  if (!j.contains("fouls") || !j.at("fouls").is_object()) {
-    return "'fouls' must be an object of counts by kind";
-  }
-  std::int64_t total = 0;
-  for (int k = 1; k < static_cast<int>(FoulKind::kCount); ++k) {
-    const std::string kind = FoulKindName(static_cast<FoulKind>(k));
-    // A kind added after the stream was written (goalkeeper_holding) is absent from
-    // older streams: it was never called there, so it counts 0.
-    if (!j.at("fouls").contains(kind)) continue;
-    if (std::string e = CountError(j.at("fouls"), kind, &n); !e.empty()) {
-      return "'fouls': " + e;
-    }
-    total += n;
-  }
-  if (j.at("fouls_total").get<std::int64_t>() != total) {
-    return "'fouls_total' is " + j.at("fouls_total").dump() +
-           " but the fouls by kind add up to " + std::to_string(total);
-  }
-  if (!j.contains("possession")) return "missing key 'possession'";
-  if (std::string e = ShareError(j.at("possession"), "possession"); !e.empty()) return e;
-  for (const char* key : {"mode_share", "role_share"}) {
-    if (std::string e = SharesError(j, key); !e.empty()) return e;
+  for (const TeamStatField& f : TeamStatFields()) {
+    if (std::string e = ValueError(j, f); !e.empty()) return e;
   }
   return "";
 }
