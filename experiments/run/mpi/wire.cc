@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "engine/match_config_json.h"
+#include "engine/team_stat_fields.h"
 
 namespace pitchlab {
 
@@ -74,22 +75,57 @@ std::map<std::string, double> ReadShares(WireReader& r) {
   return m;
 }
 
+// A team's statistics, in table order (engine/team_stat_fields.h); a derived total is
+// not sent, the receiver derives it.
+void WriteTeamStats(WireWriter& w, const TeamStats& t) {
+  for (const TeamStatField& f : TeamStatFields()) {
+    switch (f.type) {
+      case TeamStatType::kCount:
+        w.I64(t.*f.count);
+        break;
+      case TeamStatType::kShare:
+        w.F64(t.*f.share);
+        break;
+      case TeamStatType::kFoulCounts:
+        for (int n : t.*f.fouls) w.I64(n);
+        break;
+      case TeamStatType::kFoulTotal:
+        break;
+      case TeamStatType::kLabelShares:
+        WriteShares(w, t.*f.shares);
+        break;
+    }
+  }
+}
+
+TeamStats ReadTeamStats(WireReader& r) {
+  TeamStats t;
+  for (const TeamStatField& f : TeamStatFields()) {
+    switch (f.type) {
+      case TeamStatType::kCount:
+        t.*f.count = r.Int();
+        break;
+      case TeamStatType::kShare:
+        t.*f.share = r.F64();
+        break;
+      case TeamStatType::kFoulCounts:
+        for (int& n : t.*f.fouls) n = r.Int();
+        break;
+      case TeamStatType::kFoulTotal:
+        break;
+      case TeamStatType::kLabelShares:
+        t.*f.shares = ReadShares(r);
+        break;
+    }
+  }
+  return t;
+}
+
 }  // namespace
 
 void WriteResult(WireWriter& w, const MatchResult& r) {
   for (int s : r.score) w.I64(s);
-  for (const TeamStats& t : r.stats.team) {
-    w.I64(t.goals);
-    w.I64(t.own_goals);
-    w.I64(t.disallowed_goals);
-    for (int f : t.fouls) w.I64(f);
-    w.I64(t.stalemates);
-    w.F64(t.possession);
-    w.I64(t.passes);
-    w.I64(t.shots);
-    WriteShares(w, t.mode_share);
-    WriteShares(w, t.role_share);
-  }
+  for (const TeamStats& t : r.stats.team) WriteTeamStats(w, t);
   w.I64(r.stats.ticks);
   w.U64(r.hash);
   w.I64(r.ticks);
@@ -104,18 +140,7 @@ void WriteResult(WireWriter& w, const MatchResult& r) {
 MatchResult ReadResult(WireReader& r) {
   MatchResult m;
   for (int& s : m.score) s = r.Int();
-  for (TeamStats& t : m.stats.team) {
-    t.goals = r.Int();
-    t.own_goals = r.Int();
-    t.disallowed_goals = r.Int();
-    for (int& f : t.fouls) f = r.Int();
-    t.stalemates = r.Int();
-    t.possession = r.F64();
-    t.passes = r.Int();
-    t.shots = r.Int();
-    t.mode_share = ReadShares(r);
-    t.role_share = ReadShares(r);
-  }
+  for (TeamStats& t : m.stats.team) t = ReadTeamStats(r);
   m.stats.ticks = r.I64();
   m.hash = r.U64();
   m.ticks = r.I64();

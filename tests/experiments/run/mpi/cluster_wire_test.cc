@@ -12,6 +12,7 @@
 #include "experiments/run/mpi/wire.h"
 #include "experiments/run/stream/game_stream.h"
 #include "experiments/run/play_game.h"
+#include "tests/engine/team_stats_test_util.h"
 
 namespace pitchlab {
 namespace {
@@ -38,6 +39,23 @@ TEST(ClusterWireTest, AResultComesBackBitForBit) {
   EXPECT_EQ(back.stats.team[0].possession, r.stats.team[0].possession);
   ASSERT_TRUE(back.forfeit.has_value());
   EXPECT_EQ(back.forfeit->reason, r.forfeit->reason);
+}
+
+// Every statistic of the table (engine/team_stat_fields.h) travels, bit for bit; the
+// derived total is the receiver's sum.
+TEST(ClusterWireTest, EveryStatisticComesBack) {
+  MatchResult r;
+  r.stats.team = {testing::EveryStatNonZero(1), testing::EveryStatNonZero(2)};
+  r.stats.ticks = 6000;
+  WireWriter w;
+  WriteResult(w, r);
+  WireReader in(w.bytes());
+  const MatchResult back = ReadResult(in);
+  EXPECT_TRUE(in.done());
+  EXPECT_EQ(back.stats.team[0], r.stats.team[0]);
+  EXPECT_EQ(back.stats.team[1], r.stats.team[1]);
+  EXPECT_EQ(back.stats.ticks, r.stats.ticks);
+  EXPECT_EQ(back.stats.team[1].TotalFouls(), r.stats.team[1].TotalFouls());
 }
 
 TEST(ClusterWireTest, AJobIsRebuiltAndPlaysTheSameGame) {
