@@ -1,6 +1,11 @@
 #include "experiments/metrics/team_metrics.h"
 
+#include <stdexcept>
+#include <string>
+#include <utility>
+
 #include "engine/referee/call.h"
+#include "engine/team_stat_fields.h"
 
 namespace pitchlab {
 namespace {
@@ -9,112 +14,120 @@ using Self = const TeamMetric&;
 using Stats = const TeamStats&;
 
 double Wins(Self, Stats own, Stats other) { return own.goals > other.goals ? 100.0 : 0.0; }
-double Goals(Self, Stats s, Stats) { return s.goals; }
-double OwnGoals(Self, Stats s, Stats) { return s.own_goals; }
-double Disallowed(Self, Stats s, Stats) { return s.disallowed_goals; }
-double Fouls(Self, Stats s, Stats) { return s.TotalFouls(); }
+double StatCount(Self m, Stats s, Stats) { return m.stat->CountOf(s); }
 double FoulsOfKind(Self m, Stats s, Stats) { return s.fouls[m.foul_kind]; }
-double Stalemates(Self, Stats s, Stats) { return s.stalemates; }
 double FoulsAndStalemates(Self, Stats s, Stats) { return s.TotalFouls() + s.stalemates; }
-double Possession(Self, Stats s, Stats) { return 100.0 * s.possession; }
-double Passes(Self, Stats s, Stats) { return s.passes; }
-double Shots(Self, Stats s, Stats) { return s.shots; }
+double SharePct(Self m, Stats s, Stats) { return 100.0 * (s.*m.stat->share); }
 double ModeShare(Self m, Stats s, Stats) {
   const auto it = s.mode_share.find(m.mode);
   return it == s.mode_share.end() ? 0.0 : 100.0 * it->second;
 }
 
+TeamMetric Metric(std::string key, std::string label, std::string unit,
+                  std::string definition, double (*value)(Self, Stats, Stats)) {
+  TeamMetric m;
+  m.key = std::move(key);
+  m.label = std::move(label);
+  m.unit = std::move(unit);
+  m.definition = std::move(definition);
+  m.value = value;
+  return m;
+}
+
 // A tactic share; the paper's two tactics are named as the paper names them.
-TeamMetric ModeMetric(const std::string& mode, std::optional<double> paper_home = {}) {
-  return {ModeMetricKey(mode),
-          paper_home ? "time in " + mode + " tactic (%)" : "time in mode '" + mode + "' (%)",
-          "% of the game",
-          "share of the ticks in which the team reported the mode '" + mode + "'",
-          paper_home,
-          std::nullopt,
-          mode,
-          0,
-          ModeShare,
-          {},
-          {}};
+TeamMetric ModeMetric(const std::string& mode, bool paper_tactic = false) {
+  TeamMetric m = Metric(
+      ModeMetricKey(mode),
+      paper_tactic ? "time in " + mode + " tactic (%)"
+                   : "time in mode '" + mode + "' (%)",
+      "% of the game",
+      "share of the ticks in which the team reported the mode '" + mode + "'", ModeShare);
+  m.mode = mode;
+  return m;
 }
 
-TeamMetric Count(std::string key, std::string label, std::string definition,
-                 std::optional<double> home, std::optional<double> away,
-                 double (*value)(Self, Stats, Stats)) {
-  return {std::move(key), std::move(label), "per game", std::move(definition), home, away, "",
-          0, value, {}, {}};
+// The per-game metric of a count statistic: its row's key, label, unit and definition.
+TeamMetric CountMetric(const TeamStatField& f) {
+  TeamMetric m = Metric(std::string(f.key), std::string(f.label), std::string(f.unit),
+                        std::string(f.definition), StatCount);
+  m.stat = &f;
+  return m;
 }
 
-// The paper's per-game values (games 1..10; Tables 2-4), averaging to its figures.
-void PaperGames(std::vector<TeamMetric>& v, const std::string& key,
-                std::vector<double> home, std::vector<double> away) {
-  for (TeamMetric& m : v) {
-    if (m.key == key) {
-      m.paper_home_games = std::move(home);
-      m.paper_away_games = std::move(away);
-      return;
+// The metrics derived from statistic `f` that follow it in report order.
+void AddDerivedMetrics(const TeamStatField& f, std::vector<TeamMetric>& v) {
+  if (f.key == "fouls_total") {
+    for (int k = 1; k < static_cast<int>(FoulKind::kCount); ++k) {
+      const std::string kind = FoulKindName(static_cast<FoulKind>(k));
+      TeamMetric m = Metric("fouls." + kind, "fouls: " + kind, "per game",
+                            "'" + kind + "' fouls called against the team", FoulsOfKind);
+      m.foul_kind = k;
+      v.push_back(m);
     }
-  }
-}
-
-void AddPaperGames(std::vector<TeamMetric>& v) {
-  // "won all 10" (Table 2): a win is 100, a loss 0.
-  PaperGames(v, "wins_pct", std::vector<double>(10, 100.0), std::vector<double>(10, 0.0));
-  PaperGames(v, "goals", {3, 3, 2, 2, 3, 4, 4, 3, 4, 2}, {2, 1, 0, 1, 1, 2, 2, 1, 0, 0});
-  PaperGames(v, "passes", {5, 3, 6, 5, 4, 5, 6, 3, 6, 5}, {1, 2, 2, 0, 1, 1, 4, 0, 1, 0});
-  PaperGames(v, "possession_pct", {78, 67, 77, 66, 68, 76, 84, 61, 77, 69},
-             {22, 33, 23, 34, 32, 24, 16, 39, 23, 31});
-  PaperGames(v, "fouls_and_stalemates", {2, 1, 2, 1, 4, 2, 2, 0, 3, 1},
-             {11, 7, 8, 5, 12, 8, 7, 13, 8, 8});
-  PaperGames(v, "own_goals", {1, 1, 0, 1, 0, 2, 1, 0, 0, 0}, {1, 0, 2, 0, 0, 2, 0, 0, 0, 0});
-  PaperGames(v, "disallowed_goals", {1, 1, 1, 1, 2, 1, 1, 0, 1, 0},
-             {2, 0, 2, 0, 0, 0, 1, 2, 1, 0});
-  PaperGames(v, ModeMetricKey("defense"), {34, 41, 40, 49, 46, 52, 47, 35, 43, 53}, {});
-  PaperGames(v, ModeMetricKey("attack"), {66, 59, 60, 51, 54, 48, 53, 65, 57, 47}, {});
-}
-
-std::vector<TeamMetric> Declare() {
-  std::vector<TeamMetric> v = {
-      {"wins_pct", "games won (%)", "% of games", "100 when the team scored more goals, else 0",
-       100.0, 0.0, "", 0, Wins, {}, {}},
-      Count("goals", "goals scored",
-            "goals credited to the team, the opponents' own goals included", 3.0, 1.0, Goals),
-      Count("own_goals", "own goals", "goals the team put into its own net", 0.6, 0.5,
-            OwnGoals),
-      Count("disallowed_goals", "disallowed goals",
-            "goals the team would have scored, disallowed for its own foul", 0.9, 0.8,
-            Disallowed),
-      Count("fouls_total", "fouls", "fouls of every kind called against the team", {}, {},
-            Fouls)};
-  for (int k = 1; k < static_cast<int>(FoulKind::kCount); ++k) {
-    const std::string kind = FoulKindName(static_cast<FoulKind>(k));
-    TeamMetric m = Count("fouls." + kind, "fouls: " + kind,
-                         "'" + kind + "' fouls called against the team", {}, {}, FoulsOfKind);
-    m.foul_kind = k;
+  } else if (f.key == "stalemates") {
+    v.push_back(Metric("fouls_and_stalemates", "fouls and stalemates", "per game",
+                       "fouls_total + stalemates: the paper's 'fouls and stalemates'",
+                       FoulsAndStalemates));
+  } else if (f.key == "possession") {
+    TeamMetric m = Metric("possession_pct", std::string(f.label) + " (%)",
+                          "% of counted ticks", std::string(f.definition), SharePct);
+    m.stat = &f;
     v.push_back(m);
   }
-  v.push_back(Count("stalemates", "stalemates",
-                    "stalemates charged to the team (by default: its robots pinned the "
-                    "ball when it was called)",
-                    {}, {}, Stalemates));
-  v.push_back(Count("fouls_and_stalemates", "fouls and stalemates",
-                    "fouls_total + stalemates: the paper's 'fouls and stalemates'", 1.8, 8.7,
-                    FoulsAndStalemates));
-  v.push_back({"possession_pct", "ball possession (%)", "% of counted ticks",
-               "the team's share of the ticks counted for a team (by default: it controls "
-               "the ball, or did last)",
-               72.3, 27.7, "", 0, Possession, {}, {}});
-  v.push_back(Count("passes", "successful passes",
-                    "a teammate takes the ball after it travelled the pass distance (by "
-                    "default: takes control of it)",
-                    4.8, 1.2, Passes));
-  v.push_back(Count("shots", "shots on goal",
-                    "released balls on a path into the opponents' goal, confirmed", {}, {},
-                    Shots));
-  v.push_back(ModeMetric("defense", 44.0));
-  v.push_back(ModeMetric("attack", 56.0));
-  AddPaperGames(v);
+}
+
+// The paper's figures for metric `key` (Tables 2-4): the per-game averages of its team
+// and of the default team, and its per-game values (games 1..10) averaging to them.
+void Paper(std::vector<TeamMetric>& v, std::string_view key, double home,
+           std::optional<double> away, std::vector<double> home_games,
+           std::vector<double> away_games) {
+  for (TeamMetric& m : v) {
+    if (m.key != key) continue;
+    m.paper_home = home;
+    m.paper_away = away;
+    m.paper_home_games = std::move(home_games);
+    m.paper_away_games = std::move(away_games);
+    return;
+  }
+  throw std::logic_error("the paper's figures name no metric '" + std::string(key) + "'");
+}
+
+void AttachPaperFigures(std::vector<TeamMetric>& v) {
+  // "won all 10" (Table 2): a win is 100, a loss 0.
+  Paper(v, "wins_pct", 100.0, 0.0, std::vector<double>(10, 100.0),
+        std::vector<double>(10, 0.0));
+  Paper(v, "goals", 3.0, 1.0, {3, 3, 2, 2, 3, 4, 4, 3, 4, 2},
+        {2, 1, 0, 1, 1, 2, 2, 1, 0, 0});
+  Paper(v, "own_goals", 0.6, 0.5, {1, 1, 0, 1, 0, 2, 1, 0, 0, 0},
+        {1, 0, 2, 0, 0, 2, 0, 0, 0, 0});
+  Paper(v, "disallowed_goals", 0.9, 0.8, {1, 1, 1, 1, 2, 1, 1, 0, 1, 0},
+        {2, 0, 2, 0, 0, 0, 1, 2, 1, 0});
+  Paper(v, "fouls_and_stalemates", 1.8, 8.7, {2, 1, 2, 1, 4, 2, 2, 0, 3, 1},
+        {11, 7, 8, 5, 12, 8, 7, 13, 8, 8});
+  Paper(v, "possession_pct", 72.3, 27.7, {78, 67, 77, 66, 68, 76, 84, 61, 77, 69},
+        {22, 33, 23, 34, 32, 24, 16, 39, 23, 31});
+  Paper(v, "passes", 4.8, 1.2, {5, 3, 6, 5, 4, 5, 6, 3, 6, 5},
+        {1, 2, 2, 0, 1, 1, 4, 0, 1, 0});
+  // The tactic shares of the paper's team only.
+  Paper(v, ModeMetricKey("defense"), 44.0, std::nullopt,
+        {34, 41, 40, 49, 46, 52, 47, 35, 43, 53}, {});
+  Paper(v, ModeMetricKey("attack"), 56.0, std::nullopt,
+        {66, 59, 60, 51, 54, 48, 53, 65, 57, 47}, {});
+}
+
+// Report order: wins_pct, then every count statistic in table order, each followed by
+// the metrics derived from it, then the paper's two tactic shares.
+std::vector<TeamMetric> Declare() {
+  std::vector<TeamMetric> v = {Metric("wins_pct", "games won (%)", "% of games",
+                                      "100 when the team scored more goals, else 0",
+                                      Wins)};
+  for (const TeamStatField& f : TeamStatFields()) {
+    if (f.IsCount()) v.push_back(CountMetric(f));
+    AddDerivedMetrics(f, v);
+  }
+  v.push_back(ModeMetric("defense", /*paper_tactic=*/true));
+  v.push_back(ModeMetric("attack", /*paper_tactic=*/true));
+  AttachPaperFigures(v);
   return v;
 }
 

@@ -2,13 +2,18 @@
 // and report uses, its label, unit and definition, and the paper's figure where the
 // paper gives one (strategies/principle/README.md, Tables 2-4: per game, averages over
 // its 10 five-minute games of its team, "home", against the simulator's default team).
-// The counts themselves are defined in engine/match_stats.h. Three of them have several
-// definitions, chosen per match by value (StatsConfig, engine/stats_config.h: the match
-// conditions stats.possession, stats.passes, stats.stalemates): the definition text
-// below names the default one; MetricDefinition(metric, config) the one a run used, and
-// StatsDefinitionsJson(config) records the choice in summaries.
+// Every count statistic of engine/team_stat_fields.h is a per-game metric with the key,
+// label, unit and definition of its row, in that table's order; beside them are the
+// metrics derived from the statistics (wins_pct, fouls.<kind>, fouls_and_stalemates,
+// possession_pct, the tactic shares). The statistics are defined in
+// engine/match_stats.h. Three of them have several definitions, chosen per match by
+// value (StatsConfig, engine/stats_config.h: the match conditions stats.possession,
+// stats.passes, stats.stalemates): a metric's definition text names the default one;
+// MetricDefinition(metric, config) the one a run used, and StatsDefinitionsJson(config)
+// records the choice in summaries.
 //
-// Keys, in report order:
+// Keys, in report order (the counts in their table's order, each followed by what is
+// derived from it):
 //   wins_pct, goals, own_goals, disallowed_goals, fouls_total, fouls.<kind> (one per
 //   FoulKind, engine/referee/call.h), stalemates, fouls_and_stalemates, possession_pct,
 //   passes, shots, then mode.<name>_pct for every mode the team reports (the paper's
@@ -23,6 +28,7 @@
 #include <vector>
 
 #include "engine/match_stats.h"
+#include "engine/team_stat_fields.h"
 
 namespace pitchlab {
 
@@ -36,6 +42,8 @@ struct TeamMetric {
   std::optional<double> paper_home, paper_away;
   std::string mode;   // a tactic share: the mode's name ("" otherwise)
   int foul_kind = 0;  // fouls of one kind: its FoulKind (0 otherwise)
+  // A statistic's value (a count, or a share as a percentage): its row, else null.
+  const TeamStatField* stat = nullptr;
   // Its value in one game for the team with statistics `own` (the opponent's `other`).
   double (*value)(const TeamMetric& self, const TeamStats& own, const TeamStats& other);
   // The paper's per-game values behind paper_home / paper_away (its games 1..10,

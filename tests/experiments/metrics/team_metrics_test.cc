@@ -4,12 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "experiments/metrics/team_stats_json.h"
 #include "experiments/run/stream/game_stream.h"
 #include "experiments/tournament/encounter_stats.h"
 #include "experiments/tournament/series_summary.h"
+#include "tests/engine/team_stats_test_util.h"
 
 namespace pitchlab {
 namespace {
@@ -72,6 +76,69 @@ TEST(TeamMetrics, ValuesOfOneGame) {
   // Report order: the table's, modes last.
   EXPECT_EQ(v.front().first, "wins_pct");
   EXPECT_EQ(v.back().first, "mode.defense_pct");
+}
+
+// Every count statistic of the table (engine/team_stat_fields.h) is a per-game metric
+// with its row's key, label, unit and definition, in the table's order; the metrics
+// derived from the statistics keep their places.
+TEST(TeamMetrics, EveryCountStatisticIsAMetricInTableOrder) {
+  const TeamStats own = testing::EveryStatNonZero(1),
+                  other = testing::EveryStatNonZero(2);
+  std::vector<std::string> keys;
+  for (const TeamMetric& m : TeamMetrics()) keys.push_back(m.key);
+  std::size_t previous = 0;
+  for (const TeamStatField& f : TeamStatFields()) {
+    if (!f.IsCount()) continue;
+    SCOPED_TRACE(std::string(f.key));
+    const auto at = std::find(keys.begin(), keys.end(), f.key);
+    ASSERT_NE(at, keys.end());
+    const std::size_t index = at - keys.begin();
+    EXPECT_GT(index, previous) << "out of the table's order";
+    previous = index;
+    const TeamMetric& m = TeamMetrics()[index];
+    EXPECT_EQ(m.label, f.label);
+    EXPECT_EQ(m.unit, f.unit);
+    EXPECT_EQ(m.definition, f.definition);
+    EXPECT_EQ(m.Of(own, other), f.CountOf(own));
+    EXPECT_EQ(Value(TeamMetricValues(own, other), m.key), f.CountOf(own));
+  }
+  // The documented report order (team_metrics.h), a statistic added later anywhere.
+  std::vector<std::string> documented = {"wins_pct", "goals", "own_goals",
+                                         "disallowed_goals", "fouls_total"};
+  for (int k = 1; k < static_cast<int>(FoulKind::kCount); ++k) {
+    documented.push_back(std::string("fouls.") + FoulKindName(static_cast<FoulKind>(k)));
+  }
+  for (const char* key : {"stalemates", "fouls_and_stalemates", "possession_pct",
+                          "passes", "shots", "mode.defense_pct", "mode.attack_pct"}) {
+    documented.emplace_back(key);
+  }
+  std::size_t next = 0;
+  for (const std::string& key : keys) {
+    if (next < documented.size() && key == documented[next]) ++next;
+  }
+  EXPECT_EQ(next, documented.size())
+      << "'" << documented[std::min(next, documented.size() - 1)]
+      << "' is missing or out of order";
+  EXPECT_EQ(keys.back(), "mode.attack_pct");
+  EXPECT_DOUBLE_EQ(FindTeamMetric("possession_pct")->Of(own, other),
+                   100.0 * own.possession);
+}
+
+// The paper's figures are attached by key: to these metrics, each with its 10 games.
+TEST(TeamMetrics, ThePaperFiguresHangOnTheirMetrics) {
+  std::vector<std::string> with_figures;
+  for (const TeamMetric& m : TeamMetrics()) {
+    if (!m.paper_home) continue;
+    with_figures.push_back(m.key);
+    EXPECT_EQ(m.paper_home_games.size(), 10u) << m.key;
+    EXPECT_EQ(m.paper_away_games.size(), m.paper_away ? 10u : 0u) << m.key;
+  }
+  EXPECT_EQ(with_figures, (std::vector<std::string>{
+                              "wins_pct", "goals", "own_goals", "disallowed_goals",
+                              "fouls_and_stalemates", "possession_pct", "passes",
+                              "mode.defense_pct", "mode.attack_pct"}));
+  EXPECT_EQ(FindTeamMetric("mode.attack_pct")->label, "time in attack tactic (%)");
+  EXPECT_EQ(FindTeamMetric("mode.chase_pct")->label, "time in mode 'chase' (%)");
 }
 
 // The match table (series_summary) and the run summaries (encounter_stats) report the
