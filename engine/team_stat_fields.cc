@@ -58,9 +58,9 @@ constexpr TeamStatField LabelSharesOf(Text key, Text label, Text unit, Text defi
           .shares = member};
 }
 
-// The definitions of the counts are the metric table's (experiments/metrics/
-// team_metrics.h); for stalemates, possession and passes they name the default rule
-// (StatsConfig), as MetricDefinition names the rule a run used.
+// The definitions are the texts reports print beside each metric (see
+// experiments/metrics/team_metrics.h). For stalemates, possession and passes they name
+// the default rule (StatsConfig); MetricDefinition names the rule a run used.
 constexpr std::array kFields = {
     Count("goals", "goals scored",
           "goals credited to the team, the opponents' own goals included",

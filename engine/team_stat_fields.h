@@ -5,11 +5,11 @@
 // and the TeamStats member that holds it.
 //
 // Everything that lists statistics iterates this table, switching on the row's type
-// only: the statistics JSON of a game and its validation (experiments/metrics/
-// team_stats_json.h), the result's encoding between MPI ranks (experiments/run/mpi/
-// wire.h) and the metric table (experiments/metrics/team_metrics.h), where every count
-// is a per-game metric. A new statistic is a TeamStats member, its computation in
-// StatsRecorder and one row here.
+// only: the statistics JSON of a game and its validation
+// (experiments/metrics/team_stats_json.h), the result's encoding between MPI ranks
+// (experiments/run/mpi/wire.h) and the metric table
+// (experiments/metrics/team_metrics.h), where every count is a per-game metric. A new
+// statistic is a TeamStats member, its computation in StatsRecorder and one row here.
 #pragma once
 
 #include <span>

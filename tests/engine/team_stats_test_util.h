@@ -1,6 +1,7 @@
-// Statistics of one team with every statistic of TeamStatFields() (engine/
-// team_stat_fields.h) non-zero and each count different, filled through the table, so
-// that a test of everything the table drives also covers a statistic added later.
+// Statistics of one team with every statistic of TeamStatFields()
+// (engine/team_stat_fields.h) non-zero and each count different, filled through the
+// table, so that a test of everything the table drives also covers a statistic added
+// later.
 #pragma once
 
 #include <cmath>
