@@ -117,8 +117,10 @@ void TomlSection::CheckNoUnknownKeys(const std::vector<std::string>& allowed) co
   for (const auto& [key, node] : KeysInFileOrder(table_)) {
     const std::string name(key->str());
     if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
+    // A key set from the command line has no place in the file: its value names the flag.
+    const toml::source_region& at = key->source().path != nullptr ? key->source() : node->source();
     throw std::invalid_argument(
-        TomlWhere(file_, key->source()) + ": unknown key '" + Path(name) + "'" +
+        TomlWhere(file_, at) + ": unknown key '" + Path(name) + "'" +
         (prefix_.empty() ? std::string(" at the top level") : " in [" + prefix_ + "]") +
         "; allowed: " + JoinNames(allowed) + SuggestionSuffix(name, allowed));
   }

@@ -60,7 +60,7 @@ std::string FlagHelp(const KeyInfo& k) {
   if (help.empty()) {
     help = k.help;
     if (!help.empty()) help[0] = static_cast<char>(std::toupper(help[0]));
-    if (!k.default_text.empty() && k.type != KeyType::kBool) {
+    if (!k.default_text.empty() && k.type != KeyType::kBool && !k.flag_required) {
       help += " (default " + k.default_text + ")";
     }
   }

@@ -2,7 +2,7 @@
 # naming what it builds on:
 #   stats, plot, report (base) ; metrics (engine) ; run (strategies, metrics: the one
 #   runner) ; run/mpi (run: MPI ranks) ; tournament (run, stats) ; paper (metrics,
-#   stats, report) ; tune (tournament, optimizer, plot) ; config (tune) ; kinds (config,
+#   stats, report) ; tune (tournament, optimizer, plot) ; config (strategies) ; kinds (config,
 #   paper, report, plot) ; check, scripted (run)
 # The experiment configs themselves (*.toml) and the scenarios (scenarios/) are data.
 foreach(part stats metrics run run/mpi plot report tournament paper tune config kinds check

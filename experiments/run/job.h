@@ -2,7 +2,7 @@
 // separate from playing them (game_run.h), as in fastchess: a schedule is a pure
 // function of the run's definition.
 //
-// THE SEED CONTRACT (every command that plays games follows it; README "Determinism"):
+// THE SEED CONTRACT (every command that plays games follows it; docs/determinism.md):
 //   Games come in side-swapped pairs. Pair p of the encounter between entrants a < b
 //   has the pair index k = EncounterNumber(a, b) * 2^32 + p, with EncounterNumber(a, b)
 //   = b(b - 1)/2 + a (the encounters numbered (0,1), (0,2), (1,2), (0,3), ...; an
