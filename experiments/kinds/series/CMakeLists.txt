@@ -1,3 +1,2 @@
-# kind = "series" (experiment_config.h, kind.h): registers itself, so it is linked whole.
-pitchlab_layer(pitchlab_kind_series WHOLE_ARCHIVE DIRS experiments/kinds/series
-               LAYERS pitchlab_kinds LIBS fmt::fmt)
+# kind = "series" (series_kind.cc): its layer, linked whole (it registers itself).
+pitchlab_kind(series)

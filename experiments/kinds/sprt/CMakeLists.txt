@@ -1,3 +1,2 @@
-# kind = "sprt" (experiment_config.h, kind.h): registers itself, so it is linked whole.
-pitchlab_layer(pitchlab_kind_sprt WHOLE_ARCHIVE DIRS experiments/kinds/sprt
-               LAYERS pitchlab_kinds LIBS fmt::fmt)
+# kind = "sprt" (sprt_kind.cc): its layer, linked whole (it registers itself).
+pitchlab_kind(sprt)

@@ -1,3 +1,2 @@
-# kind = "sweep" (experiment_config.h, kind.h): registers itself, so it is linked whole.
-pitchlab_layer(pitchlab_kind_sweep WHOLE_ARCHIVE DIRS experiments/kinds/sweep
-               LAYERS pitchlab_kinds LIBS fmt::fmt)
+# kind = "sweep" (sweep_kind.cc): its layer, linked whole (it registers itself).
+pitchlab_kind(sweep)
