@@ -79,7 +79,8 @@ int RunConditions(bool json) {
          "a config's [match] table, or sweep one as match.KEY; ( ) excludes a "
          "bound, [ ] includes it. Setting field applies the preset first; explicit "
          "field.* keys override it. The stats.* keys change how statistics are "
-         "measured, not the play (engine/stats_config.h, engine/match_stats.h).\n";
+         "measured, not the play (engine/stats_config.h, engine/match_stats.h). The "
+         "match length is minutes (--minutes, a config's minutes), never half_duration.\n";
   return 0;
 }
 

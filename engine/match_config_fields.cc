@@ -222,7 +222,7 @@ std::vector<MatchField> TopLevelEntries() {
       Entry(PITCHLAB_MEMBER(position_iterations), "[1, 100]", "",
             "Box2D position solver iterations"),
       Entry(PITCHLAB_MEMBER(half_duration), "(0, 3600]", "s",
-            "length of each of the two halves (--minutes M sets M * 30 s)"),
+            "length of each half, recorded: set only by minutes (M minutes = M * 30 s)"),
       Entry(PITCHLAB_MEMBER(placement_jitter), "[0, 0.05]", "m",
             "restart placements move each robot by up to this in x and y"),
       Entry(PITCHLAB_MEMBER(placement_heading_jitter), "[0, 0.5]", "rad",
