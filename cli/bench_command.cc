@@ -133,7 +133,7 @@ int RunBench(const BenchOptions& o) {
         options.threads = t;
         const auto start = std::chrono::steady_clock::now();
         const std::int64_t played = RunBatch(batch.size(), job_at, options,
-                                             [](const Job&, const MatchResult&) { return true; });
+                                             [](const Job&, const PlayedGame&) { return true; });
         rate[t - 1] = static_cast<double>(played) / SecondsSince(start);
       }
       speedups.push_back(rate[1] / rate[0]);

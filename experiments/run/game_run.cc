@@ -240,7 +240,8 @@ bool GameRun::PlayRest(const std::function<Job(std::int64_t)>& job_at, std::int6
   BatchOptions batch{options_.threads, options_.keep_replays, options_.replay_dir};
   RunBatch(
       n_play, [&](std::int64_t k) { return numbered(position(k)); }, batch,
-      [&](const Job& job, const MatchResult& result) {
+      [&](const Job& job, const PlayedGame& game) {
+        const MatchResult& result = game.result;
         const std::int64_t pos = begin + (job.index - number0);
         if (!take_until(pos)) {
           // The run stopped at a stored game before this one: its line is never written,
@@ -254,7 +255,8 @@ bool GameRun::PlayRest(const std::function<Job(std::int64_t)>& job_at, std::int6
         if (stream_ != nullptr) stream_->Append(line);
         ++next_;
         ++played_;
-        if (options_.keep_replays.Selects(job.index, FactsOf(result))) ++replays_selected_;
+        if (options_.keep_replays.Selects(job.index, FactsOf(result)))
+          ++replays_selected_;
         const bool go_on = sink(job, line);
         if (progress_ != nullptr) {
           if (status_) {

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "engine/match_config.h"
+#include "experiments/run/scripted_start.h"
 #include "strategies/core/registry.h"
 
 namespace pitchlab {
@@ -62,6 +63,18 @@ struct Job {
   EntrantPtr home, away;
   std::shared_ptr<const MatchConfig> match;
   std::uint64_t seed = 0;
+  // Both teams are played through AuditedTeam (strategies/core/audited_team.h), which
+  // changes nothing in the game, and the played game carries their audits (`pitchlab
+  // check`).
+  bool audit = false;
+  // The match begins from this start instead of its kick-off (a scenario); null: the
+  // kick-off, as every run's games.
+  std::shared_ptr<const ScriptedStart> start;
+  // Decision ticks to play at most (a scenario's seconds); 0: the whole match.
+  std::int64_t tick_limit = 0;
+  // The played game carries its replay for the caller (a scenario lists its calls),
+  // whatever the run's kept-replay selection.
+  bool return_replay = false;
 
   const std::string& home_spec() const { return home->spec; }
   const std::string& away_spec() const { return away->spec; }

@@ -97,8 +97,8 @@ void BM_ParallelMatches(benchmark::State& state) {
   for (auto _ : state) {
     matches += RunBatch(
         schedule.size(), [&](std::int64_t i) { return schedule.At(i); }, options,
-        [&](const Job&, const MatchResult& r) {
-          hash ^= r.hash;
+        [&](const Job&, const PlayedGame& g) {
+          hash ^= g.result.hash;
           return true;
         });
   }

@@ -1,6 +1,6 @@
 # cluster: a run's games spread over MPI ranks (`mpirun -np N pitchlab ...`). Rank 0 runs
-# the command as always; its batch runner hands jobs to the other ranks, which serve
-# them (experiments/run/mpi/cluster.h). Built without MPI, it only says so.
+# the command as always; the other ranks are job servers and its batch runner's
+# executor slots (experiments/run/mpi/cluster.h). Built without MPI, it only says so.
 pitchlab_layer(pitchlab_run_mpi DIRS experiments/run/mpi
                LAYERS pitchlab_run pitchlab_strategies pitchlab_engine pitchlab_base
                LIBS TBB::tbb fmt::fmt)

@@ -129,7 +129,20 @@ MatchResult ReadResult(WireReader& r) {
   return m;
 }
 
+bool JobTravels(const Job& job) {
+  auto registered = [](const EntrantPtr& e) {
+    return FindStrategy(e->def->info->name) != nullptr;
+  };
+  return job.start == nullptr && job.tick_limit == 0 && !job.return_replay &&
+         registered(job.home) && registered(job.away);
+}
+
 void WriteJob(WireWriter& w, const Job& job, const std::string& match_json) {
+  if (!JobTravels(job)) {
+    throw std::logic_error(
+        fmt::format("cluster: job {} ({} vs {}) cannot be played by another rank",
+                    job.index, job.home_spec(), job.away_spec()));
+  }
   w.I64(job.index);
   w.I64(job.encounter);
   w.I64(job.pair);
@@ -144,6 +157,7 @@ void WriteJob(WireWriter& w, const Job& job, const std::string& match_json) {
     w.Str(e->def->base_dir);
   }
   w.Str(match_json);
+  w.U64(job.audit ? 1 : 0);
 }
 
 Job JobDecoder::Read(WireReader& r) {
@@ -161,6 +175,7 @@ Job JobDecoder::Read(WireReader& r) {
     *e = Entrant(spec, canonical, resolved, base_dir);
   }
   job.match = Match(r.Str());
+  job.audit = r.U64() != 0;
   return job;
 }
 
@@ -202,6 +217,47 @@ std::shared_ptr<const MatchConfig> JobDecoder::Match(const std::string& json) {
   }
   matches_.emplace(json, config);
   return config;
+}
+
+namespace {
+
+void WriteAudit(WireWriter& w, const TeamAudit& a) {
+  w.I64(a.ticks);
+  w.I64(a.moving_robot_ticks);
+  for (const double d : a.distance) w.F64(d);
+  w.I64(a.violations);
+  w.Str(a.first_violation);
+}
+
+TeamAudit ReadAudit(WireReader& r) {
+  TeamAudit a;
+  a.ticks = r.I64();
+  a.moving_robot_ticks = r.I64();
+  for (double& d : a.distance) d = r.F64();
+  a.violations = r.I64();
+  a.first_violation = r.Str();
+  return a;
+}
+
+}  // namespace
+
+void WritePlayed(WireWriter& w, const PlayedGame& game) {
+  WriteResult(w, game.result);
+  w.U64(game.audit.has_value() ? 1 : 0);
+  if (game.audit) {
+    for (const TeamAudit& a : *game.audit) WriteAudit(w, a);
+  }
+}
+
+PlayedGame ReadPlayed(WireReader& r) {
+  PlayedGame game;
+  game.result = ReadResult(r);
+  if (r.U64() != 0) {
+    std::array<TeamAudit, kTeams> audit;
+    for (TeamAudit& a : audit) a = ReadAudit(r);
+    game.audit = std::move(audit);
+  }
+  return game;
 }
 
 }  // namespace pitchlab

@@ -2,9 +2,10 @@
 // needs to play it without the command that made it -- both entrants' specs with their
 // resolved texts and base folders (a receiving rank resolves the spec again, its
 // relative paths read from the same absolute folder as on rank 0, and checks it gets
-// the same team), the match config as JSON, the seed -- and a game's MatchResult, every number
-// bit for bit. Little-endian fixed-width integers, doubles by their bits, strings with
-// their length: no text formatting, so nothing is rounded on the way.
+// the same team), the match config as JSON, the seed, whether to audit the teams -- and
+// a played game (its MatchResult and the teams' audits), every number bit for bit.
+// Little-endian fixed-width integers, doubles by their bits, strings with their length:
+// no text formatting, so nothing is rounded on the way.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +17,7 @@
 
 #include "engine/match.h"
 #include "experiments/run/job.h"
+#include "experiments/run/play_game.h"
 
 namespace pitchlab {
 
@@ -52,7 +54,16 @@ class WireReader {
 void WriteResult(WireWriter& w, const MatchResult& r);
 MatchResult ReadResult(WireReader& r);
 
+// A played game without its replay: the result, then the audits when there are any.
+void WritePlayed(WireWriter& w, const PlayedGame& game);
+PlayedGame ReadPlayed(WireReader& r);
+
+// Whether WriteJob can carry `job`: a rank rebuilds it from text, so both teams must be
+// registered strategies (a scenario's held-wheel teams are made in code), and it may
+// have no scripted start, no tick limit and ask for no replay.
+bool JobTravels(const Job& job);
 // `match_json` is MatchConfigJson(*job.match), made once per config by the caller.
+// Throws std::logic_error for a job that does not travel.
 void WriteJob(WireWriter& w, const Job& job, const std::string& match_json);
 
 // What a rank resolved already: each entrant spec and each match config once.

@@ -203,9 +203,9 @@ VerifyReport VerifyStream(const std::string& path, const VerifyOptions& options)
   RunBatch(
       static_cast<std::int64_t>(jobs.size()), [&](std::int64_t i) { return jobs[i]; },
       BatchOptions{options.threads, {}, ""},
-      [&](const Job& job, const MatchResult& result) {
+      [&](const Job& job, const PlayedGame& game) {
         const Json& stored = lines[k++];
-        const Json again = GameJson(job, result);
+        const Json again = GameJson(job, game.result);
         const std::string key = FirstDifference(stored, again);
         const std::string where =
             fmt::format("{}:{}: game {} played again differs at '{}'", path,

@@ -1,7 +1,9 @@
 // The bytes MPI ranks exchange (experiments/run/mpi/wire.h): a game's result comes back
-// bit for bit, and a job is rebuilt by a rank that parsed no command -- same teams, same
-// match, same seed -- or refused, naming what differs; an entrant's base folder travels
-// with it, so a rank reads a config's relative paths where rank 0 did.
+// bit for bit, with the teams' audits when the job asked for them, and a job is rebuilt
+// by a rank that parsed no command -- same teams, same match, same seed, same audit
+// flag -- or refused, naming what differs; an entrant's base folder travels with it, so
+// a rank reads a config's relative paths where rank 0 did; a job that cannot be rebuilt
+// from text does not travel.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -58,6 +60,61 @@ TEST(ClusterWireTest, AJobIsRebuiltAndPlaysTheSameGame) {
   EXPECT_EQ(MatchConfigJson(*back.match), MatchConfigJson(*job.match));
   EXPECT_EQ(GameJson(back, PlayGame(back).result).dump(),
             GameJson(job, PlayGame(job).result).dump());
+}
+
+TEST(ClusterWireTest, AnAuditedJobTravelsAndItsAuditsComeBackBitForBit) {
+  Job job = AJob();
+  job.audit = true;
+  ASSERT_TRUE(JobTravels(job));
+  WireWriter w;
+  WriteJob(w, job, MatchConfigJson(*job.match));
+  JobDecoder decoder(1);
+  WireReader in(w.bytes());
+  const Job back = decoder.Read(in);
+  EXPECT_TRUE(in.done());
+  EXPECT_TRUE(back.audit);
+  PlayedGame game = PlayGame(back);
+  ASSERT_TRUE(game.audit.has_value());
+  (*game.audit)[1].distance[2] = std::nextafter(1.5, 2.0);
+  (*game.audit)[0].first_violation = "tick 3: robot 1 wheel speed nan";
+  (*game.audit)[0].violations = 2;
+  WireWriter out;
+  WritePlayed(out, game);
+  WireReader got(out.bytes());
+  const PlayedGame returned = ReadPlayed(got);
+  EXPECT_TRUE(got.done());
+  EXPECT_EQ(GameJson(job, returned.result).dump(), GameJson(job, game.result).dump());
+  ASSERT_TRUE(returned.audit.has_value());
+  for (int t = 0; t < kTeams; ++t) {
+    const TeamAudit& a = (*returned.audit)[t];
+    const TeamAudit& b = (*game.audit)[t];
+    EXPECT_EQ(a.ticks, b.ticks);
+    EXPECT_EQ(a.moving_robot_ticks, b.moving_robot_ticks);
+    EXPECT_EQ(a.distance, b.distance);
+    EXPECT_EQ(a.violations, b.violations);
+    EXPECT_EQ(a.first_violation, b.first_violation);
+  }
+  // Without the flag, no audits either way.
+  job.audit = false;
+  WireWriter plain;
+  WritePlayed(plain, PlayGame(job));
+  WireReader p(plain.bytes());
+  EXPECT_FALSE(ReadPlayed(p).audit.has_value());
+  EXPECT_TRUE(p.done());
+}
+
+TEST(ClusterWireTest, AJobWithAScriptedStartOrAReplayWantedDoesNotTravel) {
+  Job job = AJob();
+  job.start = std::make_shared<const ScriptedStart>();
+  EXPECT_FALSE(JobTravels(job));
+  WireWriter w;
+  EXPECT_THROW(WriteJob(w, job, MatchConfigJson(*job.match)), std::logic_error);
+  job = AJob();
+  job.return_replay = true;
+  EXPECT_FALSE(JobTravels(job));
+  job = AJob();
+  job.tick_limit = 10;
+  EXPECT_FALSE(JobTravels(job));
 }
 
 TEST(ClusterWireTest, ARankThatResolvesATeamDifferentlyRefusesTheJob) {
