@@ -22,7 +22,9 @@ CommandRunner AddCheckCommand(CLI::App& app) {
   cmd->add_option("--reference", o->reference,
                   "The built-in team the match report compares with")
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed of the first pair of games")->capture_default_str();
+  cmd->add_option("--seed", o->seed,
+                  "Run seed: the games are those of `pitchlab match` with this seed")
+      ->capture_default_str();
   return [o] {
     const CheckReport r = CheckStrategy(*o);
     std::cout << r.text;

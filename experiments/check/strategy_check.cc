@@ -8,7 +8,8 @@
 #include <stdexcept>
 
 #include "engine/match.h"
-#include "strategies/core/audited_team.h"
+#include "experiments/run/batch_runner.h"
+#include "experiments/run/job.h"
 #include "strategies/core/registry.h"
 
 namespace pitchlab {
@@ -24,7 +25,7 @@ struct Tally {
   std::int64_t violations = 0;
   std::string first_violation;
   std::vector<std::string> forfeits;
-  std::uint64_t first_hash = 0;
+  std::vector<std::uint64_t> hashes;  // in game order
 };
 
 MatchConfig ConfigOf(const CheckOptions& o) {
@@ -33,39 +34,63 @@ MatchConfig ConfigOf(const CheckOptions& o) {
   return c;
 }
 
-MatchResult PlayOne(const CheckOptions& o, const StrategyDef& def, int game, Tally* t) {
-  AuditedTeam ours(def.Make());
-  std::unique_ptr<Strategy> other = MakeStrategy(o.opponent);
-  const bool home = game % 2 == 0;
-  Team& h = home ? static_cast<Team&>(ours) : *other;
-  Team& a = home ? static_cast<Team&>(*other) : ours;
-  Match match(ConfigOf(o), h, a, o.seed + static_cast<std::uint64_t>(game / 2));
-  const MatchResult r = match.Run();
-  if (t == nullptr) return r;
-  const int us = home ? kHome : kAway;
+// Adds game `game` (0-based) of entrant 0, played as `job` (entrant 0 at home on side 0).
+void Add(const Job& job, const PlayedGame& played, int game, Tally* t) {
+  const MatchResult& r = played.result;
+  const int us = job.side == 0 ? kHome : kAway;
+  const TeamAudit& ours = played.audit->at(us);
   ++t->games;
-  t->ticks += ours.ticks();
+  t->ticks += ours.ticks;
   t->goals_for += r.score[us];
   t->goals_against += r.score[1 - us];
   for (int k = 1; k < static_cast<int>(FoulKind::kCount); ++k) {
     t->fouls_by_kind[k] += r.stats.team[us].fouls[k];
     t->fouls += r.stats.team[us].fouls[k];
   }
-  for (int i = 0; i < kRobotsPerTeam; ++i) t->distance[i] += ours.distance(i);
-  if (ours.violations() > 0 && t->violations == 0) t->first_violation = ours.first_violation();
-  t->violations += ours.violations();
+  for (int i = 0; i < kRobotsPerTeam; ++i) t->distance[i] += ours.distance[i];
+  if (ours.violations > 0 && t->violations == 0)
+    t->first_violation = ours.first_violation;
+  t->violations += ours.violations;
   if (r.forfeit && r.forfeit->team == us) {
     t->forfeits.push_back(fmt::format("game {} at tick {}: {}", game + 1, r.forfeit->tick,
                                       r.forfeit->reason));
   }
-  if (game == 0) t->first_hash = r.hash;
-  return r;
+  t->hashes.push_back(r.hash);
 }
 
-Tally PlayAll(const CheckOptions& o, const StrategyDef& def) {
-  Tally t;
-  for (int g = 0; g < o.games; ++g) PlayOne(o, def, g, &t);
-  return t;
+// Every game on the runner: the checked team's games 0 .. G-1, the reference's, and the
+// checked team's game 0 once more (the same seed must play the same game).
+struct Played {
+  Tally checked, reference;
+  std::uint64_t again_hash = 0;
+};
+
+Played PlayAll(const CheckOptions& o, const EntrantPtr& checked,
+               const EntrantPtr& reference, const EntrantPtr& opponent) {
+  const auto config = std::make_shared<const MatchConfig>(ConfigOf(o));
+  const std::int64_t games = o.games, pairs = (games + 1) / 2;
+  const Schedule ours({checked, opponent}, RoundRobin(2), pairs, o.seed, config);
+  const Schedule theirs({reference, opponent}, RoundRobin(2), pairs, o.seed, config);
+  auto job_at = [&](std::int64_t i) {
+    Job job = i < games ? ours.At(i) : i < 2 * games ? theirs.At(i - games) : ours.At(0);
+    job.audit = true;
+    return job;
+  };
+  Played out;
+  std::int64_t i = 0;
+  RunBatch(2 * games + 1, job_at, BatchOptions{},
+           [&](const Job& job, const PlayedGame& game) {
+             if (i < games) {
+               Add(job, game, static_cast<int>(i), &out.checked);
+             } else if (i < 2 * games) {
+               Add(job, game, static_cast<int>(i - games), &out.reference);
+             } else {
+               out.again_hash = game.result.hash;
+             }
+             ++i;
+             return true;
+           });
+  return out;
 }
 
 void CheckLabels(const LabelSet& labels, CheckReport* r) {
@@ -79,10 +104,10 @@ void CheckLabels(const LabelSet& labels, CheckReport* r) {
   }
 }
 
-std::string Conformance(const CheckOptions& o, const StrategyDef& def, const Tally& t,
-                        const LabelSet& labels, CheckReport* r) {
-  const MatchResult again = PlayOne(o, def, 0, nullptr);
-  const bool same = again.hash == t.first_hash;
+std::string Conformance(const Tally& t, std::uint64_t again_hash, const LabelSet& labels,
+                        CheckReport* r) {
+  const std::uint64_t first_hash = t.hashes.front();
+  const bool same = again_hash == first_hash;
   if (t.violations > 0) {
     r->failures.push_back(fmt::format("{} command(s) out of bounds or mislabelled; first: {}",
                                       t.violations, t.first_violation));
@@ -93,11 +118,13 @@ std::string Conformance(const CheckOptions& o, const StrategyDef& def, const Tal
   return fmt::format(
       "conformance\n"
       "  commands finite, within the wheel limit, labels declared  {} ({} ticks)\n"
-      "  labels                                                   {} mode(s), {} role(s)\n"
+      "  labels                                                   {} mode(s), {} "
+      "role(s)\n"
       "  the same seed plays the same game (game 1 twice)         {} (hash {:016x})\n"
       "  forfeits                                                 {}\n",
-      t.violations == 0 ? "ok" : "FAILED", t.ticks, labels.modes.size(), labels.roles.size(),
-      same ? "ok" : "FAILED", t.first_hash, t.forfeits.empty() ? "none" : "FAILED");
+      t.violations == 0 ? "ok" : "FAILED", t.ticks, labels.modes.size(),
+      labels.roles.size(), same ? "ok" : "FAILED", first_hash,
+      t.forfeits.empty() ? "none" : "FAILED");
 }
 
 std::string MatchReport(const CheckOptions& o, const Tally& t, const Tally& ref,
@@ -139,21 +166,28 @@ std::string MatchReport(const CheckOptions& o, const Tally& t, const Tally& ref,
 CheckReport CheckStrategy(const CheckOptions& o) {
   if (o.games < 1) throw std::invalid_argument("--games: must be at least 1");
   if (!(o.minutes > 0)) throw std::invalid_argument("--minutes: must be positive");
-  const StrategyDef def = ResolveStrategy(o.spec);
-  const StrategyDef ref = ResolveStrategy(o.reference);
-  ResolveStrategy(o.opponent);
+  const EntrantPtr checked = MakeEntrant(o.spec);
+  const EntrantPtr reference = MakeEntrant(o.reference);
+  const EntrantPtr opponent = MakeEntrant(o.opponent);
+  const StrategyDef& def = *checked->def;
+  const Played played = PlayAll(o, checked, reference, opponent);
+  const Tally& t = played.checked;
   CheckReport r;
-  const Tally t = PlayAll(o, def);
-  const Tally rt = PlayAll(o, ref);
   r.text = fmt::format("check {}: {} game(s) of {} min against {}, seed {}\n", def.canonical,
                        o.games, o.minutes, o.opponent, o.seed);
-  r.text += Conformance(o, def, t, def.Make()->Labels(), &r);
-  r.text += MatchReport(o, t, rt, &r);
+  r.text += fmt::format(
+      "  (the games of `pitchlab match --home '{}' --away '{}' --games {} --minutes {} "
+      "--seed {}`, in order)\n",
+      o.spec, o.opponent, o.games, o.minutes, o.seed);
+  r.text += Conformance(t, played.again_hash, def.Make()->Labels(), &r);
+  r.text += MatchReport(o, t, played.reference, &r);
   for (const std::string& f : r.failures) r.text += "FAIL: " + f + "\n";
   for (const std::string& w : r.warnings) r.text += "warning: " + w + "\n";
   r.text += fmt::format("result: {} ({} failure(s), {} warning(s))\n",
                         r.failures.empty() ? "passed" : "FAILED", r.failures.size(),
                         r.warnings.size());
+  r.hashes = t.hashes;
+  r.reference_hashes = played.reference.hashes;
   return r;
 }
 

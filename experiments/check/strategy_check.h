@@ -3,6 +3,15 @@
 // SimuroSot library above all -- plus a short match report that flags what looks wrong
 // beside a built-in reference team playing the same games.
 //
+// The games are played by the one runner under the seed contract (experiments/run/
+// job.h): the checked spec and the opponent are the two entrants of a two-entrant
+// schedule with run seed `seed`, so game k of `pitchlab check --strategy X --opponent O
+// --games G --minutes M --seed S` is game k of `pitchlab match --home X --away O --games
+// G --minutes M --seed S` (the same match hash), and a game it flags can be played again,
+// kept and viewed there. The reference plays the same seeds as `pitchlab match --home
+// REFERENCE --away O`. The teams are audited (AuditedTeam, through Job::audit), which
+// changes no game.
+//
 // Fails (exit 1): a command not finite or beyond the view's wheel-speed limit, a label
 // outside the team's declared names, declared label names empty or repeated, the same
 // seed playing a different game, a forfeit. Warns: fouls per game far above the
@@ -25,7 +34,7 @@ struct CheckOptions {
   std::string reference = "principle";  // the built-in team it is compared with
   int games = 4;                        // alternately at home and away
   double minutes = 2.0;                 // per game
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;               // the run seed (the seed contract above)
 };
 
 inline constexpr double kFoulFactor = 3.0;
@@ -38,6 +47,8 @@ struct CheckReport {
   std::vector<std::string> warnings;
   double fouls_per_game = 0.0;
   double reference_fouls_per_game = 0.0;
+  // The match hashes of the checked team's games and of the reference's, in game order.
+  std::vector<std::uint64_t> hashes, reference_hashes;
 };
 
 // Throws std::invalid_argument for a spec that does not resolve.

@@ -1,12 +1,15 @@
 // `pitchlab check` and the SDK in the experiments: the check passes the example plugin,
-// warns about the SimuroSot sample's goal-area fouls, fails a plugin that crashes; a
-// library's own parameters make a tuning space and are listed by `strategies --lib`.
+// warns about the SimuroSot sample's goal-area fouls, fails a plugin that crashes, and
+// plays the games `pitchlab match` plays with the same seed; a library's own parameters
+// make a tuning space and are listed by `strategies --lib`.
 #include "experiments/check/strategy_check.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "base/text_file.h"
@@ -53,6 +56,49 @@ TEST(StrategyCheckTest, ACrashIsAFailureAndIdleRobotsAWarning) {
   const CheckReport still = CheckStrategy(o);
   EXPECT_TRUE(still.failures.empty()) << still.text;
   EXPECT_NE(still.text.find("robot 4 never moves"), std::string::npos) << still.text;
+}
+
+// The seed contract: game k of `check --strategy X --opponent O --games G --seed S` is
+// game k of `match --home X --away O --games G --seed S`, so a flagged game can be
+// played again there; the reference's games are those of `match --home REFERENCE`.
+TEST(StrategyCheckTest, GameKHasTheMatchHashOfGameKOfPitchlabMatch) {
+  CheckOptions o;
+  o.spec = "chaser(wall_margin=0.1)";
+  o.opponent = "wall";
+  o.reference = "simurosot_default";
+  o.games = 3;  // odd: the last pair's first game only, as `match` plays it
+  o.minutes = 0.1;
+  o.seed = 11;
+  const CheckReport r = CheckStrategy(o);
+  ASSERT_EQ(r.hashes.size(), 3u) << r.text;
+  ASSERT_EQ(r.reference_hashes.size(), 3u) << r.text;
+  auto match_hashes = [&](const std::string& home) {
+    const testing::CliResult m =
+        testing::RunPitchlab("match --home '" + home + "' --away '" + o.opponent +
+                             "' --games 3 --minutes 0.1 --seed 11 --json --quiet");
+    EXPECT_EQ(m.exit_code, 0) << m.out;
+    const nlohmann::json j = nlohmann::json::parse(m.out);
+    std::vector<std::string> out;
+    for (const auto& g : j.at("games")) {
+      out.push_back(g.at("hash").get<std::string>());
+    }
+    return out;
+  };
+  const std::vector<std::string> ours = match_hashes(o.spec);
+  const std::vector<std::string> reference = match_hashes(o.reference);
+  ASSERT_EQ(ours.size(), 3u);
+  ASSERT_EQ(reference.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(fmt::format("{:016x}", r.hashes[k]), ours[k]) << "game " << k + 1;
+    EXPECT_EQ(fmt::format("{:016x}", r.reference_hashes[k]), reference[k])
+        << "game " << k + 1;
+  }
+  // The report names that command and game 1's hash.
+  EXPECT_NE(r.text.find("`pitchlab match --home 'chaser(wall_margin=0.1)' --away 'wall' "
+                        "--games 3 --minutes 0.1 --seed 11`"),
+            std::string::npos)
+      << r.text;
+  EXPECT_NE(r.text.find("ok (hash " + ours[0] + ")"), std::string::npos) << r.text;
 }
 
 TEST(StrategyCheckTest, ALibrarysParametersAreTunable) {
