@@ -13,25 +13,39 @@
 #include <string>
 
 #include "engine/team.h"
+#include "strategies/core/registry.h"
+#include "strategies/core/strategy.h"
 
 namespace pitchlab {
 
-class HeldWheelsTeam : public Team {
+using HeldWheels = std::array<std::optional<WheelCommand>, kRobotsPerTeam>;
+
+// A Strategy, so that a definition (HeldWheelsDef) can make it for a job like any team.
+class HeldWheelsTeam : public Strategy {
  public:
-  using HeldWheels = std::array<std::optional<WheelCommand>, kRobotsPerTeam>;
   // `inner` may be null (robots without held wheels stay idle).
   HeldWheelsTeam(HeldWheels held, std::unique_ptr<Team> inner);
 
   void Reset(std::uint64_t seed) override;
   TeamCommand Decide(const TeamView& view) override;
   LabelSet Labels() const override;
-  // The inner team's name, "+ held wheels (robots 1, 2)" when some are held; "idle"
-  // or "held wheels" without an inner team.
+  // HeldWheelsName(held, the inner team's name).
   std::string Name() const override;
 
  private:
   HeldWheels held_;
   std::unique_ptr<Team> inner_;
 };
+
+// The inner team's name (`inner`, null: none) with "+ held wheels (robots 1, 2)" when
+// some are held; "idle" or "held wheels (robots ...)" without an inner team.
+std::string HeldWheelsName(const HeldWheels& held, const std::string* inner);
+
+// The team as a strategy definition, so that a scenario is a job like any other
+// (experiments/run/job.h): each Make() builds a HeldWheelsTeam over a new team from
+// `inner` (null: none), named and spelt (canonical) HeldWheelsName. It is no registered
+// strategy -- no spec text resolves to it -- so a job with it is played by this process
+// only (experiments/run/mpi/wire.h, JobTravels).
+StrategyDef HeldWheelsDef(const HeldWheels& held, StrategyDefPtr inner);
 
 }  // namespace pitchlab

@@ -5,7 +5,8 @@
 //   seconds = 3.0          # match time to play (s), > 0, at most one half (300 s)
 //   kickoff = "none"       # "none": in play from the poses below; "home"/"away": that
 //                          #   team's kick-off placement (poses then optional, ignored)
-//   seed = 1               # optional (camera noise, placement jitter, strategies)
+//   seed = 1               # optional: the run seed of the scenario's one game (its
+//                          #   match seed follows the seed contract: scenario_run.h)
 //   half = 1               # optional, 1 or 2 (sides change: home attacks -x in half 2)
 //   home_spec = "chaser"   # optional: a strategy spec for home robots without wheels
 //   away_spec = "idle"     # optional: the same for away
@@ -52,7 +53,7 @@ struct ScenarioFile {
   std::string path;
   double seconds = 0.0;              // (s)
   std::optional<int> kickoff_team;   // none: start in play
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;            // the run seed (scenario_run.h)
   int half = 1;                      // 1 or 2
   Vec2 ball_pos, ball_vel;           // (m), (m/s)
   std::array<ScenarioTeam, kTeams> teams;

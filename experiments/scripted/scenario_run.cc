@@ -2,56 +2,64 @@
 
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
+#include "experiments/run/batch_runner.h"
 #include "experiments/scripted/held_wheels_team.h"
 
 namespace pitchlab {
 namespace {
 
-std::unique_ptr<Team> MakeScenarioTeam(const ScenarioTeam& t) {
-  HeldWheelsTeam::HeldWheels held;
+EntrantPtr ScenarioEntrant(const ScenarioTeam& t) {
+  HeldWheels held;
   for (int r = 0; r < kRobotsPerTeam; ++r) held[r] = t.robots[r].wheels;
-  return std::make_unique<HeldWheelsTeam>(held, t.def ? t.def->Make() : nullptr);
+  return MakeEntrant(HeldWheelsDef(held, t.def));
 }
 
 }  // namespace
 
-WorldState ScenarioStartState(const ScenarioFile& f, const MatchConfig& config,
-                              const WorldState& base) {
-  WorldState s = base;
+ScriptedStart ScenarioStart(const ScenarioFile& f) {
+  ScriptedStart s;
   s.half = f.half - 1;
-  // The second half's clock starts where the first half ends, so the match's half-time
-  // whistle (at tick TicksPerHalf) falls inside a scenario only on its last tick, when
-  // it lasts the whole half (300 s): that scenario ends with the half_time (full_time)
-  // call.
-  s.tick = f.half == 2 ? config.TicksPerHalf() : 0;
-  s.time = static_cast<double>(s.tick) * config.Dt();
-  s.score = {0, 0};
-  s.ball.pos = f.ball_pos;
-  s.ball.vel = f.ball_vel;
+  s.ball = BallState{f.ball_pos, f.ball_vel};
   for (int t = 0; t < kTeams; ++t) {
     if (!f.teams[t].robots_given) continue;
+    std::array<BodyState, kRobotsPerTeam> robots{};
     for (int r = 0; r < kRobotsPerTeam; ++r) {
       const ScenarioRobot& robot = f.teams[t].robots[r];
-      s.robots[t][r] = BodyState{robot.pos, robot.heading, robot.vel, 0.0};
+      robots[r] = BodyState{robot.pos, robot.heading, robot.vel, 0.0};
     }
+    s.robots[t] = robots;
   }
+  s.kickoff_team = f.kickoff_team;
   return s;
 }
 
+Job ScenarioJob(const ScenarioFile& f) {
+  const auto config = std::make_shared<const MatchConfig>();
+  const Schedule schedule(
+      {ScenarioEntrant(f.teams[kHome]), ScenarioEntrant(f.teams[kAway])}, RoundRobin(2),
+      1, f.seed, config);
+  Job job = schedule.At(0);
+  job.start = std::make_shared<const ScriptedStart>(ScenarioStart(f));
+  job.tick_limit =
+      std::max<std::int64_t>(1, std::llround(f.seconds * config->decision_hz));
+  job.return_replay = true;
+  return job;
+}
+
 ScenarioOutcome RunScenario(const ScenarioFile& f) {
-  const MatchConfig config;
-  std::unique_ptr<Team> home = MakeScenarioTeam(f.teams[kHome]);
-  std::unique_ptr<Team> away = MakeScenarioTeam(f.teams[kAway]);
-  Match match(config, *home, *away, f.seed);
-  match.RecordReplay(true);
-  match.StartFrom(ScenarioStartState(f, config, match.world()), f.kickoff_team);
-  const std::int64_t ticks = std::max<std::int64_t>(1, std::llround(f.seconds * config.decision_hz));
-  for (std::int64_t i = 0; i < ticks && match.Step(); ++i) {
-  }
+  const Job job = ScenarioJob(f);
+  BatchOptions options;
+  options.threads = 1;
   ScenarioOutcome out;
-  out.result = match.Result();
-  out.replay = match.TakeReplay();
+  RunBatch(
+      1, [&](std::int64_t) { return job; }, options,
+      [&](const Job&, const PlayedGame& game) {
+        out.result = game.result;
+        out.replay = *game.replay;
+        return true;
+      });
   return out;
 }
 

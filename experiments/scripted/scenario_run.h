@@ -1,12 +1,19 @@
-// Plays a scenario file (experiments/scripted/scenario_file.h) under the default match
-// conditions: builds both teams (held wheels over the spec's strategy), makes the
-// match, starts it from the file's state with a referee that remembers nothing
-// (Match::StartFrom), and plays `seconds` of match time, recording the replay.
-// Deterministic: the same file gives the same outcome, replay and hash.
+// Plays a scenario file (experiments/scripted/scenario_file.h) through the one runner
+// (experiments/run/batch_runner.h) under the default match conditions: its two teams
+// (held wheels over the spec's strategy) are the entrants of a two-entrant schedule,
+// and its one game is that schedule's job 0 with the file's scripted start (Match::
+// StartFrom: a referee that remembers nothing) and `seconds` of match time as its
+// tick limit, recording the replay.
+//
+// THE SEED: the file's `seed` is the run seed of that schedule (experiments/run/job.h,
+// the seed contract), so the match is played with SeedFor(seed, PairIndex(0, 1, 0)),
+// the seed of game 1 of `pitchlab match --seed <seed>`. Deterministic: the same file
+// gives the same outcome, replay and hash.
 #pragma once
 
 #include "engine/match.h"
 #include "engine/replay.h"
+#include "experiments/run/job.h"
 #include "experiments/scripted/scenario_file.h"
 
 namespace pitchlab {
@@ -16,11 +23,11 @@ struct ScenarioOutcome {
   Replay replay;       // every tick, with its call
 };
 
-// The world a scenario starts from: the file's poses and velocities (robots of a team
-// without [[home]]/[[away]] tables keep `base`'s), clock at the start of its half,
-// score 0-0. The kick-off placement, when asked for, is the Match's (StartFrom).
-WorldState ScenarioStartState(const ScenarioFile& f, const MatchConfig& config,
-                              const WorldState& base);
+// The file's start: its poses and velocities (a team without [[home]]/[[away]] tables
+// keeps the match's placement), the half, the kick-off.
+ScriptedStart ScenarioStart(const ScenarioFile& f);
+// The scenario's one job, as described above.
+Job ScenarioJob(const ScenarioFile& f);
 
 ScenarioOutcome RunScenario(const ScenarioFile& f);
 
