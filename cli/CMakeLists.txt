@@ -1,7 +1,7 @@
 # cli: the `pitchlab` command line, one file per command, on top of everything.
 pitchlab_layer(pitchlab_cli DIRS cli EXCLUDE "/main\\.cc$"
                LAYERS pitchlab_kinds pitchlab_viewer pitchlab_run_mpi pitchlab_check
-                      pitchlab_scripted pitchlab_team_build
+                      pitchlab_scripted pitchlab_bench pitchlab_team_build
                LIBS CLI11::CLI11 fmt::fmt)
 target_compile_definitions(pitchlab_cli PRIVATE PITCHLAB_VERSION="${PROJECT_VERSION}")
 

@@ -26,7 +26,7 @@ pitchlab_add_test_module(engine pitchlab_engine)
 pitchlab_add_test_module(strategies pitchlab_strategies pitchlab_team_build)
 pitchlab_add_test_module(optimizer pitchlab_optimizer)
 pitchlab_add_test_module(experiments pitchlab_kinds pitchlab_run_mpi pitchlab_check
-                         pitchlab_scripted)
+                         pitchlab_scripted pitchlab_bench)
 pitchlab_add_test_module(cli pitchlab_cli)
 pitchlab_add_test_module(viewer pitchlab_viewer pitchlab_run)
 
