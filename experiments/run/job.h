@@ -12,7 +12,10 @@
 //   number: never on how many entrants or pairs the run has, so a run extended with
 //   more pairs or with entrants added at the end keeps every game it played (and a
 //   run's first encounter, the only one of a series, has k = p). S is the run seed for
-//   `match`, `tournament`, `test` and the series, tournament and sweep kinds of `run`;
+//   `match`, `tournament`, `test`, `check` (experiments/check/strategy_check.h: game k
+//   of `check --strategy X --opponent O --seed S` is game k of `match --home X --away O
+//   --seed S`), `scenario` (the file's `seed`: experiments/scripted/scenario_run.h),
+//   `bench` and the series, tournament and sweep kinds of `run`;
 //   a tuning run draws one S per phase from its run seed (experiments/tune/
 //   tune_objective.h: search generation g, re-evaluation round r, validation), so all
 //   candidates of a generation meet the same seeds. So `pitchlab match --home A --away
