@@ -6,6 +6,8 @@
 
 #include <atomic>
 #include <ctime>
+#include <exception>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 
@@ -79,71 +81,79 @@ std::int64_t RunBatch(std::int64_t count, const std::function<Job(std::int64_t)>
   std::atomic<std::int64_t> local_games{0};
   double source_cpu = 0.0, sink_cpu = 0.0;  // each touched by its serial stage only
 
-  // Whatever fails stops the run, and releases the threads waiting on other ranks at
-  // once: the pipeline rethrows only when every stage body has returned.
-  auto stopping = [&](auto&& body) {
-    try {
-      return body();
-    } catch (...) {
-      stop.store(true);
-      if (remote != nullptr) remote->Cancel();
-      throw;
+  // Whatever fails stops the run: the first error is kept and rethrown once the pipeline
+  // has drained, and the threads waiting on other ranks are released at once. No stage
+  // throws into the pipeline: a cancelled tbb::parallel_pipeline may not destroy the
+  // items it holds.
+  std::mutex error_mu;
+  std::exception_ptr error;
+  auto fail = [&] {
+    {
+      std::lock_guard<std::mutex> lock(error_mu);
+      if (!error) error = std::current_exception();
     }
+    stop.store(true);
+    if (remote != nullptr) remote->Cancel();
   };
 
   auto run = [&](int remote_count) {
     SlotPool pool(local, remote_count);
     auto source = [&](tbb::flow_control& fc) -> Job {
-      return stopping([&]() -> Job {
-        const double t0 = remote != nullptr ? ThreadCpuSeconds() : 0.0;
-        Job job;
+      const double t0 = remote != nullptr ? ThreadCpuSeconds() : 0.0;
+      Job job;
+      try {
         if (next >= count || stop.load()) {
           fc.stop();
         } else {
           job = job_at(next++);
         }
-        if (remote != nullptr) source_cpu += ThreadCpuSeconds() - t0;
-        return job;
-      });
+      } catch (...) {
+        fail();
+        fc.stop();
+      }
+      if (remote != nullptr) source_cpu += ThreadCpuSeconds() - t0;
+      return job;
+    };
+    // Plays `p.job` into `p`; false when it was not played (the run had stopped).
+    auto play_into = [&](Played& p) {
+      if (stop.load()) return false;
+      const bool travels = remote != nullptr && remote->Travels(p.job);
+      {
+        Held held(pool, !travels);
+        if (held.slot().remote) {
+          std::optional<PlayedGame> game = remote->Play(held.slot().index, p.job);
+          if (!game) return false;
+          p.game = std::move(*game);
+        } else {
+          p.game = PlayGame(p.job, RecordsInPlay(p.job, options));
+          ++local_games;
+        }
+      }
+      p.keep = KeepsReplay(p.job, options, p.game.result);
+      if (!p.keep && !p.job.return_replay) {
+        p.game.replay.reset();
+      } else if (!p.game.replay) {
+        Held held(pool, /*local_only=*/true);
+        p.game.replay = RecordGame(p.job, p.game.result.hash);
+      }
+      return true;
     };
     auto play = [&](Job job) -> Played {
-      return stopping([&]() -> Played {
-        Played p{std::move(job), {}, false, false};
-        if (stop.load()) {
-          p.dropped = true;
-          return p;
-        }
-        const bool travels = remote != nullptr && remote->Travels(p.job);
-        {
-          Held held(pool, !travels);
-          if (held.slot().remote) {
-            std::optional<PlayedGame> game = remote->Play(held.slot().index, p.job);
-            if (!game) {
-              p.dropped = true;
-              return p;
-            }
-            p.game = std::move(*game);
-          } else {
-            p.game = PlayGame(p.job, RecordsInPlay(p.job, options));
-            ++local_games;
-          }
-        }
-        p.keep = KeepsReplay(p.job, options, p.game.result);
-        if (!p.keep && !p.job.return_replay) {
-          p.game.replay.reset();
-        } else if (!p.game.replay) {
-          Held held(pool, /*local_only=*/true);
-          p.game.replay = RecordGame(p.job, p.game.result.hash);
-        }
-        return p;
-      });
+      Played p{std::move(job), {}, false, true};
+      try {
+        p.dropped = !play_into(p);
+      } catch (...) {
+        fail();
+        p.dropped = true;
+      }
+      return p;
     };
     // In job order. A kept replay is written here, not by the worker, so that a run
     // stopped by its sink (an SPRT decided) keeps no replay of a game it did not report.
     auto report = [&](const Played& p) {
-      stopping([&] {
-        if (stop.load() || p.dropped) return;
-        const double t0 = remote != nullptr ? ThreadCpuSeconds() : 0.0;
+      if (stop.load() || p.dropped) return;
+      const double t0 = remote != nullptr ? ThreadCpuSeconds() : 0.0;
+      try {
         if (p.keep) {
           WriteKeptReplay(*p.game.replay, p.job, p.game.result.hash, options.replay_dir);
         }
@@ -152,8 +162,10 @@ std::int64_t RunBatch(std::int64_t count, const std::function<Job(std::int64_t)>
           stop.store(true);
           if (remote != nullptr) remote->Cancel();
         }
-        if (remote != nullptr) sink_cpu += ThreadCpuSeconds() - t0;
-      });
+      } catch (...) {
+        fail();
+      }
+      if (remote != nullptr) sink_cpu += ThreadCpuSeconds() - t0;
     };
 
     // Every slot gets a thread: a remote one's waits for its game. TBB is allowed that
@@ -177,20 +189,21 @@ std::int64_t RunBatch(std::int64_t count, const std::function<Job(std::int64_t)>
 
   if (remote == nullptr) {
     run(0);
+    if (error) std::rethrow_exception(error);
     return reported;
   }
   auto tally = [&] { return BatchTally{local_games.load(), source_cpu + sink_cpu}; };
   try {
     run(remote->Open(options.threads));
   } catch (...) {
-    try {
-      remote->Close(tally());
-    } catch (...) {
-      // The first error is the one reported.
-    }
-    throw;
+    fail();
   }
-  remote->Close(tally());
+  try {
+    remote->Close(tally());
+  } catch (...) {
+    fail();  // reported unless an error came first
+  }
+  if (error) std::rethrow_exception(error);
   return reported;
 }
 

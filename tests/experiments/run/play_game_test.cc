@@ -87,8 +87,9 @@ TEST(RunBatch, TheSinkGetsAuditsAndOnlyTheReplaysAskedFor) {
       [&](const Job& job, const PlayedGame& game) {
         replayed.push_back(game.replay.has_value());
         audited.push_back(game.audit.has_value());
-        if (game.replay)
+        if (game.replay) {
           EXPECT_EQ(game.replay->match_hash, game.result.hash) << job.index;
+        }
         return true;
       });
   ASSERT_EQ(replayed.size(), static_cast<std::size_t>(s.size()));
