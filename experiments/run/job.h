@@ -12,7 +12,10 @@
 //   number: never on how many entrants or pairs the run has, so a run extended with
 //   more pairs or with entrants added at the end keeps every game it played (and a
 //   run's first encounter, the only one of a series, has k = p). S is the run seed for
-//   `match`, `tournament`, `test` and the series, tournament and sweep kinds of `run`;
+//   `match`, `tournament`, `test`, `check` (experiments/check/strategy_check.h: game k
+//   of `check --strategy X --opponent O --seed S` is game k of `match --home X --away O
+//   --seed S`), `scenario` (the file's `seed`: experiments/scripted/scenario_run.h),
+//   `bench` and the series, tournament and sweep kinds of `run`;
 //   a tuning run draws one S per phase from its run seed (experiments/tune/
 //   tune_objective.h: search generation g, re-evaluation round r, validation), so all
 //   candidates of a generation meet the same seeds. So `pitchlab match --home A --away
@@ -28,6 +31,7 @@
 #include <vector>
 
 #include "engine/match_config.h"
+#include "experiments/run/scripted_start.h"
 #include "strategies/core/registry.h"
 
 namespace pitchlab {
@@ -62,6 +66,18 @@ struct Job {
   EntrantPtr home, away;
   std::shared_ptr<const MatchConfig> match;
   std::uint64_t seed = 0;
+  // Both teams are played through AuditedTeam (strategies/core/audited_team.h), which
+  // changes nothing in the game, and the played game carries their audits (`pitchlab
+  // check`).
+  bool audit = false;
+  // The match begins from this start instead of its kick-off (a scenario); null: the
+  // kick-off, as every run's games.
+  std::shared_ptr<const ScriptedStart> start;
+  // Decision ticks to play at most (a scenario's seconds); 0: the whole match.
+  std::int64_t tick_limit = 0;
+  // The played game carries its replay for the caller (a scenario lists its calls),
+  // whatever the run's kept-replay selection.
+  bool return_replay = false;
 
   const std::string& home_spec() const { return home->spec; }
   const std::string& away_spec() const { return away->spec; }
