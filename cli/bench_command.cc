@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/shared_flags.h"
 #include "experiments/bench/bench_report.h"
 
 namespace pitchlab {
@@ -19,11 +20,11 @@ CommandRunner AddBenchCommand(CLI::App& app) {
   cmd->add_option("--minutes", o->minutes,
                   "Match length in minutes (the signature and the reference floor hash are "
                   "for 5)")
-      ->check(CLI::Range(0.01, 60.0));
+      ->check(FiniteRange(0.01, 60.0));
   cmd->add_flag("--scaling", o->scaling,
                 "Also play twice as many games through the batch runner on 1 and 2 threads "
                 "and print the speed-up");
-  cmd->add_flag("--json", o->json, "Print one JSON object");
+  AddJsonFlag(cmd, &o->json);
   return [o] { return RunBench(*o, std::cout, std::cerr); };
 }
 

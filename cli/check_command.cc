@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/shared_flags.h"
 #include "experiments/check/strategy_check.h"
 
 namespace pitchlab {
@@ -16,15 +17,14 @@ CommandRunner AddCheckCommand(CLI::App& app) {
   cmd->add_option("--strategy", o->spec, "The spec to check, e.g. plugin(lib=team.so)")
       ->required();
   cmd->add_option("--games", o->games, "Games (alternately at home and away)")
+      ->check(WholeRange(1, 1000))
       ->capture_default_str();
-  cmd->add_option("--minutes", o->minutes, "Minutes per game")->capture_default_str();
+  AddMinutesFlag(cmd, &o->minutes);
   cmd->add_option("--opponent", o->opponent, "The opponent's spec")->capture_default_str();
   cmd->add_option("--reference", o->reference,
                   "The built-in team the match report compares with")
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed,
-                  "Run seed: the games are those of `pitchlab match` with this seed")
-      ->capture_default_str();
+  AddSeedFlag(cmd, &o->seed, "Run seed: the games are those of `pitchlab match` with this seed");
   return [o] {
     const CheckReport r = CheckStrategy(*o);
     std::cout << r.text;

@@ -66,6 +66,23 @@ CLI::Option* AddSeedFlag(CLI::App* cmd, std::string* seed, const std::string& he
       ->check(SeedText());
 }
 
+CLI::Option* AddSeedFlag(CLI::App* cmd, std::uint64_t* seed, const std::string& help) {
+  return cmd
+      ->add_option("--seed", *seed,
+                   help.empty() ? "Run seed (every game seed derives from it)" : help)
+      ->check(SeedText())
+      ->capture_default_str();
+}
+
+CLI::Option* AddMinutesFlag(CLI::App* cmd, double* minutes, const std::string& help) {
+  return cmd
+      ->add_option("--minutes", *minutes,
+                   help.empty() ? "Match length in minutes (the whole match, two halves)"
+                                : help)
+      ->check(FiniteRange(0.01, 120.0))
+      ->capture_default_str();
+}
+
 CLI::Option* AddMinutesFlag(CLI::App* cmd, std::string* minutes, const std::string& help) {
   return cmd
       ->add_option("--minutes", *minutes,

@@ -31,9 +31,12 @@ CLI::Validator PositiveUpTo(double hi);
 CLI::Validator WholeRange(std::int64_t lo, std::int64_t hi);
 CLI::Validator SeedText();  // a whole number in [0, kMaxRunSeed]
 
+// As text (for a config made from flags) or as the number.
 CLI::Option* AddSeedFlag(CLI::App* cmd, std::string* seed, const std::string& help = "");
+CLI::Option* AddSeedFlag(CLI::App* cmd, std::uint64_t* seed, const std::string& help = "");
 CLI::Option* AddMinutesFlag(CLI::App* cmd, std::string* minutes,
                             const std::string& help = "");
+CLI::Option* AddMinutesFlag(CLI::App* cmd, double* minutes, const std::string& help = "");
 CLI::Option* AddThreadsFlag(CLI::App* cmd, int* threads);
 CLI::Option* AddMatchFlag(CLI::App* cmd, std::vector<std::string>* settings);
 CLI::Option* AddSetFlag(CLI::App* cmd, std::vector<std::string>* assignments);

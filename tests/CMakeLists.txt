@@ -14,7 +14,7 @@ pitchlab_layer_check(pitchlab_tests_optimizer DIRS tests/optimizer
                      LAYERS pitchlab_optimizer pitchlab_tests)
 pitchlab_layer_check(pitchlab_tests_experiments DIRS tests/experiments
                      LAYERS pitchlab_experiment_kinds pitchlab_run_mpi pitchlab_check
-                            pitchlab_scripted pitchlab_tests_strategies pitchlab_tests_engine
+                            pitchlab_scripted pitchlab_bench pitchlab_tests_strategies pitchlab_tests_engine
                             pitchlab_tests)
 pitchlab_layer_check(pitchlab_tests_cli DIRS tests/cli LAYERS pitchlab_cli pitchlab_tests)
 pitchlab_layer_check(pitchlab_tests_viewer DIRS tests/viewer

@@ -54,7 +54,8 @@ TEST(KindCommands, ANegativeOrHugeSeedIsRefusedByEveryCommand) {
        {"match --home chaser --away idle", "tournament --entrants 'chaser;idle'",
         "test --candidate chaser --baseline idle",
         "tune --tune keeper_line --strategy chaser --against idle --budget-games 40",
-        "run experiments/quick_look.toml", "verify results/round_robin"}) {
+        "run experiments/quick_look.toml", "verify results/round_robin",
+        "check --strategy chaser"}) {
     for (const char* seed : {"-1", "9223372036854775808", "1x", ""}) {
       const auto r = RunPitchlab(cmd + " --seed '" + seed + "'", true, PITCHLAB_SOURCE_DIR);
       EXPECT_NE(r.exit_code, 0) << cmd << " --seed " << seed;
@@ -66,7 +67,8 @@ TEST(KindCommands, ANegativeOrHugeSeedIsRefusedByEveryCommand) {
 TEST(KindCommands, MinutesMustBeAFiniteNumberInRangeEverywhere) {
   for (const std::string cmd :
        {"match --home chaser --away idle", "tournament --entrants 'chaser;idle'",
-        "test --candidate chaser --baseline idle", "run experiments/quick_look.toml"}) {
+        "test --candidate chaser --baseline idle", "run experiments/quick_look.toml",
+        "check --strategy chaser", "bench"}) {
     for (const char* minutes : {"nan", "inf", "0", "121", "-1", "1e"}) {
       const auto r = RunPitchlab(cmd + " --minutes " + minutes, true, PITCHLAB_SOURCE_DIR);
       EXPECT_NE(r.exit_code, 0) << cmd << " --minutes " << minutes;
