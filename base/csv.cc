@@ -16,6 +16,8 @@ std::string CsvField(const std::string& text) {
   return out + "\"";
 }
 
-std::string CsvNumber(double value) { return std::isfinite(value) ? FormatDouble(value) : ""; }
+std::string CsvNumber(double value) {
+  return std::isfinite(value) ? FormatDouble(value) : "";
+}
 
 }  // namespace pitchlab

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <cmath>
-
 #include <nlohmann/json.hpp>
 
 namespace pitchlab {

@@ -1,5 +1,5 @@
-// Reduction into one period, [0, period), as `r = fmod(x, period); if (r < 0) r += period`
-// computes it, bit for bit, without calling fmod in the common cases.
+// Reduction into one period, [0, period), as `r = fmod(x, period); if (r < 0) r +=
+// period` computes it, bit for bit, without calling fmod in the common cases.
 //
 // Why: fmod was ~6% of a match's instructions (headings wrapped for every view, robot and
 // controller each tick), and almost every argument is within two periods of the range.

@@ -29,14 +29,21 @@ class Rng {
   explicit Rng(std::uint64_t seed = 0) { Seed(seed); }
   void Seed(std::uint64_t seed) {
     std::uint64_t z = seed;
-    for (auto& s : s_) { z += 0x9E3779B97F4A7C15ull; s = Mix64(z); }
+    for (auto& s : s_) {
+      z += 0x9E3779B97F4A7C15ull;
+      s = Mix64(z);
+    }
     has_spare_ = false;
   }
   std::uint64_t Next() {
     const std::uint64_t result = Rotl(s_[1] * 5, 7) * 9;
     const std::uint64_t t = s_[1] << 17;
-    s_[2] ^= s_[0]; s_[3] ^= s_[1]; s_[1] ^= s_[2]; s_[0] ^= s_[3];
-    s_[2] ^= t; s_[3] = Rotl(s_[3], 45);
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = Rotl(s_[3], 45);
     return result;
   }
   // Uniform in [0, 1) with 53 random bits.
@@ -46,7 +53,10 @@ class Rng {
   std::uint64_t Below(std::uint64_t n) { return n == 0 ? 0 : Next() % n; }
   // Standard normal (Marsaglia polar method).
   double Gaussian() {
-    if (has_spare_) { has_spare_ = false; return spare_; }
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
     double u, v, s;
     do {
       u = 2.0 * Uniform() - 1.0;

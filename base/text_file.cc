@@ -29,8 +29,8 @@ std::string Parent(const std::string& path) {
   return parent.empty() ? "." : parent;
 }
 
-// A new temporary file in `dir` for `name`, created exclusively (O_EXCL, O_NOFOLLOW), so a
-// file or link someone put there under that name is never written through.
+// A new temporary file in `dir` for `name`, created exclusively (O_EXCL, O_NOFOLLOW), so
+// a file or link someone put there under that name is never written through.
 int CreateTemp(const std::string& dir, const std::string& name, std::string* tmp) {
   static std::atomic<unsigned> counter{0};
   for (int attempt = 0; attempt < 100; ++attempt) {
@@ -57,7 +57,8 @@ void SyncFolder(const std::string& dir) {
   const int error = errno;
   close(fd);
   // Some file systems cannot sync folders (EINVAL); the data itself is synced.
-  if (rc != 0 && error != EINVAL && error != EROFS) Fail("cannot sync folder", dir, error);
+  if (rc != 0 && error != EINVAL && error != EROFS)
+    Fail("cannot sync folder", dir, error);
 }
 
 // Writes `data` into an existing device or FIFO (never replaced, never truncated).
@@ -84,19 +85,21 @@ bool WritesInto(const std::string& path, WriteTarget target) {
   const bool devices = target == WriteTarget::kAlsoDevice;
   if (S_ISLNK(st.st_mode)) {
     struct stat to {};
-    if (devices && stat(path.c_str(), &to) == 0 && (S_ISCHR(to.st_mode) || S_ISFIFO(to.st_mode))) {
+    if (devices && stat(path.c_str(), &to) == 0 &&
+        (S_ISCHR(to.st_mode) || S_ISFIFO(to.st_mode))) {
       return true;
     }
-    throw std::runtime_error("cannot write '" + path +
-                             "': it is a symbolic link, and pitchlab never writes through "
-                             "one (remove it, or name the file it points to)");
+    throw std::runtime_error(
+        "cannot write '" + path +
+        "': it is a symbolic link, and pitchlab never writes through "
+        "one (remove it, or name the file it points to)");
   }
   if (S_ISREG(st.st_mode)) return false;
   if (devices && (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode))) return true;
-  throw std::runtime_error(
-      "cannot write '" + path + "': it is " +
-      (S_ISDIR(st.st_mode) ? std::string("a folder") : std::string("not a regular file")) +
-      ", and pitchlab only replaces regular files");
+  throw std::runtime_error("cannot write '" + path + "': it is " +
+                           (S_ISDIR(st.st_mode) ? std::string("a folder")
+                                                : std::string("not a regular file")) +
+                           ", and pitchlab only replaces regular files");
 }
 
 }  // namespace
@@ -181,7 +184,8 @@ void RemoveStaleTempFiles(const std::string& dir) {
 }
 
 int OpenRegularForAppend(const std::string& path) {
-  const int fd = open(path.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_CLOEXEC | O_NOCTTY);
+  const int fd =
+      open(path.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_CLOEXEC | O_NOCTTY);
   if (fd < 0) {
     if (errno == ELOOP) {
       throw std::runtime_error("cannot append to '" + path +

@@ -118,7 +118,8 @@ void TomlSection::CheckNoUnknownKeys(const std::vector<std::string>& allowed) co
     const std::string name(key->str());
     if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
     // A key set from the command line has no place in the file: its value names the flag.
-    const toml::source_region& at = key->source().path != nullptr ? key->source() : node->source();
+    const toml::source_region& at =
+        key->source().path != nullptr ? key->source() : node->source();
     throw std::invalid_argument(
         TomlWhere(file_, at) + ": unknown key '" + Path(name) + "'" +
         (prefix_.empty() ? std::string(" at the top level") : " in [" + prefix_ + "]") +

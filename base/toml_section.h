@@ -1,8 +1,8 @@
 // TOML helpers for every file pitchlab reads: typed, validated reading of one TOML
 // table of a config file, positions for messages, file order and string quoting.
 //
-// TomlSection: typed, validated reading of one TOML table of a config file. Every read names the
-// key by its dotted path ("sweep.samples") and every error starts with
+// TomlSection: typed, validated reading of one TOML table of a config file. Every read
+// names the key by its dotted path ("sweep.samples") and every error starts with
 // "FILE:LINE:COLUMN: key '...'", says what is allowed and what was found. Keys nobody
 // asked for are caught by CheckNoUnknownKeys (with a "did you mean").
 #pragma once

@@ -17,13 +17,15 @@ CommandRunner AddBenchCommand(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   cmd->add_option("--reps", o->reps, "Repetitions; medians are printed")
       ->check(CLI::Range(1, 100));
-  cmd->add_option("--minutes", o->minutes,
-                  "Match length in minutes (the signature and the reference floor hash are "
-                  "for 5)")
+  cmd->add_option(
+         "--minutes", o->minutes,
+         "Match length in minutes (the signature and the reference floor hash are "
+         "for 5)")
       ->check(FiniteRange(0.01, 60.0));
-  cmd->add_flag("--scaling", o->scaling,
-                "Also play twice as many games through the batch runner on 1 and 2 threads "
-                "and print the speed-up");
+  cmd->add_flag(
+      "--scaling", o->scaling,
+      "Also play twice as many games through the batch runner on 1 and 2 threads "
+      "and print the speed-up");
   AddJsonFlag(cmd, &o->json);
   return [o] { return RunBench(*o, std::cout, std::cerr); };
 }

@@ -31,8 +31,9 @@ std::string& InvocationText() {
 
 // POSIX shell quoting: bare when safe, else in single quotes.
 std::string ShellWord(const std::string& s) {
-  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                        "0123456789_-./=:,+@%") == std::string::npos) {
+  if (!s.empty() &&
+      s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                          "0123456789_-./=:,+@%") == std::string::npos) {
     return s;
   }
   std::string out = "'";
@@ -43,13 +44,14 @@ std::string ShellWord(const std::string& s) {
 int RunCommand(int argc, char** argv) {
   SetInvocation(argc, argv);
   CLI::App app{"pitchlab: plays, tests and tunes centralized robot-soccer strategies"};
-  app.set_version_flag("--version",
-                       std::string("pitchlab " PITCHLAB_VERSION "\n") + ClusterVersionText());
+  app.set_version_flag(
+      "--version", std::string("pitchlab " PITCHLAB_VERSION "\n") + ClusterVersionText());
   app.require_subcommand(1);
   std::vector<Registered> registered = Registry();
-  std::sort(registered.begin(), registered.end(), [](const Registered& a, const Registered& b) {
-    return std::tie(a.rank, a.name) < std::tie(b.rank, b.name);
-  });
+  std::sort(registered.begin(), registered.end(),
+            [](const Registered& a, const Registered& b) {
+              return std::tie(a.rank, a.name) < std::tie(b.rank, b.name);
+            });
   std::vector<std::pair<CLI::App*, CommandRunner>> commands;
   auto add = [&](CommandAdder adder) {
     const std::size_t before = app.get_subcommands({}).size();

@@ -27,7 +27,8 @@ void AddKindCommands(CLI::App& app,
 const std::string& Invocation();
 void SetInvocation(int argc, char** argv);
 
-#define PITCHLAB_REGISTER_COMMAND(name, rank, adder) \
-  [[maybe_unused]] static const bool kCommandRegistered = ::pitchlab::RegisterCommand(name, rank, adder)
+#define PITCHLAB_REGISTER_COMMAND(name, rank, adder)      \
+  [[maybe_unused]] static const bool kCommandRegistered = \
+      ::pitchlab::RegisterCommand(name, rank, adder)
 
 }  // namespace pitchlab

@@ -9,9 +9,9 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "engine/match_config_fields.h"
 #include "cli/commands.h"
 #include "cli/shared_flags.h"
+#include "engine/match_config_fields.h"
 
 namespace pitchlab {
 namespace {
@@ -80,7 +80,8 @@ int RunConditions(bool json) {
          "bound, [ ] includes it. Setting field applies the preset first; explicit "
          "field.* keys override it. The stats.* keys change how statistics are "
          "measured, not the play (engine/stats_config.h, engine/match_stats.h). The "
-         "match length is minutes (--minutes, a config's minutes), never half_duration.\n";
+         "match length is minutes (--minutes, a config's minutes), never "
+         "half_duration.\n";
   return 0;
 }
 

@@ -3,11 +3,12 @@
 // flags. Each flag is a key of the kind's table (its name, help and check come from
 // there) or a shared one (shared_flags.h); its text becomes the TOML value of its key,
 // and the config is read and validated exactly as a file's (errors name the flag).
+#include <toml++/toml.h>
+
 #include <cctype>
 #include <deque>
 #include <iostream>
 #include <memory>
-#include <toml++/toml.h>
 
 #include "base/number_format.h"
 #include "cli/commands.h"
@@ -105,7 +106,8 @@ int RunKindCommand(const KindCommand& c) {
   for (const KeyFlag& f : c.keys) {
     const std::string flag = f.key->FlagName();
     if (f.key->type == KeyType::kBool) {
-      if (f.on) o.flags.push_back({std::string(kind.name()) + "." + f.key->name, "true", flag});
+      if (f.on)
+        o.flags.push_back({std::string(kind.name()) + "." + f.key->name, "true", flag});
       continue;
     }
     if (f.key->flag_repeatable) {
@@ -130,7 +132,8 @@ int RunKindCommand(const KindCommand& c) {
   RunOptions options;
   options.out_dir = !c.out.empty() ? c.out : sc.default_out ? sc.default_out(config) : "";
   options.replay_dir = c.replay_dir;
-  if (options.out_dir.empty() && options.replay_dir.empty()) options.replay_dir = "results/replays";
+  if (options.out_dir.empty() && options.replay_dir.empty())
+    options.replay_dir = "results/replays";
   options.threads = c.threads;
   options.progress = !c.quiet;
   const RunOutcome r = RunExperiment(config, options);
@@ -141,7 +144,8 @@ int RunKindCommand(const KindCommand& c) {
     return 0;
   }
   std::cout << r.text;
-  if (const std::string lines = RunReportLines(r); !lines.empty()) std::cout << "\n" << lines;
+  if (const std::string lines = RunReportLines(r); !lines.empty())
+    std::cout << "\n" << lines;
   return 0;
 }
 
@@ -180,9 +184,10 @@ CLI::App* AddKindCommand(CLI::App& app, const Kind& kind, KindCommand* c) {
   AddSetFlag(cmd, &c->set);
   AddThreadsFlag(cmd, &c->threads);
   const std::string out_help =
-      sc.default_out ? "Output folder (games.jsonl is the checkpoint: rerun to resume)"
-                     : "Also write the run's folder here (games.jsonl, summary, manifest; "
-                       "then a rerun resumes); without it nothing is written";
+      sc.default_out
+          ? "Output folder (games.jsonl is the checkpoint: rerun to resume)"
+          : "Also write the run's folder here (games.jsonl, summary, manifest; "
+            "then a rerun resumes); without it nothing is written";
   AddOutFlag(cmd, &c->out, out_help);
   AddJsonFlag(cmd, &c->json, "Print the summary as one JSON object");
   AddQuietFlag(cmd, &c->quiet);

@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "base/text_file.h"
+#include "cli/commands.h"
 #include "engine/replay.h"
 #include "engine/replay_calls.h"
-#include "cli/commands.h"
 #include "experiments/run/replays/checked_replay.h"
 
 namespace pitchlab {
@@ -38,7 +38,8 @@ void PrintSummary(const std::string& file, const Replay& replay) {
         "(a version {} replay: its calls carry no rule, restart or own-goal flag)\n",
         replay.version);
   }
-  for (const CallEntry& c : CallsOf(replay.ticks)) std::cout << "  " << CallText(c) << "\n";
+  for (const CallEntry& c : CallsOf(replay.ticks))
+    std::cout << "  " << CallText(c) << "\n";
 }
 
 int RunReplay(const ReplayOptions& o) {
@@ -63,13 +64,15 @@ int RunReplay(const ReplayOptions& o) {
 CommandRunner AddReplayCommand(CLI::App& app) {
   auto o = std::make_shared<ReplayOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "replay", "Summarise a replay file (teams, score, every call), or export it as JSON lines");
+      "replay",
+      "Summarise a replay file (teams, score, every call), or export it as JSON lines");
   // No CLI::ExistingFile check: ReadReplay's error names the file and says what is wrong.
   cmd->add_option("file", o->file, "Replay file written by 'pitchlab match --replay'")
       ->required();
-  cmd->add_option("--jsonl", o->jsonl,
-                  "Export as JSON lines to this file ('-' for stdout): a header line, then "
-                  "one line per tick");
+  cmd->add_option(
+      "--jsonl", o->jsonl,
+      "Export as JSON lines to this file ('-' for stdout): a header line, then "
+      "one line per tick");
   cmd->add_flag("--verify", o->verify,
                 "Play the match again from the replay's header and check that every tick "
                 "and the match hash agree (exit 1 when they do not)");

@@ -71,14 +71,17 @@ int RunSeeds(const RunCommandOptions& o, const ConfigOverrides& base) {
     run.outcome = RunExperiment(config, options);
     std::cout << "seed " << config.seed << ": report " << run.outcome.out_dir
               << "/summary.md (" << run.outcome.games_played << " games played";
-    if (run.outcome.games_resumed > 0) std::cout << ", " << run.outcome.games_resumed << " resumed";
+    if (run.outcome.games_resumed > 0)
+      std::cout << ", " << run.outcome.games_resumed << " resumed";
     std::cout << ")\n";
     runs.push_back(std::move(run));
   }
-  const auto [json, md] = SeedsSummary(configs.front().name, configs.front().kind_name(), runs);
+  const auto [json, md] =
+      SeedsSummary(configs.front().name, configs.front().kind_name(), runs);
   WriteFileAtomically(out + "/seeds.json", json.dump(2) + "\n");
   WriteFileAtomically(out + "/seeds.md", md);
-  std::cout << "\n" << md << "\ncombined: " << out << "/seeds.md, " << out << "/seeds.json\n";
+  std::cout << "\n"
+            << md << "\ncombined: " << out << "/seeds.md, " << out << "/seeds.json\n";
   return 0;
 }
 
@@ -103,12 +106,14 @@ int PrintKeys(const RunCommandOptions& o) {
 int RunRunCommand(const RunCommandOptions& o) {
   if (o.keys_given || o.markdown) return PrintKeys(o);
   if (o.config.empty()) {
-    throw std::invalid_argument("run: give an experiment config, e.g. "
-                                "experiments/quick_look.toml (or --keys to list every key)");
+    throw std::invalid_argument(
+        "run: give an experiment config, e.g. "
+        "experiments/quick_look.toml (or --keys to list every key)");
   }
   ConfigOverrides overrides;
   overrides.pairs = o.pairs;
-  overrides.minutes = o.minutes.empty() ? 0.0 : ParseDoubleOrThrow(o.minutes, "--minutes");
+  overrides.minutes =
+      o.minutes.empty() ? 0.0 : ParseDoubleOrThrow(o.minutes, "--minutes");
   overrides.match = o.match;
   overrides.set = o.set;
   if (!o.seed.empty()) overrides.set.push_back("seed=" + o.seed);
@@ -117,7 +122,8 @@ int RunRunCommand(const RunCommandOptions& o) {
   const ExperimentConfig config = LoadExperimentConfig(o.config, overrides);
   if (o.dry_run) {
     const nlohmann::ordered_json resolved = ResolvedConfigJson(config);
-    nlohmann::ordered_json j = {{"config_hash", ConfigHash(resolved)}, {"resolved", resolved}};
+    nlohmann::ordered_json j = {{"config_hash", ConfigHash(resolved)},
+                                {"resolved", resolved}};
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -130,7 +136,8 @@ int RunRunCommand(const RunCommandOptions& o) {
 }
 
 std::string KindsFooter() {
-  std::string out = "\nKinds (kind = \"...\" in a config; `--keys KIND` lists its keys):\n";
+  std::string out =
+      "\nKinds (kind = \"...\" in a config; `--keys KIND` lists its keys):\n";
   for (const Kind* k : Kinds()) {
     out += "  " + std::string(k->name()) + ": " + std::string(k->summary()) + "\n";
   }
@@ -145,12 +152,14 @@ CommandRunner AddRunCommand(CLI::App& app) {
           ") and write manifest, data, summary and plots to results/NAME/. Rerun to "
           "resume.");
   cmd->footer(KindsFooter());
-  cmd->add_option("config", o->config, "Experiment config, e.g. experiments/quick_look.toml");
+  cmd->add_option("config", o->config,
+                  "Experiment config, e.g. experiments/quick_look.toml");
   AddOutFlag(cmd, &o->out, "Output folder (default: results/<config file stem>)");
   AddThreadsFlag(cmd, &o->threads);
-  cmd->add_option("--pairs", o->pairs,
-                  "Override the config's pairs (quick look); a tuning run's budget_games, "
-                  "reeval_pairs and validation_pairs shrink by the same factor")
+  cmd->add_option(
+         "--pairs", o->pairs,
+         "Override the config's pairs (quick look); a tuning run's budget_games, "
+         "reeval_pairs and validation_pairs shrink by the same factor")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{10000000}));
   AddMinutesFlag(cmd, &o->minutes, "Override the config's match minutes (quick look)");
   AddMatchFlag(cmd, &o->match)
@@ -158,7 +167,8 @@ CommandRunner AddRunCommand(CLI::App& app) {
           "Override the config's [match] condition KEY with VALUE (repeatable), e.g. "
           "camera.position_noise=0.002; `pitchlab conditions` lists every key");
   AddSetFlag(cmd, &o->set);
-  CLI::Option* seed = AddSeedFlag(cmd, &o->seed, "Override the config's run seed (as --set seed=N)");
+  CLI::Option* seed =
+      AddSeedFlag(cmd, &o->seed, "Override the config's run seed (as --set seed=N)");
   CLI::Option* seeds =
       cmd->add_option("--seeds", o->seeds,
                       "Run once per seed (comma-separated), each into OUT/seed-N, with "
@@ -168,10 +178,12 @@ CommandRunner AddRunCommand(CLI::App& app) {
           ->check(SeedText());
   seeds->excludes(seed);
   AddQuietFlag(cmd, &o->quiet);
-  AddJsonFlag(cmd, &o->json, "Print the kind's summary as one JSON object instead of summary.md");
-  cmd->add_flag("--dry-run", o->dry_run,
-                "Check the config (every key, every spec) and print its resolved form and "
-                "hash; play nothing, write nothing");
+  AddJsonFlag(cmd, &o->json,
+              "Print the kind's summary as one JSON object instead of summary.md");
+  cmd->add_flag(
+      "--dry-run", o->dry_run,
+      "Check the config (every key, every spec) and print its resolved form and "
+      "hash; play nothing, write nothing");
   cmd->add_option("--keys", o->keys,
                   "List every config key (of KIND, or of every kind): type, default, "
                   "range, meaning; no config needed")

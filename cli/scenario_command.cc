@@ -12,11 +12,11 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "engine/replay_calls.h"
 #include "cli/commands.h"
 #include "cli/shared_flags.h"
-#include "experiments/scripted/scenario_run.h"
+#include "engine/replay_calls.h"
 #include "experiments/metrics/team_stats_json.h"
+#include "experiments/scripted/scenario_run.h"
 
 namespace pitchlab {
 namespace {
@@ -36,8 +36,8 @@ void PrintText(const ScenarioFile& f, const ScenarioOutcome& out,
                const std::vector<CallEntry>& calls) {
   const ReplayHeader& h = out.replay.header;
   std::cout << fmt::format("scenario {}: {} s ({} ticks) from {}, half {}, seed {}\n",
-                           f.path, f.seconds, out.replay.ticks.size(), StartText(f), f.half,
-                           f.seed);
+                           f.path, f.seconds, out.replay.ticks.size(), StartText(f),
+                           f.half, f.seed);
   std::cout << fmt::format("home: {}\naway: {}\n", h.home_name, h.away_name);
   std::cout << fmt::format("{} call(s)\n", calls.size());
   for (const CallEntry& c : calls) std::cout << "  " << CallText(c) << "\n";
@@ -46,8 +46,8 @@ void PrintText(const ScenarioFile& f, const ScenarioOutcome& out,
                              out.result.forfeit->team == kHome ? "home" : "away",
                              out.result.forfeit->tick, out.result.forfeit->reason);
   }
-  std::cout << fmt::format("final score {} - {}\nmatch hash {:016x}\n", out.result.score[0],
-                           out.result.score[1], out.result.hash);
+  std::cout << fmt::format("final score {} - {}\nmatch hash {:016x}\n",
+                           out.result.score[0], out.result.score[1], out.result.hash);
 }
 
 void PrintJson(const ScenarioFile& f, const ScenarioOutcome& out,
@@ -96,7 +96,8 @@ CommandRunner AddScenarioCommand(CLI::App& app) {
   // No CLI::ExistingFile: the reader's error names the file and what is wrong.
   cmd->add_option("file", o->file, "Scenario file (experiments/README.md, Scenarios)")
       ->required();
-  AddJsonFlag(cmd, &o->json, "Print one JSON object {calls, score, stats, ...} instead of text");
+  AddJsonFlag(cmd, &o->json,
+              "Print one JSON object {calls, score, stats, ...} instead of text");
   cmd->add_option("--replay", o->replay,
                   "Write the scenario's replay to this file (read by 'pitchlab replay' "
                   "and 'pitchlab view')");

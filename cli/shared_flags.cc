@@ -76,18 +76,19 @@ CLI::Option* AddSeedFlag(CLI::App* cmd, std::uint64_t* seed, const std::string& 
 
 CLI::Option* AddMinutesFlag(CLI::App* cmd, double* minutes, const std::string& help) {
   return cmd
-      ->add_option("--minutes", *minutes,
-                   help.empty() ? "Match length in minutes (the whole match, two halves)"
-                                : help)
+      ->add_option(
+          "--minutes", *minutes,
+          help.empty() ? "Match length in minutes (the whole match, two halves)" : help)
       ->check(FiniteRange(0.01, 120.0))
       ->capture_default_str();
 }
 
-CLI::Option* AddMinutesFlag(CLI::App* cmd, std::string* minutes, const std::string& help) {
+CLI::Option* AddMinutesFlag(CLI::App* cmd, std::string* minutes,
+                            const std::string& help) {
   return cmd
-      ->add_option("--minutes", *minutes,
-                   help.empty() ? "Match length in minutes (the whole match, two halves)"
-                                : help)
+      ->add_option(
+          "--minutes", *minutes,
+          help.empty() ? "Match length in minutes (the whole match, two halves)" : help)
       ->check(FiniteRange(0.01, 120.0));
 }
 

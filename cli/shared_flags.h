@@ -33,7 +33,8 @@ CLI::Validator SeedText();  // a whole number in [0, kMaxRunSeed]
 
 // As text (for a config made from flags) or as the number.
 CLI::Option* AddSeedFlag(CLI::App* cmd, std::string* seed, const std::string& help = "");
-CLI::Option* AddSeedFlag(CLI::App* cmd, std::uint64_t* seed, const std::string& help = "");
+CLI::Option* AddSeedFlag(CLI::App* cmd, std::uint64_t* seed,
+                         const std::string& help = "");
 CLI::Option* AddMinutesFlag(CLI::App* cmd, std::string* minutes,
                             const std::string& help = "");
 CLI::Option* AddMinutesFlag(CLI::App* cmd, double* minutes, const std::string& help = "");

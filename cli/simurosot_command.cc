@@ -1,6 +1,7 @@
 // `pitchlab simurosot build SRC_DIR -o team.so`: builds an old SimuroSot team's C/C++
 // sources, unchanged, into a library `simurosot(lib=team.so)` plays
-// (strategies/foreign/simurosot/build/team_build.h). Exit 0 when built; 1 with the reasons when not.
+// (strategies/foreign/simurosot/build/team_build.h). Exit 0 when built; 1 with the
+// reasons when not.
 #include <iostream>
 #include <memory>
 

@@ -1,13 +1,13 @@
 // `pitchlab strategies [--json] [--lib team.so]`: every registered strategy with its
 // parameter table, or the one that plays a team library, with the table it declares.
+#include <fmt/format.h>
+
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <variant>
 #include <vector>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "base/number_format.h"
 #include "cli/commands.h"
@@ -38,7 +38,8 @@ nlohmann::ordered_json StrategiesJson(const std::vector<const StrategyInfo*>& in
       if (p.IsNumber()) j["scale"] = ScaleName(p.scale);
       params.push_back(j);
     }
-    list.push_back({{"name", info->name}, {"summary", info->summary}, {"params", params}});
+    list.push_back(
+        {{"name", info->name}, {"summary", info->summary}, {"params", params}});
   }
   return list;
 }
@@ -60,14 +61,17 @@ int RunStrategies(bool json, const std::string& lib) {
       std::cout << "    (no parameters)\n\n";
       continue;
     }
-    std::cout << fmt::format("    {:<28} {:<8} {:>10} {:>22} {:<6} {:<4} {}\n", "parameter",
-                             "type", "default", "range", "unit", "tune", "meaning");
+    std::cout << fmt::format("    {:<28} {:<8} {:>10} {:>22} {:<6} {:<4} {}\n",
+                             "parameter", "type", "default", "range", "unit", "tune",
+                             "meaning");
     for (const ParamSpec& p : *info->params) {
       const std::string range =
-          p.IsNumber() ? fmt::format("[{}, {}]", FormatDouble(p.min), FormatDouble(p.max)) : "";
+          p.IsNumber() ? fmt::format("[{}, {}]", FormatDouble(p.min), FormatDouble(p.max))
+                       : "";
       std::cout << fmt::format("    {:<28} {:<8} {:>10} {:>22} {:<6} {:<4} {}\n", p.name,
-                               ParamTypeName(p.type), FormatParamValue(p, p.default_value),
-                               range, p.unit, p.tunable ? "yes" : "no", p.help);
+                               ParamTypeName(p.type),
+                               FormatParamValue(p, p.default_value), range, p.unit,
+                               p.tunable ? "yes" : "no", p.help);
     }
     std::cout << "\n";
   }

@@ -10,8 +10,8 @@
 #include <stdexcept>
 
 #include "base/parse_number.h"
-#include "cli/shared_flags.h"
 #include "cli/commands.h"
+#include "cli/shared_flags.h"
 #include "experiments/run/stream/folder_verify.h"
 
 namespace pitchlab {

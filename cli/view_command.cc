@@ -10,8 +10,8 @@
 #include <memory>
 
 #include "base/text_file.h"
-#include "engine/replay.h"
 #include "cli/commands.h"
+#include "engine/replay.h"
 #include "experiments/run/replays/checked_replay.h"
 #include "viewer/clip_export.h"
 #include "viewer/page_server.h"
@@ -89,9 +89,10 @@ CommandRunner AddViewCommand(CLI::App& app) {
   CLI::Option* serve =
       cmd->add_flag("--serve", o->serve,
                     "Serve the page on 127.0.0.1 until interrupted, print the URL");
-  cmd->add_flag("--verify", o->verify,
-                "First play the match again from the replay's header and check that every "
-                "tick and the match hash agree (exit 1 when they do not)");
+  cmd->add_flag(
+      "--verify", o->verify,
+      "First play the match again from the replay's header and check that every "
+      "tick and the match hash agree (exit 1 when they do not)");
   cmd->add_option("--port", o->port, "Port for --serve (0: any free port)")
       ->check(CLI::Range(0, 65535))
       ->needs(serve);
@@ -108,14 +109,17 @@ CommandRunner AddViewCommand(CLI::App& app) {
   std::vector<CLI::Option*> shaping = {
       cmd->add_option("--from", o->clip.from,
                       "Clip start, in seconds of match time (default 0)"),
-      cmd->add_option("--to", o->clip.to,
-                      "Clip end, in seconds of match time (default: the end of the replay)"),
-      cmd->add_option("--duration", o->clip.duration,
-                      "Clip length in seconds of match time, from --from (instead of --to)"),
-      cmd->add_option("--fps", o->clip.fps,
-                      fmt::format("Frames per second of the clip, 1 to {} (default {} for "
-                                  "--mp4, {} for --gif)",
-                                  kMaxClipFps, kMp4Fps, kGifFps)),
+      cmd->add_option(
+          "--to", o->clip.to,
+          "Clip end, in seconds of match time (default: the end of the replay)"),
+      cmd->add_option(
+          "--duration", o->clip.duration,
+          "Clip length in seconds of match time, from --from (instead of --to)"),
+      cmd->add_option(
+          "--fps", o->clip.fps,
+          fmt::format("Frames per second of the clip, 1 to {} (default {} for "
+                      "--mp4, {} for --gif)",
+                      kMaxClipFps, kMp4Fps, kGifFps)),
       cmd->add_option("--width", o->clip.width,
                       fmt::format("Clip width in pixels, even, {} to {} (default {}; the "
                                   "height follows the field)",

@@ -1,10 +1,9 @@
 #include "engine/box2d_profiling.h"
 
+#include <box2d/b2_timer.h>
 #include <sys/time.h>
 
 #include <atomic>
-
-#include <box2d/b2_timer.h>
 
 namespace pitchlab {
 namespace {

@@ -11,7 +11,8 @@ double Rect::OverlapWithSquare(Vec2 c, double h) const {
   return (w > 0.0 && d > 0.0) ? w * d : 0.0;
 }
 
-static Rect AreaAtGoal(const FieldGeometry& f, int goal_sign, double width, double depth) {
+static Rect AreaAtGoal(const FieldGeometry& f, int goal_sign, double width,
+                       double depth) {
   const double line = goal_sign * f.HalfLength();
   const double inner = line - goal_sign * depth;
   return {std::min(line, inner), -0.5 * width, std::max(line, inner), 0.5 * width};

@@ -13,17 +13,18 @@ namespace pitchlab {
 
 struct FieldGeometry {
   std::string name;
-  double length = 2.20;             // inside the walls, along x (m)
-  double width = 1.80;              // inside the walls, along y (m)
-  double wall_thickness = 0.025;    // as built (m); physics uses solid blocks behind it
-  double corner_triangle = 0.07;    // legs of the isosceles corner triangles (m)
-  double goal_width = 0.40;         // goal mouth, along y (m)
-  double goal_depth = 0.15;         // behind the goal line (m)
-  double goal_area_width = 0.50;    // along the goal line (m)
-  double goal_area_depth = 0.15;    // from the goal line into the field (m)
-  double penalty_area_width = 0.80; // along the goal line (m); the arc is ignored, as the
-  double penalty_area_depth = 0.35; //   2018 automatic referee does (m)
-  double penalty_spot_distance = 0.375;     // from the goal line (m)
+  double length = 2.20;           // inside the walls, along x (m)
+  double width = 1.80;            // inside the walls, along y (m)
+  double wall_thickness = 0.025;  // as built (m); physics uses solid blocks behind it
+  double corner_triangle = 0.07;  // legs of the isosceles corner triangles (m)
+  double goal_width = 0.40;       // goal mouth, along y (m)
+  double goal_depth = 0.15;       // behind the goal line (m)
+  double goal_area_width = 0.50;  // along the goal line (m)
+  double goal_area_depth = 0.15;  // from the goal line into the field (m)
+  double penalty_area_width =
+      0.80;  // along the goal line (m); the arc is ignored, as the
+  double penalty_area_depth = 0.35;             //   2018 automatic referee does (m)
+  double penalty_spot_distance = 0.375;         // from the goal line (m)
   double free_ball_spot_from_goal_line = 0.55;  // (m)
   double free_ball_spot_from_side_wall = 0.30;  // (m)
   double centre_circle_radius = 0.25;           // (m)

@@ -1,10 +1,10 @@
 #include "engine/floor_scene.h"
 
+#include <box2d/box2d.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-
-#include <box2d/box2d.h>
 
 #include "engine/box2d_profiling.h"
 
@@ -99,12 +99,13 @@ class FloorMatch {
   void BuildField() {
     b2BodyDef def;
     b2Body* ground = world_.CreateBody(&def);
-    const float L = kHalfLength, W = kHalfWidth, G = kGoalHalf, D = kGoalDepth, C = kCorner;
+    const float L = kHalfLength, W = kHalfWidth, G = kGoalHalf, D = kGoalDepth,
+                C = kCorner;
     // Clockwise, so the one-sided chain's normals face into the field.
-    const b2Vec2 v[16] = {{-L + C, W}, {L - C, W},   {L, W - C},   {L, G},
-                          {L + D, G},  {L + D, -G},  {L, -G},      {L, -W + C},
-                          {L - C, -W}, {-L + C, -W}, {-L, -W + C}, {-L, -G},
-                          {-L - D, -G}, {-L - D, G}, {-L, G},      {-L, W - C}};
+    const b2Vec2 v[16] = {{-L + C, W},  {L - C, W},   {L, W - C},   {L, G},
+                          {L + D, G},   {L + D, -G},  {L, -G},      {L, -W + C},
+                          {L - C, -W},  {-L + C, -W}, {-L, -W + C}, {-L, -G},
+                          {-L - D, -G}, {-L - D, G},  {-L, G},      {-L, W - C}};
     b2ChainShape chain;
     chain.CreateLoop(v, 16);
     b2FixtureDef fixture;
@@ -179,7 +180,8 @@ class FloorMatch {
     const float s = i < 5 ? 1.0f : -1.0f;  // attacking direction
     const b2Vec2 b = ball_->GetPosition();
     const int k = i % 5, base = i - k;
-    if (k == 0) return b2Vec2(-s * (kHalfLength - 0.08f), std::clamp(b.y, -kGoalHalf, kGoalHalf));
+    if (k == 0)
+      return b2Vec2(-s * (kHalfLength - 0.08f), std::clamp(b.y, -kGoalHalf, kGoalHalf));
     if (k == 3) return b2Vec2(0.6f * (-s * kHalfLength) + 0.4f * b.x, 0.4f * b.y);
     int chaser = base + 1;
     for (int j : {base + 2, base + 4}) {
@@ -190,8 +192,9 @@ class FloorMatch {
     }
     if (i != chaser) {
       const float side = k == 1 ? 1.0f : -1.0f;
-      return b2Vec2(std::clamp(b.x - s * 0.25f, -kHalfLength + 0.1f, kHalfLength - 0.1f),
-                    std::clamp(b.y + side * 0.30f, -kHalfWidth + 0.1f, kHalfWidth - 0.1f));
+      return b2Vec2(
+          std::clamp(b.x - s * 0.25f, -kHalfLength + 0.1f, kHalfLength - 0.1f),
+          std::clamp(b.y + side * 0.30f, -kHalfWidth + 0.1f, kHalfWidth - 0.1f));
     }
     b2Vec2 u = b2Vec2(s * kHalfLength, 0.0f) - b;
     u.Normalize();
@@ -199,10 +202,14 @@ class FloorMatch {
     const float along = b2Dot(rel, u);
     const float across = std::fabs(b2Cross(rel, u));
     const b2Vec2 behind_raw = b - (kBallRadius + kRobotHalf + 0.03f) * u;
-    const float mx = kHalfLength - kRobotHalf - 0.01f, my = kHalfWidth - kRobotHalf - 0.01f;
-    const b2Vec2 behind(std::clamp(behind_raw.x, -mx, mx), std::clamp(behind_raw.y, -my, my));
-    const bool at_behind = b2DistanceSquared(robots_[i]->GetPosition(), behind) < 0.02f * 0.02f;
-    if (along < -0.02f && (across < 0.03f || at_behind)) return b + 0.15f * u;  // push through
+    const float mx = kHalfLength - kRobotHalf - 0.01f,
+                my = kHalfWidth - kRobotHalf - 0.01f;
+    const b2Vec2 behind(std::clamp(behind_raw.x, -mx, mx),
+                        std::clamp(behind_raw.y, -my, my));
+    const bool at_behind =
+        b2DistanceSquared(robots_[i]->GetPosition(), behind) < 0.02f * 0.02f;
+    if (along < -0.02f && (across < 0.03f || at_behind))
+      return b + 0.15f * u;  // push through
     return behind;
   }
 
@@ -239,9 +246,12 @@ class FloorMatch {
     const b2Vec2 fwd(q.c, q.s), lat(-q.s, q.c);
     const b2Vec2 vel = r->GetLinearVelocity();
     const float a_max = i < 5 ? kAccelA : kAccelB;
-    const float dv_fwd = std::clamp(v_target - b2Dot(vel, fwd), -a_max * dt_, a_max * dt_);
-    const float dv_lat = std::clamp(-b2Dot(vel, lat), -kLateralGrip * dt_, kLateralGrip * dt_);
-    const float dw = std::clamp(w_target - r->GetAngularVelocity(), -kMaxAlpha * dt_, kMaxAlpha * dt_);
+    const float dv_fwd =
+        std::clamp(v_target - b2Dot(vel, fwd), -a_max * dt_, a_max * dt_);
+    const float dv_lat =
+        std::clamp(-b2Dot(vel, lat), -kLateralGrip * dt_, kLateralGrip * dt_);
+    const float dw =
+        std::clamp(w_target - r->GetAngularVelocity(), -kMaxAlpha * dt_, kMaxAlpha * dt_);
     const float mass = r->GetMass();
     r->ApplyLinearImpulseToCenter(mass * (dv_fwd * fwd + dv_lat * lat), true);
     r->ApplyAngularImpulse(r->GetInertia() * dw, true);

@@ -14,11 +14,16 @@ namespace {
 
 GameState GameStateFor(RestartKind k) {
   switch (k) {
-    case RestartKind::kKickOff: return GameState::kPlaceKick;
-    case RestartKind::kPenaltyKick: return GameState::kPenaltyKick;
-    case RestartKind::kGoalKick: return GameState::kGoalKick;
-    case RestartKind::kFreeBall: return GameState::kFreeBall;
-    case RestartKind::kNone: break;
+    case RestartKind::kKickOff:
+      return GameState::kPlaceKick;
+    case RestartKind::kPenaltyKick:
+      return GameState::kPenaltyKick;
+    case RestartKind::kGoalKick:
+      return GameState::kGoalKick;
+    case RestartKind::kFreeBall:
+      return GameState::kFreeBall;
+    case RestartKind::kNone:
+      break;
   }
   return GameState::kPlay;
 }
@@ -41,11 +46,18 @@ void FoldState(StateHash& h, const WorldState& w) {
   h.Add(static_cast<int>(w.game_state));
   h.Add(w.score[0]);
   h.Add(w.score[1]);
-  h.Add(w.ball.pos.x); h.Add(w.ball.pos.y); h.Add(w.ball.vel.x); h.Add(w.ball.vel.y);
+  h.Add(w.ball.pos.x);
+  h.Add(w.ball.pos.y);
+  h.Add(w.ball.vel.x);
+  h.Add(w.ball.vel.y);
   for (const auto& team : w.robots) {
     for (const BodyState& b : team) {
-      h.Add(b.pos.x); h.Add(b.pos.y); h.Add(b.heading);
-      h.Add(b.vel.x); h.Add(b.vel.y); h.Add(b.angular_vel);
+      h.Add(b.pos.x);
+      h.Add(b.pos.y);
+      h.Add(b.heading);
+      h.Add(b.vel.x);
+      h.Add(b.vel.y);
+      h.Add(b.angular_vel);
     }
   }
 }
@@ -245,7 +257,8 @@ bool Match::Step() {
     time_call.restart_team = kAway;
   }
   if (record_replay_) {
-    const Call* recorded = call ? &*call : ((half_end || full_end) ? &time_call : nullptr);
+    const Call* recorded =
+        call ? &*call : ((half_end || full_end) ? &time_call : nullptr);
     replay_.ticks.push_back(MakeTickRecord(world_, cmds, recorded));
   }
   if (call) {
@@ -307,8 +320,10 @@ void Match::SetWorldState(const WorldState& state) {
 
 void Match::StartFrom(const WorldState& state, std::optional<int> kickoff_team) {
   if (kickoff_team && *kickoff_team != kHome && *kickoff_team != kAway) {
-    throw std::invalid_argument("Match::StartFrom: kickoff_team must be 0 (home) or 1 "
-                                "(away), got " + std::to_string(*kickoff_team));
+    throw std::invalid_argument(
+        "Match::StartFrom: kickoff_team must be 0 (home) or 1 "
+        "(away), got " +
+        std::to_string(*kickoff_team));
   }
   next_views_.reset();
   last_call_.reset();

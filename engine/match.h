@@ -117,7 +117,7 @@ class Match {
   WorldState world_;
   std::deque<WorldState> history_;  // for camera latency
   std::int64_t ticks_per_half_;
-  double restart_until_ = 0.0;      // restart game state shown until this time (s)
+  double restart_until_ = 0.0;  // restart game state shown until this time (s)
   bool finished_ = false;
   bool record_replay_ = false;
   int last_substeps_ = 1;

@@ -32,8 +32,8 @@ struct MatchConfig {
   // How the statistics are measured (not the play: a match's outcome and hash do not
   // depend on it).
   StatsConfig stats;
-  double decision_hz = 60.0;     // team decisions per second
-  int substeps = 1;              // physics sub-steps per decision (at least 1)
+  double decision_hz = 60.0;  // team decisions per second
+  int substeps = 1;           // physics sub-steps per decision (at least 1)
   // Extra sub-steps are added on a tick where some pair of bodies could close by more
   // than this distance within one sub-step (m), so the ball never tunnels through a
   // robot, a wall or a post (Box2D's own continuous collision is off; see
@@ -46,8 +46,8 @@ struct MatchConfig {
   // pairs still get theirs: a ball squeezed between two robots is bounded by its own
   // pairs).
   double max_robot_closing_per_substep = 0.016;
-  int max_substeps = 16;         // cap on the adaptive sub-steps per decision
-  int velocity_iterations = 8;   // Box2D solver iterations
+  int max_substeps = 16;        // cap on the adaptive sub-steps per decision
+  int velocity_iterations = 8;  // Box2D solver iterations
   int position_iterations = 3;
   double half_duration = 300.0;  // (s); two halves. `--minutes M` sets M * 30 s.
   // Restart placement is exact; then every robot is moved by up to this much in x and y

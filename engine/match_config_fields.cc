@@ -72,7 +72,8 @@ MatchField Preset() {
 }
 
 MatchField Choice(std::string key, int (*get)(const MatchConfig&),
-                  void (*set)(MatchConfig&, int), const void* (*member)(const MatchConfig&),
+                  void (*set)(MatchConfig&, int),
+                  const void* (*member)(const MatchConfig&),
                   std::vector<std::string> choices, std::string help) {
   MatchField f;
   f.key = std::move(key);
@@ -179,7 +180,8 @@ std::vector<MatchField> RefereeAndCameraEntries() {
       Entry(PITCHLAB_MEMBER(referee.wall_pin_ticks), "[1, 36000]", "ticks",
             "...with a robot touching it for this long (free ball)"),
       Entry(PITCHLAB_MEMBER(referee.goalkeeper_charge_ticks), "[1, 36000]", "ticks",
-            "pushing the goalkeeper in its goal area (touching it or the ball it touches) this long"),
+            "pushing the goalkeeper in its goal area (touching it or the ball it "
+            "touches) this long"),
       Entry(PITCHLAB_MEMBER(referee.charge_ball_distance), "(0, 1]", "m",
             "a ball this near both the goalkeeper and an attacker is pressed on it"),
       Entry(PITCHLAB_MEMBER(referee.charge_squeeze_ticks), "[1, 36000]", "ticks",
@@ -211,7 +213,8 @@ std::vector<MatchField> TopLevelEntries() {
             "team decisions per second"),
       Entry(PITCHLAB_MEMBER(substeps), "[1, 64]", "", "physics sub-steps per decision"),
       Entry(PITCHLAB_MEMBER(max_closing_per_substep), "(0, 0.05]", "m",
-            "more sub-steps when the ball and a robot or a wall could close by more than this "
+            "more sub-steps when the ball and a robot or a wall could close by more than "
+            "this "
             "in one"),
       Entry(PITCHLAB_MEMBER(max_robot_closing_per_substep), "(0, 0.05]", "m",
             "more sub-steps when two robots could close by more than this in one"),
@@ -235,7 +238,8 @@ std::vector<MatchField> StatsEntries() {
   // engine/match_stats.h say what each name means and why the default is the paper's.
   return {
       Entry(PITCHLAB_MEMBER(stats.control_distance), "[0, 1]", "m",
-            "a robot this near the ball (centres), nearer than every opponent, controls it"),
+            "a robot this near the ball (centres), nearer than every opponent, controls "
+            "it"),
       Entry(PITCHLAB_MEMBER(stats.min_pass_distance), "[0, 10]", "m",
             "the ball must travel this far for a pass"),
       Entry(PITCHLAB_MEMBER(stats.shot_confirm_distance), "[0, 10]", "m",
@@ -258,8 +262,8 @@ std::vector<MatchField> StatsEntries() {
 // The groups in the order of MatchConfig's members.
 std::vector<MatchField> MakeTable() {
   std::vector<MatchField> table;
-  for (auto part :
-       {FieldEntries, BodyEntries, RefereeAndCameraEntries, StatsEntries, TopLevelEntries}) {
+  for (auto part : {FieldEntries, BodyEntries, RefereeAndCameraEntries, StatsEntries,
+                    TopLevelEntries}) {
     for (MatchField& f : part()) table.push_back(std::move(f));
   }
   return table;

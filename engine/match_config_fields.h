@@ -1,7 +1,7 @@
 // The match conditions, declared once. Every field of MatchConfig (engine/match_config.h)
 // has exactly one entry in one table (MatchFields(), in match_config_fields.cc), as
-// strategies declare their parameters (strategies/core/params.h): a dotted key that is the
-// field's path in MatchConfig ("camera.position_noise", "field.goal_width",
+// strategies declare their parameters (strategies/core/params.h): a dotted key that is
+// the field's path in MatchConfig ("camera.position_noise", "field.goal_width",
 // "half_duration"), its type, unit, allowed range and a one-line help, and how to read
 // and write it. Everything else is derived from the table: ValidateMatchConfig,
 // MatchConfigJson and MatchConfigFromJson (engine/match_config_json.h), the `[match]`
@@ -72,9 +72,9 @@ struct MatchField {
   std::string Allowed() const;
 };
 
-// Every match condition: the nested groups field, robot, ball, referee, camera, stats, then the
-// top-level keys, each in its struct's declaration order (the order of MatchConfigJson
-// and of `pitchlab conditions`).
+// Every match condition: the nested groups field, robot, ball, referee, camera, stats,
+// then the top-level keys, each in its struct's declaration order (the order of
+// MatchConfigJson and of `pitchlab conditions`).
 const std::vector<MatchField>& MatchFields();
 std::vector<std::string> MatchFieldKeys();
 // The entry of `key` ("field.name" finds the preset), or nullptr.

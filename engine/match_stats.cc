@@ -30,8 +30,8 @@ bool IsTeam(int team) { return team == kHome || team == kAway; }
 void RequireRule(int value, const char* field, const std::vector<std::string>& names) {
   if (value < 0 || value >= static_cast<int>(names.size())) {
     throw std::invalid_argument(std::string("StatsConfig.") + field + " = " +
-                                std::to_string(value) + " is not a rule; allowed: " +
-                                JoinNames(names));
+                                std::to_string(value) +
+                                " is not a rule; allowed: " + JoinNames(names));
   }
 }
 
@@ -119,9 +119,11 @@ StatsRecorder::StatsRecorder(const StatsConfig& config,
   RequireNonNegative(config.shot_confirm_distance, "shot_confirm_distance", "m");
   RequireNonNegative(config.pin_distance, "pin_distance", "m");
   RequireNonNegative(rolling_deceleration, "rolling_deceleration (the ball's)", "m/s^2");
-  RequireRule(static_cast<int>(config.possession), "possession", PossessionDefinitionNames());
+  RequireRule(static_cast<int>(config.possession), "possession",
+              PossessionDefinitionNames());
   RequireRule(static_cast<int>(config.passes), "passes", PassDefinitionNames());
-  RequireRule(static_cast<int>(config.stalemates), "stalemates", StalemateAttributionNames());
+  RequireRule(static_cast<int>(config.stalemates), "stalemates",
+              StalemateAttributionNames());
 }
 
 void StatsRecorder::Observe(const TickFacts& facts, const std::optional<Call>& call,

@@ -63,15 +63,15 @@
 //                   - "touch": the ball is touched by one robot, and the next
 //                     robot to touch it is a teammate, after the ball travelled at least
 //                     StatsConfig::min_pass_distance from where the first robot last
-//                     touched it (the ball's position after the step, in the last tick the
-//                     first robot touched it, to its position in the tick the teammate
-//                     touches it). The same robot touching again is no pass. Touches by
-//                     both teams in the same tick break the chain (the next touch starts a
-//                     new one). When several robots of one team touch in
+//                     touched it (the ball's position after the step, in the last tick
+//                     the first robot touched it, to its position in the tick the
+//                     teammate touches it). The same robot touching again is no pass.
+//                     Touches by both teams in the same tick break the chain (the next
+//                     touch starts a new one). When several robots of one team touch in
 //                     the same tick, a teammate of the previous toucher among them
-//                     completes the pass, and the chain continues from the lowest-numbered
-//                     robot of that tick other than the previous toucher (or the previous
-//                     toucher alone).
+//                     completes the pass, and the chain continues from the
+//                     lowest-numbered robot of that tick other than the previous toucher
+//                     (or the previous toucher alone).
 //                   Under both, any call ends the chain.
 //  shots            shots on goal: in the tick a team's touch ends (it touched the ball
 //                   in the previous tick and no robot of it touches the ball now), the
@@ -80,11 +80,11 @@
 //                   StatsConfig::rolling_deceleration (walls and robots ignored), its
 //                   centre would reach that line before stopping, at |y| strictly less
 //                   than goal_width / 2. The shot counts once the ball has then travelled
-//                   StatsConfig::shot_confirm_distance untouched and still on such a path,
-//                   or when it goes in first; a touch by anyone or any call before that
-//                   cancels it. (Without the confirmation a robot dribbling towards goal,
-//                   which touches and releases the ball tick after tick, would "shoot"
-//                   dozens of times a second.)
+//                   StatsConfig::shot_confirm_distance untouched and still on such a
+//                   path, or when it goes in first; a touch by anyone or any call before
+//                   that cancels it. (Without the confirmation a robot dribbling towards
+//                   goal, which touches and releases the ball tick after tick, would
+//                   "shoot" dozens of times a second.)
 //  mode_share       share of ticks in each mode the team reported (e.g. the paper's
 //                   tactic), by mode name; every declared name is present (0 when never
 //                   reported); unlabelled ticks (kNoLabel) are under "", an undeclared
@@ -162,7 +162,8 @@ class StatsRecorder {
   void ObservePossession(const WorldState& world, const Controller& control,
                          const std::array<std::uint8_t, kTeams>& touch);
   void ObserveControlPasses(const WorldState& world, const Controller& control);
-  void ObserveShots(const TickFacts& facts, const std::array<std::uint8_t, kTeams>& touch);
+  void ObserveShots(const TickFacts& facts,
+                    const std::array<std::uint8_t, kTeams>& touch);
   void ObserveTouchPasses(const TickFacts& facts,
                           const std::array<std::uint8_t, kTeams>& touch);
   void ChargeStalemate(const WorldState& world, const Call& call);

@@ -11,20 +11,28 @@ namespace {
 constexpr float U(double metres) { return static_cast<float>(metres * kUnitsPerMeter); }
 inline b2Vec2 ToB2(Vec2 p) { return {U(p.x), U(p.y)}; }
 inline Vec2 FromB2(const b2Vec2& v) {
-  return {static_cast<double>(v.x) / kUnitsPerMeter, static_cast<double>(v.y) / kUnitsPerMeter};
+  return {static_cast<double>(v.x) / kUnitsPerMeter,
+          static_cast<double>(v.y) / kUnitsPerMeter};
 }
 
 // Body tags stored in b2BodyUserData::pointer.
 constexpr std::uintptr_t kTagStatic = 0;
 constexpr std::uintptr_t kTagBall = 1;
-constexpr std::uintptr_t RobotTag(int team, int r) { return 2 + team * kRobotsPerTeam + r; }
-inline int TagTeam(std::uintptr_t tag) { return static_cast<int>(tag - 2) / kRobotsPerTeam; }
-inline int TagRobot(std::uintptr_t tag) { return static_cast<int>(tag - 2) % kRobotsPerTeam; }
+constexpr std::uintptr_t RobotTag(int team, int r) {
+  return 2 + team * kRobotsPerTeam + r;
+}
+inline int TagTeam(std::uintptr_t tag) {
+  return static_cast<int>(tag - 2) / kRobotsPerTeam;
+}
+inline int TagRobot(std::uintptr_t tag) {
+  return static_cast<int>(tag - 2) % kRobotsPerTeam;
+}
 
 // Solid blocks behind the walls: thick enough that nothing fast can cross them.
 constexpr double kBlock = 0.30;  // (m)
 
-void AddBox(b2Body* body, double x0, double y0, double x1, double y1, const b2FixtureDef& def) {
+void AddBox(b2Body* body, double x0, double y0, double x1, double y1,
+            const b2FixtureDef& def) {
   b2PolygonShape shape;
   shape.SetAsBox(U(0.5 * (x1 - x0)), U(0.5 * (y1 - y0)),
                  b2Vec2(U(0.5 * (x0 + x1)), U(0.5 * (y0 + y1))), 0.0f);
@@ -48,17 +56,19 @@ std::vector<WallSegment> FieldBoundary(const FieldGeometry& f) {
   const double c = f.corner_triangle, d = f.goal_depth;
   // Counter-clockwise from the bottom wall, right of the centre.
   const std::vector<Vec2> pts = {
-      {hl - c, -hw}, {hl, -hw + c}, {hl, -hg}, {hl + d, -hg}, {hl + d, hg}, {hl, hg},
-      {hl, hw - c}, {hl - c, hw}, {-hl + c, hw}, {-hl, hw - c}, {-hl, hg}, {-hl - d, hg},
-      {-hl - d, -hg}, {-hl, -hg}, {-hl, -hw + c}, {-hl + c, -hw}};
+      {hl - c, -hw},  {hl, -hw + c}, {hl, -hg},      {hl + d, -hg},
+      {hl + d, hg},   {hl, hg},      {hl, hw - c},   {hl - c, hw},
+      {-hl + c, hw},  {-hl, hw - c}, {-hl, hg},      {-hl - d, hg},
+      {-hl - d, -hg}, {-hl, -hg},    {-hl, -hw + c}, {-hl + c, -hw}};
   std::vector<WallSegment> segs;
-  for (std::size_t i = 0; i < pts.size(); ++i) segs.push_back({pts[i], pts[(i + 1) % pts.size()]});
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    segs.push_back({pts[i], pts[(i + 1) % pts.size()]});
   return segs;
 }
 
 PhysicsWorld::PhysicsWorld(const MatchConfig& config)
     : config_(config), world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
-  world_->SetAllowSleeping(true);  // robots at rest sleep: see the header
+  world_->SetAllowSleeping(true);       // robots at rest sleep: see the header
   world_->SetContinuousPhysics(false);  // see the header: sub-steps prevent tunnelling
   world_->SetSubStepping(false);
   walls_ = FieldBoundary(config.field);
@@ -76,15 +86,16 @@ PhysicsWorld::PhysicsWorld(const MatchConfig& config)
   wall.restitution = 0.0f;  // the ball's restitution decides (Box2D mixes by max)
   wall.restitutionThreshold = U(0.05);
   const double outer_x = hl + d + kBlock;
-  AddBox(ground, -outer_x, hw, outer_x, hw + kBlock, wall);     // top wall
-  AddBox(ground, -outer_x, -hw - kBlock, outer_x, -hw, wall);   // bottom wall
+  AddBox(ground, -outer_x, hw, outer_x, hw + kBlock, wall);    // top wall
+  AddBox(ground, -outer_x, -hw - kBlock, outer_x, -hw, wall);  // bottom wall
   for (int s : {-1, 1}) {
     const double x_line = s * hl, x_back = s * (hl + d), x_out = s * outer_x;
     AddBox(ground, std::min(x_line, x_out), hg, std::max(x_line, x_out), hw, wall);
     AddBox(ground, std::min(x_line, x_out), -hw, std::max(x_line, x_out), -hg, wall);
     AddBox(ground, std::min(x_back, x_out), -hg, std::max(x_back, x_out), hg, wall);
     for (int t : {-1, 1}) {  // corner triangles
-      b2Vec2 v[3] = {b2Vec2(U(s * hl), U(t * hw)), b2Vec2(U(s * (hl - f.corner_triangle)), U(t * hw)),
+      b2Vec2 v[3] = {b2Vec2(U(s * hl), U(t * hw)),
+                     b2Vec2(U(s * (hl - f.corner_triangle)), U(t * hw)),
                      b2Vec2(U(s * hl), U(t * (hw - f.corner_triangle)))};
       b2PolygonShape tri;
       tri.Set(v, 3);
@@ -122,7 +133,8 @@ PhysicsWorld::PhysicsWorld(const MatchConfig& config)
   ball_shape.m_radius = U(bp.radius);
   b2FixtureDef ball_fixture;
   ball_fixture.shape = &ball_shape;
-  ball_fixture.density = static_cast<float>(bp.mass / (kPi * U(bp.radius) * U(bp.radius)));
+  ball_fixture.density =
+      static_cast<float>(bp.mass / (kPi * U(bp.radius) * U(bp.radius)));
   ball_fixture.friction = static_cast<float>(bp.friction);
   ball_fixture.restitution = static_cast<float>(bp.restitution);
   ball_fixture.restitutionThreshold = U(0.05);
@@ -168,14 +180,16 @@ void PhysicsWorld::ReadState(WorldState& s) const {
 }
 
 void PhysicsWorld::ApplyDrive(
-    const std::array<std::array<WheelCommand, kRobotsPerTeam>, kTeams>& wheels, double h) {
+    const std::array<std::array<WheelCommand, kRobotsPerTeam>, kTeams>& wheels,
+    double h) {
   const RobotParams& rp = config_.robot;
   const double m = rp.mass;
   const double lin_gain = 1.0 - std::exp(-h / rp.linear_tau);
   const double ang_gain = 1.0 - std::exp(-h / rp.angular_tau);
-  const double max_drive = rp.traction * m * kGravity * h;                 // (N s)
-  const double max_lateral = rp.lateral_grip * m * kGravity * h;           // (N s)
-  const double max_turn = rp.turn_traction * m * kGravity * 0.5 * rp.wheel_track * h;  // (N m s)
+  const double max_drive = rp.traction * m * kGravity * h;        // (N s)
+  const double max_lateral = rp.lateral_grip * m * kGravity * h;  // (N s)
+  const double max_turn =
+      rp.turn_traction * m * kGravity * 0.5 * rp.wheel_track * h;  // (N m s)
   for (int t = 0; t < kTeams; ++t) {
     for (int r = 0; r < kRobotsPerTeam; ++r) {
       b2Body* body = robots_[t][r];
@@ -190,7 +204,8 @@ void PhysicsWorld::ApplyDrive(
       const double v_fwd = v.Dot(fwd), v_lat = v.Dot(left);
       const double v_cmd = 0.5 * (w.left + w.right);
       const double w_cmd = (w.right - w.left) / rp.wheel_track;
-      const double j_fwd = std::clamp(m * (v_cmd - v_fwd) * lin_gain, -max_drive, max_drive);
+      const double j_fwd =
+          std::clamp(m * (v_cmd - v_fwd) * lin_gain, -max_drive, max_drive);
       const double j_lat = std::clamp(-m * v_lat, -max_lateral, max_lateral);
       const Vec2 impulse = fwd * j_fwd + left * j_lat;  // (kg m/s)
       // A robot told to stand still is not woken by its braking impulses (applied while
@@ -201,8 +216,8 @@ void PhysicsWorld::ApplyDrive(
       const double j_ang =
           std::clamp(robot_inertia_ * (w_cmd - omega) * ang_gain, -max_turn, max_turn);
       // Angular impulse in Box2D units: kg unit^2 / s.
-      body->ApplyAngularImpulse(static_cast<float>(j_ang * kUnitsPerMeter * kUnitsPerMeter),
-                                wake);
+      body->ApplyAngularImpulse(
+          static_cast<float>(j_ang * kUnitsPerMeter * kUnitsPerMeter), wake);
     }
   }
 }
@@ -231,8 +246,8 @@ double PhysicsWorld::SafeSubstep(double h_nominal) const {
   // pair farther apart than it can close plus the limit is skipped without a square
   // root. The 1e-6 margin makes this prefilter skip only pairs the exact test below
   // skips too, so the sub-steps are what they would be without it.
-  auto consider = [&](Vec2 pa, Vec2 va, double ra, Vec2 pb, Vec2 vb, double rb, double spin,
-                      double bound, double limit, double& max_closing) {
+  auto consider = [&](Vec2 pa, Vec2 va, double ra, Vec2 pb, Vec2 vb, double rb,
+                      double spin, double bound, double limit, double& max_closing) {
     const Vec2 d = pb - pa;
     const double reach = (ra + rb + bound * h_nominal + limit) * (1.0 + 1e-6);
     if (d.Dot(d) > reach * reach) return;
@@ -258,15 +273,16 @@ double PhysicsWorld::SafeSubstep(double h_nominal) const {
     consider(bp, bv, ball_r, rpos[i], rvel[i], robot_bound_radius_, rspin[i],
              speed + rspeed[i] + rspin[i], ball_limit, ball_closing);
     for (int j = i + 1; j < kTeams * kRobotsPerTeam; ++j) {
-      consider(rpos[i], rvel[i], robot_bound_radius_, rpos[j], rvel[j], robot_bound_radius_,
-               rspin[i] + rspin[j], rspeed[i] + rspeed[j] + rspin[i] + rspin[j], robot_limit,
-               robot_closing);
+      consider(rpos[i], rvel[i], robot_bound_radius_, rpos[j], rvel[j],
+               robot_bound_radius_, rspin[i] + rspin[j],
+               rspeed[i] + rspeed[j] + rspin[i] + rspin[j], robot_limit, robot_closing);
     }
   }
   // Ball against the walls and posts: its speed is the approach bound.
   if (speed * h_nominal > ball_limit) {
     double wall_gap = 1e9;
-    for (const WallSegment& s : walls_) wall_gap = std::min(wall_gap, PointSegmentDistance(bp, s));
+    for (const WallSegment& s : walls_)
+      wall_gap = std::min(wall_gap, PointSegmentDistance(bp, s));
     if (wall_gap - ball_r <= speed * h_nominal + ball_limit) {
       ball_closing = std::max(ball_closing, speed);
     }
@@ -275,7 +291,8 @@ double PhysicsWorld::SafeSubstep(double h_nominal) const {
   // exactly, the one-limit rule of before.
   double h = h_nominal;
   if (ball_closing * h_nominal > ball_limit) h = std::min(h, ball_limit / ball_closing);
-  if (robot_closing * h_nominal > robot_limit) h = std::min(h, robot_limit / robot_closing);
+  if (robot_closing * h_nominal > robot_limit)
+    h = std::min(h, robot_limit / robot_closing);
   return h;
 }
 
@@ -298,8 +315,9 @@ void PhysicsWorld::CollectContacts(StepContacts& contacts) const {
   }
 }
 
-int PhysicsWorld::Step(const std::array<std::array<WheelCommand, kRobotsPerTeam>, kTeams>& wheels,
-                       StepContacts& contacts) {
+int PhysicsWorld::Step(
+    const std::array<std::array<WheelCommand, kRobotsPerTeam>, kTeams>& wheels,
+    StepContacts& contacts) {
   const double dt = config_.Dt();
   const double h_nominal = dt / config_.substeps;
   const double h_min = dt / config_.max_substeps;
@@ -325,7 +343,8 @@ int PhysicsWorld::Step(const std::array<std::array<WheelCommand, kRobotsPerTeam>
 }
 
 void PhysicsWorld::StepBox2dOnly(double dt) {
-  world_->Step(static_cast<float>(dt), config_.velocity_iterations, config_.position_iterations);
+  world_->Step(static_cast<float>(dt), config_.velocity_iterations,
+               config_.position_iterations);
 }
 
 }  // namespace pitchlab

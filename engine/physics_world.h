@@ -76,8 +76,9 @@ class PhysicsWorld {
   b2World& box2d() { return *world_; }
 
  private:
-  void ApplyDrive(const std::array<std::array<WheelCommand, kRobotsPerTeam>, kTeams>& wheels,
-                  double h);
+  void ApplyDrive(
+      const std::array<std::array<WheelCommand, kRobotsPerTeam>, kTeams>& wheels,
+      double h);
   void ApplyRollingResistance(double h);
   double SafeSubstep(double h_nominal) const;
   void CollectContacts(StepContacts& contacts) const;
@@ -87,7 +88,7 @@ class PhysicsWorld {
   std::array<std::array<b2Body*, kRobotsPerTeam>, kTeams> robots_{};
   b2Body* ball_ = nullptr;
   std::vector<WallSegment> walls_;
-  double robot_inertia_ = 0.0;  // (kg m^2)
+  double robot_inertia_ = 0.0;       // (kg m^2)
   double robot_bound_radius_ = 0.0;  // half diagonal (m)
 };
 

@@ -183,8 +183,8 @@ void WriteReplay(const Replay& replay, const std::string& path, WriteTarget targ
     header = ReplayHeaderToJson(replay.header).dump();
   } catch (const json::exception& e) {
     throw std::invalid_argument("WriteReplay '" + path +
-                                "': the header cannot be written as JSON (" + JsonErrorText(e) +
-                                "); names must be valid UTF-8");
+                                "': the header cannot be written as JSON (" +
+                                JsonErrorText(e) + "); names must be valid UTF-8");
   }
   std::string out;
   out.reserve(kPreambleBytes + header.size() + replay.ticks.size() * kReplayRecordBytes +

@@ -87,12 +87,12 @@ struct TickRecord {
   CallKind call = CallKind::kNone;  // the call made at the end of this tick
   std::int8_t call_team = -1;
   FoulKind foul = FoulKind::kNone;
-  CallRule call_rule = CallRule::kNone;       // version 3 on
-  RestartKind restart = RestartKind::kNone;   // version 3 on
-  std::int8_t restart_team = -1;              // version 3 on
-  bool own_goal = false;                      // version 3 on
-  Vec2 spot;                                  // (m) version 3 on; kFreeBall's position
-  Vec2 ball;                                                               // (m)
+  CallRule call_rule = CallRule::kNone;      // version 3 on
+  RestartKind restart = RestartKind::kNone;  // version 3 on
+  std::int8_t restart_team = -1;             // version 3 on
+  bool own_goal = false;                     // version 3 on
+  Vec2 spot;                                 // (m) version 3 on; kFreeBall's position
+  Vec2 ball;                                 // (m)
   std::array<std::array<Vec2, kRobotsPerTeam>, kTeams> robot_pos{};        // (m)
   std::array<std::array<double, kRobotsPerTeam>, kTeams> robot_heading{};  // (rad)
   std::array<std::uint8_t, kTeams> mode{kNoLabel, kNoLabel};
@@ -143,7 +143,8 @@ TickRecord QuantiseTick(const TickRecord& t);
 //    "call":"goal"|... and "call_team":T only when a call was made ("foul":"..." too when
 //    it names a foul), then with a call also "rule":"wall_pin"|... (CallRuleName),
 //    "restart":"free_ball"|... (RestartKindName), "restart_team":T (-1: nobody),
-//    "own_goal":true|false and "spot":[x,y] (m, 4 decimals; free balls only),"ball":[x,y],"robots":{"home":[[x,y,heading],...5],"away":[...]},
+//    "own_goal":true|false and "spot":[x,y] (m, 4 decimals; free balls
+//    only),"ball":[x,y],"robots":{"home":[[x,y,heading],...5],"away":[...]},
 //    "mode":{"home":"name","away":"name"},"roles":{"home":[5 names],"away":[...]}}
 // with positions in m (4 decimals), headings in rad (6 decimals) and label names as in
 // engine/label_name.h. The output is byte-identical for the same replay, and for a

@@ -37,15 +37,17 @@ std::vector<CallEntry> CallsOf(const std::vector<TickRecord>& ticks) {
 }
 
 std::string CallText(const CallEntry& c) {
-  std::string s = fmt::format("tick {}  {:.3f} s  {}  team {}  rule {}", c.tick, c.time,
-                              CallKindName(c.kind), TeamWord(c.team), CallRuleName(c.rule));
+  std::string s =
+      fmt::format("tick {}  {:.3f} s  {}  team {}  rule {}", c.tick, c.time,
+                  CallKindName(c.kind), TeamWord(c.team), CallRuleName(c.rule));
   if (c.foul != FoulKind::kNone) s += fmt::format("  foul {}", FoulKindName(c.foul));
   s += fmt::format("  restart {}", RestartKindName(c.restart));
   if (c.restart != RestartKind::kNone) {
     s += c.restart_team < 0 ? std::string(" for nobody")
                             : std::string(" for ") + TeamWord(c.restart_team);
   }
-  if (c.kind == CallKind::kFreeBall) s += fmt::format(" at ({:.4f}, {:.4f})", c.spot.x, c.spot.y);
+  if (c.kind == CallKind::kFreeBall)
+    s += fmt::format(" at ({:.4f}, {:.4f})", c.spot.x, c.spot.y);
   s += fmt::format("  score {}-{}", c.score_after[kHome], c.score_after[kAway]);
   if (c.own_goal) s += " own_goal";
   if (c.kind == CallKind::kDisallowedGoal) s += " disallowed";

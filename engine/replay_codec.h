@@ -31,7 +31,6 @@ inline std::string FileError(const std::string& path, const std::string& what) {
   return "replay file '" + path + "': " + what;
 }
 
-
 // The enum fields a record may hold; "" when they are all in range, else what is wrong.
 // Writer and reader apply the same check, so whatever is written reads back.
 std::string RecordRangeError(const TickRecord& t);

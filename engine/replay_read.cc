@@ -42,9 +42,10 @@ TickRecord GetRecord(const unsigned char* p, const std::string& path, std::size_
     t.restart = static_cast<RestartKind>(p[144]);
     t.restart_team = static_cast<std::int8_t>(p[145]);
     if ((p[146] & ~kOwnGoalFlag) != 0) {
-      throw std::runtime_error(FileError(
-          path, "record " + std::to_string(index) + ": call flags = " +
-                    std::to_string(p[146]) + " is out of range; allowed: 0 or 1 (own goal)"));
+      throw std::runtime_error(
+          FileError(path, "record " + std::to_string(index) +
+                              ": call flags = " + std::to_string(p[146]) +
+                              " is out of range; allowed: 0 or 1 (own goal)"));
     }
     t.own_goal = (p[146] & kOwnGoalFlag) != 0;
   }
@@ -166,10 +167,10 @@ ReplayHeader ParseHeader(const std::string& data, std::size_t header_bytes,
     const json j = json::parse(data.substr(kPreambleBytes, header_bytes));
     const std::size_t record_bytes = ReplayRecordBytes(version);
     if (j.at("record_bytes").get<std::size_t>() != record_bytes) {
-      throw std::runtime_error(FileError(
-          path, "header says record_bytes = " + j.at("record_bytes").dump() +
-                    "; records of version " + std::to_string(version) + " are " +
-                    std::to_string(record_bytes) + " bytes"));
+      throw std::runtime_error(
+          FileError(path, "header says record_bytes = " + j.at("record_bytes").dump() +
+                              "; records of version " + std::to_string(version) +
+                              " are " + std::to_string(record_bytes) + " bytes"));
     }
     ReplayHeader h = HeaderFromJson(j);
     if (const std::string e = HeaderRangeError(h); !e.empty()) {
@@ -196,10 +197,10 @@ ReplayHeader ParseHeader(const std::string& data, std::size_t header_bytes,
                             std::to_string(complete) + " records)"));
   }
   if (stray > 0) {
-    throw std::runtime_error(FileError(
-        path, "truncated record " + std::to_string(complete) + " (" +
-                  std::to_string(stray) + " of " + std::to_string(record_size) +
-                  " bytes) and missing trailer"));
+    throw std::runtime_error(
+        FileError(path, "truncated record " + std::to_string(complete) + " (" +
+                            std::to_string(stray) + " of " + std::to_string(record_size) +
+                            " bytes) and missing trailer"));
   }
   throw std::runtime_error(
       FileError(path, "missing trailer after " + std::to_string(complete) + " records"));

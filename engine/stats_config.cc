@@ -72,10 +72,12 @@ std::string PassDefinitionText(const StatsConfig& c) {
   switch (c.passes) {
     case PassDefinition::kControl:
       return "'control': a teammate controls the ball (nearest within " +
-             Metres(c.control_distance) + ", nearer than every opponent) after it travelled " +
+             Metres(c.control_distance) +
+             ", nearer than every opponent) after it travelled " +
              Metres(c.min_pass_distance) + " from where the passer last controlled it";
     case PassDefinition::kTouch:
-      return "'touch': the next robot to touch the ball is a teammate, after it travelled " +
+      return "'touch': the next robot to touch the ball is a teammate, after it "
+             "travelled " +
              Metres(c.min_pass_distance);
   }
   return "?";
@@ -95,13 +97,15 @@ std::string StalemateAttributionText(const StatsConfig& c) {
 }
 
 PossessionDefinition ParsePossessionDefinition(std::string_view name) {
-  return ParseRule<PossessionDefinition>("stats.possession", name, PossessionDefinitionNames());
+  return ParseRule<PossessionDefinition>("stats.possession", name,
+                                         PossessionDefinitionNames());
 }
 PassDefinition ParsePassDefinition(std::string_view name) {
   return ParseRule<PassDefinition>("stats.passes", name, PassDefinitionNames());
 }
 StalemateAttribution ParseStalemateAttribution(std::string_view name) {
-  return ParseRule<StalemateAttribution>("stats.stalemates", name, StalemateAttributionNames());
+  return ParseRule<StalemateAttribution>("stats.stalemates", name,
+                                         StalemateAttributionNames());
 }
 
 }  // namespace pitchlab

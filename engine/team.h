@@ -22,11 +22,11 @@ enum class RestartOwner : std::uint8_t { kAnyone = 0, kUs = 1, kThem = 2 };
 // keeps left and right wheels where they are. With camera noise or latency configured,
 // poses are the noisy, delayed ones; velocities are those of the delayed state.
 struct TeamView {
-  std::int64_t tick = 0;      // decision index since kick-off of the match
-  double time = 0.0;          // match clock (s)
-  double half_duration = 0;   // (s)
-  int half = 0;               // 0 or 1
-  double dt = 1.0 / 60.0;     // time between decisions (s)
+  std::int64_t tick = 0;     // decision index since kick-off of the match
+  double time = 0.0;         // match clock (s)
+  double half_duration = 0;  // (s)
+  int half = 0;              // 0 or 1
+  double dt = 1.0 / 60.0;    // time between decisions (s)
   GameState game_state = GameState::kPlaceKick;
   RestartOwner restart_owner = RestartOwner::kAnyone;
   int our_score = 0;
@@ -56,7 +56,7 @@ struct TeamCommand {
   std::array<WheelCommand, kRobotsPerTeam> wheels{};
   std::uint8_t mode = kNoLabel;  // e.g. the paper's tactic (defense/attack)
   std::array<std::uint8_t, kRobotsPerTeam> roles{kNoLabel, kNoLabel, kNoLabel, kNoLabel,
-                                                  kNoLabel};
+                                                 kNoLabel};
 };
 
 // The names behind a team's label indices.

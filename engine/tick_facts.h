@@ -23,12 +23,12 @@ struct AreaCounts {
 };
 
 struct TickFacts {
-  const WorldState* world = nullptr;     // after the step
+  const WorldState* world = nullptr;  // after the step
   const FieldGeometry* field = nullptr;
-  double robot_size = 0.075;             // (m)
-  double ball_radius = 0.02135;          // (m)
-  double dt = 1.0 / 60.0;                // decision period (s)
-  Vec2 ball_prev;                        // ball position one tick earlier (m)
+  double robot_size = 0.075;     // (m)
+  double ball_radius = 0.02135;  // (m)
+  double dt = 1.0 / 60.0;        // decision period (s)
+  Vec2 ball_prev;                // ball position one tick earlier (m)
   // Bit r set: robot r of that team touched the ball during this tick.
   std::array<std::uint8_t, kTeams> ball_touch{0, 0};
   // Bit r set: robot r of team (1 - t) touched team t's goalkeeper (robot 0).

@@ -242,10 +242,11 @@ namespace {
 // Every NLopt algorithm of the table, each under its own name.
 [[maybe_unused]] const bool kRegisteredNlopt = [] {
   for (const std::string& name : NloptOptimizerNames()) {
-    RegisterOptimizer(name, [](const std::string& n, const OptimizerOptions& o)
-                                -> std::unique_ptr<Optimizer> {
-      return std::make_unique<NloptOptimizer>(n, o);
-    });
+    RegisterOptimizer(name,
+                      [](const std::string& n,
+                         const OptimizerOptions& o) -> std::unique_ptr<Optimizer> {
+                        return std::make_unique<NloptOptimizer>(n, o);
+                      });
   }
   return true;
 }();

@@ -123,8 +123,8 @@ class Optimizer {
 // The registry: each algorithm registers itself by name in its own .cc file
 // (PITCHLAB_REGISTER_OPTIMIZER), as strategies and experiment kinds do; the optimizer
 // library is linked whole so that the linker keeps those registrations.
-using OptimizerFactory =
-    std::unique_ptr<Optimizer> (*)(const std::string& name, const OptimizerOptions& options);
+using OptimizerFactory = std::unique_ptr<Optimizer> (*)(const std::string& name,
+                                                        const OptimizerOptions& options);
 // Registers `make` under `name` (at static initialization). Two algorithms of one name
 // are a programming error (std::logic_error).
 bool RegisterOptimizer(const std::string& name, OptimizerFactory make);
@@ -139,9 +139,12 @@ std::unique_ptr<Optimizer> MakeOptimizer(const std::string& name,
 // nlopt_ln_neldermead, nlopt_ln_sbplx, random, spsa.
 std::vector<std::string> OptimizerNames();
 
-#define PITCHLAB_REGISTER_OPTIMIZER(name, Type)                                      \
+#define PITCHLAB_REGISTER_OPTIMIZER(name, Type)                                         \
   [[maybe_unused]] static const bool kRegistered##Type = ::pitchlab::RegisterOptimizer( \
-      name, [](const std::string&, const ::pitchlab::OptimizerOptions& o)            \
-                -> std::unique_ptr<::pitchlab::Optimizer> { return std::make_unique<Type>(o); })
+      name,                                                                             \
+      [](const std::string&, const ::pitchlab::OptimizerOptions& o)                     \
+          -> std::unique_ptr<::pitchlab::Optimizer> {                                   \
+        return std::make_unique<Type>(o);                                               \
+      })
 
 }  // namespace pitchlab

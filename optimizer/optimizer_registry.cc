@@ -34,7 +34,8 @@ std::unique_ptr<Optimizer> MakeOptimizer(const std::string& name,
   if (it == Registry().end()) {
     std::string list;
     for (const auto& n : OptimizerNames()) list += (list.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("unknown optimizer '" + name + "' (allowed: " + list + ")");
+    throw std::invalid_argument("unknown optimizer '" + name + "' (allowed: " + list +
+                                ")");
   }
   return it->second(name, options);
 }

@@ -98,7 +98,8 @@ class GameBatch {
   // actions: n x kActionSize. Writes obs (after auto-reset) and final_obs (before it),
   // fills outcomes[i] and, for each game that ended, results[i].
   void Step(const double* actions, float* obs, float* final_obs,
-            std::vector<StepOutcome>& outcomes, std::vector<std::optional<MatchResult>>& results);
+            std::vector<StepOutcome>& outcomes,
+            std::vector<std::optional<MatchResult>>& results);
   ControlledGame& game(int i) { return *games_[i]; }
   std::int64_t episodes(int i) const { return episodes_[i]; }
 

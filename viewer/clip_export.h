@@ -9,9 +9,9 @@
 // clip at `fps` frames per second shows match time from + f * speed / fps, drawn from the
 // tick TickIndexAtTime picks, and the clip has floor((to - from) / speed * fps) frames
 // (at least 1). The frames are rendered in parallel into a temporary folder that is
-// removed however the export ends (short of a kill or an uncaught signal); each output is encoded into a temporary file in its
-// own folder and renamed only when every output has been encoded, so a failure leaves no
-// half-written clip.
+// removed however the export ends (short of a kill or an uncaught signal); each output is
+// encoded into a temporary file in its own folder and renamed only when every output has
+// been encoded, so a failure leaves no half-written clip.
 #pragma once
 
 #include <cstddef>

@@ -34,7 +34,6 @@ constexpr double kBannerSeconds = 2.0;     // a call stays announced this long (
 constexpr double kBandPerWidth = 0.08;     // scoreboard height / picture width
 constexpr const char* kFont = "DejaVu Sans, sans-serif";
 
-
 // At most `max_chars` UTF-8 characters of `s`, with "…" when cut.
 std::string Shortened(const std::string& s, std::size_t max_chars) {
   std::size_t chars = 0;
@@ -91,8 +90,10 @@ std::string CallHeadline(const ReplayHeader& h, const TickRecord& t) {
 // restart with whose it is (a free ball's spot).
 std::string CallDetail(const TickRecord& t) {
   std::vector<std::string> parts;
-  const std::string rule = t.call_rule != CallRule::kNone ? CallRuleName(t.call_rule) : "";
-  if (!rule.empty() && rule != CallKindName(t.call)) parts.push_back("rule " + Pretty(rule));
+  const std::string rule =
+      t.call_rule != CallRule::kNone ? CallRuleName(t.call_rule) : "";
+  if (!rule.empty() && rule != CallKindName(t.call))
+    parts.push_back("rule " + Pretty(rule));
   if (t.restart != RestartKind::kNone) {
     std::string r = Pretty(RestartKindName(t.restart));
     if (t.restart_team == kHome || t.restart_team == kAway) {

@@ -85,7 +85,8 @@ bool ReadRequest(Client& c, const std::string& page) {
 // Sends more of the answer. Returns true when the connection is done; *answered
 // counts a completely sent answer.
 bool WriteAnswer(Client& c, std::size_t* answered) {
-  const ssize_t n = send(c.fd, c.out.data() + c.sent, c.out.size() - c.sent, MSG_NOSIGNAL);
+  const ssize_t n =
+      send(c.fd, c.out.data() + c.sent, c.out.size() - c.sent, MSG_NOSIGNAL);
   if (n > 0) {
     c.sent += static_cast<std::size_t>(n);
     c.last_activity = Clock::now();
@@ -199,19 +200,22 @@ void PageServer::Serve(std::size_t max_answers) {
   std::size_t answered = 0;
   Clock::time_point accept_again{};  // accept() failed for lack of descriptors: wait
   const auto some_answering = [&clients] {
-    return std::any_of(clients.begin(), clients.end(), [](const Client& c) { return c.answering; });
+    return std::any_of(clients.begin(), clients.end(),
+                       [](const Client& c) { return c.answering; });
   };
-  while (!stop_.load() && (max_answers == 0 || answered < max_answers || some_answering())) {
+  while (!stop_.load() &&
+         (max_answers == 0 || answered < max_answers || some_answering())) {
     const bool accepting = max_answers == 0 || answered < max_answers;
     // Done: finish the answers in flight, drop connections that asked nothing yet.
     if (!accepting) CloseWhere(clients, [](const Client& c) { return !c.answering; });
     const Clock::time_point now = Clock::now();
-    const bool listen = accepting && clients.size() < limits_.max_connections &&
-                        now >= accept_again;
+    const bool listen =
+        accepting && clients.size() < limits_.max_connections && now >= accept_again;
     std::vector<pollfd> fds;
     fds.push_back({wake_pipe_[0], POLLIN, 0});
     fds.push_back({listen_fd_, static_cast<short>(listen ? POLLIN : 0), 0});
-    Clock::time_point wake = now >= accept_again ? Clock::time_point::max() : accept_again;
+    Clock::time_point wake =
+        now >= accept_again ? Clock::time_point::max() : accept_again;
     for (const Client& c : clients) {
       fds.push_back({c.fd, static_cast<short>(c.answering ? POLLOUT : POLLIN), 0});
       wake = std::min(wake, c.last_activity + limits_.idle_timeout);
@@ -220,7 +224,8 @@ void PageServer::Serve(std::size_t max_answers) {
         wake == Clock::time_point::max()
             ? -1
             : static_cast<int>(std::clamp<std::int64_t>(
-                  std::chrono::ceil<std::chrono::milliseconds>(wake - now).count(), 0, 60'000));
+                  std::chrono::ceil<std::chrono::milliseconds>(wake - now).count(), 0,
+                  60'000));
     if (poll(fds.data(), fds.size(), timeout_ms) < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error(SystemError("page server: poll()"));
@@ -242,7 +247,8 @@ void PageServer::Serve(std::size_t max_answers) {
     std::erase_if(clients, [](const Client& c) { return c.fd < 0; });
     if (listen && (fds[1].revents & POLLIN) != 0) {
       while (clients.size() < limits_.max_connections) {
-        const int fd = accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
+        const int fd =
+            accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
         if (fd < 0) {
           if (errno == EMFILE || errno == ENFILE || errno == ENOBUFS || errno == ENOMEM) {
             accept_again = Clock::now() + kAcceptPause;

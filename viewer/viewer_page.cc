@@ -212,15 +212,19 @@ std::string ViewerReplayJson(const Replay& replay) {
   out += ",\"ball_radius\":";
   AppendFixed(out, scene.ball_radius, 5);
   out += fmt::format(",\"hz\":{},\"half_duration\":{}", h.decision_hz, h.half_duration);
-  out += fmt::format(",\"seed\":\"{}\",\"match_hash\":\"{:016x}\"", h.seed, replay.match_hash);
+  out += fmt::format(",\"seed\":\"{}\",\"match_hash\":\"{:016x}\"", h.seed,
+                     replay.match_hash);
   // GameState has no kCount: its six values are the SimuroSot gameState codes 0..5.
   out += ",\"states\":" + NamesJson<GameState>(6, GameStateName);
   out += ",\"calls\":" +
          NamesJson<CallKind>(static_cast<int>(CallKind::kFullTime) + 1, CallKindName);
-  out += ",\"fouls\":" + NamesJson<FoulKind>(static_cast<int>(FoulKind::kCount), FoulKindName);
-  out += ",\"rules\":" + NamesJson<CallRule>(static_cast<int>(CallRule::kCount), CallRuleName);
+  out += ",\"fouls\":" +
+         NamesJson<FoulKind>(static_cast<int>(FoulKind::kCount), FoulKindName);
+  out += ",\"rules\":" +
+         NamesJson<CallRule>(static_cast<int>(CallRule::kCount), CallRuleName);
   out += ",\"restarts\":" +
-         NamesJson<RestartKind>(static_cast<int>(RestartKind::kFreeBall) + 1, RestartKindName);
+         NamesJson<RestartKind>(static_cast<int>(RestartKind::kFreeBall) + 1,
+                                RestartKindName);
   out += fmt::format(",\"n\":{}", ticks.size());
   AppendColumns(out, ticks);
   AppendEvents(out, ticks);

@@ -21,13 +21,13 @@ const char* FoulKindName(FoulKind k);
 
 enum class CallKind : std::uint8_t {
   kNone = 0,
-  kGoal,              // `team` scored (it may be an own goal: see own_goal)
-  kDisallowedGoal,    // `team` would have scored; the restart is for its foul
-  kFoul,              // `team` fouled (see foul)
-  kGoalAreaStalemate, // stalemate in `team`'s own goal area -> goal kick for `team`
-  kFreeBall,          // stalemate elsewhere (or ball pinned): free ball at `spot`
-  kHalfTime,          // end of the first half
-  kFullTime,          // end of the match
+  kGoal,               // `team` scored (it may be an own goal: see own_goal)
+  kDisallowedGoal,     // `team` would have scored; the restart is for its foul
+  kFoul,               // `team` fouled (see foul)
+  kGoalAreaStalemate,  // stalemate in `team`'s own goal area -> goal kick for `team`
+  kFreeBall,           // stalemate elsewhere (or ball pinned): free ball at `spot`
+  kHalfTime,           // end of the first half
+  kFullTime,           // end of the match
 };
 const char* CallKindName(CallKind k);
 
@@ -66,12 +66,12 @@ CallRule CallRuleOfFoul(FoulKind k);
 
 struct Call {
   CallKind kind = CallKind::kNone;
-  int team = -1;            // scoring / offending / stalemate team, see CallKind
+  int team = -1;                    // scoring / offending / stalemate team, see CallKind
   FoulKind foul = FoulKind::kNone;  // for kFoul and kDisallowedGoal
-  bool own_goal = false;    // kGoal: the scoring team did not touch the ball last
-  Vec2 spot;                // kFreeBall: the ball's position when called (world frame)
+  bool own_goal = false;            // kGoal: the scoring team did not touch the ball last
+  Vec2 spot;  // kFreeBall: the ball's position when called (world frame)
   RestartKind restart = RestartKind::kNone;
-  int restart_team = -1;    // team the restart favours (-1: nobody)
+  int restart_team = -1;  // team the restart favours (-1: nobody)
   // The rule that made the call; for kDisallowedGoal the foul's rule (why the goal did
   // not count), for kHalfTime / kFullTime the clock's.
   CallRule rule = CallRule::kNone;

@@ -45,7 +45,8 @@ bool GoalkeeperChargeRule::Violates(const TickFacts& facts, int team) const {
   const bool ball_in_contact =
       (facts.ball_touch[keeper_team] & 1u) != 0 || facts.ball_touch[team] != 0;
   bool squeezed = false;
-  if (ball_in_contact && Distance(world.robots[keeper_team][0].pos, ball) <= ball_distance_) {
+  if (ball_in_contact &&
+      Distance(world.robots[keeper_team][0].pos, ball) <= ball_distance_) {
     for (const BodyState& robot : world.robots[team]) {
       if (Distance(robot.pos, ball) <= ball_distance_) squeezed = true;
     }

@@ -33,7 +33,8 @@ bool GoalkeeperHoldsBall(const TickFacts& facts, int team, double hold_distance)
 
 std::optional<Call> GoalkeeperHoldingRule::Observe(const TickFacts& facts) {
   for (int t = 0; t < kTeams; ++t) {
-    held_ticks_[t] = GoalkeeperHoldsBall(facts, t, hold_distance_) ? held_ticks_[t] + 1 : 0;
+    held_ticks_[t] =
+        GoalkeeperHoldsBall(facts, t, hold_distance_) ? held_ticks_[t] + 1 : 0;
   }
   // "More than" the hold time: one tick beyond it.
   const std::int64_t limit = TicksFor(hold_time_, facts.dt) + 1;

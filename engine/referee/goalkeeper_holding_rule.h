@@ -11,9 +11,9 @@
 // A ball held still by its goalkeeper in its goal area is this foul (a penalty for the
 // opponents), not a goal-area stalemate (a goal kick for the keeper's own team): the
 // stalemate rule holds its goal-area call back while the area's goalkeeper holds the
-// ball (GoalkeeperHoldsBall below), and this rule comes first in the referee's order. Unlike the other fouls it is no violation until
-// it is called: holding for less than the hold time is allowed, so it never disallows
-// a goal (ViolatingTeams() stays 0).
+// ball (GoalkeeperHoldsBall below), and this rule comes first in the referee's order.
+// Unlike the other fouls it is no violation until it is called: holding for less than the
+// hold time is allowed, so it never disallows a goal (ViolatingTeams() stays 0).
 #pragma once
 
 #include <array>

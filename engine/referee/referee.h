@@ -5,9 +5,9 @@
 //
 // Details fixed here (engine/referee/referee.cc):
 //  - Rules, in priority order: goal, goal_area_defenders, penalty_area_defenders,
-//    goal_area_attackers, goalkeeper_charge, goalkeeper_holding, stalemate, wall_pin. During play every rule
-//    is observed every tick, so all persistence counters advance even when a higher
-//    rule fires.
+//    goal_area_attackers, goalkeeper_charge, goalkeeper_holding, stalemate, wall_pin.
+//    During play every rule is observed every tick, so all persistence counters advance
+//    even when a higher rule fires.
 //  - Only the goal rule is observed while a restart is shown (game_state != kPlay); the
 //    other rules are reset on such ticks, so their persistence windows start when play
 //    resumes and a restart placement can never be penalised.

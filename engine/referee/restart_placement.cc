@@ -1,8 +1,8 @@
 // Restart placements. Positions are written in a team's frame where useful: u along
 // the team's attack direction (u < 0 is its own half), v = world y. Every spot is a
 // fraction of the field's dimensions or a clearance from another body, so other field
-// presets get sensible placements too; tests/engine/referee/restart_placement_test.cc checks
-// both presets (inside the field, no overlaps, no area fouls).
+// presets get sensible placements too; tests/engine/referee/restart_placement_test.cc
+// checks both presets (inside the field, no overlaps, no area fouls).
 #include "engine/referee/restart_placement.h"
 
 #include <stdexcept>

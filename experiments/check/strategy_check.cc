@@ -98,7 +98,8 @@ void CheckLabels(const LabelSet& labels, CheckReport* r) {
     std::set<std::string> seen;
     for (const std::string& n : *names) {
       if (n.empty() || !seen.insert(n).second) {
-        r->failures.push_back(fmt::format("label name '{}' is empty or declared twice", n));
+        r->failures.push_back(
+            fmt::format("label name '{}' is empty or declared twice", n));
       }
     }
   }
@@ -109,10 +110,12 @@ std::string Conformance(const Tally& t, std::uint64_t again_hash, const LabelSet
   const std::uint64_t first_hash = t.hashes.front();
   const bool same = again_hash == first_hash;
   if (t.violations > 0) {
-    r->failures.push_back(fmt::format("{} command(s) out of bounds or mislabelled; first: {}",
-                                      t.violations, t.first_violation));
+    r->failures.push_back(
+        fmt::format("{} command(s) out of bounds or mislabelled; first: {}", t.violations,
+                    t.first_violation));
   }
-  if (!same) r->failures.push_back("game 1 played again with the same seed ended differently");
+  if (!same)
+    r->failures.push_back("game 1 played again with the same seed ended differently");
   for (const std::string& f : t.forfeits) r->failures.push_back("forfeit in " + f);
   CheckLabels(labels, r);
   return fmt::format(
@@ -139,11 +142,13 @@ std::string MatchReport(const CheckOptions& o, const Tally& t, const Tally& ref,
       o.reference, t.goals_for / n, t.goals_against / n, ref.goals_for / rn,
       ref.goals_against / rn, r->fouls_per_game, r->reference_fouls_per_game);
   for (int k = 1; k < static_cast<int>(FoulKind::kCount); ++k) {
-    out += fmt::format("    {:<24}  {:.2f}   ({:.2f})\n", FoulKindName(static_cast<FoulKind>(k)),
-                       t.fouls_by_kind[k] / n, ref.fouls_by_kind[k] / rn);
+    out += fmt::format("    {:<24}  {:.2f}   ({:.2f})\n",
+                       FoulKindName(static_cast<FoulKind>(k)), t.fouls_by_kind[k] / n,
+                       ref.fouls_by_kind[k] / rn);
   }
   out += "  distance moved (m)   ";
-  for (int i = 0; i < kRobotsPerTeam; ++i) out += fmt::format(" r{} {:.1f}", i, t.distance[i] / n);
+  for (int i = 0; i < kRobotsPerTeam; ++i)
+    out += fmt::format(" r{} {:.1f}", i, t.distance[i] / n);
   out += "\n";
   if (r->fouls_per_game > kFoulFactor * r->reference_fouls_per_game &&
       r->fouls_per_game > r->reference_fouls_per_game + kFoulMargin) {
@@ -154,8 +159,8 @@ std::string MatchReport(const CheckOptions& o, const Tally& t, const Tally& ref,
   }
   for (int i = 0; i < kRobotsPerTeam; ++i) {
     if (t.distance[i] < kStillDistance) {
-      r->warnings.push_back(fmt::format("robot {} never moves ({:.2f} m in {} game(s))", i,
-                                        t.distance[i], t.games));
+      r->warnings.push_back(fmt::format("robot {} never moves ({:.2f} m in {} game(s))",
+                                        i, t.distance[i], t.games));
     }
   }
   return out;
@@ -173,8 +178,8 @@ CheckReport CheckStrategy(const CheckOptions& o) {
   const Played played = PlayAll(o, checked, reference, opponent);
   const Tally& t = played.checked;
   CheckReport r;
-  r.text = fmt::format("check {}: {} game(s) of {} min against {}, seed {}\n", def.canonical,
-                       o.games, o.minutes, o.opponent, o.seed);
+  r.text = fmt::format("check {}: {} game(s) of {} min against {}, seed {}\n",
+                       def.canonical, o.games, o.minutes, o.opponent, o.seed);
   r.text += fmt::format(
       "  (the games of `pitchlab match --home '{}' --away '{}' --games {} --minutes {} "
       "--seed {}`, in order)\n",

@@ -1,4 +1,3 @@
-#include "base/paths.h"
 #include "experiments/config/key_table.h"
 
 #include <fmt/format.h>
@@ -8,6 +7,7 @@
 #include <stdexcept>
 
 #include "base/number_format.h"
+#include "base/paths.h"
 #include "base/suggest.h"
 #include "strategies/core/registry.h"
 #include "strategies/core/spec.h"
@@ -66,9 +66,9 @@ std::string KeyInfo::Allowed() const {
     case KeyType::kSpec:
       return "a strategy spec";
     case KeyType::kSpecList:
-      return min_items > 0 ? "an array of at least " + std::to_string(min_items) +
-                                 " strategy specs"
-                           : "an array of strategy specs";
+      return min_items > 0
+                 ? "an array of at least " + std::to_string(min_items) + " strategy specs"
+                 : "an array of strategy specs";
     case KeyType::kStringList:
       return "an array of strings";
     case KeyType::kNumberList:
@@ -133,8 +133,8 @@ std::vector<FlagAssignment> DefaultFlagForm(const KeyInfo& key, const std::strin
       std::string list = "[";
       for (const std::string& item : SplitTrimmed(text, ',')) {
         if (item.empty()) {
-          throw std::invalid_argument("'" + text +
-                                      "' has an empty item (numbers are separated by ',')");
+          throw std::invalid_argument(
+              "'" + text + "' has an empty item (numbers are separated by ',')");
         }
         list += (list.size() > 1 ? ", " : "") + item;
       }
@@ -175,11 +175,12 @@ std::string ParamsFileHint(const std::string& base_dir, const std::string& spec)
     if (p.is_absolute() || base_dir.empty() || fs::exists(PathInBase(base_dir, f), ec)) {
       continue;
     }
-    std::string hint = "; a relative path in a config is read from the config's folder '" +
-                       base_dir + "'";
+    std::string hint =
+        "; a relative path in a config is read from the config's folder '" + base_dir +
+        "'";
     std::vector<fs::path> places;
-    for (fs::path dir = fs::path(base_dir).parent_path(); places.size() < 4 && !dir.empty();
-         dir = dir.parent_path()) {
+    for (fs::path dir = fs::path(base_dir).parent_path();
+         places.size() < 4 && !dir.empty(); dir = dir.parent_path()) {
       places.push_back(dir);
       if (dir == dir.parent_path()) break;
     }
@@ -199,7 +200,8 @@ std::string ParamsFileHint(const std::string& base_dir, const std::string& spec)
 
 }  // namespace
 
-double PositiveAt(const TomlSection& s, const std::string& key, double fallback, double hi) {
+double PositiveAt(const TomlSection& s, const std::string& key, double fallback,
+                  double hi) {
   const std::string allowed = "(0, " + FormatDouble(hi) + "]";
   if (!s.Has(key)) return fallback;
   double v = 0.0;
@@ -210,7 +212,8 @@ double PositiveAt(const TomlSection& s, const std::string& key, double fallback,
     throw std::invalid_argument(s.At(key) + "must be a number in " + allowed);
   }
   if (!(v > 0.0) || v > hi) {
-    throw std::invalid_argument(s.At(key) + "must be in " + allowed + ", got " + FormatDouble(v));
+    throw std::invalid_argument(s.At(key) + "must be in " + allowed + ", got " +
+                                FormatDouble(v));
   }
   return v;
 }
@@ -226,7 +229,8 @@ std::string CheckedSpecAt(const TomlSection& s, const std::string& key,
 }
 
 std::vector<std::string> CheckedSpecsAt(const TomlSection& s, const std::string& key,
-                                        std::size_t min_items, const std::string& base_dir) {
+                                        std::size_t min_items,
+                                        const std::string& base_dir) {
   std::vector<std::string> specs = s.Strings(key, min_items);
   for (const std::string& spec : specs) CheckedSpecAt(s, key, spec, base_dir);
   return specs;

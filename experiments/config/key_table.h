@@ -32,9 +32,9 @@ enum class KeyType {
   kNumber,
   kBool,
   kString,
-  kChoice,     // a string of a fixed list
-  kSpec,       // a strategy spec, checked against the registry when read
-  kSpecList,   // an array of strategy specs
+  kChoice,    // a string of a fixed list
+  kSpec,      // a strategy spec, checked against the registry when read
+  kSpecList,  // an array of strategy specs
   kStringList,
   kNumberList,
   kTable,      // a table of values (e.g. name = value)
@@ -45,7 +45,8 @@ const char* KeyTypeName(KeyType type);
 
 // What reading a section may need besides its own keys.
 struct KeyContext {
-  std::string base_dir;  // relative paths in specs are read from here (the config's folder)
+  std::string
+      base_dir;  // relative paths in specs are read from here (the config's folder)
 };
 
 // One TOML assignment made from a command-line flag: `key` (relative to the section, or
@@ -67,10 +68,10 @@ struct KeyInfo {
   std::string default_text;  // as shown ("" = no default: see `required`)
   bool required = false;
   bool has_range = false;
-  double lo = 0.0, hi = 0.0;          // numbers, integers: inclusive (but lo_open)
-  bool lo_open = false;               // the range is (lo, hi]
-  std::vector<std::string> choices;   // kChoice
-  std::size_t min_items = 0;          // lists
+  double lo = 0.0, hi = 0.0;         // numbers, integers: inclusive (but lo_open)
+  bool lo_open = false;              // the range is (lo, hi]
+  std::vector<std::string> choices;  // kChoice
+  std::size_t min_items = 0;         // lists
   // The shortcut command's flag: "--name" with '_' as '-' by default; none when
   // `flag_hidden` (a key only a config file sets).
   std::string flag;
@@ -140,11 +141,12 @@ class KeyTable {
     i.lo = static_cast<double>(lo);
     i.hi = static_cast<double>(hi);
     const std::string key = i.name;
-    return Add(std::move(i),
-               [=](const TomlSection& s, const KeyContext&, S& out) {
-                 out.*member = static_cast<T>(s.Int(key, fallback, lo, hi));
-               },
-               [=](const S& s) { return nlohmann::ordered_json(s.*member); });
+    return Add(
+        std::move(i),
+        [=](const TomlSection& s, const KeyContext&, S& out) {
+          out.*member = static_cast<T>(s.Int(key, fallback, lo, hi));
+        },
+        [=](const S& s) { return nlohmann::ordered_json(s.*member); });
   }
   KeyTable& Number(std::string name, double S::*member, double fallback, double lo,
                    double hi, std::string help);
@@ -165,17 +167,29 @@ class KeyTable {
   KeyTable& Custom(std::string name, KeyType type, std::string help,
                    std::function<void(const TomlSection&, const KeyContext&, S&)> read,
                    std::function<nlohmann::ordered_json(const S&)> json) {
-    return Add(Info(std::move(name), type, std::move(help)), std::move(read), std::move(json));
+    return Add(Info(std::move(name), type, std::move(help)), std::move(read),
+               std::move(json));
   }
 
   // ---- modifiers of the last key declared
-  KeyTable& Required() { return Last([](KeyInfo& i) { i.required = true; i.default_text.clear(); }); }
+  KeyTable& Required() {
+    return Last([](KeyInfo& i) {
+      i.required = true;
+      i.default_text.clear();
+    });
+  }
   KeyTable& DefaultText(std::string text) {
     return Last([&](KeyInfo& i) { i.default_text = std::move(text); });
   }
-  KeyTable& Unit(std::string unit) { return Last([&](KeyInfo& i) { i.unit = std::move(unit); }); }
+  KeyTable& Unit(std::string unit) {
+    return Last([&](KeyInfo& i) { i.unit = std::move(unit); });
+  }
   KeyTable& Range(double lo, double hi) {
-    return Last([=](KeyInfo& i) { i.has_range = true; i.lo = lo; i.hi = hi; });
+    return Last([=](KeyInfo& i) {
+      i.has_range = true;
+      i.lo = lo;
+      i.hi = hi;
+    });
   }
   KeyTable& Omit(std::function<bool(const S&)> when) {
     entries_.back().omit = std::move(when);
@@ -190,10 +204,17 @@ class KeyTable {
     return Last([&](KeyInfo& i) { i.help += " (read with " + other + ")"; });
   }
   KeyTable& Flag(std::string flag, std::string help = "") {
-    return Last([&](KeyInfo& i) { i.flag = std::move(flag); i.flag_help = std::move(help); });
+    return Last([&](KeyInfo& i) {
+      i.flag = std::move(flag);
+      i.flag_help = std::move(help);
+    });
   }
-  KeyTable& FlagRequired() { return Last([](KeyInfo& i) { i.flag_required = true; }); }
-  KeyTable& FlagHidden() { return Last([](KeyInfo& i) { i.flag_hidden = true; }); }
+  KeyTable& FlagRequired() {
+    return Last([](KeyInfo& i) { i.flag_required = true; });
+  }
+  KeyTable& FlagHidden() {
+    return Last([](KeyInfo& i) { i.flag_hidden = true; });
+  }
   KeyTable& FlagForm(std::string type_name, FlagForm form, bool repeatable = false) {
     return Last([&](KeyInfo& i) {
       i.flag_type = std::move(type_name);
@@ -210,7 +231,8 @@ class KeyTable {
     i.help = std::move(help);
     return i;
   }
-  KeyTable& Add(KeyInfo info, std::function<void(const TomlSection&, const KeyContext&, S&)> read,
+  KeyTable& Add(KeyInfo info,
+                std::function<void(const TomlSection&, const KeyContext&, S&)> read,
                 std::function<nlohmann::ordered_json(const S&)> json) {
     entries_.push_back({std::move(info), std::move(read), std::move(json), nullptr});
     return *this;
@@ -228,7 +250,8 @@ class KeyTable {
 std::string CheckedSpecAt(const TomlSection& s, const std::string& key,
                           const std::string& spec, const std::string& base_dir);
 std::vector<std::string> CheckedSpecsAt(const TomlSection& s, const std::string& key,
-                                        std::size_t min_items, const std::string& base_dir);
+                                        std::size_t min_items,
+                                        const std::string& base_dir);
 std::string FormatDefaultNumber(double v);
 
 template <class S>
@@ -240,15 +263,17 @@ KeyTable<S>& KeyTable<S>::Number(std::string name, double S::*member, double fal
   i.lo = lo;
   i.hi = hi;
   const std::string key = i.name;
-  return Add(std::move(i),
-             [=](const TomlSection& s, const KeyContext&, S& out) {
-               out.*member = s.Double(key, fallback, lo, hi);
-             },
-             [=](const S& s) { return nlohmann::ordered_json(s.*member); });
+  return Add(
+      std::move(i),
+      [=](const TomlSection& s, const KeyContext&, S& out) {
+        out.*member = s.Double(key, fallback, lo, hi);
+      },
+      [=](const S& s) { return nlohmann::ordered_json(s.*member); });
 }
 
 // Reads a number in (0, hi] (key_table.cc).
-double PositiveAt(const TomlSection& s, const std::string& key, double fallback, double hi);
+double PositiveAt(const TomlSection& s, const std::string& key, double fallback,
+                  double hi);
 
 template <class S>
 KeyTable<S>& KeyTable<S>::Positive(std::string name, double S::*member, double fallback,
@@ -259,11 +284,12 @@ KeyTable<S>& KeyTable<S>::Positive(std::string name, double S::*member, double f
   i.lo_open = true;
   i.hi = hi;
   const std::string key = i.name;
-  return Add(std::move(i),
-             [=](const TomlSection& s, const KeyContext&, S& out) {
-               out.*member = PositiveAt(s, key, fallback, hi);
-             },
-             [=](const S& s) { return nlohmann::ordered_json(s.*member); });
+  return Add(
+      std::move(i),
+      [=](const TomlSection& s, const KeyContext&, S& out) {
+        out.*member = PositiveAt(s, key, fallback, hi);
+      },
+      [=](const S& s) { return nlohmann::ordered_json(s.*member); });
 }
 
 template <class S>
@@ -272,11 +298,12 @@ KeyTable<S>& KeyTable<S>::Bool(std::string name, bool S::*member, bool fallback,
   KeyInfo i = Info(std::move(name), KeyType::kBool, std::move(help));
   i.default_text = fallback ? "true" : "false";
   const std::string key = i.name;
-  return Add(std::move(i),
-             [=](const TomlSection& s, const KeyContext&, S& out) {
-               out.*member = s.Bool(key, fallback);
-             },
-             [=](const S& s) { return nlohmann::ordered_json(s.*member); });
+  return Add(
+      std::move(i),
+      [=](const TomlSection& s, const KeyContext&, S& out) {
+        out.*member = s.Bool(key, fallback);
+      },
+      [=](const S& s) { return nlohmann::ordered_json(s.*member); });
 }
 
 template <class S>
@@ -285,11 +312,12 @@ KeyTable<S>& KeyTable<S>::String(std::string name, std::string S::*member,
   KeyInfo i = Info(std::move(name), KeyType::kString, std::move(help));
   i.default_text = fallback.empty() ? "\"\"" : "\"" + fallback + "\"";
   const std::string key = i.name;
-  return Add(std::move(i),
-             [=](const TomlSection& s, const KeyContext&, S& out) {
-               out.*member = s.String(key, fallback);
-             },
-             [=](const S& s) { return nlohmann::ordered_json(s.*member); });
+  return Add(
+      std::move(i),
+      [=](const TomlSection& s, const KeyContext&, S& out) {
+        out.*member = s.String(key, fallback);
+      },
+      [=](const S& s) { return nlohmann::ordered_json(s.*member); });
 }
 
 template <class S>
@@ -300,23 +328,26 @@ KeyTable<S>& KeyTable<S>::Choice(std::string name, std::string S::*member,
   i.default_text = "\"" + fallback + "\"";
   i.choices = choices;
   const std::string key = i.name;
-  return Add(std::move(i),
-             [=](const TomlSection& s, const KeyContext&, S& out) {
-               out.*member = s.Choice(key, fallback, choices);
-             },
-             [=](const S& s) { return nlohmann::ordered_json(s.*member); });
+  return Add(
+      std::move(i),
+      [=](const TomlSection& s, const KeyContext&, S& out) {
+        out.*member = s.Choice(key, fallback, choices);
+      },
+      [=](const S& s) { return nlohmann::ordered_json(s.*member); });
 }
 
 template <class S>
-KeyTable<S>& KeyTable<S>::Spec(std::string name, std::string S::*member, std::string help) {
+KeyTable<S>& KeyTable<S>::Spec(std::string name, std::string S::*member,
+                               std::string help) {
   KeyInfo i = Info(std::move(name), KeyType::kSpec, help);
   i.required = true;
   const std::string key = i.name;
-  return Add(std::move(i),
-             [=](const TomlSection& s, const KeyContext& ctx, S& out) {
-               out.*member = CheckedSpecAt(s, key, s.RequiredString(key, help), ctx.base_dir);
-             },
-             [=](const S& s) { return nlohmann::ordered_json(s.*member); });
+  return Add(
+      std::move(i),
+      [=](const TomlSection& s, const KeyContext& ctx, S& out) {
+        out.*member = CheckedSpecAt(s, key, s.RequiredString(key, help), ctx.base_dir);
+      },
+      [=](const S& s) { return nlohmann::ordered_json(s.*member); });
 }
 
 template <class S>
@@ -326,11 +357,12 @@ KeyTable<S>& KeyTable<S>::SpecList(std::string name, std::vector<std::string> S:
   i.required = min_items > 0;
   i.min_items = min_items;
   const std::string key = i.name;
-  return Add(std::move(i),
-             [=](const TomlSection& s, const KeyContext& ctx, S& out) {
-               out.*member = CheckedSpecsAt(s, key, min_items, ctx.base_dir);
-             },
-             [=](const S& s) { return nlohmann::ordered_json(s.*member); });
+  return Add(
+      std::move(i),
+      [=](const TomlSection& s, const KeyContext& ctx, S& out) {
+        out.*member = CheckedSpecsAt(s, key, min_items, ctx.base_dir);
+      },
+      [=](const S& s) { return nlohmann::ordered_json(s.*member); });
 }
 
 }  // namespace pitchlab

@@ -1,10 +1,11 @@
 // The [match] table of experiment configs and the --match flags: both are lists of
 // settings of the match-condition table (engine/match_config_fields.h).
+#include "experiments/config/match_section.h"
+
 #include <stdexcept>
 
 #include "base/number_format.h"
 #include "base/suggest.h"
-#include "experiments/config/match_section.h"
 
 namespace pitchlab {
 namespace {
@@ -87,7 +88,8 @@ std::vector<MatchSetting> ParseMatchFlags(const std::vector<std::string>& flags)
   return out;
 }
 
-MatchSection ReadMatchSection(const TomlSection& top, const std::vector<std::string>& flags,
+MatchSection ReadMatchSection(const TomlSection& top,
+                              const std::vector<std::string>& flags,
                               double minutes_override) {
   const std::string& file = top.file();
   std::vector<MatchSetting> settings;

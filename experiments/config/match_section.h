@@ -34,7 +34,8 @@ struct MatchSection {
 // dotted keys flattened), then the flags over them, then `minutes_override` (> 0: the
 // command line's --minutes) over the file's minutes; validated. Errors start
 // "FILE:LINE:COLUMN: ", or name the flag.
-MatchSection ReadMatchSection(const TomlSection& top, const std::vector<std::string>& flags,
+MatchSection ReadMatchSection(const TomlSection& top,
+                              const std::vector<std::string>& flags,
                               double minutes_override);
 
 }  // namespace pitchlab

@@ -1,15 +1,14 @@
-#include "base/paths.h"
 #include "experiments/config/opponent_pool.h"
 
-#include <toml++/toml.h>
-
 #include <fmt/format.h>
+#include <toml++/toml.h>
 
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
 #include "base/number_format.h"
+#include "base/paths.h"
 #include "base/text_file.h"
 #include "base/toml_section.h"
 #include "experiments/config/key_table.h"
@@ -27,7 +26,8 @@ fs::path Folder(const std::string& dir) {
 }
 
 // `text`, a path read from `from`, as read from `to` (both absolute folders).
-std::string RebasedPath(const std::string& text, const fs::path& from, const fs::path& to) {
+std::string RebasedPath(const std::string& text, const fs::path& from,
+                        const fs::path& to) {
   if (text.empty() || fs::path(text).is_absolute()) return text;
   const fs::path target = (from / text).lexically_normal();
   const fs::path relative = target.lexically_relative(to);
@@ -98,14 +98,15 @@ OpponentPool ReadOpponentPool(const std::string& path, const std::string& base_d
     }
     entry.weight = o.Double("weight", 1.0, 0.0, 1e9);
     if (!(entry.weight > 0)) {
-      throw std::invalid_argument(o.At("weight") + "must be > 0 (a share of the pooled "
+      throw std::invalid_argument(o.At("weight") +
+                                  "must be > 0 (a share of the pooled "
                                   "result), got 0");
     }
     for (std::size_t j = 0; j < pool.opponents.size(); ++j) {
       if (DisplayName(pool.opponents[j].spec) == DisplayName(entry.spec)) {
         throw std::invalid_argument(o.At("spec") + "opponents " + std::to_string(j + 1) +
-                                    " and " + std::to_string(i + 1) + " have the same name '" +
-                                    DisplayName(entry.spec) +
+                                    " and " + std::to_string(i + 1) +
+                                    " have the same name '" + DisplayName(entry.spec) +
                                     "'; give one a name= of its own");
       }
     }
@@ -159,8 +160,8 @@ std::vector<double> NormalisedWeights(const std::vector<double>& weights) {
   double total = 0.0;
   for (double w : weights) {
     if (!(w > 0) || !std::isfinite(w)) {
-      throw std::invalid_argument("weights: every weight must be a finite number > 0, got " +
-                                  FormatDouble(w));
+      throw std::invalid_argument(
+          "weights: every weight must be a finite number > 0, got " + FormatDouble(w));
     }
     total += w;
   }

@@ -34,8 +34,8 @@ struct PoolOpponent {
 };
 
 struct OpponentPool {
-  std::string path;   // as named (relative to the naming file's folder)
-  std::string title;  // "" when the file has none
+  std::string path;                     // as named (relative to the naming file's folder)
+  std::string title;                    // "" when the file has none
   std::vector<PoolOpponent> opponents;  // in file order, at least one
 };
 

@@ -15,13 +15,15 @@ nlohmann::ordered_json ResolvedConfigJson(const ExperimentConfig& c) {
   j["seed"] = c.seed;
   j["pairs"] = c.pairs;
   j["minutes"] = c.minutes;
-  // Only when set: keeping replays changes no game, so a config without it keeps its hash.
+  // Only when set: keeping replays changes no game, so a config without it keeps its
+  // hash.
   if (!c.keep_replays.SelectsNothing()) j["keep_replays"] = c.keep_replays.text();
   j["match"] = MatchConfigJsonObject(c.match);  // every condition, defaults included
   j[kind] = c.kind->Resolved(*c.section, c);
   // Keyed by the spec as written: the base folder is in no text (base/paths.h).
   nlohmann::ordered_json resolved = nlohmann::ordered_json::object();
-  for (const std::string& s : c.kind->Specs(*c.section)) resolved[s] = ResolveSpec(s, c.base_dir);
+  for (const std::string& s : c.kind->Specs(*c.section))
+    resolved[s] = ResolveSpec(s, c.base_dir);
   j["resolved"] = resolved;
   return j;
 }

@@ -31,8 +31,8 @@ std::vector<std::string> KeepReplayKinds() {
 // The config's kind (its required key 'kind'); no section of another kind may be there.
 const Kind* ReadKind(const TomlSection& top, const std::string& path) {
   const std::vector<std::string> kinds = KindNames();
-  std::vector<std::string> allowed = {"kind", "title", "seed", "pairs", "minutes",
-                                      "keep_replays", "match"};
+  std::vector<std::string> allowed = {"kind",    "title",        "seed", "pairs",
+                                      "minutes", "keep_replays", "match"};
   allowed.insert(allowed.end(), kinds.begin(), kinds.end());
   top.CheckNoUnknownKeys(allowed);
   if (!top.Has("kind")) {
@@ -42,8 +42,9 @@ const Kind* ReadKind(const TomlSection& top, const std::string& path) {
   const std::string name = top.Choice("kind", "", kinds);
   for (const std::string& k : kinds) {
     if (k != name && top.Has(k)) {
-      throw std::invalid_argument(top.At(k) + "section [" + k + "] does not belong to kind '" +
-                                  name + "' (use [" + name + "])");
+      throw std::invalid_argument(top.At(k) + "section [" + k +
+                                  "] does not belong to kind '" + name + "' (use [" +
+                                  name + "])");
     }
   }
   return FindKind(name);
@@ -140,17 +141,21 @@ std::string ApplyFlag(const ConfigOverrides::Flag& f, toml::table& root) {
 // `path` names the file in messages; `c.path` is `config_path` ("" for a command's).
 ExperimentConfig ReadConfig(toml::table root, const std::string& path,
                             const std::string& config_path, const std::string& name,
-                            const std::string& base_dir, const ConfigOverrides& overrides) {
-  if (!(overrides.minutes == 0.0 || (overrides.minutes >= 0.01 && overrides.minutes <= 120.0))) {
-    throw std::invalid_argument("--minutes: must be a finite number in [0.01, 120], got " +
-                                FormatDouble(overrides.minutes));
+                            const std::string& base_dir,
+                            const ConfigOverrides& overrides) {
+  if (!(overrides.minutes == 0.0 ||
+        (overrides.minutes >= 0.01 && overrides.minutes <= 120.0))) {
+    throw std::invalid_argument(
+        "--minutes: must be a finite number in [0.01, 120], got " +
+        FormatDouble(overrides.minutes));
   }
   const std::int64_t file_pairs = [&] {
     const toml::node* n = root.get("pairs");
     return n != nullptr && n->is_integer() ? n->as_integer()->get() : std::int64_t{10};
   }();
   std::vector<std::string> set_keys;
-  for (const ConfigOverrides::Flag& f : overrides.flags) set_keys.push_back(ApplyFlag(f, root));
+  for (const ConfigOverrides::Flag& f : overrides.flags)
+    set_keys.push_back(ApplyFlag(f, root));
   for (const std::string& a : overrides.set) set_keys.push_back(ApplySet(a, root));
   ExperimentConfig c;
   c.path = config_path;
@@ -216,13 +221,14 @@ ExperimentConfig ParseExperimentConfig(const std::string& text, const std::strin
     ParseExperimentConfig(text, path, without);
   }
   return ReadConfig(ParseTomlOrThrow(text, path), path, path,
-                    std::filesystem::path(path).stem().string(), BaseDirOf(path), overrides);
+                    std::filesystem::path(path).stem().string(), BaseDirOf(path),
+                    overrides);
 }
 
 ExperimentConfig LoadExperimentConfig(const std::string& path,
                                       const ConfigOverrides& overrides) {
-  return ParseExperimentConfig(ReadTextFile(path, "experiment config", kMaxConfigBytes), path,
-                               overrides);
+  return ParseExperimentConfig(ReadTextFile(path, "experiment config", kMaxConfigBytes),
+                               path, overrides);
 }
 
 ExperimentConfig MakeExperimentConfig(toml::table root, const std::string& name,

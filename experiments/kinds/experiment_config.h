@@ -23,12 +23,13 @@
 // is named by its flag instead of a position).
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
-#include <toml++/toml.h>
 #include <typeinfo>
 #include <vector>
 

@@ -57,8 +57,9 @@ ManifestInput Manifest(const ExperimentConfig& config, const RunOptions& options
   m.resolved_config = resolved;
   m.seeds = config.kind->SeedsJson(*config.section, config.seed);
   m.threads = options.threads;
-  m.threads_used = options.threads > 0 ? options.threads
-                                       : static_cast<int>(std::thread::hardware_concurrency());
+  m.threads_used = options.threads > 0
+                       ? options.threads
+                       : static_cast<int>(std::thread::hardware_concurrency());
   m.wall_seconds = r.wall_seconds;
   m.games_played = r.games_played;
   m.games_resumed = r.games_resumed;
@@ -92,7 +93,8 @@ void WritePngs(const std::string& dir,
     const std::string png = svg.substr(0, svg.size() - 4) + ".png";
     const std::string why = SvgToPng(tool, dir + "/" + svg, dir + "/" + png);
     if (!why.empty()) {
-      std::cerr << "pitchlab: warning: no " << png << ": " << why << " (the SVG is kept)\n";
+      std::cerr << "pitchlab: warning: no " << png << ": " << why
+                << " (the SVG is kept)\n";
     }
   }
 }
@@ -149,7 +151,8 @@ RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   r.files = FolderFiles(options.out_dir);
   r.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write("manifest.json", ManifestJson(Manifest(config, options, resolved, r)).dump(2) + "\n");
+  write("manifest.json",
+        ManifestJson(Manifest(config, options, resolved, r)).dump(2) + "\n");
   return r;
 }
 

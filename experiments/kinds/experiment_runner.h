@@ -34,11 +34,11 @@ struct RunOptions {
 
 struct RunOutcome {
   std::string out_dir;
-  nlohmann::ordered_json summary;  // as summary.json
-  std::string markdown;            // as summary.md
-  std::string text;                // the kind's console report
+  nlohmann::ordered_json summary;       // as summary.json
+  std::string markdown;                 // as summary.md
+  std::string text;                     // the kind's console report
   nlohmann::ordered_json console_json;  // what its shortcut prints with --json
-  std::vector<std::string> files;  // every file written, sorted
+  std::vector<std::string> files;       // every file written, sorted
   std::int64_t games_played = 0;
   std::int64_t games_resumed = 0;
   double wall_seconds = 0.0;

@@ -48,7 +48,8 @@ Row GameRow(const nlohmann::ordered_json& g) {
   row.emplace_back("hash", Cell(g.value("hash", nlohmann::ordered_json())));
   const nlohmann::ordered_json f = g.value("forfeit", nlohmann::ordered_json::object());
   for (const char* k : {"team", "tick", "reason"}) {
-    row.emplace_back(std::string("forfeit_") + k, Cell(f.value(k, nlohmann::ordered_json())));
+    row.emplace_back(std::string("forfeit_") + k,
+                     Cell(f.value(k, nlohmann::ordered_json())));
   }
   const nlohmann::ordered_json stats = g.value("stats", nlohmann::ordered_json::object());
   for (const char* side : {"home", "away"}) {
@@ -75,7 +76,8 @@ std::string GamesCsv(const std::string& path) {
   for (std::size_t c = 0; c < columns.size(); ++c) {
     out += (c == 0 ? "" : ",") + CsvField(columns[c]);
   }
-  if (columns.empty()) out = "job,encounter,pair,side,home,away,seed,home_goals,away_goals,hash";
+  if (columns.empty())
+    out = "job,encounter,pair,side,home,away,seed,home_goals,away_goals,hash";
   out += "\n";
   for (const Row& row : rows) {
     std::vector<std::string> cells(columns.size());

@@ -56,8 +56,8 @@ struct SectionOf final : KindSection {
 // read, and how the command line resized it.
 struct SectionReading {
   const ExperimentConfig& config;
-  std::int64_t file_pairs = 0;      // the file's pairs (before --pairs)
-  std::int64_t pairs_override = 0;  // --pairs (0 = none)
+  std::int64_t file_pairs = 0;        // the file's pairs (before --pairs)
+  std::int64_t pairs_override = 0;    // --pairs (0 = none)
   std::vector<std::string> set_keys;  // the keys --set gave
   bool Given(const std::string& key) const {
     for (const std::string& k : set_keys) {
@@ -105,7 +105,8 @@ class Kind {
   // Whether `keep_replays` applies to its runs.
   virtual bool keeps_replays() const { return true; }
   // The manifest's words on how its games' seeds derive from the run seed.
-  virtual nlohmann::ordered_json SeedsJson(const KindSection& s, std::uint64_t seed) const;
+  virtual nlohmann::ordered_json SeedsJson(const KindSection& s,
+                                           std::uint64_t seed) const;
   // Its shortcut command, if it has one.
   virtual const KindShortcut* shortcut() const { return nullptr; }
 };
@@ -119,7 +120,8 @@ const Kind* FindKind(std::string_view name);
 std::vector<const Kind*> Kinds();
 std::vector<std::string> KindNames();
 
-#define PITCHLAB_REGISTER_KIND(Type) \
-  [[maybe_unused]] static const bool kRegistered##Type = ::pitchlab::RegisterKind(std::make_unique<Type>())
+#define PITCHLAB_REGISTER_KIND(Type)                     \
+  [[maybe_unused]] static const bool kRegistered##Type = \
+      ::pitchlab::RegisterKind(std::make_unique<Type>())
 
 }  // namespace pitchlab

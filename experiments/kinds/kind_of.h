@@ -40,13 +40,17 @@ class KindOf : public Kind {
                                   const ExperimentConfig&) const override {
     return keys().Json(Of(s));
   }
-  std::vector<std::string> Specs(const KindSection& s) const final { return SpecsOf(Of(s)); }
+  std::vector<std::string> Specs(const KindSection& s) const final {
+    return SpecsOf(Of(s));
+  }
   KindOutput Run(const KindSection& s, const RunContext& ctx) const final {
     return RunSection(Of(s), ctx);
   }
 
  protected:
-  static const S& Of(const KindSection& s) { return static_cast<const SectionOf<S>&>(s).value; }
+  static const S& Of(const KindSection& s) {
+    return static_cast<const SectionOf<S>&>(s).value;
+  }
   virtual const KeyTable<S>& keys() const = 0;
   // Checks across keys, and values derived from the shared keys (r.config); throws
   // std::invalid_argument starting with a key's s.At(...).

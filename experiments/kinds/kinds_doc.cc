@@ -28,7 +28,8 @@ std::vector<Row> SharedRows() {
       {"minutes", "number", "10", "a number in [0.01, 120]", "--minutes",
        "the match length: the whole match, two equal halves (the only unit of length)"},
       {"keep_replays", "string", "\"\"", "a replay selection", "--keep-replays",
-       "games whose replay is kept in OUT/replays (all, first:N, goals, own_goals, fouls, "
+       "games whose replay is kept in OUT/replays (all, first:N, goals, own_goals, "
+       "fouls, "
        "disallowed, draws; ',' = or, '+' = and)"},
       {"match", "table", "{}", "match conditions", "--match",
        "[match]: every match condition by its dotted key (`pitchlab conditions`)"},
@@ -57,8 +58,9 @@ std::string Text(const std::vector<Row>& rows) {
                           "}  {:<" + std::to_string(wd) + "}  {}\n";
   std::string out = fmt::format(fmt::runtime(row), "key", "type", "default", "meaning");
   for (const Row& r : rows) {
-    out += fmt::format(fmt::runtime(row), r.key, r.type, r.fallback,
-                       r.help + " (" + r.allowed + (r.flag.empty() ? "" : "; " + r.flag) + ")");
+    out += fmt::format(
+        fmt::runtime(row), r.key, r.type, r.fallback,
+        r.help + " (" + r.allowed + (r.flag.empty() ? "" : "; " + r.flag) + ")");
   }
   return out;
 }
@@ -70,8 +72,8 @@ std::string Markdown(const std::vector<Row>& rows, bool flags) {
                             "|---|---|---|---|---|\n";
   for (const Row& r : rows) {
     out += "| `" + r.key + "` | " + r.type + " | `" + r.fallback + "` | " + r.allowed +
-           " | " + (flags ? (r.flag.empty() ? "" : "`" + r.flag + "`") + " | " : "") + r.help +
-           " |\n";
+           " | " + (flags ? (r.flag.empty() ? "" : "`" + r.flag + "`") + " | " : "") +
+           r.help + " |\n";
   }
   return out;
 }

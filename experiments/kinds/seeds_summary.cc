@@ -20,11 +20,13 @@ nlohmann::ordered_json Pick(const nlohmann::ordered_json& from,
 }
 
 // The numbers of one run that a reader compares across seeds.
-nlohmann::ordered_json Headline(const std::string& kind, const nlohmann::ordered_json& s) {
+nlohmann::ordered_json Headline(const std::string& kind,
+                                const nlohmann::ordered_json& s) {
   static const std::initializer_list<const char*> kEncounter = {
-      "games", "wins", "draws", "losses", "score", "score_ci95", "elo", "elo_ci95",
-      "elo_bound", "goal_diff", "goal_diff_ci95"};
-  if (kind == "series") return Pick(s.value("all", nlohmann::ordered_json::object()), kEncounter);
+      "games", "wins",     "draws",     "losses",    "score",         "score_ci95",
+      "elo",   "elo_ci95", "elo_bound", "goal_diff", "goal_diff_ci95"};
+  if (kind == "series")
+    return Pick(s.value("all", nlohmann::ordered_json::object()), kEncounter);
   if (kind == "sprt") {
     nlohmann::ordered_json h = Pick(s, kEncounter);
     if (s.contains("sprt")) h["result"] = s["sprt"].value("result", std::string());
@@ -37,46 +39,51 @@ nlohmann::ordered_json Headline(const std::string& kind, const nlohmann::ordered
     }
     return h;
   }
-  if (kind == "tune") return Pick(s.value("best", nlohmann::ordered_json::object()), {"value", "ci95"});
+  if (kind == "tune")
+    return Pick(s.value("best", nlohmann::ordered_json::object()), {"value", "ci95"});
   return nlohmann::ordered_json::object();
 }
 
 }  // namespace
 
-std::pair<nlohmann::ordered_json, std::string> SeedsSummary(const std::string& name,
-                                                            const std::string& kind,
-                                                            const std::vector<SeedRun>& runs) {
+std::pair<nlohmann::ordered_json, std::string> SeedsSummary(
+    const std::string& name, const std::string& kind, const std::vector<SeedRun>& runs) {
   nlohmann::ordered_json j;
   j["type"] = "pitchlab_seeds";
   j["name"] = name;
   j["kind"] = kind;
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const SeedRun& r : runs) {
-    const nlohmann::ordered_json& s = r.outcome.summary.value(kind, nlohmann::ordered_json());
-    list.push_back({{"seed", r.seed},
-                    {"folder", r.folder},
-                    {"config_hash", r.outcome.summary.value("config_hash", std::string())},
-                    {"headline", Headline(kind, s)}});
+    const nlohmann::ordered_json& s =
+        r.outcome.summary.value(kind, nlohmann::ordered_json());
+    list.push_back(
+        {{"seed", r.seed},
+         {"folder", r.folder},
+         {"config_hash", r.outcome.summary.value("config_hash", std::string())},
+         {"headline", Headline(kind, s)}});
   }
   j["runs"] = list;
 
-  std::string md = fmt::format("# {} over {} seeds\n\nKind {}; each seed's run is a complete "
-                               "folder (its summary.md has everything).\n\n",
-                               name, runs.size(), kind);
+  std::string md = fmt::format(
+      "# {} over {} seeds\n\nKind {}; each seed's run is a complete "
+      "folder (its summary.md has everything).\n\n",
+      name, runs.size(), kind);
   std::vector<std::vector<std::string>> rows;
   if (kind == "series" || kind == "sprt") {
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const auto& h = list[i]["headline"];
-      rows.push_back({std::to_string(runs[i].seed), "[" + runs[i].folder + "](" + runs[i].folder + "/summary.md)",
-                      h.contains("wins") ? fmt::format("{}-{}-{}", h["wins"].get<std::int64_t>(),
-                                                       h["draws"].get<std::int64_t>(),
-                                                       h["losses"].get<std::int64_t>())
-                                         : "n/a",
+      rows.push_back({std::to_string(runs[i].seed),
+                      "[" + runs[i].folder + "](" + runs[i].folder + "/summary.md)",
+                      h.contains("wins")
+                          ? fmt::format("{}-{}-{}", h["wins"].get<std::int64_t>(),
+                                        h["draws"].get<std::int64_t>(),
+                                        h["losses"].get<std::int64_t>())
+                          : "n/a",
                       WithIntervalOf(h, "score"), WithIntervalOf(h, "elo"),
                       WithIntervalOf(h, "goal_diff"), h.value("result", std::string())});
     }
-    md += MarkdownTable({"seed", "folder", "W-D-L", "score", "Elo", "goal diff / game", "SPRT"},
-                        rows);
+    md += MarkdownTable(
+        {"seed", "folder", "W-D-L", "score", "Elo", "goal diff / game", "SPRT"}, rows);
   } else if (kind == "tournament") {
     std::vector<std::string> entrants;
     for (const auto& r : list) {
@@ -90,7 +97,8 @@ std::pair<nlohmann::ordered_json, std::string> SeedsSummary(const std::string& n
     for (const std::string& e : entrants) {
       std::vector<std::string> row = {"`" + e + "`"};
       for (const auto& r : list) {
-        row.push_back(r["headline"].contains(e) ? WithIntervalOf(r["headline"][e], "elo") : "n/a");
+        row.push_back(r["headline"].contains(e) ? WithIntervalOf(r["headline"][e], "elo")
+                                                : "n/a");
       }
       rows.push_back(row);
     }
@@ -98,12 +106,15 @@ std::pair<nlohmann::ordered_json, std::string> SeedsSummary(const std::string& n
   } else {
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const auto& h = list[i]["headline"];
-      rows.push_back({std::to_string(runs[i].seed),
-                      "[" + runs[i].folder + "](" + runs[i].folder + "/summary.md)",
-                      h.contains("value") ? WithInterval(h["value"], h.value("ci95", nlohmann::ordered_json()))
-                                          : "see its summary"});
+      rows.push_back(
+          {std::to_string(runs[i].seed),
+           "[" + runs[i].folder + "](" + runs[i].folder + "/summary.md)",
+           h.contains("value")
+               ? WithInterval(h["value"], h.value("ci95", nlohmann::ordered_json()))
+               : "see its summary"});
     }
-    md += MarkdownTable({"seed", "folder", kind == "tune" ? "best value" : "result"}, rows);
+    md +=
+        MarkdownTable({"seed", "folder", kind == "tune" ? "best value" : "result"}, rows);
   }
   return {j, md};
 }

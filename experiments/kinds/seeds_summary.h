@@ -22,8 +22,7 @@ struct SeedRun {
 };
 
 // seeds.json and seeds.md (deterministic: a function of the runs' summaries).
-std::pair<nlohmann::ordered_json, std::string> SeedsSummary(const std::string& name,
-                                                            const std::string& kind,
-                                                            const std::vector<SeedRun>& runs);
+std::pair<nlohmann::ordered_json, std::string> SeedsSummary(
+    const std::string& name, const std::string& kind, const std::vector<SeedRun>& runs);
 
 }  // namespace pitchlab

@@ -13,7 +13,9 @@ namespace {
 using Self = const TeamMetric&;
 using Stats = const TeamStats&;
 
-double Wins(Self, Stats own, Stats other) { return own.goals > other.goals ? 100.0 : 0.0; }
+double Wins(Self, Stats own, Stats other) {
+  return own.goals > other.goals ? 100.0 : 0.0;
+}
 double StatCount(Self m, Stats s, Stats) { return m.stat->CountOf(s); }
 double FoulsOfKind(Self m, Stats s, Stats) { return s.fouls[m.foul_kind]; }
 double FoulsAndStalemates(Self, Stats s, Stats) { return s.TotalFouls() + s.stalemates; }
@@ -149,18 +151,21 @@ std::string MetricDefinition(const TeamMetric& m, const StatsConfig& c) {
 }
 
 nlohmann::ordered_json StatsDefinitionsJson(const StatsConfig& c) {
-  return {{"possession",
-           {{"rule", PossessionDefinitionName(c.possession)},
-            {"definition", PossessionDefinitionText(c)}}},
-          {"passes", {{"rule", PassDefinitionName(c.passes)}, {"definition", PassDefinitionText(c)}}},
-          {"stalemates",
-           {{"rule", StalemateAttributionName(c.stalemates)},
-            {"definition", StalemateAttributionText(c)}}}};
+  return {
+      {"possession",
+       {{"rule", PossessionDefinitionName(c.possession)},
+        {"definition", PossessionDefinitionText(c)}}},
+      {"passes",
+       {{"rule", PassDefinitionName(c.passes)}, {"definition", PassDefinitionText(c)}}},
+      {"stalemates",
+       {{"rule", StalemateAttributionName(c.stalemates)},
+        {"definition", StalemateAttributionText(c)}}}};
 }
 
 std::string StatsDefinitionsMarkdown(const StatsConfig& c) {
   return "Statistics measured with (match conditions stats.*, engine/stats_config.h): "
-         "possession " + PossessionDefinitionText(c) + "; passes " + PassDefinitionText(c) +
+         "possession " +
+         PossessionDefinitionText(c) + "; passes " + PassDefinitionText(c) +
          "; stalemates " + StalemateAttributionText(c) + ".\n";
 }
 
@@ -173,7 +178,8 @@ std::optional<TeamMetric> FindTeamMetric(std::string_view key) {
   for (const TeamMetric& m : TeamMetrics()) {
     if (m.key == key) return m;
   }
-  if (key.size() > 9 && key.substr(0, 5) == "mode." && key.substr(key.size() - 4) == "_pct") {
+  if (key.size() > 9 && key.substr(0, 5) == "mode." &&
+      key.substr(key.size() - 4) == "_pct") {
     return ModeMetric(std::string(key.substr(5, key.size() - 9)));
   }
   return std::nullopt;

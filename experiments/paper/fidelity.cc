@@ -39,9 +39,12 @@ std::string OursCell(const std::optional<stats::MeanSummary>& om) {
 std::string Escape(const std::string& s) {  // a Markdown table cell
   std::string out;
   for (char ch : s) {
-    if (ch == '|') out += "\\|";
-    else if (ch == '\n') out += ' ';
-    else out += ch;
+    if (ch == '|')
+      out += "\\|";
+    else if (ch == '\n')
+      out += ' ';
+    else
+      out += ch;
   }
   return out;
 }
@@ -49,8 +52,8 @@ std::string Escape(const std::string& s) {  // a Markdown table cell
 }  // namespace
 
 const std::vector<std::string>& FidelityCategories() {
-  static const std::vector<std::string> c = {"definition", "rules", "opponent",
-                                             "physics", "strategy"};
+  static const std::vector<std::string> c = {"definition", "rules", "opponent", "physics",
+                                             "strategy"};
   return c;
 }
 
@@ -84,7 +87,8 @@ std::vector<FidelityNote> FidelityNotesFromToml(const std::string& text,
     for (const FidelityNote& other : notes) {
       if (other.metric == n.metric && other.team == n.team) {
         throw std::invalid_argument(s.At("metric") + "a second note for '" + n.metric +
-                                    "' of the " + n.team + " team; one per metric and team");
+                                    "' of the " + n.team +
+                                    " team; one per metric and team");
       }
     }
     notes.push_back(std::move(n));
@@ -106,7 +110,8 @@ std::vector<FidelityRow> FidelityRows(const std::vector<PaperRow>& rows,
   for (int side = 0; side < 2; ++side) {
     const std::string team = Teams()[side];
     for (const PaperRow& r : rows) {
-      const std::optional<double>& paper = side == 0 ? r.metric.paper_home : r.metric.paper_away;
+      const std::optional<double>& paper =
+          side == 0 ? r.metric.paper_home : r.metric.paper_away;
       if (!paper) continue;
       FidelityRow row;
       row.metric = r.metric.key;
@@ -134,11 +139,13 @@ std::vector<FidelityRow> FidelityRows(const std::vector<PaperRow>& rows,
 
 std::string FidelityTableMarkdown(const std::vector<FidelityRow>& rows) {
   std::string out =
-      "| statistic | team | paper mean | paper range (10 games) | ours [95% CI] | inside? "
+      "| statistic | team | paper mean | paper range (10 games) | ours [95% CI] | "
+      "inside? "
       "| why (category: evidence) |\n|---|---|---|---|---|---|---|\n";
   for (const FidelityRow& r : rows) {
-    const std::string range = r.paper_min ? fmt::format("{:g}–{:g}", *r.paper_min, *r.paper_max)
-                                          : std::string("n/a");
+    const std::string range = r.paper_min
+                                  ? fmt::format("{:g}–{:g}", *r.paper_min, *r.paper_max)
+                                  : std::string("n/a");
     const std::string inside = !r.inside ? "n/a" : *r.inside ? "inside" : "outside";
     std::string why;
     if (r.note) {

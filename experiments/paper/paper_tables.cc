@@ -28,7 +28,8 @@ bool Reports(const std::vector<GameStats>& games, int t, const TeamMetric& m) {
 std::string Cell(const std::optional<stats::MeanSummary>& om) {
   if (!om) return "n/a";
   const stats::MeanSummary& m = *om;
-  if (!std::isfinite(m.ci95.lo) || !std::isfinite(m.ci95.hi)) return fmt::format("{:.2f}", m.mean);
+  if (!std::isfinite(m.ci95.lo) || !std::isfinite(m.ci95.hi))
+    return fmt::format("{:.2f}", m.mean);
   return fmt::format("{:.2f} [{:.2f}, {:.2f}]", m.mean, m.ci95.lo, m.ci95.hi);
 }
 
@@ -72,7 +73,8 @@ std::vector<PaperRow> PaperRowsOfGames(const std::vector<GameStats>& games) {
 
 std::vector<PaperRow> PaperRowsOfEncounter(const nlohmann::ordered_json& encounter) {
   const auto& st = encounter.at("stats");
-  auto ours = [&](const char* side, const std::string& key) -> std::optional<stats::MeanSummary> {
+  auto ours = [&](const char* side,
+                  const std::string& key) -> std::optional<stats::MeanSummary> {
     const auto& team = st.at(side);
     if (!team.contains(key)) return std::nullopt;
     const auto& j = team[key];
@@ -91,26 +93,27 @@ std::vector<PaperRow> PaperRowsOfEncounter(const nlohmann::ordered_json& encount
 
 std::string PaperTableText(const std::vector<PaperRow>& rows, const std::string& a_label,
                            const std::string& b_label) {
-  std::string out = fmt::format("{:<28} {:>24} {:>24} {:>8} {:>8}\n", "per game (mean [95% CI])",
-                                a_label.substr(0, 24), b_label.substr(0, 24), "paper H",
-                                "paper A");
+  std::string out =
+      fmt::format("{:<28} {:>24} {:>24} {:>8} {:>8}\n", "per game (mean [95% CI])",
+                  a_label.substr(0, 24), b_label.substr(0, 24), "paper H", "paper A");
   for (const PaperRow& r : rows) {
     out += fmt::format("{:<28} {:>24} {:>24} {:>8} {:>8}\n", r.metric.label, Cell(r.a),
-                       Cell(r.b), PaperCell(r.metric.paper_home), PaperCell(r.metric.paper_away));
+                       Cell(r.b), PaperCell(r.metric.paper_home),
+                       PaperCell(r.metric.paper_away));
   }
   return out;
 }
 
-std::string PaperTableMarkdown(const std::vector<PaperRow>& rows, const std::string& a_label,
-                               const std::string& b_label) {
+std::string PaperTableMarkdown(const std::vector<PaperRow>& rows,
+                               const std::string& a_label, const std::string& b_label) {
   std::string out = fmt::format(
       "| per game | paper: its team | ours: {} [95% CI] | paper: default team | ours: {} "
       "[95% CI] |\n|---|---|---|---|---|\n",
       a_label, b_label);
   for (const PaperRow& r : rows) {
     out += fmt::format("| {} | {} | {} | {} | {} |\n", r.metric.label,
-                       PaperCell(r.metric.paper_home), Cell(r.a), PaperCell(r.metric.paper_away),
-                       Cell(r.b));
+                       PaperCell(r.metric.paper_home), Cell(r.a),
+                       PaperCell(r.metric.paper_away), Cell(r.b));
   }
   return out;
 }
@@ -131,7 +134,8 @@ nlohmann::ordered_json PaperTableJson(const std::vector<PaperRow>& rows) {
 
 bool IsPaperPairing(const std::string& a_spec, const std::string& b_spec) {
   try {
-    return ParseSpec(a_spec).name == "principle" && ParseSpec(b_spec).name == "simurosot_default";
+    return ParseSpec(a_spec).name == "principle" &&
+           ParseSpec(b_spec).name == "simurosot_default";
   } catch (const std::invalid_argument&) {
     return false;
   }

@@ -35,8 +35,8 @@ std::vector<PaperRow> PaperRowsOfEncounter(const nlohmann::ordered_json& encount
 // ({metric: {"label", "paper": [home, away], "a": {"mean", "ci95"}, "b": ...}}).
 std::string PaperTableText(const std::vector<PaperRow>& rows, const std::string& a_label,
                            const std::string& b_label);
-std::string PaperTableMarkdown(const std::vector<PaperRow>& rows, const std::string& a_label,
-                               const std::string& b_label);
+std::string PaperTableMarkdown(const std::vector<PaperRow>& rows,
+                               const std::string& a_label, const std::string& b_label);
 nlohmann::ordered_json PaperTableJson(const std::vector<PaperRow>& rows);
 
 // True when a series is the paper's pairing: a's strategy is `principle` and b's is

@@ -41,13 +41,14 @@ std::vector<double> Edges(const std::vector<double>& c) {
 
 void CheckHeatmap(const Heatmap& map) {
   if (map.x.empty() || map.y.empty()) {
-    throw std::invalid_argument("heatmap '" + map.title + "': x and y grids must not be empty");
+    throw std::invalid_argument("heatmap '" + map.title +
+                                "': x and y grids must not be empty");
   }
   if (map.values.size() != map.x.size() * map.y.size()) {
     throw std::invalid_argument("heatmap '" + map.title + "': values has " +
-                                std::to_string(map.values.size()) + " entries; expected x (" +
-                                std::to_string(map.x.size()) + ") * y (" +
-                                std::to_string(map.y.size()) + ")");
+                                std::to_string(map.values.size()) +
+                                " entries; expected x (" + std::to_string(map.x.size()) +
+                                ") * y (" + std::to_string(map.y.size()) + ")");
   }
   for (double v : map.x) {
     if (!std::isfinite(v)) throw std::invalid_argument("heatmap: x grid must be finite");
@@ -93,11 +94,13 @@ std::string Cells(const Heatmap& map, const svg::Frame& f, const std::vector<dou
       const double y0 = f.Y(ye[iy + 1]), y1 = f.Y(ye[iy]);
       const std::string fill =
           std::isfinite(v) ? Diverging((v - vlo) / (vhi - vlo)) : std::string("#bdbdbd");
-      out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n",
-                         svg::Num(x0), svg::Num(y0), svg::Num(x1 - x0), svg::Num(y1 - y0), fill);
+      out += fmt::format(
+          "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n",
+          svg::Num(x0), svg::Num(y0), svg::Num(x1 - x0), svg::Num(y1 - y0), fill);
       if (labels) {
-        out += svg::Text(0.5 * (x0 + x1), 0.5 * (y0 + y1) + 4,
-                         std::isfinite(v) ? fmt::format("{:.3g}", v) : "n/a", "middle", 10);
+        out +=
+            svg::Text(0.5 * (x0 + x1), 0.5 * (y0 + y1) + 4,
+                      std::isfinite(v) ? fmt::format("{:.3g}", v) : "n/a", "middle", 10);
       }
     }
   }
@@ -105,7 +108,8 @@ std::string Cells(const Heatmap& map, const svg::Frame& f, const std::vector<dou
 }
 
 // The colour bar right of the map `f`.
-std::string ColourBar(const svg::Frame& f, double vlo, double vhi, const std::string& label) {
+std::string ColourBar(const svg::Frame& f, double vlo, double vhi,
+                      const std::string& label) {
   svg::Frame bar;
   bar.left = f.left + f.width + 40;
   bar.top = f.top;
@@ -117,14 +121,17 @@ std::string ColourBar(const svg::Frame& f, double vlo, double vhi, const std::st
   constexpr int kSteps = 32;
   std::string out;
   for (int k = 0; k < kSteps; ++k) {
-    const double a = vlo + (vhi - vlo) * k / kSteps, b = vlo + (vhi - vlo) * (k + 1) / kSteps;
-    out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n",
-                       svg::Num(bar.left), svg::Num(bar.Y(b)), svg::Num(bar.width),
-                       svg::Num(bar.Y(a) - bar.Y(b)), Diverging((k + 0.5) / kSteps));
+    const double a = vlo + (vhi - vlo) * k / kSteps,
+                 b = vlo + (vhi - vlo) * (k + 1) / kSteps;
+    out +=
+        fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n",
+                    svg::Num(bar.left), svg::Num(bar.Y(b)), svg::Num(bar.width),
+                    svg::Num(bar.Y(a) - bar.Y(b)), Diverging((k + 0.5) / kSteps));
   }
   for (double t : bar.y.ticks) {
     if (t < vlo - 1e-12 || t > vhi + 1e-12) continue;
-    out += svg::Text(bar.left + bar.width + 5, bar.Y(t) + 4, svg::TickLabel(t), "start", 10);
+    out +=
+        svg::Text(bar.left + bar.width + 5, bar.Y(t) + 4, svg::TickLabel(t), "start", 10);
   }
   return out + svg::Text(bar.left + bar.width / 2, bar.top - 8, label, "middle", 11);
 }

@@ -51,8 +51,10 @@ nlohmann::ordered_json GitState(const std::string& dir) {
     j["commit"] = out.substr(0, 40);
     std::string status;
     // From the top of the checkout, results/ aside (see manifest.h).
-    if (Capture(git + " status --porcelain -- \":(top)\" \":(top,exclude)results\" 2>/dev/null",
-                &status)) {
+    if (Capture(
+            git +
+                " status --porcelain -- \":(top)\" \":(top,exclude)results\" 2>/dev/null",
+            &status)) {
       j["dirty"] = !status.empty();
     } else {
       j["dirty"] = "unknown";
@@ -109,11 +111,10 @@ nlohmann::ordered_json ManifestJson(const ManifestInput& in) {
   if (!in.specs_dir.empty() && !in.out_dir.empty()) {
     std::error_code ec;
     const std::filesystem::path out = std::filesystem::absolute(in.out_dir, ec);
-    j["specs_folder"] =
-        std::filesystem::path(in.specs_dir)
-            .lexically_normal()
-            .lexically_relative(out.lexically_normal())
-            .string();
+    j["specs_folder"] = std::filesystem::path(in.specs_dir)
+                            .lexically_normal()
+                            .lexically_relative(out.lexically_normal())
+                            .string();
   }
   std::string dir = std::filesystem::path(in.config_path).parent_path().string();
   j["git"] = GitState(dir.empty() ? "." : dir);

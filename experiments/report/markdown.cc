@@ -58,7 +58,8 @@ std::string WithInterval(const nlohmann::ordered_json& m) {
 
 std::string WithIntervalOf(const nlohmann::ordered_json& obj, const std::string& key) {
   if (!obj.contains(key)) return "n/a";
-  const nlohmann::ordered_json bound = obj.value(key + "_bound", nlohmann::ordered_json());
+  const nlohmann::ordered_json bound =
+      obj.value(key + "_bound", nlohmann::ordered_json());
   if (bound.is_object() && bound.value("elo", nlohmann::ordered_json()).is_number()) {
     const double b = bound["elo"].get<double>();
     return fmt::format("{} {:+.0f} (one-sided {:.0f}%)",

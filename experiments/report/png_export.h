@@ -15,6 +15,7 @@ std::string FindRsvgConvert();
 // Converts `svg` into `png` (written to a hidden temporary beside it, then renamed, so
 // a failure leaves no half-written PNG) with the tool `tool`. Returns "" on success,
 // else what went wrong ("rsvg-convert exited with status 1 on 'ratings.svg'").
-std::string SvgToPng(const std::string& tool, const std::string& svg, const std::string& png);
+std::string SvgToPng(const std::string& tool, const std::string& svg,
+                     const std::string& png);
 
 }  // namespace pitchlab

@@ -1,4 +1,5 @@
-// A game line's outcome (experiments/run/stream/game_stream.h) as every reduction scores it.
+// A game line's outcome (experiments/run/stream/game_stream.h) as every reduction scores
+// it.
 //
 // FORFEITS. A game that ended because a team could not go on (it crashed, exited, hung
 // past its time limit, could not be loaded or wrote non-finite wheel commands:

@@ -23,8 +23,9 @@ GameRun::GameRun(const nlohmann::ordered_json& header, GameRunOptions options)
     options_.replay_dir = options_.out_dir + "/replays";
   }
   if (!options_.keep_replays.SelectsNothing() && options_.replay_dir.empty()) {
-    throw std::invalid_argument("keep_replays '" + options_.keep_replays.text() +
-                                "' needs a folder for the replays (no output folder given)");
+    throw std::invalid_argument(
+        "keep_replays '" + options_.keep_replays.text() +
+        "' needs a folder for the replays (no output folder given)");
   }
   if (options_.out_dir.empty()) return;
   std::error_code ec;
@@ -61,16 +62,18 @@ GameRun::GameRun(const nlohmann::ordered_json& header, GameRunOptions options)
                                          remove_kept_replays);
   if (!stream_->extended().empty()) {
     if (stream_->renumbered()) {
-      std::cerr << "pitchlab: extending the run in '" << options_.out_dir << "' ("
-                << stream_->extended() << "): its " << stream_->reusable()->size()
-                << " games are kept (in games.jsonl.extending until each is written again "
-                   "in the larger run's order) and only the new encounters' games are "
-                   "played\n";
+      std::cerr
+          << "pitchlab: extending the run in '" << options_.out_dir << "' ("
+          << stream_->extended() << "): its " << stream_->reusable()->size()
+          << " games are kept (in games.jsonl.extending until each is written again "
+             "in the larger run's order) and only the new encounters' games are "
+             "played\n";
     } else {
-      std::cerr << "pitchlab: extending the run in '" << options_.out_dir << "' ("
-                << stream_->extended() << "): of its " << stream_->existing_games()
-                << " games, those the larger run asks for are kept and only the others are "
-                   "played\n";
+      std::cerr
+          << "pitchlab: extending the run in '" << options_.out_dir << "' ("
+          << stream_->extended() << "): of its " << stream_->existing_games()
+          << " games, those the larger run asks for are kept and only the others are "
+             "played\n";
     }
   }
   if (!stream_->recovery().empty()) {
@@ -94,7 +97,7 @@ GameRun::~GameRun() {
 std::string GameRun::StoredGameDifference(const Job& job,
                                           const nlohmann::ordered_json& game) const {
   const std::pair<const char*, nlohmann::ordered_json> want[] = {
-      {"encounter", job.encounter}, {"pair", job.pair},           {"side", job.side},
+      {"encounter", job.encounter}, {"pair", job.pair},        {"side", job.side},
       {"home", job.home_spec()},    {"away", job.away_spec()}, {"seed", job.seed}};
   for (const auto& [key, value] : want) {
     if (game.at(key) != value) return key;
@@ -104,15 +107,17 @@ std::string GameRun::StoredGameDifference(const Job& job,
 
 void GameRun::CheckStoredGame(const Job& job, const nlohmann::ordered_json& game) const {
   const std::pair<const char*, nlohmann::ordered_json> want[] = {
-      {"encounter", job.encounter}, {"pair", job.pair},           {"side", job.side},
+      {"encounter", job.encounter}, {"pair", job.pair},        {"side", job.side},
       {"home", job.home_spec()},    {"away", job.away_spec()}, {"seed", job.seed}};
   for (const auto& [key, value] : want) {
     if (game.at(key) != value) {
       throw std::runtime_error(fmt::format(
-          "{}:{}: game {} is not the game this run asks for (field '{}' is {}, this run's "
+          "{}:{}: game {} is not the game this run asks for (field '{}' is {}, this "
+          "run's "
           "is {}); the file belongs to another run: use another output folder, or delete "
           "it to start over",
-          stream_->path(), job.index + 2, job.index, key, game.at(key).dump(), value.dump()));
+          stream_->path(), job.index + 2, job.index, key, game.at(key).dump(),
+          value.dump()));
     }
   }
 }
@@ -120,7 +125,8 @@ void GameRun::CheckStoredGame(const Job& job, const nlohmann::ordered_json& game
 // Feeds the stored games of jobs job_at(0), ... to the sink; returns the first job not
 // taken from the stream.
 std::int64_t GameRun::TakeStored(const std::function<Job(std::int64_t)>& job_at,
-                                 std::int64_t count, const GameSink& sink, bool* stopped) {
+                                 std::int64_t count, const GameSink& sink,
+                                 bool* stopped) {
   MissingReplays missing(options_.keep_replays, options_.replay_dir);
   const bool keep = !options_.keep_replays.SelectsNothing();
   std::int64_t j = 0;
@@ -131,12 +137,14 @@ std::int64_t GameRun::TakeStored(const std::function<Job(std::int64_t)>& job_at,
     if (!stream_->extended().empty()) {
       if (const std::string field = StoredGameDifference(job, game); !field.empty()) {
         const std::string kept = stream_->DropFromLastRead();
-        std::cerr << "pitchlab: the extended run asks for other games than the stored ones "
-                     "from game "
-                  << job.index << " on (field '" << field
-                  << "' differs): those are played again"
-                  << (kept.empty() ? std::string() : " (the stored lines are kept in '" + kept + "')")
-                  << "\n";
+        std::cerr
+            << "pitchlab: the extended run asks for other games than the stored ones "
+               "from game "
+            << job.index << " on (field '" << field
+            << "' differs): those are played again"
+            << (kept.empty() ? std::string()
+                             : " (the stored lines are kept in '" + kept + "')")
+            << "\n";
         break;
       }
     }
@@ -208,7 +216,8 @@ bool GameRun::PlayRest(const std::function<Job(std::int64_t)>& job_at, std::int6
     }
   }
   const bool all = reusable == nullptr || reusable->size() == 0;
-  const std::int64_t n_play = all ? count - begin : static_cast<std::int64_t>(to_play.size());
+  const std::int64_t n_play =
+      all ? count - begin : static_cast<std::int64_t>(to_play.size());
   auto position = [&](std::int64_t k) { return all ? begin + k : to_play[k]; };
 
   bool stopped = false;
@@ -247,7 +256,8 @@ bool GameRun::PlayRest(const std::function<Job(std::int64_t)>& job_at, std::int6
           // The run stopped at a stored game before this one: its line is never written,
           // so neither is the replay the batch runner kept for it.
           std::error_code ignored;
-          std::filesystem::remove(KeptReplayPath(options_.replay_dir, job.index), ignored);
+          std::filesystem::remove(KeptReplayPath(options_.replay_dir, job.index),
+                                  ignored);
           return false;
         }
         cursor = pos + 1;
@@ -271,7 +281,8 @@ bool GameRun::PlayRest(const std::function<Job(std::int64_t)>& job_at, std::int6
   if (!stopped && !all) take_until(count);
   if (stream_ != nullptr) stream_->Sync();
   missing.Write(options_.threads);  // the selected stored games, under their new numbers
-  if (reusable != nullptr) reusable->RemoveFileWhenEmpty();  // after the Sync: all in stream
+  if (reusable != nullptr)
+    reusable->RemoveFileWhenEmpty();  // after the Sync: all in stream
   return !stopped;
 }
 
@@ -280,7 +291,8 @@ GamesPlayed PlaySchedule(const Schedule& schedule, const nlohmann::ordered_json&
                          const std::string& label, const GameSink& sink,
                          const Progress::StatusFn& status) {
   GameRun run(header, options);
-  Progress bar(label, schedule.size() - std::min(run.stored(), schedule.size()), progress);
+  Progress bar(label, schedule.size() - std::min(run.stored(), schedule.size()),
+               progress);
   run.ShowProgress(&bar, status);
   run.Play(schedule, sink);
   bar.Finish(status ? status() : std::string());

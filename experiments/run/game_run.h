@@ -27,10 +27,10 @@
 #include <string>
 #include <vector>
 
-#include "experiments/run/stream/game_stream.h"
 #include "experiments/run/job.h"
 #include "experiments/run/progress.h"
 #include "experiments/run/replays/replay_selection.h"
+#include "experiments/run/stream/game_stream.h"
 
 namespace pitchlab {
 
@@ -85,9 +85,9 @@ class GameRun {
     status_ = std::move(status);
   }
 
-  std::int64_t games() const { return next_; }        // stream numbers handed out
-  std::int64_t played() const { return played_; }     // played by this process
-  std::int64_t resumed() const { return resumed_; }   // taken from the stream
+  std::int64_t games() const { return next_; }       // stream numbers handed out
+  std::int64_t played() const { return played_; }    // played by this process
+  std::int64_t resumed() const { return resumed_; }  // taken from the stream
   // Games of the run so far (resumed or played) that keep_replays selects.
   std::int64_t replays_selected() const { return replays_selected_; }
   // Games in the stream when it was opened, and those of a run being extended with
@@ -100,7 +100,8 @@ class GameRun {
 
  private:
   // "" when `game` is the game `job` asks for, else the first field that differs.
-  std::string StoredGameDifference(const Job& job, const nlohmann::ordered_json& game) const;
+  std::string StoredGameDifference(const Job& job,
+                                   const nlohmann::ordered_json& game) const;
   void CheckStoredGame(const Job& job, const nlohmann::ordered_json& game) const;
   std::int64_t TakeStored(const std::function<Job(std::int64_t)>& job_at,
                           std::int64_t count, const GameSink& sink, bool* stopped);

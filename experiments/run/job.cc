@@ -1,7 +1,5 @@
 #include "experiments/run/job.h"
 
-#include "strategies/core/display_name.h"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -9,11 +7,13 @@
 #include <stdexcept>
 
 #include "base/rng.h"
+#include "strategies/core/display_name.h"
 
 namespace pitchlab {
 
 EntrantPtr MakeEntrant(const std::string& spec, const std::string& base_dir) {
-  // A name= is a label (strategies/core/display_name.h): the game records the spec without it.
+  // A name= is a label (strategies/core/display_name.h): the game records the spec
+  // without it.
   return std::make_shared<const Entrant>(
       Entrant{WithoutDisplayName(spec), DefineStrategy(spec, base_dir)});
 }
@@ -36,11 +36,13 @@ std::string DuplicateEntrantError(const std::vector<EntrantPtr>& entrants) {
   for (std::size_t i = 0; i < entrants.size(); ++i) {
     for (std::size_t j = i + 1; j < entrants.size(); ++j) {
       const bool same_text = entrants[i]->spec == entrants[j]->spec;
-      if (!same_text && entrants[i]->def->resolved != entrants[j]->def->resolved) continue;
+      if (!same_text && entrants[i]->def->resolved != entrants[j]->def->resolved)
+        continue;
       return fmt::format(
-          "entrants {} and {} ('{}'{}) are the same team; every entrant must differ", i + 1,
-          j + 1, entrants[i]->spec,
-          same_text ? std::string() : " and '" + entrants[j]->spec + "', which resolve alike");
+          "entrants {} and {} ('{}'{}) are the same team; every entrant must differ",
+          i + 1, j + 1, entrants[i]->spec,
+          same_text ? std::string()
+                    : " and '" + entrants[j]->spec + "', which resolve alike");
     }
   }
   return "";
@@ -88,14 +90,16 @@ Schedule::Schedule(std::vector<EntrantPtr> entrants, std::vector<EncounterDef> e
   for (const EncounterDef& e : encounters_) {
     if (e.a < 0 || e.b < 0 || e.a >= static_cast<int>(entrants_.size()) ||
         e.b >= static_cast<int>(entrants_.size())) {
-      throw std::invalid_argument("schedule: encounter names an entrant that does not exist");
+      throw std::invalid_argument(
+          "schedule: encounter names an entrant that does not exist");
     }
   }
   std::set<std::pair<int, int>> pairs_of_entrants;
   for (const EncounterDef& e : encounters_) {
     if (!pairs_of_entrants.emplace(std::min(e.a, e.b), std::max(e.a, e.b)).second) {
       throw std::invalid_argument(fmt::format(
-          "schedule: two encounters pair entrants {} and {} (they would share seeds)", e.a, e.b));
+          "schedule: two encounters pair entrants {} and {} (they would share seeds)",
+          e.a, e.b));
     }
   }
   if (entrants_.size() > static_cast<std::size_t>(kMaxScheduleEntrants)) {
@@ -106,7 +110,8 @@ Schedule::Schedule(std::vector<EntrantPtr> entrants, std::vector<EncounterDef> e
   }
   if (pairs_ < 0) throw std::invalid_argument("schedule: pairs must be >= 0");
   if (pairs_ > kMaxEncounterPairs) {
-    throw std::invalid_argument(fmt::format("schedule: at most {} pairs per encounter", kMaxEncounterPairs));
+    throw std::invalid_argument(
+        fmt::format("schedule: at most {} pairs per encounter", kMaxEncounterPairs));
   }
   if (match_ == nullptr) throw std::invalid_argument("schedule: no match config");
 }

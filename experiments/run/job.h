@@ -108,8 +108,8 @@ inline constexpr std::int64_t kMaxEncounterPairs = std::int64_t{1} << 32;
 // The jobs of `pairs` pairs per encounter, pair-major (pair 0 of every encounter, then
 // pair 1, ...) so a run cut short still covers every encounter evenly. Job 2i + s is
 // side s of the i-th pair in that order; its seed follows the contract above. No two
-// encounters may name the same two entrants (they would share their seeds). Jobs are made on
-// demand (At), so a schedule of any length costs the same memory.
+// encounters may name the same two entrants (they would share their seeds). Jobs are made
+// on demand (At), so a schedule of any length costs the same memory.
 class Schedule {
  public:
   Schedule(std::vector<EntrantPtr> entrants, std::vector<EncounterDef> encounters,

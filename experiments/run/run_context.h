@@ -27,18 +27,18 @@ struct RunContext {
   std::string base_dir;
 
   // ---- how it runs (changes no game)
-  int threads = 0;          // 0 = all cores
-  std::string out_dir;      // "" = nothing written, nothing resumed
-  std::string replay_dir;   // kept replays; "" = out_dir + "/replays"
-  bool progress = true;     // a progress line on stderr (quiet when not a terminal)
+  int threads = 0;         // 0 = all cores
+  std::string out_dir;     // "" = nothing written, nothing resumed
+  std::string replay_dir;  // kept replays; "" = out_dir + "/replays"
+  bool progress = true;    // a progress line on stderr (quiet when not a terminal)
   ReplaySelection keep_replays;
 
   // The runner's options for this run, with the stream header's keys that may grow
   // (growable) or gain entries at their end (appendable) on a rerun (game_run.h).
   GameRunOptions RunnerOptions(std::vector<std::string> growable = {},
                                std::vector<std::string> appendable = {}) const {
-    return {out_dir, replay_dir, keep_replays, threads, std::move(growable),
-            std::move(appendable)};
+    return {out_dir, replay_dir,          keep_replays,
+            threads, std::move(growable), std::move(appendable)};
   }
 };
 

@@ -68,10 +68,11 @@ void ReadRobots(const TomlSection& top, int team, bool poses_required,
   const std::vector<const toml::table*> tables = top.Tables(key);
   if (tables.empty()) {
     if (poses_required) {
-      throw std::invalid_argument(
-          top.Where(key) + ": missing [[" + key + "]] tables: kickoff = \"none\" starts "
-          "from the given poses, so give all " + std::to_string(kRobotsPerTeam) +
-          " robots (robot 0 the goalkeeper)");
+      throw std::invalid_argument(top.Where(key) + ": missing [[" + key +
+                                  "]] tables: kickoff = \"none\" starts "
+                                  "from the given poses, so give all " +
+                                  std::to_string(kRobotsPerTeam) +
+                                  " robots (robot 0 the goalkeeper)");
     }
     return;
   }
@@ -101,10 +102,11 @@ void ReadRobots(const TomlSection& top, int team, bool poses_required,
     if (const auto w = Pair(s, "wheels", "left, right in m/s")) {
       if (std::abs(w->x) > max_wheel || std::abs(w->y) > max_wheel) {
         throw std::invalid_argument(
-            s.At("wheels") + fmt::format("[{}, {}] exceeds the wheel speed limit; allowed: "
-                                         "each in [-{}, {}] m/s",
-                                         FormatDouble(w->x), FormatDouble(w->y),
-                                         FormatDouble(max_wheel), FormatDouble(max_wheel)));
+            s.At("wheels") +
+            fmt::format("[{}, {}] exceeds the wheel speed limit; allowed: "
+                        "each in [-{}, {}] m/s",
+                        FormatDouble(w->x), FormatDouble(w->y), FormatDouble(max_wheel),
+                        FormatDouble(max_wheel)));
       }
       robot.wheels = WheelCommand{w->x, w->y};
     }
@@ -119,7 +121,8 @@ void CheckDrivers(const TomlSection& top, int team, const ScenarioTeam& t) {
   if (t.def && held == kRobotsPerTeam) {
     throw std::invalid_argument(top.At(spec_key) + "drives no robot: every [[" +
                                 kTeamKeys[team] + "]] robot has wheels; remove " +
-                                spec_key + " or the wheels of the robots it should drive");
+                                spec_key +
+                                " or the wheels of the robots it should drive");
   }
   if (!t.def && held > 0 && held < kRobotsPerTeam) {
     for (int r = 0; r < kRobotsPerTeam; ++r) {
@@ -129,7 +132,8 @@ void CheckDrivers(const TomlSection& top, int team, const ScenarioTeam& t) {
           std::to_string(r) + "].wheels': missing: some " + kTeamKeys[team] +
           " robots have wheels and there is no " + spec_key +
           " to drive the others; allowed: wheels on every robot, a " + spec_key +
-          " for the robots without (" + spec_key + " = \"idle\" keeps them still), or "
+          " for the robots without (" + spec_key +
+          " = \"idle\" keeps them still), or "
           "neither (all idle)");
     }
   }
@@ -146,16 +150,19 @@ ScenarioFile ParseScenarioFile(const std::string& text, const std::string& path)
   ScenarioFile f;
   f.path = path;
   if (!top.Has("seconds")) {
-    throw std::invalid_argument(top.Where("seconds") + ": missing required key 'seconds' "
+    throw std::invalid_argument(top.Where("seconds") +
+                                ": missing required key 'seconds' "
                                 "(match time to play, in s, > 0)");
   }
   f.seconds = top.Double("seconds", 0.0, 0.0, kMaxScenarioSeconds);
   if (!(f.seconds > 0.0)) {
     throw std::invalid_argument(top.At("seconds") + "must be > 0 s (and at most " +
-                                FormatDouble(kMaxScenarioSeconds) + " s, one half), got 0");
+                                FormatDouble(kMaxScenarioSeconds) +
+                                " s, one half), got 0");
   }
   if (!top.Has("kickoff")) {
-    throw std::invalid_argument(top.Where("kickoff") + ": missing required key 'kickoff' "
+    throw std::invalid_argument(top.Where("kickoff") +
+                                ": missing required key 'kickoff' "
                                 "(\"none\", \"home\" or \"away\")");
   }
   const std::string kickoff = top.Choice("kickoff", "none", {"none", "home", "away"});
@@ -168,8 +175,10 @@ ScenarioFile ParseScenarioFile(const std::string& text, const std::string& path)
   const bool poses_required = !f.kickoff_team;
   const toml::table* ball = top.Table("ball");
   if (ball == nullptr && poses_required) {
-    throw std::invalid_argument(top.Where("ball") + ": missing [ball] table: kickoff = "
-                                "\"none\" starts from the given ball (pos = [x, y] in m)");
+    throw std::invalid_argument(
+        top.Where("ball") +
+        ": missing [ball] table: kickoff = "
+        "\"none\" starts from the given ball (pos = [x, y] in m)");
   }
   if (ball != nullptr) {
     const TomlSection b(path, *ball, "ball");
@@ -187,8 +196,9 @@ ScenarioFile ParseScenarioFile(const std::string& text, const std::string& path)
     team.spec = top.String(kSpecKeys[t], "");
     if (top.Has(kSpecKeys[t])) {
       if (team.spec.empty()) {
-        throw std::invalid_argument(top.At(kSpecKeys[t]) +
-                                    "must be a strategy spec, e.g. \"principle\"; got \"\"");
+        throw std::invalid_argument(
+            top.At(kSpecKeys[t]) +
+            "must be a strategy spec, e.g. \"principle\"; got \"\"");
       }
       try {
         team.def = DefineStrategy(team.spec, BaseDirOf(path));
@@ -203,7 +213,8 @@ ScenarioFile ParseScenarioFile(const std::string& text, const std::string& path)
 }
 
 ScenarioFile ReadScenarioFile(const std::string& path) {
-  return ParseScenarioFile(ReadTextFile(path, "scenario file", kMaxScenarioFileBytes), path);
+  return ParseScenarioFile(ReadTextFile(path, "scenario file", kMaxScenarioFileBytes),
+                           path);
 }
 
 }  // namespace pitchlab

@@ -36,26 +36,26 @@
 namespace pitchlab {
 
 struct ScenarioRobot {
-  Vec2 pos;              // (m)
-  double heading = 0.0;  // (rad)
-  Vec2 vel;              // (m/s)
+  Vec2 pos;                            // (m)
+  double heading = 0.0;                // (rad)
+  Vec2 vel;                            // (m/s)
   std::optional<WheelCommand> wheels;  // held (m/s); none: the team's spec drives it
 };
 
 struct ScenarioTeam {
   bool robots_given = false;  // [[home]] / [[away]] present
   std::array<ScenarioRobot, kRobotsPerTeam> robots{};
-  std::string spec;     // "" = none
-  StrategyDefPtr def;   // resolved `spec` (null when none)
+  std::string spec;    // "" = none
+  StrategyDefPtr def;  // resolved `spec` (null when none)
 };
 
 struct ScenarioFile {
   std::string path;
-  double seconds = 0.0;              // (s)
-  std::optional<int> kickoff_team;   // none: start in play
-  std::uint64_t seed = 1;            // the run seed (scenario_run.h)
-  int half = 1;                      // 1 or 2
-  Vec2 ball_pos, ball_vel;           // (m), (m/s)
+  double seconds = 0.0;             // (s)
+  std::optional<int> kickoff_team;  // none: start in play
+  std::uint64_t seed = 1;           // the run seed (scenario_run.h)
+  int half = 1;                     // 1 or 2
+  Vec2 ball_pos, ball_vel;          // (m), (m/s)
   std::array<ScenarioTeam, kTeams> teams;
 };
 

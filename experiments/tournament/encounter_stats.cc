@@ -33,7 +33,8 @@ void EncounterStats::Add(const Job& job, const nlohmann::ordered_json& game) {
       for (const auto& [k, v] : *game) {
         if (!samples_[s].contains(k)) {
           names_[s].push_back(k);
-          samples_[s][k].assign(pair_count_, 0.0);  // a metric first seen now was 0 before
+          samples_[s][k].assign(pair_count_,
+                                0.0);  // a metric first seen now was 0 before
         }
         sum[k] += 0.5 * v;
       }

@@ -1,9 +1,10 @@
 // Every statistic of one encounter (entrant a against entrant b) with its 95% interval,
 // fed game by game in job order: the tournament tally (W/D/L, score, Elo, goal
 // difference; experiments/tournament/encounter_tally.h) plus, for each team, the mean
-// per game of every metric of experiments/metrics/team_metrics.h. The sample is a side-swapped
-// pair (the mean of its two games), so intervals account for the seed the pair shares:
-// mean +- t * sd / sqrt(pairs) (stats::SummarizeMean; infinite with one pair).
+// per game of every metric of experiments/metrics/team_metrics.h. The sample is a
+// side-swapped pair (the mean of its two games), so intervals account for the seed the
+// pair shares: mean +- t * sd / sqrt(pairs) (stats::SummarizeMean; infinite with one
+// pair).
 #pragma once
 
 #include <array>

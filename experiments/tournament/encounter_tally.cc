@@ -5,8 +5,8 @@
 
 #include "base/json_number.h"
 #include "experiments/run/game_outcome.h"
-#include "experiments/stats/elo.h"
 #include "experiments/stats/distributions.h"
+#include "experiments/stats/elo.h"
 
 namespace pitchlab {
 
@@ -27,9 +27,12 @@ void EncounterTally::Add(const Job& job, const nlohmann::ordered_json& game) {
   const int a_goals = a.goals, b_goals = a.against;
   const double points = a.points;
   if (ForfeitOf(game)) ++(a.forfeited ? forfeits_a_ : forfeits_b_);
-  if (points == 1.0) ++games_.wins;
-  else if (points == 0.5) ++games_.draws;
-  else ++games_.losses;
+  if (points == 1.0)
+    ++games_.wins;
+  else if (points == 0.5)
+    ++games_.draws;
+  else
+    ++games_.losses;
   if (open_pair_ == job.pair) {
     pairs_.AddPair(open_points_, points);
     goal_diff_.Add(0.5 * (open_goal_diff_ + (a_goals - b_goals)));

@@ -25,7 +25,8 @@ std::vector<StatSummary> SummarizeTeam(const std::vector<GameStats>& records, in
   std::vector<std::string> order;
   std::map<std::string, std::vector<double>> values;
   for (std::size_t g = 0; g < records.size(); ++g) {
-    for (const auto& [name, v] : TeamMetricValues(records[g][team], records[g][1 - team])) {
+    for (const auto& [name, v] :
+         TeamMetricValues(records[g][team], records[g][1 - team])) {
       auto [it, inserted] = values.try_emplace(name);
       if (inserted) order.push_back(name);
       it->second.resize(g, 0.0);
@@ -88,15 +89,17 @@ namespace pitchlab {
 std::string SeriesTable(const SeriesSummary& s, const std::string& a_label,
                         const std::string& b_label) {
   std::string out;
-  out += fmt::format("{:<32} {:>20} {:>20}\n", "statistic (per game)", a_label.substr(0, 20),
-                     b_label.substr(0, 20));
-  auto cell = [](const StatSummary& st) { return fmt::format("{:.2f} ± {:.2f}", st.mean, st.sd); };
+  out += fmt::format("{:<32} {:>20} {:>20}\n", "statistic (per game)",
+                     a_label.substr(0, 20), b_label.substr(0, 20));
+  auto cell = [](const StatSummary& st) {
+    return fmt::format("{:.2f} ± {:.2f}", st.mean, st.sd);
+  };
   for (std::size_t i = 0; i < s.a.size() && i < s.b.size(); ++i) {
     out += fmt::format("{:<32} {:>21} {:>21}\n", s.a[i].name, cell(s.a[i]), cell(s.b[i]));
   }
-  out += fmt::format("{} games: {} won {}, drew {}, lost {}; goal difference {:.2f} ± {:.2f}\n",
-                     s.games, a_label, s.a_wins, s.draws, s.b_wins, s.goal_diff_mean,
-                     s.goal_diff_sd);
+  out += fmt::format(
+      "{} games: {} won {}, drew {}, lost {}; goal difference {:.2f} ± {:.2f}\n", s.games,
+      a_label, s.a_wins, s.draws, s.b_wins, s.goal_diff_mean, s.goal_diff_sd);
   return out;
 }
 

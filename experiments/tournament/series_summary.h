@@ -3,10 +3,9 @@
 // object of `pitchlab match --json`.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "experiments/metrics/team_stats_json.h"
 

@@ -7,11 +7,11 @@
 #include <stdexcept>
 
 #include "base/csv.h"
-#include "strategies/core/display_name.h"
 #include "engine/match_config_json.h"
 #include "experiments/run/game_run.h"
 #include "experiments/stats/ratings.h"
 #include "experiments/tournament/standings.h"
+#include "strategies/core/display_name.h"
 
 namespace pitchlab {
 namespace {
@@ -58,7 +58,8 @@ void CheckDef(const TournamentDef& def, const RunContext& run) {
     throw std::invalid_argument("tournament: needs at least two entrants; got " +
                                 std::to_string(def.entrants.size()));
   }
-  if (run.pairs < 1) throw std::invalid_argument("tournament: --pairs must be at least 1");
+  if (run.pairs < 1)
+    throw std::invalid_argument("tournament: --pairs must be at least 1");
   ValidateMatchConfig(run.match);
   const std::string anchor = def.anchor.empty() ? def.entrants.back() : def.anchor;
   if (std::find(def.entrants.begin(), def.entrants.end(), anchor) == def.entrants.end()) {
@@ -97,16 +98,17 @@ TournamentResult RunTournament(const TournamentDef& def, const RunContext& run) 
     r.entrants.push_back(entrants[i]->spec);  // the game's spec, without name=
     r.names.push_back(DisplayName(def.entrants[i]));
   }
-  r.encounters = def.gauntlet ? Gauntlet(static_cast<int>(def.entrants.size()), def.candidates)
-                              : RoundRobin(static_cast<int>(def.entrants.size()));
+  r.encounters = def.gauntlet
+                     ? Gauntlet(static_cast<int>(def.entrants.size()), def.candidates)
+                     : RoundRobin(static_cast<int>(def.entrants.size()));
   r.tallies.resize(r.encounters.size());
   const Schedule schedule(entrants, r.encounters, run.pairs, run.seed,
                           std::make_shared<const MatchConfig>(run.match));
 
   auto standings = [&] { return StandingsText(r.names, r.encounters, r.tallies); };
   const GamesPlayed g = PlaySchedule(
-      schedule, RunJson(def, run, entrants), run.RunnerOptions({"pairs"}, {"entrants", "resolved"}),
-      run.progress, "tournament",
+      schedule, RunJson(def, run, entrants),
+      run.RunnerOptions({"pairs"}, {"entrants", "resolved"}), run.progress, "tournament",
       [&](const Job& job, const nlohmann::ordered_json& game) {
         r.tallies[job.encounter].Add(job, game);
         const EncounterDef& e = r.encounters[static_cast<std::size_t>(job.encounter)];
@@ -188,9 +190,9 @@ std::string TournamentTable(const TournamentResult& r) {
   const int n = static_cast<int>(r.entrants.size());
   std::string out = "Crosstable (W-D-L of the row entrant; points)\n";
   for (int i = 0; i < n; ++i) {
-    out += fmt::format("  [{}] {}\n", i + 1,
-                       r.names[i] == r.entrants[i] ? r.entrants[i]
-                                                   : r.names[i] + " = " + r.entrants[i]);
+    out += fmt::format(
+        "  [{}] {}\n", i + 1,
+        r.names[i] == r.entrants[i] ? r.entrants[i] : r.names[i] + " = " + r.entrants[i]);
   }
   out += fmt::format("  {:>5}", "");
   for (int j = 0; j < n; ++j) out += fmt::format(" {:>14}", fmt::format("[{}]", j + 1));

@@ -38,8 +38,8 @@ struct TournamentResult {
   std::vector<EncounterTally> tallies;  // one per encounter
   std::int64_t games_played = 0;        // this invocation (the rest were resumed)
   std::int64_t games_resumed = 0;
-  std::int64_t replays_kept = 0;   // games of the whole run that keep_replays selects
-  ForfeitLog forfeits;             // per entrant, over the whole run
+  std::int64_t replays_kept = 0;  // games of the whole run that keep_replays selects
+  ForfeitLog forfeits;            // per entrant, over the whole run
   // encounters + ratings (as `--json` prints them), and "forfeits" (ForfeitLog::Json)
   // only when some game was forfeited.
   nlohmann::ordered_json summary;

@@ -53,8 +53,8 @@
 //     every evaluation's games against them are pooled in an archive of their own, and
 //     the best is its lowest pooled mean among candidates evaluated twice or more (the
 //     optimizer's own rule, Recommendation), else among those evaluated once (never
-//     the optimizer's values, which count the champions' games). The fixed opponents are the one yardstick
-//     that never moves; the champions only steer the search.
+//     the optimizer's values, which count the champions' games). The fixed opponents are
+//     the one yardstick that never moves; the champions only steer the search.
 //   - (c) Validation plays the best and the start against every fixed opponent AND
 //     every champion kept at the end (rows marked "champion" with their opponent
 //     index, on the same validation seeds by index), and the head to head against the

@@ -46,8 +46,9 @@ void CheckTuneDef(const TuneDef& d, const RunContext& run) {
   stats::ValidateSprtConfig({d.sprt_elo0, d.sprt_elo1, d.sprt_alpha, d.sprt_beta});
 }
 
-nlohmann::ordered_json TuneRunJson(const TuneDef& d, const RunContext& run, const TuneSpace& ts,
-                               const std::vector<EntrantPtr>& opponents) {
+nlohmann::ordered_json TuneRunJson(const TuneDef& d, const RunContext& run,
+                                   const TuneSpace& ts,
+                                   const std::vector<EntrantPtr>& opponents) {
   nlohmann::ordered_json j;
   j["kind"] = "tune";
   j["strategy"] = ts.strategy;

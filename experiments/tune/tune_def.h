@@ -17,7 +17,8 @@ inline constexpr std::int64_t kMaxHallOfFame = 1000;
 inline constexpr double kMaxHallOfFameWeight = 1e6;
 
 // Throws std::invalid_argument naming the field for a value out of range (opponents and
-// weights, hall of fame, budget, pairs, racing, validation, threads, population, match, SPRT).
+// weights, hall of fame, budget, pairs, racing, validation, threads, population, match,
+// SPRT).
 void CheckTuneDef(const TuneDef& def, const RunContext& run);
 
 // TuneRunJson (tune.h) of a definition whose space and opponents are already built.

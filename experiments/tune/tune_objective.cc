@@ -111,7 +111,8 @@ ObjectiveEstimate EstimateObjective(TuneObjective objective, const PairTable& ta
   return est;
 }
 
-PairTable GamePlayer::Play(const EntrantPtr& subject, const std::vector<EntrantPtr>& opponents,
+PairTable GamePlayer::Play(const EntrantPtr& subject,
+                           const std::vector<EntrantPtr>& opponents,
                            std::uint64_t seed_set, std::int64_t first_pair,
                            std::int64_t pairs) {
   return PlayEach({subject}, opponents, seed_set, first_pair, pairs)[0];
@@ -119,8 +120,8 @@ PairTable GamePlayer::Play(const EntrantPtr& subject, const std::vector<EntrantP
 
 std::vector<PairTable> GamePlayer::PlayEach(const std::vector<EntrantPtr>& subjects,
                                             const std::vector<EntrantPtr>& opponents,
-                                            std::uint64_t seed_set, std::int64_t first_pair,
-                                            std::int64_t pairs,
+                                            std::uint64_t seed_set,
+                                            std::int64_t first_pair, std::int64_t pairs,
                                             const std::vector<int>& indices) {
   const int m = static_cast<int>(opponents.size());
   if (m < 1 || pairs < 1 || first_pair < 0) {
@@ -156,14 +157,16 @@ std::vector<PairTable> GamePlayer::PlayEach(const std::vector<EntrantPtr>& subje
     parts.push_back({&schedules.back(), 2 * m * first_pair, schedules.back().size()});
   }
   std::vector<PairTable> tables(
-      subjects.size(), PairTable(m, std::vector<PairOutcome>(static_cast<std::size_t>(pairs))));
+      subjects.size(),
+      PairTable(m, std::vector<PairOutcome>(static_cast<std::size_t>(pairs))));
   const std::int64_t per_subject = 2 * m * pairs;
   std::int64_t seen = 0;  // games reported so far, in job order
   run_->Play(parts, [&](const Job& job, const nlohmann::ordered_json& game) {
     PairTable& table = tables[static_cast<std::size_t>(seen++ / per_subject)];
     // The subject is entrant a: at home in side 0. A forfeit is a loss.
     const TeamOutcome own = OutcomeFor(game, job.side == 0 ? 0 : 1);
-    PairOutcome& o = table[job.encounter][static_cast<std::size_t>(job.pair - first_pair)];
+    PairOutcome& o =
+        table[job.encounter][static_cast<std::size_t>(job.pair - first_pair)];
     (job.side == 0 ? o.first_points : o.second_points) = own.points;
     o.goal_diff += 0.5 * (own.goals - own.against);
     seeds_.push_back(job.seed);

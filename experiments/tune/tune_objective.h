@@ -5,13 +5,13 @@
 // Seeds. A "seed set" is one 64-bit number S; pair p against opponent e (1..M) is played
 // with game seed SeedFor(S, PairIndex(0, e, p)) (job.h; both games of a pair share it,
 // sides swapped), exactly the seeds of a one-candidate gauntlet Schedule(entrants,
-// Gauntlet(1 + M, 1), pairs, S). Every subject played on the same S meets the same seeds: that is how all
-// candidates of one Ask batch get common random numbers. Seed sets come from separate
-// streams of the run seed (search generation g, re-evaluation round r, validation), so
-// re-evaluation and validation seeds are fresh. An opponent may be given a stable
-// opponent index i other than its place (a hall of fame's champions, tune.h): its pairs
-// then have the seeds SeedFor(S, PairIndex(0, i + 1, p)) = PairSeed(S, p, i), whatever
-// the other opponents are.
+// Gauntlet(1 + M, 1), pairs, S). Every subject played on the same S meets the same seeds:
+// that is how all candidates of one Ask batch get common random numbers. Seed sets come
+// from separate streams of the run seed (search generation g, re-evaluation round r,
+// validation), so re-evaluation and validation seeds are fresh. An opponent may be given
+// a stable opponent index i other than its place (a hall of fame's champions, tune.h):
+// its pairs then have the seeds SeedFor(S, PairIndex(0, i + 1, p)) = PairSeed(S, p, i),
+// whatever the other opponents are.
 #pragma once
 
 #include <cstdint>
@@ -96,11 +96,12 @@ class GamePlayer {
   std::vector<PairTable> PlayEach(const std::vector<EntrantPtr>& subjects,
                                   const std::vector<EntrantPtr>& opponents,
                                   std::uint64_t seed_set, std::int64_t first_pair,
-                                  std::int64_t pairs, const std::vector<int>& indices = {});
+                                  std::int64_t pairs,
+                                  const std::vector<int>& indices = {});
 
-  std::int64_t next_job() const { return run_->games(); }  // games asked for so far
-  std::int64_t played() const { return run_->played(); }   // games played (not resumed)
-  std::int64_t resumed() const { return run_->resumed(); } // games taken from the stream
+  std::int64_t next_job() const { return run_->games(); }   // games asked for so far
+  std::int64_t played() const { return run_->played(); }    // games played (not resumed)
+  std::int64_t resumed() const { return run_->resumed(); }  // games taken from the stream
   // Every game seed handed out so far, in job order (for tests of the seed contract).
   const std::vector<std::uint64_t>& seeds() const { return seeds_; }
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "experiments/plot/line_chart.h"
 #include "base/csv.h"
+#include "experiments/plot/line_chart.h"
 
 namespace pitchlab {
 std::string TraceJsonl(const std::vector<TraceEntry>& trace,
@@ -28,8 +28,9 @@ std::string TraceJsonl(const std::vector<TraceEntry>& trace,
     j["ci95"] = {JsonNumber(t.estimate.lo), JsonNumber(t.estimate.hi)};
     if (hall_of_fame) {
       j["pool_value"] = JsonNumber(t.pool_value);
-      j["opponent_index"] = t.opponent_index >= 0 ? nlohmann::ordered_json(t.opponent_index)
-                                                  : nlohmann::ordered_json();
+      j["opponent_index"] = t.opponent_index >= 0
+                                ? nlohmann::ordered_json(t.opponent_index)
+                                : nlohmann::ordered_json();
     }
     out += j.dump() + "\n";
   }

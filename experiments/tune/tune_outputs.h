@@ -16,7 +16,7 @@ namespace pitchlab {
 
 // One evaluation: a subject's games on one seed set and its objective value.
 struct TraceEntry {
-  std::int64_t eval = 0;        // 0, 1, 2 ... in the order evaluations happened
+  std::int64_t eval = 0;  // 0, 1, 2 ... in the order evaluations happened
   // "search", "reeval" or "validation"; with a hall of fame also "admit" and "drop"
   // (a champion joins or leaves the opponents before `generation`; no games)
   std::string kind;
@@ -26,8 +26,8 @@ struct TraceEntry {
   std::string subject;
   // "weighted" (all opponents of the generation), or one opponent's (champion's) spec
   std::string against;
-  std::vector<double> params;   // tuned parameters, real units (space order)
-  ObjectiveEstimate estimate;   // value in the objective's (maximized) sense
+  std::vector<double> params;  // tuned parameters, real units (space order)
+  ObjectiveEstimate estimate;  // value in the objective's (maximized) sense
   // Hall of fame only: the value against the fixed opponents alone (the yardstick the
   // best is chosen on, tune.h; admit: the champion's pooled one), and an admitted or
   // dropped champion's opponent index (-1: none).

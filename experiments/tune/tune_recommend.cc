@@ -2,7 +2,8 @@
 
 namespace pitchlab {
 
-std::vector<double> TuneRecommendation(const EvaluationArchive* fixed, const Optimizer& opt) {
+std::vector<double> TuneRecommendation(const EvaluationArchive* fixed,
+                                       const Optimizer& opt) {
   if (fixed != nullptr) {
     if (const auto id = fixed->BestByMean(opt.options().recommend_min_evaluations))
       return fixed->Get(*id).x;

@@ -18,6 +18,7 @@
 namespace pitchlab {
 
 // `fixed` = nullptr: no hall of fame (the optimizer's Recommendation()).
-std::vector<double> TuneRecommendation(const EvaluationArchive* fixed, const Optimizer& opt);
+std::vector<double> TuneRecommendation(const EvaluationArchive* fixed,
+                                       const Optimizer& opt);
 
 }  // namespace pitchlab

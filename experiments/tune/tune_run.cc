@@ -77,12 +77,12 @@ struct OpponentSet {
 // A champion of the hall of fame (tune.h).
 struct Champion {
   EntrantPtr entrant;
-  int index = 0;                 // opponent index: M + (admission number)
-  std::int64_t candidate = -1;   // the optimizer's id of its point
-  std::vector<double> params;    // real units (space order)
-  std::int64_t admitted = 0;     // first generation it plays
-  std::int64_t dropped = -1;     // first generation it no longer plays (-1: kept)
-  Pooled value;                  // its pooled value on the fixed opponents at admission
+  int index = 0;                // opponent index: M + (admission number)
+  std::int64_t candidate = -1;  // the optimizer's id of its point
+  std::vector<double> params;   // real units (space order)
+  std::int64_t admitted = 0;    // first generation it plays
+  std::int64_t dropped = -1;    // first generation it no longer plays (-1: kept)
+  Pooled value;                 // its pooled value on the fixed opponents at admission
 };
 
 // Both values of an evaluation: against the generation's whole set (what the
@@ -114,11 +114,14 @@ class TuneLoop {
 
   const TuneSpace& space() const { return ts_; }
   const std::vector<EntrantPtr>& opponents() const { return opponents_; }
-  nlohmann::ordered_json Header() const { return TuneRunJson(def_, run_, ts_, opponents_); }
+  nlohmann::ordered_json Header() const {
+    return TuneRunJson(def_, run_, ts_, opponents_);
+  }
   // The most games the run plays (progress only: a hall of fame's validation plays the
   // champions kept at the end, at most hall_of_fame).
   std::int64_t TotalGames() const {
-    const std::int64_t m = static_cast<std::int64_t>(opponents_.size()) + def_.hall_of_fame;
+    const std::int64_t m =
+        static_cast<std::int64_t>(opponents_.size()) + def_.hall_of_fame;
     return def_.budget_games + def_.validation_pairs * 2 * (2 * m + 1);
   }
 
@@ -184,7 +187,8 @@ std::unique_ptr<Optimizer> TuneLoop::MakeTheOptimizer() const {
     // the budget nor what it must be.
     throw std::invalid_argument(fmt::format(
         "budget_games: {} games do not pay for the two candidates a search needs at the "
-        "least ({} games each: {} pairs x 2 games x {} opponent(s)); give at least {}, or "
+        "least ({} games each: {} pairs x 2 games x {} opponent(s)); give at least {}, "
+        "or "
         "lower pairs_per_candidate",
         def_.budget_games, candidate_games_, run_.pairs, opponents_.size(),
         2 * candidate_games_));
@@ -215,7 +219,8 @@ void TuneLoop::Trace(const char* kind, std::int64_t generation, const Candidate&
 
 OpponentSet TuneLoop::CurrentSet() const {
   OpponentSet set{opponents_, weights_, {}};
-  for (std::size_t e = 0; e < opponents_.size(); ++e) set.indices.push_back(static_cast<int>(e));
+  for (std::size_t e = 0; e < opponents_.size(); ++e)
+    set.indices.push_back(static_cast<int>(e));
   for (std::size_t k : kept_) {
     set.entrants.push_back(champions_[k].entrant);
     set.weights.push_back(def_.hall_of_fame_weight);
@@ -228,7 +233,8 @@ std::vector<double> TuneLoop::Recommended(const Optimizer& opt) const {
   return TuneRecommendation(hall_ ? &pool_archive_ : nullptr, opt);
 }
 
-Pooled TuneLoop::RecommendedValue(const std::vector<double>& x, const Optimizer& opt) const {
+Pooled TuneLoop::RecommendedValue(const std::vector<double>& x,
+                                  const Optimizer& opt) const {
   return PooledValue(hall_ ? pool_archive_ : opt.archive(), x);
 }
 
@@ -307,16 +313,17 @@ nlohmann::ordered_json TuneLoop::HallOfFameJson() const {
     nlohmann::ordered_json params = nlohmann::ordered_json::object();
     for (std::size_t i = 0; i < names.size() && i < c.params.size(); ++i)
       params[names[i]] = c.params[i];
-    list.push_back({{"opponent_index", c.index},
-                    {"spec", c.entrant->spec},
-                    {"params", params},
-                    {"candidate", c.candidate},
-                    {"admitted_generation", c.admitted},
-                    {"dropped_generation", c.dropped >= 0 ? nlohmann::ordered_json(c.dropped)
-                                                          : nlohmann::ordered_json()},
-                    {"kept", c.dropped < 0},
-                    {"value", JsonNumber(c.value.value)},
-                    {"ci95", {JsonNumber(c.value.lo), JsonNumber(c.value.hi)}}});
+    list.push_back(
+        {{"opponent_index", c.index},
+         {"spec", c.entrant->spec},
+         {"params", params},
+         {"candidate", c.candidate},
+         {"admitted_generation", c.admitted},
+         {"dropped_generation",
+          c.dropped >= 0 ? nlohmann::ordered_json(c.dropped) : nlohmann::ordered_json()},
+         {"kept", c.dropped < 0},
+         {"value", JsonNumber(c.value.value)},
+         {"ci95", {JsonNumber(c.value.lo), JsonNumber(c.value.hi)}}});
   }
   return {{"size", def_.hall_of_fame},
           {"weight", def_.hall_of_fame_weight},
@@ -334,7 +341,8 @@ BatchValues TuneLoop::EvaluateBatch(const std::vector<Candidate>& batch,
                                     const OpponentSet& set, std::uint64_t seeds,
                                     std::int64_t pairs) {
   std::vector<EntrantPtr> subjects;
-  for (const Candidate& c : batch) subjects.push_back(MakeEntrant(ts_.DefFor(ts_.space.Decode(c.x))));
+  for (const Candidate& c : batch)
+    subjects.push_back(MakeEntrant(ts_.DefFor(ts_.space.Decode(c.x))));
   std::vector<PairTable> tables(batch.size());
   std::vector<bool> alive(batch.size(), true);
   const std::int64_t round = def_.racing ? def_.race_round_pairs : pairs;
@@ -382,8 +390,9 @@ bool TuneLoop::Generation(Optimizer* opt, std::int64_t gen, std::int64_t* used) 
   std::optional<Champion> next = NextChampion(*opt, gen, &considered);
   const std::int64_t m = static_cast<std::int64_t>(opponents_.size());
   const std::int64_t playing =
-      m + std::min<std::int64_t>(def_.hall_of_fame,
-                                 static_cast<std::int64_t>(kept_.size()) + (next ? 1 : 0));
+      m +
+      std::min<std::int64_t>(def_.hall_of_fame,
+                             static_cast<std::int64_t>(kept_.size()) + (next ? 1 : 0));
   const std::int64_t candidate_games = candidate_games_ / m * playing;
   const std::int64_t reeval_games = reeval_games_ / m * playing;
   const std::int64_t cost =
@@ -391,7 +400,8 @@ bool TuneLoop::Generation(Optimizer* opt, std::int64_t gen, std::int64_t* used) 
   if (*used + cost > def_.budget_games) {
     if (gen == 0) {
       throw std::invalid_argument(fmt::format(
-          "budget_games: {} games cannot pay for one generation ({} candidates x {} games "
+          "budget_games: {} games cannot pay for one generation ({} candidates x {} "
+          "games "
           "+ re-evaluation {} = {} games); raise the budget or lower pairs_per_candidate",
           def_.budget_games, batch.size(), candidate_games_, 2 * reeval_games_, cost));
     }
@@ -427,7 +437,8 @@ bool TuneLoop::Generation(Optimizer* opt, std::int64_t gen, std::int64_t* used) 
   for (const Candidate& c : leaders) {
     if (c.id != again[0].id) again.push_back(c);
   }
-  const BatchValues re = EvaluateBatch(again, set, ReevalSeedSet(run_.seed, gen), reeval_pairs_);
+  const BatchValues re =
+      EvaluateBatch(again, set, ReevalSeedSet(run_.seed, gen), reeval_pairs_);
   for (std::size_t c = 0; c < again.size(); ++c) {
     opt->Tell({again[c]}, {ToEvaluation(re.all[c])});
     Trace("reeval", gen, again[c], re.all[c], hall_ ? re.pool[c].value : kNaN);
@@ -445,7 +456,8 @@ bool TuneLoop::Generation(Optimizer* opt, std::int64_t gen, std::int64_t* used) 
   cp.recommended_hi = p.hi;
   convergence_.push_back(cp);
   if (progress_ != nullptr) {
-    progress_->Done(0, fmt::format("gen {} best {} {:.3f}", gen, def_.objective, cp.recommended));
+    progress_->Done(
+        0, fmt::format("gen {} best {} {:.3f}", gen, def_.objective, cp.recommended));
   }
   return true;
 }
@@ -485,7 +497,8 @@ nlohmann::ordered_json TuneLoop::Summary(const TuneResult& r, const Optimizer& o
 
 TuneResult TuneLoop::Run(GameRun* run, Progress* progress) {
   progress_ = progress;
-  player_ = std::make_unique<GamePlayer>(run, std::make_shared<const MatchConfig>(run_.match));
+  player_ =
+      std::make_unique<GamePlayer>(run, std::make_shared<const MatchConfig>(run_.match));
   std::unique_ptr<Optimizer> opt = MakeTheOptimizer();
   std::int64_t used = 0;
   for (std::int64_t gen = 0; !opt->Done() && Generation(opt.get(), gen, &used); ++gen) {
@@ -494,7 +507,8 @@ TuneResult TuneLoop::Run(GameRun* run, Progress* progress) {
   TuneResult r;
   const std::vector<double> best_x = Recommended(*opt);
   const std::vector<double> best = ts_.space.Decode(best_x);
-  for (std::size_t i = 0; i < best.size(); ++i) r.best.emplace_back(ts_.specs[i]->name, best[i]);
+  for (std::size_t i = 0; i < best.size(); ++i)
+    r.best.emplace_back(ts_.specs[i]->name, best[i]);
   const EntrantPtr best_entrant = MakeEntrant(ts_.DefFor(best));
   r.best_spec = best_entrant->spec;
   r.start_spec = start_->spec;
@@ -503,10 +517,9 @@ TuneResult TuneLoop::Run(GameRun* run, Progress* progress) {
   r.best_lo = p.lo;
   r.best_hi = p.hi;
   r.best_games = p.samples * 2 * static_cast<std::int64_t>(opponents_.size());
-  r.evaluations = static_cast<std::int64_t>(
-      std::count_if(trace_.begin(), trace_.end(), [](const TraceEntry& t) {
-        return t.kind == "search" || t.kind == "reeval";
-      }));
+  r.evaluations = static_cast<std::int64_t>(std::count_if(
+      trace_.begin(), trace_.end(),
+      [](const TraceEntry& t) { return t.kind == "search" || t.kind == "reeval"; }));
 
   if (def_.validation_pairs > 0) {
     ValidationPlan plan;
@@ -535,11 +548,12 @@ TuneResult TuneLoop::Run(GameRun* run, Progress* progress) {
   r.summary = Summary(r, *opt, used);
 
   const std::vector<std::string> names = ts_.Names();
-  r.files = {{"trace.jsonl", TraceJsonl(trace_, names, hall_)},
-             {"trace.csv", TraceCsv(trace_, names, hall_)},
-             {"best.toml", FormatParamsToml(ts_.ValuesFor(best))},
-             {"validation.json", r.validation.dump(2) + "\n"},
-             {"convergence.svg", ConvergenceSvg(convergence_, ts_.strategy, def_.objective)}};
+  r.files = {
+      {"trace.jsonl", TraceJsonl(trace_, names, hall_)},
+      {"trace.csv", TraceCsv(trace_, names, hall_)},
+      {"best.toml", FormatParamsToml(ts_.ValuesFor(best))},
+      {"validation.json", r.validation.dump(2) + "\n"},
+      {"convergence.svg", ConvergenceSvg(convergence_, ts_.strategy, def_.objective)}};
   return r;
 }
 

@@ -10,8 +10,8 @@
 
 #include "base/number_format.h"
 #include "base/parse_number.h"
-#include "strategies/core/registry.h"
 #include "base/suggest.h"
+#include "strategies/core/registry.h"
 
 namespace pitchlab {
 namespace {
@@ -126,7 +126,8 @@ ParamValue TuneSpace::ValueOf(std::size_t i, double real) const {
 std::vector<std::pair<std::string, ParamValue>> TuneSpace::Assignments(
     const std::vector<double>& real) const {
   std::vector<std::pair<std::string, ParamValue>> out = fixed;
-  for (std::size_t i = 0; i < specs.size(); ++i) out.emplace_back(specs[i]->name, ValueOf(i, real.at(i)));
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    out.emplace_back(specs[i]->name, ValueOf(i, real.at(i)));
   return out;
 }
 
@@ -151,9 +152,9 @@ const StrategyInfo& FindTunedStrategy(const std::string& name) {
   if (info == nullptr) {
     std::vector<std::string> names;
     for (const StrategyInfo* s : RegisteredStrategies()) names.push_back(s->name);
-    throw std::invalid_argument(fmt::format("strategy: unknown strategy '{}'; allowed: {}{}",
-                                            name, JoinNames(names),
-                                            SuggestionSuffix(name, names)));
+    throw std::invalid_argument(
+        fmt::format("strategy: unknown strategy '{}'; allowed: {}{}", name,
+                    JoinNames(names), SuggestionSuffix(name, names)));
   }
   return *info;
 }
@@ -208,7 +209,8 @@ void AddDimensions(const TuneDef& def, const std::set<std::string>& fixed_names,
 void SetStart(const TuneDef& def, TuneSpace& ts) {
   for (std::size_t i = 0; i < ts.specs.size(); ++i) {
     const Dimension& d = ts.space[i];
-    ts.start.push_back(std::clamp(RealOf(*ts.specs[i], ts.specs[i]->default_value), d.lo, d.hi));
+    ts.start.push_back(
+        std::clamp(RealOf(*ts.specs[i], ts.specs[i]->default_value), d.lo, d.hi));
   }
   std::set<std::string> started;
   for (const auto& [name, text] : def.start) {
@@ -228,8 +230,8 @@ void SetStart(const TuneDef& def, TuneSpace& ts) {
     const Dimension& d = ts.space[i];
     if (v < d.lo || v > d.hi) {
       throw std::invalid_argument(
-          fmt::format("start: parameter '{}' = {} is outside its search bounds [{}, {}]", name,
-                      text, FormatDouble(d.lo), FormatDouble(d.hi)));
+          fmt::format("start: parameter '{}' = {} is outside its search bounds [{}, {}]",
+                      name, text, FormatDouble(d.lo), FormatDouble(d.hi)));
     }
     ts.start[i] = v;
   }
@@ -312,10 +314,10 @@ std::vector<TuneOpponent> ParseOpponents(const std::string& text) {
       const auto slash = item.rfind('/');
       const auto colon = item.rfind(':');
       if (colon != std::string::npos && (slash == std::string::npos || colon > slash)) {
-        throw std::invalid_argument(
-            "--against: '" + item + "': a pool file takes no ':weight' (the file's " +
-            "weights are used); write '" + item.substr(0, colon) +
-            "' and set the weights in the file");
+        throw std::invalid_argument("--against: '" + item +
+                                    "': a pool file takes no ':weight' (the file's " +
+                                    "weights are used); write '" + item.substr(0, colon) +
+                                    "' and set the weights in the file");
       }
       out.push_back(o);
       continue;

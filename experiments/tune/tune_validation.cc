@@ -98,12 +98,15 @@ nlohmann::ordered_json RunValidation(const ValidationPlan& plan, GamePlayer* pla
     row["difference"] = Difference(plan, best, start, {ei});
     out["against"].push_back(row);
   }
-  const PairTable pool_best(best.begin(), best.begin() + static_cast<std::ptrdiff_t>(pool));
-  const PairTable pool_start(start.begin(), start.begin() + static_cast<std::ptrdiff_t>(pool));
-  const std::vector<double> pool_weights(plan.weights.begin(),
-                                         plan.weights.begin() + static_cast<std::ptrdiff_t>(pool));
+  const PairTable pool_best(best.begin(),
+                            best.begin() + static_cast<std::ptrdiff_t>(pool));
+  const PairTable pool_start(start.begin(),
+                             start.begin() + static_cast<std::ptrdiff_t>(pool));
+  const std::vector<double> pool_weights(
+      plan.weights.begin(), plan.weights.begin() + static_cast<std::ptrdiff_t>(pool));
   const ObjectiveEstimate wb = EstimateObjective(plan.objective, pool_best, pool_weights);
-  const ObjectiveEstimate ws = EstimateObjective(plan.objective, pool_start, pool_weights);
+  const ObjectiveEstimate ws =
+      EstimateObjective(plan.objective, pool_start, pool_weights);
   out["weighted"] = {{"best", EstimateJson(wb)},
                      {"start", EstimateJson(ws)},
                      {"difference", Difference(plan, best, start, all)}};

@@ -26,9 +26,9 @@ struct PyView {
 [[noreturn]] void RethrowPythonError(const std::string& where,
                                      pybind11::error_already_set& e);
 
-void BindView(pybind11::module_& m);     // view_bindings.cc
-void BindEnv(pybind11::module_& m);      // env_bindings.cc
-void BindTeams(pybind11::module_& m);    // py_team.cc
-void BindRuns(pybind11::module_& m);     // run_bindings.cc
+void BindView(pybind11::module_& m);   // view_bindings.cc
+void BindEnv(pybind11::module_& m);    // env_bindings.cc
+void BindTeams(pybind11::module_& m);  // py_team.cc
+void BindRuns(pybind11::module_& m);   // run_bindings.cc
 
 }  // namespace pitchlab::python

@@ -9,8 +9,8 @@
 #include <cstdio>
 
 #include "engine/match_config_fields.h"
-#include "experiments/run/stream/game_stream.h"
 #include "experiments/run/play_game.h"
+#include "experiments/run/stream/game_stream.h"
 #include "python/bindings/bindings.h"
 #include "python/env_core.h"
 
@@ -46,8 +46,9 @@ py::object CallDict(const std::optional<Call>& call, int us) {
   py::dict d;
   d["kind"] = CallKindName(call->kind);
   d["team"] = Side(call->team, us);
-  d["foul"] = call->foul == FoulKind::kNone ? py::object(py::none())
-                                            : py::object(py::str(FoulKindName(call->foul)));
+  d["foul"] = call->foul == FoulKind::kNone
+                  ? py::object(py::none())
+                  : py::object(py::str(FoulKindName(call->foul)));
   d["own_goal"] = call->own_goal;
   d["restart"] = RestartKindName(call->restart);
   d["restart_team"] = Side(call->restart_team, us);
@@ -91,7 +92,8 @@ std::shared_ptr<const GameSetup> MakeSetup(const std::string& opponent,
   }
   setup->side = control == "home" ? kHome : kAway;
   if (units != "normalised" && units != "m/s") {
-    throw py::value_error("action_units must be 'normalised' or 'm/s', got '" + units + "'");
+    throw py::value_error("action_units must be 'normalised' or 'm/s', got '" + units +
+                          "'");
   }
   setup->normalised = units == "normalised";
   return setup;
@@ -123,7 +125,8 @@ class PyStrategy {
 void BindEnv(py::module_& m) {
   py::class_<GameSetup, std::shared_ptr<GameSetup>>(m, "GameSetup")
       .def(py::init([](const std::string& opponent, const std::string& control,
-                       const std::vector<std::string>& settings, const std::string& units) {
+                       const std::vector<std::string>& settings,
+                       const std::string& units) {
              return std::const_pointer_cast<GameSetup>(
                  MakeSetup(opponent, control, settings, units));
            }),
@@ -131,15 +134,16 @@ void BindEnv(py::module_& m) {
            py::arg("action_units"))
       .def_property_readonly("opponent",
                              [](const GameSetup& s) { return s.opponent->canonical; })
-      .def_property_readonly("max_wheel_speed",
-                             [](const GameSetup& s) { return s.match.robot.max_wheel_speed; })
+      .def_property_readonly(
+          "max_wheel_speed",
+          [](const GameSetup& s) { return s.match.robot.max_wheel_speed; })
       .def_property_readonly("field_length",
                              [](const GameSetup& s) { return s.match.field.length; })
       .def_property_readonly("field_width",
                              [](const GameSetup& s) { return s.match.field.width; })
       .def_property_readonly("dt", [](const GameSetup& s) { return s.match.Dt(); })
-      .def_property_readonly("ticks",
-                             [](const GameSetup& s) { return 2 * s.match.TicksPerHalf(); })
+      .def_property_readonly(
+          "ticks", [](const GameSetup& s) { return 2 * s.match.TicksPerHalf(); })
       .def_property_readonly("side", [](const GameSetup& s) { return s.side; });
 
   py::class_<ControlledGame>(m, "Game")
@@ -194,34 +198,35 @@ void BindEnv(py::module_& m) {
              }
              return obs;
            })
-      .def("step",
-           [](GameBatch& b, const DoubleArray& actions) {
-             const double* a = CheckedActions(actions, b.size());
-             py::array_t<float> obs({b.size(), kObsSize}), final_obs({b.size(), kObsSize});
-             float* po = obs.mutable_data();
-             float* pf = final_obs.mutable_data();
-             std::vector<StepOutcome> outcomes;
-             std::vector<std::optional<MatchResult>> results;
-             {
-               py::gil_scoped_release release;
-               b.Step(a, po, pf, outcomes, results);
-             }
-             py::array_t<std::int32_t> goals({b.size(), 2});
-             py::array_t<bool> terminated(b.size());
-             auto g = goals.mutable_unchecked<2>();
-             auto t = terminated.mutable_unchecked<1>();
-             py::list calls, finals;
-             const int side = b.game(0).setup().side;
-             for (int i = 0; i < b.size(); ++i) {
-               g(i, 0) = outcomes[i].goals_for;
-               g(i, 1) = outcomes[i].goals_against;
-               t(i) = outcomes[i].terminated;
-               calls.append(CallDict(outcomes[i].call, side));
-               finals.append(results[i] ? py::object(ResultDict(*results[i]))
-                                        : py::object(py::none()));
-             }
-             return py::make_tuple(obs, final_obs, goals, terminated, calls, finals);
-           })
+      .def(
+          "step",
+          [](GameBatch& b, const DoubleArray& actions) {
+            const double* a = CheckedActions(actions, b.size());
+            py::array_t<float> obs({b.size(), kObsSize}), final_obs({b.size(), kObsSize});
+            float* po = obs.mutable_data();
+            float* pf = final_obs.mutable_data();
+            std::vector<StepOutcome> outcomes;
+            std::vector<std::optional<MatchResult>> results;
+            {
+              py::gil_scoped_release release;
+              b.Step(a, po, pf, outcomes, results);
+            }
+            py::array_t<std::int32_t> goals({b.size(), 2});
+            py::array_t<bool> terminated(b.size());
+            auto g = goals.mutable_unchecked<2>();
+            auto t = terminated.mutable_unchecked<1>();
+            py::list calls, finals;
+            const int side = b.game(0).setup().side;
+            for (int i = 0; i < b.size(); ++i) {
+              g(i, 0) = outcomes[i].goals_for;
+              g(i, 1) = outcomes[i].goals_against;
+              t(i) = outcomes[i].terminated;
+              calls.append(CallDict(outcomes[i].call, side));
+              finals.append(results[i] ? py::object(ResultDict(*results[i]))
+                                       : py::object(py::none()));
+            }
+            return py::make_tuple(obs, final_obs, goals, terminated, calls, finals);
+          })
       .def("view", [](GameBatch& b, int i) { return PyView(b.game(i).View()); })
       .def("result", [](GameBatch& b, int i) { return ResultDict(b.game(i).Result()); })
       .def("seed", [](GameBatch& b, int i) { return b.game(i).seed(); });

@@ -1,9 +1,8 @@
 // PYBIND11_MODULE(_pitchlab): the compiled core of the `pitchlab` package.
-#include "python/bindings/bindings.h"
-
 #include <pybind11/pybind11.h>
 
 #include "base/rng.h"
+#include "python/bindings/bindings.h"
 #include "python/env_core.h"
 
 namespace pitchlab::python {

@@ -1,7 +1,7 @@
 // Teams written in Python (class MyTeam(pitchlab.Team): def decide(self, view): ...),
 // registered by name so that any run can play them: register_team("mine", MyTeam)
-// adds the strategy "mine" to the registry (strategies/core/registry.h), whose factory makes
-// a MyTeam() and wraps it in a PyTeam, the C++ Team the engine calls.
+// adds the strategy "mine" to the registry (strategies/core/registry.h), whose factory
+// makes a MyTeam() and wraps it in a PyTeam, the C++ Team the engine calls.
 //
 // The GIL: games are played on TBB workers while the calling thread waits with the GIL
 // released (every binding that plays games releases it), so each PyTeam takes the GIL
@@ -64,9 +64,11 @@ class PyTeam : public Strategy {
       py::object out = team_.attr("decide")(PyView(view));
       const auto wheels = DoubleArray::ensure(out);
       if (!wheels || wheels.size() != 2 * kRobotsPerTeam) {
-        throw std::runtime_error("python team '" + name_ +
-                                 "' decide: must return 5 x 2 wheel speeds (normalised to "
-                                 "[-1, 1]), got " + std::string(py::str(out)));
+        throw std::runtime_error(
+            "python team '" + name_ +
+            "' decide: must return 5 x 2 wheel speeds (normalised to "
+            "[-1, 1]), got " +
+            std::string(py::str(out)));
       }
       const double* p = wheels.data();
       for (int r = 0; r < kRobotsPerTeam; ++r) {
@@ -110,14 +112,18 @@ void BindTeams(py::module_& m) {
         std::lock_guard<std::mutex> lock(ClassesMutex());
         const bool known = Classes().count(name) > 0;
         if (!known && FindStrategy(name) != nullptr) {
-          throw py::value_error("'" + name + "' is a registered C++ strategy; choose "
+          throw py::value_error("'" + name +
+                                "' is a registered C++ strategy; choose "
                                 "another name");
         }
         if (!known) {
           RegisterStrategy(StrategyInfo{
-              name, summary.empty() ? "a team written in Python" : summary, &NoParams(),
+              name,
+              summary.empty() ? "a team written in Python" : summary,
+              &NoParams(),
               [name](const ParamValues& values) { return MakePyTeam(name, values); },
-              {}, {}});
+              {},
+              {}});
         }
         Classes()[name] = std::move(cls);
       },

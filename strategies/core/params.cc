@@ -6,8 +6,8 @@
 
 #include "base/number_format.h"
 #include "base/parse_number.h"
-#include "strategies/core/spec.h"
 #include "base/suggest.h"
+#include "strategies/core/spec.h"
 
 namespace pitchlab {
 namespace {
@@ -134,7 +134,8 @@ ParamTable& ParamTable::Fixed() {
 ParamTable& ParamTable::FilePath() {
   ParamSpec& s = Last("FilePath");
   if (s.type != ParamType::kString) {
-    throw std::logic_error("parameter " + Quote(s.name) + ": only a string can name a file");
+    throw std::logic_error("parameter " + Quote(s.name) +
+                           ": only a string can name a file");
   }
   s.file_path = true;
   return *this;

@@ -80,9 +80,9 @@ class ParamTable {
                              std::string help);
 
   // Modifiers of the parameter declared last.
-  ParamTable& Log();      // log scale (needs min > 0)
-  ParamTable& Fixed();    // not tunable
-  ParamTable& Tunable();  // tunable (numbers are by default; bools may opt in)
+  ParamTable& Log();       // log scale (needs min > 0)
+  ParamTable& Fixed();     // not tunable
+  ParamTable& Tunable();   // tunable (numbers are by default; bools may opt in)
   ParamTable& FilePath();  // a string that names an input file (ParamSpec::file_path)
 
   ParamTable& Add(ParamSpec spec);
@@ -145,8 +145,8 @@ const char* ParamTypeName(ParamType type);
 const char* ScaleName(Scale scale);
 
 // A value as spec text: shortest round-trip decimal for doubles ("0.8", "1e-05"),
-// integers, true/false, strings bare or quoted as strategies/core/spec.h prints them, and a
-// nested spec as its text.
+// integers, true/false, strings bare or quoted as strategies/core/spec.h prints them, and
+// a nested spec as its text.
 std::string FormatParamValue(const ParamSpec& spec, const ParamValue& value);
 
 // What `spec` accepts, for messages: "a number in [0.1, 3] (m/s)", "an integer in

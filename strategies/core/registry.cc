@@ -1,14 +1,13 @@
 #include "strategies/core/registry.h"
 
-#include "strategies/core/display_name.h"
-
 #include <algorithm>
 #include <map>
 #include <stdexcept>
 
-#include "strategies/core/params_file.h"
 #include "base/paths.h"
 #include "base/suggest.h"
+#include "strategies/core/display_name.h"
+#include "strategies/core/params_file.h"
 
 namespace pitchlab {
 
@@ -44,7 +43,8 @@ std::string CanonicalText(const StrategyDef& d) {
   auto append = [&args](const std::string& key, const std::string& value) {
     args += (args.empty() ? "" : ",") + key + "=" + value;
   };
-  if (!d.params_file.empty()) append(std::string(kParamsFileKey), FormatSpecScalar(d.params_file));
+  if (!d.params_file.empty())
+    append(std::string(kParamsFileKey), FormatSpecScalar(d.params_file));
   for (const std::string& name : d.explicit_params) {
     append(name, FormatParamValue(*d.info->params->Find(name), *d.values.Find(name)));
   }
@@ -94,8 +94,8 @@ class Resolver {
     out.info = info;
     out.base_dir = base_dir_;
     out.values = info->params->Defaults(info->name);  // layer 1: the defaults
-    ApplyParamsFile(spec, out);                         // layer 2: the parameter file
-    ApplyArguments(spec, out);                          // layer 3: explicit arguments
+    ApplyParamsFile(spec, out);                       // layer 2: the parameter file
+    ApplyArguments(spec, out);                        // layer 3: explicit arguments
     ResolveNested(spec, depth, out);
     if (info->derive) {
       try {
@@ -115,7 +115,8 @@ class Resolver {
   void ApplyParamsFile(const Spec& spec, StrategyDef& out) const {
     const Spec::Arg* file_arg = spec.Find(kParamsFileKey);
     if (file_arg == nullptr) return;
-    if (file_arg->nested) Fail(file_arg->value_column, "'params' must be a file path, not a spec");
+    if (file_arg->nested)
+      Fail(file_arg->value_column, "'params' must be a file path, not a spec");
     try {
       // Read from the base folder; the spec keeps the path as written.
       for (auto& [name, value] : LoadParamsFile(PathInBase(base_dir_, file_arg->text),
@@ -139,8 +140,9 @@ class Resolver {
       if (arg.key == kParamsFileKey) continue;
       if (arg.key == kDisplayNameKey) {  // a label, not a parameter (display_name.h)
         if (arg.nested || arg.text.empty()) {
-          Fail(arg.value_column, "'name' must be a short text (what tables show), e.g. "
-                                 "name=paper");
+          Fail(arg.value_column,
+               "'name' must be a short text (what tables show), e.g. "
+               "name=paper");
         }
         continue;
       }
@@ -184,7 +186,7 @@ class Resolver {
   // A nested spec given as text (a default, a file value or a quoted argument): parsed
   // on its own, so its errors carry its own columns.
   StrategyDef ResolveText(const std::string& inner, int depth, int column,
-                               const std::string& owner, const std::string& param) {
+                          const std::string& owner, const std::string& param) {
     try {
       Resolver nested(inner, base_dir_);
       return nested.Resolve(ParseSpec(inner), depth);
@@ -266,9 +268,11 @@ StrategyDef WithValues(const StrategyDef& base,
   const ParamTable& table = *base.info->params;
   for (const auto& [name, value] : values) {
     const ParamSpec* p = table.Find(name);
-    if (p == nullptr) throw std::invalid_argument(UnknownParamMessage(base.info->name, table, name));
+    if (p == nullptr)
+      throw std::invalid_argument(UnknownParamMessage(base.info->name, table, name));
     if (p->type == ParamType::kStrategy) {
-      throw std::invalid_argument("strategy '" + base.info->name + "': parameter '" + name +
+      throw std::invalid_argument("strategy '" + base.info->name + "': parameter '" +
+                                  name +
                                   "' is a nested strategy; give it in the spec text");
     }
     out.values.Set(name, CheckParamValue(base.info->name, *p, value));
@@ -277,8 +281,9 @@ StrategyDef WithValues(const StrategyDef& base,
   for (const ParamSpec& p : table) {
     const bool given = std::any_of(values.begin(), values.end(),
                                    [&](const auto& v) { return v.first == p.name; });
-    const bool before = std::find(base.explicit_params.begin(), base.explicit_params.end(),
-                                  p.name) != base.explicit_params.end();
+    const bool before =
+        std::find(base.explicit_params.begin(), base.explicit_params.end(), p.name) !=
+        base.explicit_params.end();
     if (given || before) explicit_params.push_back(p.name);
   }
   out.explicit_params = std::move(explicit_params);

@@ -57,9 +57,9 @@ struct StrategyInfo {
   std::string name;     // an identifier, e.g. "principle"
   std::string summary;  // one line for `pitchlab strategies`
   const ParamTable* params =
-      nullptr;              // the declared parameters (never null once registered)
-  StrategyFactory factory;  // receives every parameter, validated
-  StrategyDeriver derive;   // optional
+      nullptr;                     // the declared parameters (never null once registered)
+  StrategyFactory factory;         // receives every parameter, validated
+  StrategyDeriver derive;          // optional
   StrategySpecialiser specialise;  // optional
 };
 
@@ -81,7 +81,7 @@ const StrategyInfo* FindStrategy(std::string_view name);
 struct StrategyDef {
   const StrategyInfo* info = nullptr;  // the registered one, or `specialised`
   std::shared_ptr<const StrategyInfo> specialised;  // what a specialiser made (or null)
-  ParamValues values;  // every declared parameter, in declaration order
+  ParamValues values;       // every declared parameter, in declaration order
   std::string params_file;  // the params= file the spec named, as written ("" = none)
   // The folder relative paths in the spec are read from: absolute, or "" for the
   // current directory. In no text (canonical, resolved): only resolution uses it.

@@ -31,8 +31,8 @@
 #include <thread>
 #include <vector>
 
-#include "strategies/foreign/scratch_dir.h"
 #include "strategies/foreign/host_protocol.h"
+#include "strategies/foreign/scratch_dir.h"
 #include "strategies/foreign/team_library.h"
 
 extern char** environ;

@@ -66,12 +66,18 @@ struct Block {
 // The call's name in messages ("Strategy: killed by signal SIGSEGV ...").
 inline const char* CommandName(unsigned char command) {
   switch (command) {
-    case kDescribe: return "describe";
-    case kCreate: return "Create";
-    case kStrategy: return "Strategy";
-    case kReset: return "Reset";
-    case kDecide: return "Decide";
-    default: return "Destroy";
+    case kDescribe:
+      return "describe";
+    case kCreate:
+      return "Create";
+    case kStrategy:
+      return "Strategy";
+    case kReset:
+      return "Reset";
+    case kDecide:
+      return "Decide";
+    default:
+      return "Destroy";
   }
 }
 

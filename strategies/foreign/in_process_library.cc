@@ -8,8 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "strategies/foreign/scratch_dir.h"
 #include "strategies/foreign/library_entry.h"
+#include "strategies/foreign/scratch_dir.h"
 #include "strategies/foreign/team_library.h"
 
 namespace pitchlab::simurosot {

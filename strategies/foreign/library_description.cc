@@ -41,7 +41,8 @@ ParamType TypeNamed(const std::string& type, const std::string& where) {
 
 ParamSpec ReadParam(const std::vector<std::string>& f, const std::string& where) {
   if (f.size() != 10) {
-    throw std::invalid_argument(where + ": a parameter has 9 fields (name, type, default, "
+    throw std::invalid_argument(where +
+                                ": a parameter has 9 fields (name, type, default, "
                                 "min, max, unit, tunable, scale, help), got " +
                                 std::to_string(f.size() - 1));
   }
@@ -68,7 +69,8 @@ std::string PlainValue(const ParamSpec& p, const ParamValue& v) {
 
 }  // namespace
 
-LibraryDescription ReadLibraryDescription(const std::string& text, const std::string& path) {
+LibraryDescription ReadLibraryDescription(const std::string& text,
+                                          const std::string& path) {
   LibraryDescription d;
   int number = 0;
   for (const std::string& line : Lines(text)) {
@@ -105,8 +107,8 @@ std::string DescribeTable(const std::string& summary, const ParamTable& table,
                           const LabelSet& labels) {
   std::string out = "kind\tplugin\nsummary\t" + OneField(summary) + "\n";
   for (const ParamSpec& p : table) {
-    out += ParamLine(p.name, ParamTypeName(p.type), PlainValue(p, p.default_value),
-                     p.min, p.max, p.unit, p.tunable, p.scale == Scale::kLog, p.help);
+    out += ParamLine(p.name, ParamTypeName(p.type), PlainValue(p, p.default_value), p.min,
+                     p.max, p.unit, p.tunable, p.scale == Scale::kLog, p.help);
   }
   return out + LabelLines("mode", labels.modes) + LabelLines("role", labels.roles);
 }

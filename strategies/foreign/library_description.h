@@ -10,8 +10,9 @@
 //   role     NAME            (a role label, in index order)
 //
 // The writers are header-only (the host links nothing of pitchlab); the reader, which
-// checks every field against the rules of strategies/core/params.h, is library_description.cc.
-// Values go the other way as "NAME=VALUE\n" lines in spec text (FormatParamValue).
+// checks every field against the rules of strategies/core/params.h, is
+// library_description.cc. Values go the other way as "NAME=VALUE\n" lines in spec text
+// (FormatParamValue).
 #pragma once
 
 #include <cstdio>
@@ -44,10 +45,10 @@ inline std::string ParamLine(const std::string& name, const std::string& type,
                              const std::string& default_text, double min, double max,
                              const std::string& unit, bool tunable, bool log,
                              const std::string& help) {
-  return "param\t" + OneField(name) + "\t" + OneField(type) + "\t" + OneField(default_text) +
-         "\t" + ExactNumber(min) + "\t" + ExactNumber(max) + "\t" + OneField(unit) + "\t" +
-         (tunable ? "1" : "0") + "\t" + (log ? "log" : "linear") + "\t" + OneField(help) +
-         "\n";
+  return "param\t" + OneField(name) + "\t" + OneField(type) + "\t" +
+         OneField(default_text) + "\t" + ExactNumber(min) + "\t" + ExactNumber(max) +
+         "\t" + OneField(unit) + "\t" + (tunable ? "1" : "0") + "\t" +
+         (log ? "log" : "linear") + "\t" + OneField(help) + "\n";
 }
 
 inline std::string LabelLines(const char* kind, const std::vector<std::string>& names) {
@@ -66,7 +67,8 @@ struct LibraryDescription {
 // Reads `text` (from the library `path`). Throws std::invalid_argument naming the
 // library, the line and what is wrong (an unknown type, a default outside its range,
 // a name used twice or reserved...).
-LibraryDescription ReadLibraryDescription(const std::string& text, const std::string& path);
+LibraryDescription ReadLibraryDescription(const std::string& text,
+                                          const std::string& path);
 
 // The text of a table (a plugin's own, written by PITCHLAB_EXPORT_TEAM).
 std::string DescribeTable(const std::string& summary, const ParamTable& table,

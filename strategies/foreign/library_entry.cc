@@ -35,19 +35,25 @@ std::string Missing(const std::string& shown, const char* symbol, bool plugin) {
 std::string OpenPlugin(const std::string& shown, LibraryEntry* lib) {
   auto abi = Symbol<PitchlabPluginAbiFn>(lib->handle, PITCHLAB_PLUGIN_ABI_SYMBOL);
   if (abi() != kPluginAbi) {
-    return "the library '" + shown + "' was built against pitchlab headers of plugin "
-           "ABI " + std::to_string(abi()) + "; this pitchlab loads ABI " +
+    return "the library '" + shown +
+           "' was built against pitchlab headers of plugin "
+           "ABI " +
+           std::to_string(abi()) + "; this pitchlab loads ABI " +
            std::to_string(kPluginAbi) + ": rebuild it against this installation";
   }
   lib->plugin = true;
-  lib->describe = Symbol<PitchlabPluginDescribeFn>(lib->handle, PITCHLAB_PLUGIN_DESCRIBE_SYMBOL);
-  lib->plugin_create = Symbol<PitchlabPluginCreateFn>(lib->handle, PITCHLAB_PLUGIN_CREATE_SYMBOL);
-  lib->plugin_reset = Symbol<PitchlabPluginResetFn>(lib->handle, PITCHLAB_PLUGIN_RESET_SYMBOL);
-  lib->plugin_decide = Symbol<PitchlabPluginDecideFn>(lib->handle, PITCHLAB_PLUGIN_DECIDE_SYMBOL);
+  lib->describe =
+      Symbol<PitchlabPluginDescribeFn>(lib->handle, PITCHLAB_PLUGIN_DESCRIBE_SYMBOL);
+  lib->plugin_create =
+      Symbol<PitchlabPluginCreateFn>(lib->handle, PITCHLAB_PLUGIN_CREATE_SYMBOL);
+  lib->plugin_reset =
+      Symbol<PitchlabPluginResetFn>(lib->handle, PITCHLAB_PLUGIN_RESET_SYMBOL);
+  lib->plugin_decide =
+      Symbol<PitchlabPluginDecideFn>(lib->handle, PITCHLAB_PLUGIN_DECIDE_SYMBOL);
   lib->plugin_destroy =
       Symbol<PitchlabPluginDestroyFn>(lib->handle, PITCHLAB_PLUGIN_DESTROY_SYMBOL);
-  if (!lib->describe || !lib->plugin_create || !lib->plugin_reset || !lib->plugin_decide ||
-      !lib->plugin_destroy) {
+  if (!lib->describe || !lib->plugin_create || !lib->plugin_reset ||
+      !lib->plugin_decide || !lib->plugin_destroy) {
     return Missing(shown, PITCHLAB_PLUGIN_DECIDE_SYMBOL, true);
   }
   return "";
@@ -84,14 +90,16 @@ std::string DescribeSimuroSot(const LibraryEntry& lib) {
   for (const SimuroSotParam* p = lib.params ? lib.params() : nullptr;
        p != nullptr && p->name != nullptr; ++p) {
     const std::string type = p->type != nullptr ? p->type : "";
-    const std::string def = type == "bool"  ? (p->default_value != 0 ? "true" : "false")
-                            : type == "int" ? std::to_string(static_cast<long long>(p->default_value))
-                                            : ExactNumber(p->default_value);
+    const std::string def = type == "bool" ? (p->default_value != 0 ? "true" : "false")
+                            : type == "int"
+                                ? std::to_string(static_cast<long long>(p->default_value))
+                                : ExactNumber(p->default_value);
     out += ParamLine(p->name, type, def, p->min, p->max, p->unit ? p->unit : "",
                      p->tunable != 0 && type != "bool", false, p->help ? p->help : "");
   }
   if (const SimuroSotLabelNames* names = lib.labels ? lib.labels() : nullptr) {
-    out += LabelLines("mode", NameList(names->modes)) + LabelLines("role", NameList(names->roles));
+    out += LabelLines("mode", NameList(names->modes)) +
+           LabelLines("role", NameList(names->roles));
   }
   return out;
 }
@@ -161,8 +169,12 @@ void Call(unsigned char command, LibraryEntry& lib, host::Block* block) {
       for (int i = 0; i < kRobotsPerTeam; ++i) block->command.roles[i] = Label(roles[i]);
       return;
     }
-    case host::kReset: lib.plugin_reset(lib.team, block->seed); return;
-    case host::kDecide: lib.plugin_decide(lib.team, &block->view, &block->command); return;
+    case host::kReset:
+      lib.plugin_reset(lib.team, block->seed);
+      return;
+    case host::kDecide:
+      lib.plugin_decide(lib.team, &block->view, &block->command);
+      return;
     default:
       if (!lib.plugin) {
         lib.destroy(env);

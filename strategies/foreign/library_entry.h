@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "strategies/foreign/plugin/plugin_abi.h"
 #include "strategies/foreign/host_protocol.h"
+#include "strategies/foreign/plugin/plugin_abi.h"
 #include "strategies/foreign/simurosot/sdk/simurosot_api.h"
 
 namespace pitchlab::simurosot {

@@ -25,8 +25,7 @@ const char* KindName(LibraryKind kind) {
 const ParamTable& LibraryFileParams() {
   static const ParamTable table =
       ParamTable()
-          .String("lib", "",
-                  "path of the team library (.so); required")
+          .String("lib", "", "path of the team library (.so); required")
           .FilePath()
           .String("lib_hash", "",
                   "content hash of lib (fnv1a64:16 hex digits), filled in when the spec "
@@ -86,7 +85,8 @@ void DeriveLibraryFile(StrategyDef& def, const std::string& owner) {
 LibraryDescription DescribeLibrary(const std::string& path, bool in_process) {
   LibraryOptions options;
   options.path = path;
-  std::unique_ptr<TeamLibrary> lib = in_process ? LoadInProcess(options) : StartInChild(options);
+  std::unique_ptr<TeamLibrary> lib =
+      in_process ? LoadInProcess(options) : StartInChild(options);
   lib->Call(host::kDescribe);
   host::Block& b = lib->block();
   b.text[host::kTextSize - 1] = '\0';
@@ -152,9 +152,11 @@ std::shared_ptr<const StrategyInfo> SpecialiseForLibrary(const StrategyInfo& bas
 std::unique_ptr<TeamLibrary> StartLibrary(const LibraryOptions& options, bool in_process,
                                           const LibraryDescription& description,
                                           const ParamValues& values) {
-  std::unique_ptr<TeamLibrary> lib = in_process ? LoadInProcess(options) : StartInChild(options);
+  std::unique_ptr<TeamLibrary> lib =
+      in_process ? LoadInProcess(options) : StartInChild(options);
   const std::string text = ValuesText(description.params, values);
-  if (text.size() >= host::kTextSize) throw TeamFailure("the parameter values exceed 64 KiB");
+  if (text.size() >= host::kTextSize)
+    throw TeamFailure("the parameter values exceed 64 KiB");
   std::snprintf(lib->block().text, host::kTextSize, "%s", text.c_str());
   lib->Call(host::kCreate);
   return lib;

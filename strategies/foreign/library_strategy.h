@@ -18,7 +18,8 @@ namespace pitchlab::simurosot {
 // lib, lib_hash (the file, as written: read from the spec's base folder, registry.h;
 // and its content hash).
 const ParamTable& LibraryFileParams();
-// isolate, call_timeout, memory_limit (strategies/foreign/simurosot/README.md, Isolation).
+// isolate, call_timeout, memory_limit (strategies/foreign/simurosot/README.md,
+// Isolation).
 const ParamTable& IsolationParams();
 
 // The options of an instance, from the values of those parameters (`owner` prefixes
@@ -47,8 +48,9 @@ using LibraryTeamFactory = std::function<std::unique_ptr<Strategy>(
 // spec's base folder): `base` with its table
 // followed by the library's own parameters and a factory that hands the teams the
 // description; nullptr when the spec names no library (the base's checks then say
-// what is missing) or one that cannot be loaded (its teams forfeit at tick 0). `expected` is the kind `base` plays: a library of the other kind
-// is refused with a message saying which strategy plays it.
+// what is missing) or one that cannot be loaded (its teams forfeit at tick 0). `expected`
+// is the kind `base` plays: a library of the other kind is refused with a message saying
+// which strategy plays it.
 std::shared_ptr<const StrategyInfo> SpecialiseForLibrary(const StrategyInfo& base,
                                                          const Spec& spec,
                                                          const std::string& base_dir,

@@ -1,5 +1,5 @@
-// Scratch folders for strategies that run foreign code (strategies/foreign/simurosot/): each
-// team's library runs in a working directory of its own, so the files it writes by a
+// Scratch folders for strategies that run foreign code (strategies/foreign/simurosot/):
+// each team's library runs in a working directory of its own, so the files it writes by a
 // relative path -- or by a Windows path such as "c:\strategy\log.txt", which Linux
 // reads as one odd relative file name -- land in its own folder, and teams playing at
 // the same time never overwrite each other's files.

@@ -10,7 +10,8 @@
 //                 (host_protocol.h), the Environment in shared memory. A crash, an
 //                 exit, an exception, a call over its time limit or a load error ends
 //                 only that process and throws TeamFailure; the library works in its
-//                 own scratch folder (strategies/foreign/scratch_dir.h) within a memory limit.
+//                 own scratch folder (strategies/foreign/scratch_dir.h) within a memory
+//                 limit.
 //   LoadInProcess (isolate=none) a private copy of the file, dlopen'ed into pitchlab: no
 //                 process switch per call, but a crash, exit() or endless loop ends or
 //                 hangs the whole run, there is no time or memory limit, and every team

@@ -1,7 +1,7 @@
 #include "strategies/principle/principle.h"
 
-#include "strategies/principle/rule_guards.h"
 #include "strategies/core/registry.h"
+#include "strategies/principle/rule_guards.h"
 #include "strategies/skills/skills.h"
 
 namespace pitchlab {

@@ -18,11 +18,11 @@
 #include <cstdint>
 #include <optional>
 
+#include "strategies/core/strategy.h"
 #include "strategies/principle/behaviours.h"
 #include "strategies/principle/principle_params.h"
 #include "strategies/principle/role_assignment.h"
 #include "strategies/principle/tactic.h"
-#include "strategies/core/strategy.h"
 
 namespace pitchlab {
 

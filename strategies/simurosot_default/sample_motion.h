@@ -1,9 +1,9 @@
 // The SimuroSot sample team's motion helpers, re-implemented in its own style: plain
-// functions on the SimuroSot structures (strategies/foreign/simurosot/sdk/simurosot_api.h), in
-// inches, degrees and wheel units, writing a robot's velocityLeft/velocityRight.
-// Written after reading the simulator's sample Strategy.cpp (SimuroSot v1.5a) as public
-// FIRA team repositories keep it; not copied. Differences from the original, all
-// deliberate:
+// functions on the SimuroSot structures
+// (strategies/foreign/simurosot/sdk/simurosot_api.h), in inches, degrees and wheel units,
+// writing a robot's velocityLeft/velocityRight. Written after reading the simulator's
+// sample Strategy.cpp (SimuroSot v1.5a) as public FIRA team repositories keep it; not
+// copied. Differences from the original, all deliberate:
 //   - doubles throughout (the original truncates angles and speeds to int);
 //   - Angle() stops inside its dead band (the original leaves the speeds unset there);
 //   - NearBound2 and the turning of Goalie1/Defend/Attack2 use headings wrapped into
@@ -18,9 +18,9 @@
 
 namespace pitchlab::sample_team {
 
-// Angles (degrees) are wrapped into [-180, 180) with pitchlab::WrapDegrees (engine/vec2.h).
-// Direction from (x0, y0) to (x1, y1) in degrees, [-180, 180); 90 when they coincide
-// (the sample's choice).
+// Angles (degrees) are wrapped into [-180, 180) with pitchlab::WrapDegrees
+// (engine/vec2.h). Direction from (x0, y0) to (x1, y1) in degrees, [-180, 180); 90 when
+// they coincide (the sample's choice).
 double DirectionDegrees(double x0, double y0, double x1, double y1);
 
 // Sets both wheel commands.

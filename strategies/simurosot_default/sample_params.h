@@ -97,8 +97,8 @@ struct SampleParams {
   // area is a penalty): Attack2 never aims into the own goal area grown by
   // attack_area_clearance; it waits at its edge instead.
   bool avoid_own_goal_area = true;
-  double goal_area_depth = 5.9055;     // 0.15 m from the goal line (in)
-  double goal_area_width = 19.685;     // 0.50 m along the goal line (in)
+  double goal_area_depth = 5.9055;  // 0.15 m from the goal line (in)
+  double goal_area_width = 19.685;  // 0.50 m along the goal line (in)
   // The chaser's stopping distance, so the guard holds under pitchlab's robot dynamics:
   // at attack_speed 100 units (2.32 m/s) with the calibrated linear_tau (0.283 s,
   // engine/referee/RULES.md) a chaser that Position() turns back at the edge runs on

@@ -7,13 +7,13 @@
 // back to, robot 1 taking our restarts, chasers kept out of the own goal area).
 //
 // It works in the sample's units and frame: each tick the view is converted into a
-// SimuroSot Environment (strategies/foreign/simurosot/coordinates.h) for the team defending the
-// right goal, which is the side the sample was written for, with lastBall = the previous
-// tick's ball and our colour blue; the sample's functions write wheel units, mapped
-// back to m/s with 125 <-> the view's max_wheel_speed. Every constant is a declared,
-// fixed parameter in those units (strategies/simurosot_default/sample_params.h).
-// Roles: goalkeeper (robot 0), defender (1, 2), attacker (3, 4; and robot 1 while it
-// takes a restart). No modes.
+// SimuroSot Environment (strategies/foreign/simurosot/coordinates.h) for the team
+// defending the right goal, which is the side the sample was written for, with lastBall =
+// the previous tick's ball and our colour blue; the sample's functions write wheel units,
+// mapped back to m/s with 125 <-> the view's max_wheel_speed. Every constant is a
+// declared, fixed parameter in those units
+// (strategies/simurosot_default/sample_params.h). Roles: goalkeeper (robot 0), defender
+// (1, 2), attacker (3, 4; and robot 1 while it takes a restart). No modes.
 #include "strategies/core/registry.h"
 #include "strategies/foreign/simurosot/coordinates.h"
 #include "strategies/simurosot_default/sample_roles.h"

@@ -31,7 +31,7 @@ class BallPath {
       : ball_(ball),
         deceleration_(deceleration),
         speed_(ball.vel.Norm()),
-        stop_(speed_ == 0.0          ? 0.0
+        stop_(speed_ == 0.0         ? 0.0
               : deceleration <= 0.0 ? std::numeric_limits<double>::infinity()
                                     : speed_ / deceleration) {}
   Vec2 At(double t) const {
@@ -94,7 +94,7 @@ Interception PredictInterception(const TeamView& view, int robot, const SkillPar
       // follows from the gap: estimate it, then settle it with the same test.
       const double estimate = std::ceil(gap / (p.intercept_speed * step));
       int first = !(estimate <= steps) ? steps + 1  // also a NaN gap
-                                          : std::max(k + 1, static_cast<int>(estimate));
+                                       : std::max(k + 1, static_cast<int>(estimate));
       while (first > k + 1 && reached(gap, first - 1)) --first;
       while (first <= steps && !reached(gap, first)) ++first;
       if (first <= steps) return {point, first * step, true};

@@ -29,11 +29,13 @@ const ParamTable& AssignParamTable() {
                 "cover point: this far from the ball towards the own goal centre")
         .Double("back_line", d.back_line, 0.25, 1.0, "m",
                 "back point's line: distance from the own goal line")
-        .Double("back_reach", d.back_reach, 0.1, 0.8, "m", "farthest |y| of the back point")
+        .Double("back_reach", d.back_reach, 0.1, 0.8, "m",
+                "farthest |y| of the back point")
         .Double("wrong_side_cost", d.wrong_side_cost, 0.0, 1.0, "m",
                 "extra cost of the ball target for a robot ahead of the ball")
-        .Double("switch_cost", d.switch_cost, 0.0, 1.0, "m",
-                "another assignment must be cheaper in total by this to replace the current")
+        .Double(
+            "switch_cost", d.switch_cost, 0.0, 1.0, "m",
+            "another assignment must be cheaper in total by this to replace the current")
         .Include(TeamKitTable(AssignSkillDefaults()));
     return t;
   }();
@@ -131,19 +133,17 @@ std::array<Vec2, kTargets> Assign::Targets(const TeamView& view) {
   support_side_ = SideOf(-ball.y, support_side_, 0.1);
   // Never deeper than the back line: behind a ball near the own goal is the goal.
   const double back_x = -f.HalfLength() + p_.back_line;
-  t[kSupportTarget] =
-      ClampToField(f,
-                   {std::max(ball.x - p_.support_back, back_x),
-                    ball.y + support_side_ * p_.support_side},
-                   margin + 0.05);
+  t[kSupportTarget] = ClampToField(f,
+                                   {std::max(ball.x - p_.support_back, back_x),
+                                    ball.y + support_side_ * p_.support_side},
+                                   margin + 0.05);
   const Vec2 goal = OwnGoalCentre(view);
   Vec2 dir = (goal - ball).Normalized();
   if (dir == Vec2{}) dir = {-1.0, 0.0};
   const double cover = std::min(p_.cover_distance, 0.6 * Distance(goal, ball));
   t[kCoverTarget] = ClampToField(f, ball + dir * cover, margin);
-  t[kBackTarget] =
-      HoldLineTarget(view, -f.HalfLength() + p_.back_line, -p_.back_reach, p_.back_reach,
-                     p_.kit.skills);
+  t[kBackTarget] = HoldLineTarget(view, -f.HalfLength() + p_.back_line, -p_.back_reach,
+                                  p_.back_reach, p_.kit.skills);
   return t;
 }
 
@@ -166,8 +166,8 @@ TeamCommand Assign::Decide(const TeamView& view) {
   const bool restart = restart_.Update(view);
   const std::array<Vec2, kTargets> targets = Targets(view);
   const CostMatrix cost = Costs(view, targets);
-  assignment_ =
-      OptimalAssignment(cost, restart || !assigned_ ? nullptr : &assignment_, p_.switch_cost);
+  assignment_ = OptimalAssignment(cost, restart || !assigned_ ? nullptr : &assignment_,
+                                  p_.switch_cost);
   assigned_ = true;
 
   std::array<std::uint8_t, kRobotsPerTeam> roles{};
@@ -187,8 +187,8 @@ TeamCommand Assign::Decide(const TeamView& view) {
     }
   }
   restart_.Apply(view, plan_, kit);
-  const int preferred = restart_.restart_robot() >= 0 ? restart_.restart_robot()
-                                                      : assignment_[kBallTarget];
+  const int preferred =
+      restart_.restart_robot() >= 0 ? restart_.restart_robot() : assignment_[kBallTarget];
   const std::uint8_t mode = ball.x < 0.0 ? 0 : 1;
   return FinishPlan(view, preferred, plan_, kit, mode, roles, &ball_goer_);
 }

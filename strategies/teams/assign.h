@@ -22,14 +22,14 @@
 namespace pitchlab {
 
 struct AssignParams {
-  double support_back = 0.20;    // support point: behind the ball along x (m)
-  double support_side = 0.35;    // ... and across from it, away from the ball's wall (m)
-  double cover_distance = 0.30;  // cover point: from the ball towards the own goal (m)
-  double back_line = 0.45;       // back point's line, from the own goal line (m)
-  double back_reach = 0.35;      // farthest |y| on it (m)
-  double wrong_side_cost = 0.15; // ball target: extra cost for a robot ahead of the ball
-                                 //   (it must go round it to kick forward) (m)
-  double switch_cost = 0.10;     // another assignment must be cheaper by this (m)
+  double support_back = 0.20;     // support point: behind the ball along x (m)
+  double support_side = 0.35;     // ... and across from it, away from the ball's wall (m)
+  double cover_distance = 0.30;   // cover point: from the ball towards the own goal (m)
+  double back_line = 0.45;        // back point's line, from the own goal line (m)
+  double back_reach = 0.35;       // farthest |y| on it (m)
+  double wrong_side_cost = 0.15;  // ball target: extra cost for a robot ahead of the ball
+                                  //   (it must go round it to kick forward) (m)
+  double switch_cost = 0.10;      // another assignment must be cheaper by this (m)
   PrincipleParams kit;
 };
 

@@ -32,11 +32,13 @@ const ParamTable& CounterParamTable() {
                 "the blockers' deep line: distance from the own goal line")
         .Double("block_reach", d.block_reach, 0.1, 0.8, "m",
                 "farthest |y| of a blocker on its line")
-        .Double("screen_distance", d.screen_distance, 0.25, 0.8, "m",
-                "the screening blocker's distance from the own goal centre towards the ball")
+        .Double(
+            "screen_distance", d.screen_distance, 0.25, 0.8, "m",
+            "the screening blocker's distance from the own goal centre towards the ball")
         .Double("forward_x", d.forward_x, 0.0, 0.95, "m",
                 "the forwards' waiting line in the opponent half (team-frame x)")
-        .Double("forward_y", d.forward_y, 0.0, 0.8, "m", "the forwards' |y| while waiting")
+        .Double("forward_y", d.forward_y, 0.0, 0.8, "m",
+                "the forwards' |y| while waiting")
         .Double("forward_shift", d.forward_shift, 0.0, 1.0, "",
                 "the waiting forwards' y follows the ball's by this fraction")
         .Double("lead", d.lead, 0.0, 0.6, "m",
@@ -97,10 +99,12 @@ LabelSet Counter::Labels() const {
 Vec2 Counter::CounterTarget(const TeamView& view) const {
   auto openness = [&](int r) {
     double nearest = 1e9;
-    for (const BodyState& o : view.them) nearest = std::min(nearest, Distance(o.pos, view.us[r].pos));
+    for (const BodyState& o : view.them)
+      nearest = std::min(nearest, Distance(o.pos, view.us[r].pos));
     return nearest;
   };
-  const int open = openness(kForwards[1]) > openness(kForwards[0]) ? kForwards[1] : kForwards[0];
+  const int open =
+      openness(kForwards[1]) > openness(kForwards[0]) ? kForwards[1] : kForwards[0];
   return ClampToField(*view.field, view.us[open].pos + Vec2{p_.lead, 0.0},
                       0.5 * view.robot_size);
 }
@@ -128,22 +132,24 @@ TeamCommand Counter::Decide(const TeamView& view) {
     striker_ = -1;
     winner_ = NearestRobot(view, kBlockers, ball, winner_, p_.switch_margin);
     const int screen = winner_ == kBlockers[0] ? kBlockers[1] : kBlockers[0];
-    plan_[winner_] = GoForBall(view, winner_, Clearance(view, CounterTarget(view), kit), kit);
+    plan_[winner_] =
+        GoForBall(view, winner_, Clearance(view, CounterTarget(view), kit), kit);
     roles_[winner_] = kWinner;
     const Vec2 goal = OwnGoalCentre(view);
     Vec2 dir = (ball - goal).Normalized();
     if (dir == Vec2{}) dir = {1.0, 0.0};
     const double reach = std::min(p_.screen_distance, 0.5 * Distance(ball, goal));
-    const Vec2 screen_at = ClampToField(
-        *view.field, goal + dir * std::max(reach, 0.0), 0.5 * view.robot_size);
+    const Vec2 screen_at = ClampToField(*view.field, goal + dir * std::max(reach, 0.0),
+                                        0.5 * view.robot_size);
     plan_[screen] = MoveTo(view, screen, screen_at, kit);
     roles_[screen] = kScreen;
     preferred = winner_;
     for (int k = 0; k < 2; ++k) {
       const int r = kForwards[k];
       const double side = k == 0 ? 1.0 : -1.0;
-      const double y = std::clamp(side * p_.forward_y + p_.forward_shift * ball.y,
-                                  -view.field->HalfWidth() + 0.1, view.field->HalfWidth() - 0.1);
+      const double y =
+          std::clamp(side * p_.forward_y + p_.forward_shift * ball.y,
+                     -view.field->HalfWidth() + 0.1, view.field->HalfWidth() - 0.1);
       plan_[r] = MoveTo(view, r, {p_.forward_x, y}, kit, /*face_ball=*/true);
       roles_[r] = kWaiting;
     }
@@ -155,9 +161,10 @@ TeamCommand Counter::Decide(const TeamView& view) {
     roles_[striker_] = kStriker;
     runner_side_ = SideOf(-ball.y, runner_side_, 0.1);
     const double hx = view.field->HalfLength() - 0.15;
-    const Vec2 run{std::clamp(ball.x - p_.support_offset, 0.0, hx),
-                   std::clamp(ball.y + runner_side_ * p_.support_y,
-                              -view.field->HalfWidth() + 0.1, view.field->HalfWidth() - 0.1)};
+    const Vec2 run{
+        std::clamp(ball.x - p_.support_offset, 0.0, hx),
+        std::clamp(ball.y + runner_side_ * p_.support_y, -view.field->HalfWidth() + 0.1,
+                   view.field->HalfWidth() - 0.1)};
     plan_[runner] = MoveTo(view, runner, run, kit);
     roles_[runner] = kRunner;
     preferred = striker_;

@@ -27,10 +27,11 @@ struct CounterParams {
   double forward_x = 0.45;         // the forwards' waiting line (m, team frame)
   double forward_y = 0.40;         // their |y| there (m)
   double forward_shift = 0.3;      // their y follows the ball's by this fraction
-  double lead = 0.25;              // the long kick aims this far ahead (+x) of the forward (m)
-  double support_offset = 0.20;    // the running forward: behind the ball along x (m)
-  double support_y = 0.35;         // ... and this far across from it (m)
-  double switch_margin = 0.06;     // another robot must be nearer by this to take the ball (m)
+  double lead = 0.25;  // the long kick aims this far ahead (+x) of the forward (m)
+  double support_offset = 0.20;  // the running forward: behind the ball along x (m)
+  double support_y = 0.35;       // ... and this far across from it (m)
+  double switch_margin =
+      0.06;  // another robot must be nearer by this to take the ball (m)
   PrincipleParams kit;
 };
 
@@ -41,7 +42,13 @@ class Counter : public Strategy {
  public:
   enum Mode : std::uint8_t { kBlock = 0, kBreak = 1 };
   enum Role : std::uint8_t {
-    kGoalkeeper = 0, kWinner, kScreen, kStriker, kRunner, kWaiting };
+    kGoalkeeper = 0,
+    kWinner,
+    kScreen,
+    kStriker,
+    kRunner,
+    kWaiting
+  };
 
   explicit Counter(const ParamValues& values);
   void Reset(std::uint64_t seed) override;

@@ -18,10 +18,9 @@ namespace {
 // home. The kit overrides none of their defaults; what differs per team is only the
 // skill defaults (SkillParamTable(skill_defaults)) and the teams' own parameters.
 constexpr std::string_view kKitNames[] = {
-    "possession_distance", "shot_margin",        "keeper_line",
-    "keeper_reach",        "keeper_clear_angle", "defender_clear_cone",
-    "area_margin",         "ball_standoff",      "keeper_keep_off",
-    "wall_guard",
+    "possession_distance", "shot_margin",         "keeper_line", "keeper_reach",
+    "keeper_clear_angle",  "defender_clear_cone", "area_margin", "ball_standoff",
+    "keeper_keep_off",     "wall_guard",
 };
 
 const ParamSpec& PrincipleSpec(std::string_view name) {
@@ -63,11 +62,11 @@ PrincipleParams ReadTeamKit(const ParamValues& values) {
 void RestartTracker::Reset() { *this = RestartTracker(follow_up_); }
 
 bool RestartTracker::Update(const TeamView& view) {
-  const bool begins = !started_ || view.tick < last_tick_ ||
-                      (view.game_state != GameState::kPlay &&
-                       view.game_state != last_state_);
-  const bool ours = view.game_state != GameState::kPlay &&
-                    view.restart_owner != RestartOwner::kThem;
+  const bool begins =
+      !started_ || view.tick < last_tick_ ||
+      (view.game_state != GameState::kPlay && view.game_state != last_state_);
+  const bool ours =
+      view.game_state != GameState::kPlay && view.restart_owner != RestartOwner::kThem;
   if (!ours) {
     restart_robot_ = -1;
   } else if (begins || restart_robot_ < 0) {
@@ -150,8 +149,8 @@ void GuardPenaltyAreaPlaces(const TeamView& view, int ball_goer, Plan& plan,
     if (!RobotInArea(area, ahead, view.robot_size) && !area.Contains(plan[r].target))
       continue;
     const Vec2 back = ClampToField(
-        *view.field, PushOut(view, area, pos - view.us[r].vel * p.area_lookahead,
-                             p.area_margin),
+        *view.field,
+        PushOut(view, area, pos - view.us[r].vel * p.area_lookahead, p.area_margin),
         half);
     plan[r].target = back;
     plan[r].goes_for_ball = false;

@@ -14,9 +14,9 @@
 #include <array>
 #include <cstdint>
 
+#include "strategies/core/strategy.h"
 #include "strategies/principle/behaviours.h"
 #include "strategies/principle/principle_params.h"
-#include "strategies/core/strategy.h"
 
 namespace pitchlab {
 

@@ -43,8 +43,9 @@ const ParamTable& ZoneParamTable() {
                 "the sweeper's line: distance from the own goal line")
         .Double("sweeper_reach", d.sweeper_reach, 0.1, 0.8, "m",
                 "farthest |y| of the sweeper on its line")
-        .Double("sweeper_step", d.sweeper_step, 0.0, 1.0, "",
-                "the sweeper's line steps up with the ball by this fraction of its advance")
+        .Double(
+            "sweeper_step", d.sweeper_step, 0.0, 1.0, "",
+            "the sweeper's line steps up with the ball by this fraction of its advance")
         .Include(TeamKitTable(ZoneSkillDefaults()));
     return t;
   }();
@@ -69,7 +70,9 @@ ZoneParams ReadZoneParams(const ParamValues& v) {
 }
 
 Zone::Zone(const ParamValues& values)
-    : Strategy(values), p_(ReadZoneParams(values)), restart_(ReadRestartFollowUp(values)) {
+    : Strategy(values),
+      p_(ReadZoneParams(values)),
+      restart_(ReadRestartFollowUp(values)) {
   Reset(0);
 }
 
@@ -113,9 +116,10 @@ Vec2 Zone::HomeSpot(const TeamView& view, int robot) const {
   const double lag = p_.zone_depth + (kLaneSide[robot] == 0 ? p_.centre_lag : 0.0);
   const double x = std::clamp(view.ball.pos.x - lag, lo, hi);
   // The centre lane leans to the ball's side, inside its lane.
-  const double y = kLaneSide[robot] != 0
-                       ? kLaneSide[robot] * p_.lane_y
-                       : std::clamp(view.ball.pos.y, -0.5 * p_.lane_split, 0.5 * p_.lane_split);
+  const double y =
+      kLaneSide[robot] != 0
+          ? kLaneSide[robot] * p_.lane_y
+          : std::clamp(view.ball.pos.y, -0.5 * p_.lane_split, 0.5 * p_.lane_split);
   return {x, y};
 }
 
@@ -143,22 +147,22 @@ TeamCommand Zone::Decide(const TeamView& view) {
     const double x = SweeperLineX(view);
     Intent in;
     in.target = HoldLineTarget(view, x, -p_.sweeper_reach, p_.sweeper_reach, kit.skills);
-    in.wheels = HoldLine(view, kSweeperRobot, x, -p_.sweeper_reach, p_.sweeper_reach,
-                         kit.skills);
+    in.wheels =
+        HoldLine(view, kSweeperRobot, x, -p_.sweeper_reach, p_.sweeper_reach, kit.skills);
     plan_[kSweeperRobot] = in;
     roles_[kSweeperRobot] = kSweeper;
   }
   // The owner presses: a clearance forward in the home half, a shot in theirs.
   const Vec2 ball = view.ball.pos;
-  const ShotChoice shot = ball.x < 0.0 ? Clearance(view, TheirGoalCentre(view), kit)
-                                       : GoalShot(view, kit);
+  const ShotChoice shot =
+      ball.x < 0.0 ? Clearance(view, TheirGoalCentre(view), kit) : GoalShot(view, kit);
   plan_[owner_] = GoForBall(view, owner_, shot, kit);
   roles_[owner_] = kPressing;
 
   restart_.Apply(view, plan_, kit);
-  const int preferred =
-      restart_.restart_robot() >= 0 ? restart_.restart_robot() : owner_;
-  const std::uint8_t mode = owner_ == kSweeperRobot ? 3 : static_cast<std::uint8_t>(owner_ - 1);
+  const int preferred = restart_.restart_robot() >= 0 ? restart_.restart_robot() : owner_;
+  const std::uint8_t mode =
+      owner_ == kSweeperRobot ? 3 : static_cast<std::uint8_t>(owner_ - 1);
   return FinishPlan(view, preferred, plan_, kit, mode, roles_, &ball_goer_);
 }
 

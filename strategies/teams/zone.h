@@ -17,17 +17,18 @@
 namespace pitchlab {
 
 struct ZoneParams {
-  double lane_split = 0.30;        // |y| of the borders between the three lanes (m)
-  double lane_y = 0.55;            // |y| of the two side lanes' home spots (m)
-  double zone_hysteresis = 0.05;   // the ball must pass a border by this to change owner (m)
-  double zone_depth = 0.20;        // lane home spots stay this far behind the ball (m)
-  double zone_min_x = -0.50;       // lane home spots' x range (team frame, m)
+  double lane_split = 0.30;  // |y| of the borders between the three lanes (m)
+  double lane_y = 0.55;      // |y| of the two side lanes' home spots (m)
+  double zone_hysteresis =
+      0.05;                   // the ball must pass a border by this to change owner (m)
+  double zone_depth = 0.20;   // lane home spots stay this far behind the ball (m)
+  double zone_min_x = -0.50;  // lane home spots' x range (team frame, m)
   double zone_max_x = 0.60;
-  double centre_lag = 0.15;        // the centre lane's home spot: a further lag along x (m)
-  double sweeper_zone = 0.55;      // the sweeper's zone: x below this from the goal line (m)
-  double sweeper_line = 0.45;      // the sweeper's line, from the own goal line (m)
-  double sweeper_reach = 0.35;     // farthest |y| on it (m)
-  double sweeper_step = 0.35;      // the line steps up with the ball by this fraction
+  double centre_lag = 0.15;     // the centre lane's home spot: a further lag along x (m)
+  double sweeper_zone = 0.55;   // the sweeper's zone: x below this from the goal line (m)
+  double sweeper_line = 0.45;   // the sweeper's line, from the own goal line (m)
+  double sweeper_reach = 0.35;  // farthest |y| on it (m)
+  double sweeper_step = 0.35;   // the line steps up with the ball by this fraction
   PrincipleParams kit;
 };
 

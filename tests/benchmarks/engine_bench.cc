@@ -7,6 +7,7 @@
 //   2 threads / 1   (target >= 1.9)
 // Run: ./build/release/engine_bench  [--benchmark_min_time=...]
 #include <benchmark/benchmark.h>
+#include <box2d/box2d.h>
 
 #include <algorithm>
 #include <map>
@@ -17,8 +18,6 @@
 #include "experiments/run/batch_runner.h"
 #include "experiments/run/job.h"
 #include "strategies/core/registry.h"
-
-#include <box2d/box2d.h>
 
 namespace pitchlab {
 namespace {
@@ -45,8 +44,9 @@ void BM_FullMatch(benchmark::State& state) {
     benchmark::DoNotOptimize(r.hash);
   }
   // (ticks * 1e-6) per second, inverted: microseconds per tick.
-  state.counters["us_per_tick"] = benchmark::Counter(
-      static_cast<double>(ticks) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_tick"] =
+      benchmark::Counter(static_cast<double>(ticks) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FullMatch)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
@@ -64,7 +64,10 @@ void BM_Box2dFloor(benchmark::State& state) {
     std::vector<b2Body*> robots;
     for (b2Body* b = world.box2d().GetBodyList(); b; b = b->GetNext()) {
       if (b->GetType() != b2_dynamicBody) continue;
-      if (b->GetFixtureList()->GetType() == b2Shape::e_circle) ball = b; else robots.push_back(b);
+      if (b->GetFixtureList()->GetType() == b2Shape::e_circle)
+        ball = b;
+      else
+        robots.push_back(b);
     }
     ball->SetLinearVelocity(b2Vec2(15.0f, 7.0f));
     for (std::int64_t i = 0; i < steps; ++i) {
@@ -79,8 +82,9 @@ void BM_Box2dFloor(benchmark::State& state) {
     ticks += steps;
     benchmark::DoNotOptimize(ball->GetPosition().x);
   }
-  state.counters["us_per_tick"] = benchmark::Counter(
-      static_cast<double>(ticks) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_tick"] =
+      benchmark::Counter(static_cast<double>(ticks) * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Box2dFloor)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
@@ -106,7 +110,11 @@ void BM_ParallelMatches(benchmark::State& state) {
   state.counters["matches_per_s"] =
       benchmark::Counter(static_cast<double>(matches), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_ParallelMatches)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_ParallelMatches)
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
     ->MinTime(4.0);
 
 // Records every run's figures so the ratios can be printed after the table. With
@@ -133,8 +141,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
                 match_us * 1e-6 * kMinutes * 3600, kMinutes);
     std::printf("Box2D floor: %.2f us/tick, %.3f s per match\n", floor_us,
                 floor_us * 1e-6 * kMinutes * 3600);
-    if (floor_us > 0) std::printf("ratio match / floor: %.2fx (target <= 1.0)\n", match_us / floor_us);
-    std::printf("matches/s (median of %zu): 1 thread %.2f, 2 threads %.2f", Count("BM_ParallelMatches/1:matches_per_s"), m1, m2);
+    if (floor_us > 0)
+      std::printf("ratio match / floor: %.2fx (target <= 1.0)\n", match_us / floor_us);
+    std::printf("matches/s (median of %zu): 1 thread %.2f, 2 threads %.2f",
+                Count("BM_ParallelMatches/1:matches_per_s"), m1, m2);
     if (m1 > 0) std::printf(", speed-up %.2fx (target >= 1.9)", m2 / m1);
     std::printf("\n");
     const std::vector<double>* r1 = Find("BM_ParallelMatches/1:matches_per_s");
@@ -145,8 +155,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
       std::vector<double> ratios;
       for (std::size_t i = 0; i < r1->size(); ++i) ratios.push_back((*r2)[i] / (*r1)[i]);
       std::sort(ratios.begin(), ratios.end());
-      std::printf("speed-up per repetition: median %.2fx, range %.2f-%.2fx\n", MedianOf(ratios),
-                  ratios.front(), ratios.back());
+      std::printf("speed-up per repetition: median %.2fx, range %.2f-%.2fx\n",
+                  MedianOf(ratios), ratios.front(), ratios.back());
     }
   }
 

@@ -1,10 +1,10 @@
-// The per-tick cost of isolation: the sample SimuroSot team (strategies/examples/sample_team/
-// sample_team.c) against `idle` in 1-minute matches, its library loaded in-process
-// (isolate=none) and in a pitchlab-team-host child (isolate=process, the default).
-// Printed at the end: both in µs per tick and the difference, which is what running one
-// team's library in its own process costs per tick (two messages over a socket pair and
-// two process switches), plus the start and stop of the child per game.
-// Run: ./build/release/isolation_bench  [--benchmark_min_time=...]
+// The per-tick cost of isolation: the sample SimuroSot team
+// (strategies/examples/sample_team/ sample_team.c) against `idle` in 1-minute matches,
+// its library loaded in-process (isolate=none) and in a pitchlab-team-host child
+// (isolate=process, the default). Printed at the end: both in µs per tick and the
+// difference, which is what running one team's library in its own process costs per tick
+// (two messages over a socket pair and two process switches), plus the start and stop of
+// the child per game. Run: ./build/release/isolation_bench  [--benchmark_min_time=...]
 #include <benchmark/benchmark.h>
 
 #include <cstdio>

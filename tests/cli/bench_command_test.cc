@@ -35,7 +35,8 @@ TEST(BenchCommand, SignatureIsStableAndEveryPairingIsTimedAgainstTheFloor) {
   ASSERT_EQ(a["pairings"].size(), pairings_expected);
   std::set<std::string> pairings;
   for (const auto& row : a["pairings"]) {
-    pairings.insert(row["home"].get<std::string>() + "|" + row["away"].get<std::string>());
+    pairings.insert(row["home"].get<std::string>() + "|" +
+                    row["away"].get<std::string>());
     EXPECT_GT(row["seconds_per_game"].get<double>(), 0.0);
     EXPECT_GT(row["floor_seconds"].get<double>(), 0.0);
     EXPECT_GT(row["ratio"].get<double>(), 0.0);

@@ -32,21 +32,21 @@ std::string Slurp(const std::filesystem::path& p) {
 TEST(KindCommands, EmptyOrHollowEntrantListsAreClearErrorsNotCrashes) {
   const std::filesystem::path dir = testing::FreshTestDir("kind_commands");
   for (const char* list : {"''", "';'", "'chaser;;wall'", "' ; chaser'"}) {
-    const auto r = RunPitchlab(std::string("tournament --entrants ") + list +
-                                   " --pairs 1 --minutes 0.1 --quiet --out " +
-                                   (dir / "t").string(),
-                               true);
+    const auto r =
+        RunPitchlab(std::string("tournament --entrants ") + list +
+                        " --pairs 1 --minutes 0.1 --quiet --out " + (dir / "t").string(),
+                    true);
     EXPECT_EQ(r.exit_code, 1) << list << "\n" << r.out;
     EXPECT_HAS(r.out, "pitchlab: error: --entrants");
     EXPECT_HAS(r.out, "empty item");
     EXPECT_FALSE(std::filesystem::exists(dir / "t" / "games.jsonl")) << list;
   }
   // One entrant is read, then refused by the key's own rule.
-  const auto one = RunPitchlab("tournament --entrants chaser --quiet --out " +
-                                   (dir / "t").string(),
-                               true);
+  const auto one = RunPitchlab(
+      "tournament --entrants chaser --quiet --out " + (dir / "t").string(), true);
   EXPECT_EQ(one.exit_code, 1);
-  EXPECT_HAS(one.out, "--entrants: key 'tournament.entrants': needs at least 2 entries, got 1");
+  EXPECT_HAS(one.out,
+             "--entrants: key 'tournament.entrants': needs at least 2 entries, got 1");
 }
 
 TEST(KindCommands, ANegativeOrHugeSeedIsRefusedByEveryCommand) {
@@ -57,7 +57,8 @@ TEST(KindCommands, ANegativeOrHugeSeedIsRefusedByEveryCommand) {
         "run experiments/quick_look.toml", "verify results/round_robin",
         "check --strategy chaser"}) {
     for (const char* seed : {"-1", "9223372036854775808", "1x", ""}) {
-      const auto r = RunPitchlab(cmd + " --seed '" + seed + "'", true, PITCHLAB_SOURCE_DIR);
+      const auto r =
+          RunPitchlab(cmd + " --seed '" + seed + "'", true, PITCHLAB_SOURCE_DIR);
       EXPECT_NE(r.exit_code, 0) << cmd << " --seed " << seed;
       EXPECT_HAS(r.out, "--seed");
     }
@@ -70,7 +71,8 @@ TEST(KindCommands, MinutesMustBeAFiniteNumberInRangeEverywhere) {
         "test --candidate chaser --baseline idle", "run experiments/quick_look.toml",
         "check --strategy chaser", "bench"}) {
     for (const char* minutes : {"nan", "inf", "0", "121", "-1", "1e"}) {
-      const auto r = RunPitchlab(cmd + " --minutes " + minutes, true, PITCHLAB_SOURCE_DIR);
+      const auto r =
+          RunPitchlab(cmd + " --minutes " + minutes, true, PITCHLAB_SOURCE_DIR);
       EXPECT_NE(r.exit_code, 0) << cmd << " --minutes " << minutes;
       EXPECT_HAS(r.out, "--minutes");
     }
@@ -79,12 +81,16 @@ TEST(KindCommands, MinutesMustBeAFiniteNumberInRangeEverywhere) {
 
 TEST(KindCommands, AKeysRuleIsTheFlagsRuleAndTheErrorNamesBoth) {
   const auto r = RunPitchlab(
-      "test --candidate chaser --baseline idle --alpha 0.7 --quiet --out /nonexistent/x", true);
+      "test --candidate chaser --baseline idle --alpha 0.7 --quiet --out /nonexistent/x",
+      true);
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_HAS(r.out, "--alpha: key 'sprt.alpha': must be a number in [1e-06, 0.5], got 0.7");
+  EXPECT_HAS(r.out,
+             "--alpha: key 'sprt.alpha': must be a number in [1e-06, 0.5], got 0.7");
   const auto set = RunPitchlab(
-      "test --candidate chaser --baseline idle --set sprt.alpha=0.7 --quiet --out /x", true);
-  EXPECT_HAS(set.out, "--set sprt.alpha: key 'sprt.alpha': must be a number in [1e-06, 0.5]");
+      "test --candidate chaser --baseline idle --set sprt.alpha=0.7 --quiet --out /x",
+      true);
+  EXPECT_HAS(set.out,
+             "--set sprt.alpha: key 'sprt.alpha': must be a number in [1e-06, 0.5]");
 }
 
 // The committed configs resolve to the hash of the config their result was made from:
@@ -95,11 +101,13 @@ TEST(KindCommands, CommittedConfigsKeepTheirHashes) {
            std::filesystem::path(PITCHLAB_SOURCE_DIR) / "results")) {
     const std::filesystem::path summary = e.path() / "summary.json";
     const std::filesystem::path config = std::filesystem::path(PITCHLAB_SOURCE_DIR) /
-                                         "experiments" / (e.path().filename().string() + ".toml");
+                                         "experiments" /
+                                         (e.path().filename().string() + ".toml");
     if (!std::filesystem::exists(summary) || !std::filesystem::exists(config)) continue;
     const auto want = nlohmann::json::parse(Slurp(summary))["config_hash"];
-    const auto r = RunPitchlab("run experiments/" + config.filename().string() + " --dry-run",
-                               false, PITCHLAB_SOURCE_DIR);
+    const auto r =
+        RunPitchlab("run experiments/" + config.filename().string() + " --dry-run", false,
+                    PITCHLAB_SOURCE_DIR);
     ASSERT_EQ(r.exit_code, 0) << config;
     EXPECT_EQ(nlohmann::json::parse(r.out)["config_hash"], want) << config;
     ++checked;
@@ -110,7 +118,8 @@ TEST(KindCommands, CommittedConfigsKeepTheirHashes) {
 TEST(KindCommands, TheKeysReferenceIsTheCommittedPage) {
   const auto r = RunPitchlab("run --keys --markdown");
   ASSERT_EQ(r.exit_code, 0);
-  EXPECT_EQ(r.out, Slurp(std::filesystem::path(PITCHLAB_SOURCE_DIR) / "docs" / "config.md"))
+  EXPECT_EQ(r.out,
+            Slurp(std::filesystem::path(PITCHLAB_SOURCE_DIR) / "docs" / "config.md"))
       << "docs/config.md is stale: regenerate it with `pitchlab run --keys --markdown > "
          "docs/config.md`";
   const auto one = RunPitchlab("run --keys sweep");

@@ -3,10 +3,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "tests/cli_runner.h"
 
@@ -17,7 +16,8 @@ using testing::RunPitchlab;
 
 TEST(MatchCommand, JsonHasTheDocumentedShape) {
   const auto r = RunPitchlab(
-      "match --home chaser --away idle --games 2 --minutes 0.5 --seed 5 --json --threads 2");
+      "match --home chaser --away idle --games 2 --minutes 0.5 --seed 5 --json --threads "
+      "2");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["games"].size(), 2u);
@@ -26,8 +26,9 @@ TEST(MatchCommand, JsonHasTheDocumentedShape) {
     ASSERT_EQ(g["score"].size(), 2u);
     for (const char* side : {"home", "away"}) {
       const auto& s = g["stats"][side];
-      for (const char* key : {"goals", "own_goals", "disallowed_goals", "fouls", "fouls_total",
-                              "stalemates", "possession", "passes", "shots", "mode_share"}) {
+      for (const char* key :
+           {"goals", "own_goals", "disallowed_goals", "fouls", "fouls_total",
+            "stalemates", "possession", "passes", "shots", "mode_share"}) {
         EXPECT_TRUE(s.contains(key)) << side << " lacks " << key;
       }
     }
@@ -42,7 +43,8 @@ TEST(MatchCommand, JsonHasTheDocumentedShape) {
 }
 
 TEST(MatchCommand, SameSeedSameOutputWhateverTheThreads) {
-  const std::string args = "match --home chaser --away random --games 4 --minutes 0.25 --seed 9 --json";
+  const std::string args =
+      "match --home chaser --away random --games 4 --minutes 0.25 --seed 9 --json";
   const auto one = RunPitchlab(args + " --threads 1");
   const auto two = RunPitchlab(args + " --threads 2");
   ASSERT_EQ(one.exit_code, 0);
@@ -55,12 +57,15 @@ TEST(MatchCommand, PlaysTheGamesOfATwoEntrantTournament) {
   const std::string dir = ::testing::TempDir() + "/pitchlab_match_vs_tournament";
   std::filesystem::remove_all(dir);
   const auto m = RunPitchlab(
-      "match --home principle --away 'random(interval=5)' --games 6 --minutes 0.3 --seed 41 "
+      "match --home principle --away 'random(interval=5)' --games 6 --minutes 0.3 --seed "
+      "41 "
       "--json --quiet");
   ASSERT_EQ(m.exit_code, 0) << m.out;
   const auto t = RunPitchlab(
-      "tournament --entrants 'principle;random(interval=5)' --pairs 3 --minutes 0.3 --seed 41 "
-      "--quiet --out " + dir);
+      "tournament --entrants 'principle;random(interval=5)' --pairs 3 --minutes 0.3 "
+      "--seed 41 "
+      "--quiet --out " +
+      dir);
   ASSERT_EQ(t.exit_code, 0) << t.out;
   const auto games = nlohmann::json::parse(m.out)["games"];
   std::ifstream in(dir + "/games.jsonl");
@@ -112,7 +117,8 @@ TEST(MatchCommand, BadOptionValueIsRejected) {
 TEST(ReplayCommand, WritesAndExportsAReplay) {
   const std::string dir = ::testing::TempDir();
   const std::string file = dir + "/e2e.pitchreplay";
-  const auto m = RunPitchlab("match --home chaser --away chaser --minutes 0.2 --replay " + file);
+  const auto m =
+      RunPitchlab("match --home chaser --away chaser --minutes 0.2 --replay " + file);
   ASSERT_EQ(m.exit_code, 0) << m.out;
   const auto s = RunPitchlab("replay " + file);
   ASSERT_EQ(s.exit_code, 0) << s.out;
@@ -154,7 +160,8 @@ TEST(StrategiesCommand, ListsEveryStrategyWithParameters) {
       }
     }
   }
-  for (const char* n : {"chaser", "idle", "random", "wall"}) EXPECT_TRUE(names.count(n)) << n;
+  for (const char* n : {"chaser", "idle", "random", "wall"})
+    EXPECT_TRUE(names.count(n)) << n;
 }
 
 }  // namespace

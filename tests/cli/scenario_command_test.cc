@@ -158,7 +158,8 @@ TEST(ScenarioCommand, JsonHasTheCallsScoreAndStats) {
   EXPECT_EQ(c["spot"].size(), 2u);
   EXPECT_EQ(j.at("score").size(), 2u);
   for (const char* side : {"home", "away"}) {
-    for (const char* key : {"goals", "own_goals", "disallowed_goals", "fouls", "stalemates"}) {
+    for (const char* key :
+         {"goals", "own_goals", "disallowed_goals", "fouls", "stalemates"}) {
       EXPECT_TRUE(j.at("stats").at(side).contains(key)) << side << " " << key;
     }
   }
@@ -186,8 +187,8 @@ TEST(ScenarioCommand, ReplayOfTheScenarioListsTheCallsWithTheirRules) {
   while (std::getline(lines, line)) {
     const auto j = nlohmann::json::parse(line);
     if (j.contains("call")) {
-      EXPECT_TRUE(j.contains("rule") && j.contains("restart") && j.contains("restart_team") &&
-                  j.contains("own_goal"))
+      EXPECT_TRUE(j.contains("rule") && j.contains("restart") &&
+                  j.contains("restart_team") && j.contains("own_goal"))
           << line;
       with_rule += j["rule"] == "wall_pin" ? 1 : 0;
     }

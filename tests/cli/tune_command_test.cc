@@ -18,7 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 using testing::RunPitchlab;
 
-std::string ReadFile(const std::string& path) { return ReadTextFile(path, "test output"); }
+std::string ReadFile(const std::string& path) {
+  return ReadTextFile(path, "test output");
+}
 
 TEST(TuneCommandTest, WritesEveryFileAndBestLoadsAsASpec) {
   const std::string out = testing::FreshTestDir("tune_command").string() + "/out";
@@ -41,8 +43,7 @@ TEST(TuneCommandTest, WritesEveryFileAndBestLoadsAsASpec) {
   const std::string toml = ReadFile(out + "/best.toml");
   EXPECT_NE(toml.find("shot_margin = 0.06"), std::string::npos) << toml;
   EXPECT_NE(toml.find("swap_margin = "), std::string::npos) << toml;
-  const StrategyDef loaded =
-      ResolveStrategy("principle(params=" + out + "/best.toml)");
+  const StrategyDef loaded = ResolveStrategy("principle(params=" + out + "/best.toml)");
   EXPECT_EQ(loaded.values.GetDouble("shot_margin"), 0.06);
   const double swap = loaded.values.GetDouble("swap_margin");
   EXPECT_GE(swap, 0.05);
@@ -83,7 +84,8 @@ TEST(TuneCommandTest, HallOfFameFlagsReachTheRunAndItsReport) {
   EXPECT_NE(r.out.find("hall of fame: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(champion "), std::string::npos) << r.out;
   const std::string md = ReadFile(out + "/summary.md");
-  EXPECT_NE(md.find("## Hall of fame (1 kept at most, weight 2 each)"), std::string::npos) << md;
+  EXPECT_NE(md.find("## Hall of fame (1 kept at most, weight 2 each)"), std::string::npos)
+      << md;
   EXPECT_NE(md.find("champion (index)"), std::string::npos) << md;
   std::ifstream in(out + "/games.jsonl");
   std::string header;

@@ -1,6 +1,6 @@
-// `pitchlab verify DIR` (experiments/run/stream/stream_verify.h): every record checked, K games
-// chosen from the run's seed played again and compared with their lines, kept replays
-// read and matched to their games' hashes; anything wrong is named and exits 1.
+// `pitchlab verify DIR` (experiments/run/stream/stream_verify.h): every record checked, K
+// games chosen from the run's seed played again and compared with their lines, kept
+// replays read and matched to their games' hashes; anything wrong is named and exits 1.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -15,9 +15,9 @@
 
 #include "base/text_file.h"
 #include "engine/replay.h"
+#include "tests/cli_runner.h"
 #include "viewer/page_server.h"
 #include "viewer/viewer_page.h"
-#include "tests/cli_runner.h"
 
 namespace pitchlab {
 namespace {
@@ -25,7 +25,9 @@ namespace {
 using nlohmann::json;
 using testing::RunPitchlab;
 
-std::string ReadText(const std::string& path) { return ReadTextFile(path, "test output"); }
+std::string ReadText(const std::string& path) {
+  return ReadTextFile(path, "test output");
+}
 
 // The JSON inside the page's <script id="replay-data"> element.
 json PageData(const std::string& html) {

@@ -57,7 +57,7 @@ TEST(Ball, BouncesOffARobot) {
   w.ball = {{0.0, 0.0}, {1.5, 0.0}};
   match.SetWorldState(w);
   for (int tick = 0; tick < 20; ++tick) match.Step();
-  EXPECT_LT(match.world().ball.vel.x, -0.2);  // bounced back
+  EXPECT_LT(match.world().ball.vel.x, -0.2);         // bounced back
   EXPECT_GT(match.world().robots[0][1].pos.x, 0.3);  // and nudged the robot
 }
 

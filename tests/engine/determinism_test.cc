@@ -123,8 +123,7 @@ TEST(Determinism, FirstDifferenceNamesTheTickTheFieldAndBothValues) {
   EXPECT_EQ(d->tick, a[40].tick);
   EXPECT_EQ(d->field, "robot_heading[away][3]");
   EXPECT_NEAR(std::stod(d->second) - std::stod(d->first), 0.5, 1e-12);
-  EXPECT_NE(Describe(*d).find("tick 41"), std::string::npos)
-      << Describe(*d);
+  EXPECT_NE(Describe(*d).find("tick 41"), std::string::npos) << Describe(*d);
   EXPECT_FALSE(SameTicks(a, b));
 
   b = a;

@@ -1,11 +1,11 @@
 // The Box2D-only floor (engine/floor_scene.h) and Box2D's profiling switch
 // (engine/box2d_profiling.h).
-#include <gtest/gtest.h>
+#include "engine/floor_scene.h"
 
 #include <box2d/box2d.h>
+#include <gtest/gtest.h>
 
 #include "engine/box2d_profiling.h"
-#include "engine/floor_scene.h"
 
 namespace pitchlab {
 namespace {
@@ -17,7 +17,8 @@ void StepCrowdedWorld(b2World& world, float* step_ms) {
   for (int i = 0; i < 200; ++i) {
     b2BodyDef def;
     def.type = b2_dynamicBody;
-    def.position.Set(0.9f * static_cast<float>(i % 20), 0.9f * static_cast<float>(i / 20));
+    def.position.Set(0.9f * static_cast<float>(i % 20),
+                     0.9f * static_cast<float>(i / 20));
     world.CreateBody(&def)->CreateFixture(&box, 1.0f);
   }
   *step_ms = 0.0f;

@@ -219,7 +219,8 @@ TEST(Golden, ToolchainIdNamesCompilerBox2dLibcAndCpu) {
     at = slash + 1;
   }
   ASSERT_EQ(parts.size(), 4u) << id;
-  for (const std::string& p : parts) EXPECT_FALSE(p.empty() || p.find(' ') != std::string::npos) << id;
+  for (const std::string& p : parts)
+    EXPECT_FALSE(p.empty() || p.find(' ') != std::string::npos) << id;
   EXPECT_TRUE(parts[0].rfind("gcc-", 0) == 0 || parts[0].rfind("clang-", 0) == 0 ||
               parts[0].rfind("cc-", 0) == 0)
       << id;

@@ -47,7 +47,7 @@ TEST(Kinematics, StraightLineTopSpeedAndLinearTimeConstant) {
   // League calibration: linear time constant ~17 cycles.
   EXPECT_NEAR(tick_63, 17, 2);
   const double speed = s.robot().vel.Norm();
-  EXPECT_GT(speed, 0.92 * 2.9);   // 1 - e^{-48/17} = 94%
+  EXPECT_GT(speed, 0.92 * 2.9);  // 1 - e^{-48/17} = 94%
   EXPECT_LE(speed, 2.9 + 1e-3);
   EXPECT_NEAR(s.robot().pos.y, 0.0, 1e-3);  // straight
   EXPECT_NEAR(s.robot().heading, 0.0, 1e-3);
@@ -64,7 +64,7 @@ TEST(Kinematics, TurnRateAndAngularTimeConstant) {
   EXPECT_NEAR(tick_63, 4, 1);  // angular time constant ~4 cycles
   const double deg_per_cycle = s.robot().angular_vel / 60.0 * 180.0 / kPi;
   EXPECT_NEAR(deg_per_cycle, 67.0, 3.0);  // ~67 degrees per cycle
-  EXPECT_LT(s.robot().pos.Norm(), 0.01);   // turning in place
+  EXPECT_LT(s.robot().pos.Norm(), 0.01);  // turning in place
 }
 
 TEST(Kinematics, DrivesBackwardsAsFastAsForwards) {

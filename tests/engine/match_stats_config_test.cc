@@ -60,9 +60,9 @@ TEST(MatchStatsConfig, DefinitionsAreSetByNameAndBadNamesAreRefusedNamingTheFiel
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     const std::string m = e.what();
-    for (const char* part : {"'stats.possession'", "'nearest'",
-                             "control, last_touch, nearest_team",
-                             "did you mean 'nearest_team'"}) {
+    for (const char* part :
+         {"'stats.possession'", "'nearest'", "control, last_touch, nearest_team",
+          "did you mean 'nearest_team'"}) {
       EXPECT_NE(m.find(part), std::string::npos) << m << " lacks " << part;
     }
   }

@@ -42,7 +42,7 @@ TEST(MatchStatsPassControl, TwoChasersTouchingInTurnAreAPassOnlyUnderTouch) {
 
 TEST(MatchStatsPassControl, TheBallTravellingToATeammateWhoControlsItIsAPass) {
   for (const double to : {0.5, 0.7}) {
-    Script s;  // the default: control
+    Script s;            // the default: control
     ChaseSideBySide(s);  // home 1 last controls it at x = 0.35
     s.world.robots[kHome][1].pos = {0.2, 0.3};
     s.world.robots[kHome][2].pos = {0.2, -0.3};

@@ -1,5 +1,6 @@
 // ReduceToPeriod must give fmod's bits exactly (base/periodic.h): every heading the
-// engine and the teams wrap goes through it, so a single differing bit would change games.
+// engine and the teams wrap goes through it, so a single differing bit would change
+// games.
 #include "base/periodic.h"
 
 #include <gtest/gtest.h>

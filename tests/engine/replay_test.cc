@@ -123,8 +123,10 @@ TEST(Replay, FileFollowsTheDocumentedLittleEndianLayout) {
   EXPECT_EQ(static_cast<unsigned char>(b[rec + 51]), 0x00);  // home robot 0 heading
   EXPECT_EQ(static_cast<unsigned char>(b[rec + 52]), 0x40);  // 0x4000
   // Version 3's fields after the bodies.
-  EXPECT_EQ(static_cast<unsigned char>(b[rec + 143]), static_cast<int>(CallRule::kWallPin));
-  EXPECT_EQ(static_cast<unsigned char>(b[rec + 144]), static_cast<int>(RestartKind::kFreeBall));
+  EXPECT_EQ(static_cast<unsigned char>(b[rec + 143]),
+            static_cast<int>(CallRule::kWallPin));
+  EXPECT_EQ(static_cast<unsigned char>(b[rec + 144]),
+            static_cast<int>(RestartKind::kFreeBall));
   EXPECT_EQ(static_cast<unsigned char>(b[rec + 145]), 0xFF);  // -1 as i8
   EXPECT_EQ(static_cast<unsigned char>(b[rec + 146]), 0x01);  // own-goal flag
   EXPECT_EQ(U32At(b, rec + 147), static_cast<std::uint32_t>(-5000));

@@ -35,7 +35,8 @@ double Overlap(const BodyState& a, const BodyState& b, double size) {
     for (const Vec2 axis : {u, Vec2{-u.y, u.x}}) {
       auto extent = [axis](const std::array<Vec2, 4>& corners) {  // {lo, hi} along axis
         double lo = 1e9, hi = -1e9;
-        for (const Vec2 p : corners) lo = std::min(lo, p.Dot(axis)), hi = std::max(hi, p.Dot(axis));
+        for (const Vec2 p : corners)
+          lo = std::min(lo, p.Dot(axis)), hi = std::max(hi, p.Dot(axis));
         return std::array<double, 2>{lo, hi};
       };
       const std::array<double, 2> ea = extent(ca), eb = extent(cb);
@@ -89,7 +90,8 @@ CrashResult PlayCrash(const MatchConfig& c, const Crash& crash) {
     const BodyState& a = match.world().robots[0][2];
     const BodyState& b = match.world().robots[1][2];
     result.max_overlap = std::max(result.max_overlap, Overlap(a, b, c.robot.size));
-    result.min_centre_distance = std::min(result.min_centre_distance, Distance(a.pos, b.pos));
+    result.min_centre_distance =
+        std::min(result.min_centre_distance, Distance(a.pos, b.pos));
   }
   return result;
 }
@@ -118,7 +120,8 @@ TEST(RobotsNeverPassThrough, ControlWithoutSubSteps) {
   MatchConfig c;
   c.max_substeps = 1;
   double deepest = 0.0;
-  for (const Crash& crash : kCrashes) deepest = std::max(deepest, PlayCrash(c, crash).max_overlap);
+  for (const Crash& crash : kCrashes)
+    deepest = std::max(deepest, PlayCrash(c, crash).max_overlap);
   EXPECT_GT(deepest, MatchConfig{}.max_robot_closing_per_substep + 0.003);
 }
 

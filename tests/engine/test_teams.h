@@ -4,8 +4,8 @@
 #include <functional>
 #include <string>
 
-#include "engine/match.h"
 #include "base/rng.h"
+#include "engine/match.h"
 #include "engine/team.h"
 
 namespace pitchlab::testing {
@@ -36,7 +36,8 @@ class WobblyChaser : public Team {
                            : v.ball.pos - Vec2{0.05, 0.0};
       const Vec2 d = target - b.pos;
       const double err = WrapAngle(std::atan2(d.y, d.x) - b.heading);
-      const double fwd = std::cos(err) * std::min(1.0, d.Norm() * 4.0) * v.max_wheel_speed;
+      const double fwd =
+          std::cos(err) * std::min(1.0, d.Norm() * 4.0) * v.max_wheel_speed;
       const double turn = 0.6 * err * v.max_wheel_speed + 0.3 * (rng_.Uniform() - 0.5);
       c.wheels[r] = {fwd - turn, fwd + turn};
     }

@@ -41,7 +41,9 @@ TEST_P(BallNeverTunnels, ThroughWallsAndPosts) {
       {"goal post end (near corner)", {hl - 0.5, hg + 0.01}, {1.0, 0.0}},
       {"post corner, glancing", {hl - 0.4, hg + 0.3}, Vec2{1.0, -0.75}.Normalized()},
       {"goal back wall", {0.0, 0.0}, {1.0, 0.0}},
-      {"goal side wall from inside the mouth", {hl - 0.3, 0.0}, Vec2{1.0, 0.9}.Normalized()},
+      {"goal side wall from inside the mouth",
+       {hl - 0.3, 0.0},
+       Vec2{1.0, 0.9}.Normalized()},
       {"corner triangle", {hl - 0.6, hw - 0.6}, Vec2{1.0, 1.0}.Normalized()},
   };
   for (const Shot& shot : shots) {
@@ -97,8 +99,8 @@ TEST_P(BallNeverTunnels, ThroughARobot) {
         const double dy = std::max(std::abs(local.y) - h, 0.0);
         const double gap = (dx == 0.0 && dy == 0.0) ? -1.0 : std::hypot(dx, dy);
         ASSERT_GE(gap, c.ball.radius - c.max_closing_per_substep - 0.001)
-            << "robot " << robot_speed << " m/s, heading " << heading << ", ball " << speed
-            << " m/s, tick " << tick;
+            << "robot " << robot_speed << " m/s, heading " << heading << ", ball "
+            << speed << " m/s, tick " << tick;
       }
     }
   }

@@ -85,7 +85,7 @@ Counts Fuzz(const Target& t, std::uint64_t index, long iterations, std::uint64_t
             const std::string& work) {
   Counts c;
   for (const std::string& s : t.seeds) t.run(s, work);  // seeds must be valid
-  Rng rng(SeedFor(seed, index));  // each target its own stream
+  Rng rng(SeedFor(seed, index));                        // each target its own stream
   for (long i = 0; i < iterations; ++i) {
     std::string input = Mutate(t.seeds[rng.Below(t.seeds.size())], rng);
     if (t.reseal != nullptr && rng.Below(2) == 0) input = t.reseal(input);

@@ -20,7 +20,8 @@ namespace pitchlab {
 namespace {
 
 std::string SpecFor(const std::string& name) {
-  if (name == "plugin") return "plugin(lib=" + FormatSpecScalar(PITCHLAB_EXAMPLE_PLUGIN_SO) + ")";
+  if (name == "plugin")
+    return "plugin(lib=" + FormatSpecScalar(PITCHLAB_EXAMPLE_PLUGIN_SO) + ")";
   if (name != "simurosot") return name;
   const std::string lib = testing::SampleTeamLibrary();
   return lib.empty() ? "" : "simurosot(lib=" + FormatSpecScalar(lib) + ")";
@@ -50,7 +51,8 @@ TEST_P(ConformanceMatchTest, WholeSeededMatchIsWithinLimitsAndReproducible) {
       if (run == 0) {
         first_hash = r.hash;
       } else {
-        EXPECT_EQ(r.hash, first_hash) << spec << ": the same seed played a different match";
+        EXPECT_EQ(r.hash, first_hash)
+            << spec << ": the same seed played a different match";
       }
     }
   }

@@ -27,7 +27,8 @@ std::string ConformanceSpec(const std::string& name, std::string* reason) {
     }
     return "simurosot(lib=" + FormatSpecScalar(lib) + ")";
   }
-  if (name == "plugin") return "plugin(lib=" + FormatSpecScalar(PITCHLAB_EXAMPLE_PLUGIN_SO) + ")";
+  if (name == "plugin")
+    return "plugin(lib=" + FormatSpecScalar(PITCHLAB_EXAMPLE_PLUGIN_SO) + ")";
   return name;
 }
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "engine/field_geometry.h"
 #include "base/rng.h"
+#include "engine/field_geometry.h"
 #include "engine/team.h"
 
 namespace pitchlab::test {

@@ -18,10 +18,10 @@
 
 #include "engine/replay.h"
 #include "experiments/report/external_tool.h"
-#include "viewer/clip_frame.h"
-#include "viewer/viewer_page.h"
 #include "tests/cli_runner.h"
 #include "tests/test_dir.h"
+#include "viewer/clip_frame.h"
+#include "viewer/viewer_page.h"
 
 namespace pitchlab {
 namespace {

@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "tests/test_dir.h"
 #include "viewer/clip_export.h"
 #include "viewer/viewer_page.h"
-#include "tests/test_dir.h"
 
 namespace pitchlab {
 namespace {

@@ -100,7 +100,8 @@ TEST(PageServerLimits, AServerOutOfFileDescriptorsDoesNotSpin) {
     // Room for what is open already (inherited descriptors, a sanitizer's), the server's
     // own three and a few connections.
     rlim_t open_now = 0;
-    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator("/proc/self/fd")) {
+    for ([[maybe_unused]] const auto& e :
+         std::filesystem::directory_iterator("/proc/self/fd")) {
       ++open_now;
     }
     const rlimit few{open_now + 6, open_now + 6};

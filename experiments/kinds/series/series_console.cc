@@ -44,10 +44,11 @@ std::string SeriesConsoleText(const SeriesConsole& c) {
   }
   if (!c.games.forfeits.empty()) out += c.games.forfeits.Text({s.home, s.away});
   if (!s.replay.empty()) {
-    out += c.games.lines.front().contains("forfeit")
-               ? "game 1 was forfeited: no replay written (a forfeited game is not played "
-                 "again)\n"
-               : "replay of game 1 written to " + s.replay + "\n";
+    out +=
+        c.games.lines.front().contains("forfeit")
+            ? "game 1 was forfeited: no replay written (a forfeited game is not played "
+              "again)\n"
+            : "replay of game 1 written to " + s.replay + "\n";
   }
   if (c.replays_selected > 0) {
     out += fmt::format(
@@ -68,7 +69,8 @@ nlohmann::ordered_json SeriesConsoleJson(const SeriesConsole& c) {
   nlohmann::ordered_json games = nlohmann::ordered_json::array();
   for (const nlohmann::ordered_json& line : c.games.lines) {
     nlohmann::ordered_json g;
-    for (const char* key : {"job", "side", "home", "away", "seed", "score", "stats", "hash"}) {
+    for (const char* key :
+         {"job", "side", "home", "away", "seed", "score", "stats", "hash"}) {
       g[key] = line[key];
     }
     if (line.contains("forfeit")) g["forfeit"] = line["forfeit"];
@@ -76,7 +78,8 @@ nlohmann::ordered_json SeriesConsoleJson(const SeriesConsole& c) {
   }
   out["games"] = games;
   out["summary"] = SummaryJson(Summarize(c.games.stats));
-  if (!c.games.forfeits.empty()) out["forfeits"] = c.games.forfeits.Json({s.home, s.away});
+  if (!c.games.forfeits.empty())
+    out["forfeits"] = c.games.forfeits.Json({s.home, s.away});
   if (const auto paper = Paper(c)) out["paper_comparison"] = PaperTableJson(*paper);
   return out;
 }

@@ -80,13 +80,16 @@ class SeriesKind final : public KindOf<SeriesSection> {
 
  protected:
   const KeyTable<SeriesSection>& keys() const override;
-  void Check(const TomlSection& s, const SectionReading& r, SeriesSection& w) const override {
+  void Check(const TomlSection& s, const SectionReading& r,
+             SeriesSection& w) const override {
     const std::int64_t pairs = r.config.pairs;
-    if (w.prefix_pairs > pairs) w.prefix_pairs = pairs;  // a shrunk run keeps a valid prefix
+    if (w.prefix_pairs > pairs)
+      w.prefix_pairs = pairs;  // a shrunk run keeps a valid prefix
     if (w.games > 2 * pairs) {
-      throw std::invalid_argument(s.At("games") + fmt::format(
-          "must be at most 2 * pairs = {} (the games of {} side-swapped pairs), got {}",
-          2 * pairs, pairs, w.games));
+      throw std::invalid_argument(s.At("games") +
+                                  fmt::format("must be at most 2 * pairs = {} (the games "
+                                              "of {} side-swapped pairs), got {}",
+                                              2 * pairs, pairs, w.games));
     }
   }
   std::vector<std::string> SpecsOf(const SeriesSection& s) const override {
@@ -98,8 +101,9 @@ class SeriesKind final : public KindOf<SeriesSection> {
 const KeyTable<SeriesSection>& SeriesKind::keys() const {
   static const KeyTable<SeriesSection> t = [] {
     KeyTable<SeriesSection> k;
-    k.Spec("home", &SeriesSection::home,
-           "the home team's strategy spec (team A: at home in the first game of each pair)")
+    k.Spec(
+         "home", &SeriesSection::home,
+         "the home team's strategy spec (team A: at home in the first game of each pair)")
         .FlagRequired();
     k.Spec("away", &SeriesSection::away,
            "the away team's strategy spec (team B: at home in the second game)")
@@ -111,16 +115,18 @@ const KeyTable<SeriesSection>& SeriesKind::keys() const {
     k.Bool("compare_paper", &SeriesSection::compare_paper, false,
            "put the paper's Tables 2-4 beside ours (automatic in the console report of "
            "principle vs simurosot_default)")
-        .Flag("--paper", "Print the paper's Tables 2-4 beside ours (automatic for "
-                         "principle vs simurosot_default)");
+        .Flag("--paper",
+              "Print the paper's Tables 2-4 beside ours (automatic for "
+              "principle vs simurosot_default)");
     k.String("fidelity_notes", &SeriesSection::fidelity_notes, "",
              "with compare_paper: the notes explaining the figures outside the paper's "
              "range (experiments/paper/fidelity.h), a path relative to the config")
         .Omit([](const SeriesSection& s) { return s.fidelity_notes.empty(); })
         .FlagHidden();
-    k.Integer("games", &SeriesSection::games, std::int64_t{0}, 0, 2 * kMaxPairs,
-              "play only the first `games` games of the pairs (0 = all 2 * pairs); an odd "
-              "count plays the first game of the last pair")
+    k.Integer(
+         "games", &SeriesSection::games, std::int64_t{0}, 0, 2 * kMaxPairs,
+         "play only the first `games` games of the pairs (0 = all 2 * pairs); an odd "
+         "count plays the first game of the last pair")
         .Omit([](const SeriesSection& s) { return s.games == 0; })
         .Flag("--games", "Number of games (2N = N side-swapped pairs)")
         .FlagForm("N", [](const std::string& text) {
@@ -128,8 +134,9 @@ const KeyTable<SeriesSection>& SeriesKind::keys() const {
           // `pitchlab tournament --entrants 'A;B' --pairs N --seed S`.
           const std::optional<std::int64_t> n = ParseInt64(text);
           if (!n || *n < 1 || *n > 2 * kMaxPairs) {
-            throw std::invalid_argument(fmt::format(
-                "must be a whole number of games in [1, {}], got '{}'", 2 * kMaxPairs, text));
+            throw std::invalid_argument(
+                fmt::format("must be a whole number of games in [1, {}], got '{}'",
+                            2 * kMaxPairs, text));
           }
           return std::vector<FlagAssignment>{{"games", text},
                                              {"/pairs", std::to_string((*n + 1) / 2)}};
@@ -146,8 +153,9 @@ const KeyTable<SeriesSection>& SeriesKind::keys() const {
 KindOutput SeriesKind::RunSection(const SeriesSection& s, const RunContext& c) const {
   // Read before any game, so a bad notes file fails at once.
   const std::vector<FidelityNote> notes =
-      s.fidelity_notes.empty() ? std::vector<FidelityNote>{}
-                               : ReadFidelityNotes(PathInBase(c.base_dir, s.fidelity_notes));
+      s.fidelity_notes.empty()
+          ? std::vector<FidelityNote>{}
+          : ReadFidelityNotes(PathInBase(c.base_dir, s.fidelity_notes));
   const std::vector<EntrantPtr> entrants = MakeEntrants({s.home, s.away}, c.base_dir);
   const Schedule schedule(entrants, RoundRobin(2), c.pairs, c.seed,
                           std::make_shared<const MatchConfig>(c.match));
@@ -168,12 +176,13 @@ KindOutput SeriesKind::RunSection(const SeriesSection& s, const RunContext& c) c
   Progress progress("series", games - std::min(game_run.stored(), games),
                     c.progress && games > 1);
   game_run.ShowProgress(&progress);
-  game_run.Play(schedule, 0, games, [&](const Job& job, const nlohmann::ordered_json& game) {
-    all.Add(job, game);
-    if (job.pair < s.prefix_pairs) prefix.Add(job, game);
-    console.Add(job, game, StatsOf(job, game));
-    return true;
-  });
+  game_run.Play(schedule, 0, games,
+                [&](const Job& job, const nlohmann::ordered_json& game) {
+                  all.Add(job, game);
+                  if (job.pair < s.prefix_pairs) prefix.Add(job, game);
+                  console.Add(job, game, StatsOf(job, game));
+                  return true;
+                });
   progress.Finish();
   out.games_played = game_run.played();
   out.games_resumed = game_run.resumed();
@@ -220,16 +229,18 @@ KindOutput SeriesKind::RunSection(const SeriesSection& s, const RunContext& c) c
         "ours "
         "are per game over side-swapped pairs, with 95% Student-t intervals over "
         "pairs.\n\n";
-    const std::vector<FidelityRow> fidelity = FidelityRows(PaperRowsOfEncounter(enc), notes);
+    const std::vector<FidelityRow> fidelity =
+        FidelityRows(PaperRowsOfEncounter(enc), notes);
     out.summary["fidelity"] = FidelityTableJson(fidelity);
     md += fmt::format("## Fidelity: all {} pairs against the paper's 10 games\n\n",
                       c.pairs);
     md += FidelityTableMarkdown(fidelity) + "\n";
-    md += "Inside: our mean lies within the paper's per-game range (its lowest and "
-          "highest game, bounds included). Why: the notes of " +
-          (s.fidelity_notes.empty() ? std::string("(no notes file)")
-                                    : "`" + s.fidelity_notes + "`") +
-          " (category: definition, rules, opponent, physics or strategy).\n\n";
+    md +=
+        "Inside: our mean lies within the paper's per-game range (its lowest and "
+        "highest game, bounds included). Why: the notes of " +
+        (s.fidelity_notes.empty() ? std::string("(no notes file)")
+                                  : "`" + s.fidelity_notes + "`") +
+        " (category: definition, rules, opponent, physics or strategy).\n\n";
   }
   md += StatsDefinitionsMarkdown(c.match.stats) + "\n";
   md += "## Every statistic (all pairs)\n\n" + Record(enc) + "\n\n" +
@@ -238,9 +249,10 @@ KindOutput SeriesKind::RunSection(const SeriesSection& s, const RunContext& c) c
     md += fmt::format("\n## Every statistic (first {} pairs)\n\n", s.prefix_pairs) +
           StatsTable(pre, home, away);
   } else if (s.prefix_pairs > 0) {
-    md += fmt::format("\nThe first {} pairs (prefix_pairs) are all of this run's pairs: "
-                      "their tables would be the ones above.\n",
-                      s.prefix_pairs);
+    md += fmt::format(
+        "\nThe first {} pairs (prefix_pairs) are all of this run's pairs: "
+        "their tables would be the ones above.\n",
+        s.prefix_pairs);
   }
   return out;
 }

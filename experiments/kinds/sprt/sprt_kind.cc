@@ -6,8 +6,8 @@
 
 #include "engine/match_config_json.h"
 #include "experiments/kinds/kind_of.h"
-#include "experiments/run/game_run.h"
 #include "experiments/report/markdown.h"
+#include "experiments/run/game_run.h"
 #include "experiments/stats/sprt.h"
 #include "experiments/tournament/encounter_tally.h"
 #include "experiments/tournament/standings.h"
@@ -35,23 +35,27 @@ nlohmann::ordered_json SprtJson(const SprtSection& s, const stats::SprtResult& r
           {"result", stats::DecisionName(r.status)}};
 }
 
-std::string Markdown(const SprtSection& s, const RunContext& c, const EncounterTally& tally,
-                     const stats::SprtResult& r, const nlohmann::ordered_json& summary) {
+std::string Markdown(const SprtSection& s, const RunContext& c,
+                     const EncounterTally& tally, const stats::SprtResult& r,
+                     const nlohmann::ordered_json& summary) {
   std::string md = fmt::format(
-      "SPRT of `{}` (candidate) against `{}`: elo0 = {}, elo1 = {}, alpha = {}, beta = {}, "
+      "SPRT of `{}` (candidate) against `{}`: elo0 = {}, elo1 = {}, alpha = {}, beta = "
+      "{}, "
       "at most {} pairs of {:g}-minute games, seed {}.\n\n",
-      s.candidate, s.baseline, s.elo0, s.elo1, s.alpha, s.beta, c.pairs, c.minutes, c.seed);
-  md += fmt::format(
-      "**{}** after {} pairs: LLR {:.3f} (bounds {:.3f}, {:.3f}).\n\n",
-      r.status == stats::SprtStatus::kContinue ? "undecided (maximum reached)"
-                                               : std::string("accepted ") + stats::ToString(r.status),
-      tally.pairs().Pairs(), r.llr, r.lower_bound, r.upper_bound);
+      s.candidate, s.baseline, s.elo0, s.elo1, s.alpha, s.beta, c.pairs, c.minutes,
+      c.seed);
+  md += fmt::format("**{}** after {} pairs: LLR {:.3f} (bounds {:.3f}, {:.3f}).\n\n",
+                    r.status == stats::SprtStatus::kContinue
+                        ? "undecided (maximum reached)"
+                        : std::string("accepted ") + stats::ToString(r.status),
+                    tally.pairs().Pairs(), r.llr, r.lower_bound, r.upper_bound);
   const stats::Pentanomial& p = tally.pairs();
   md += MarkdownTable(
       {"W-D-L", "pentanomial [LL, LD+DL, WL+LW+DD, WD+DW, WW]", "score", "Elo"},
-      {{fmt::format("{}-{}-{}", tally.games().wins, tally.games().draws, tally.games().losses),
-        fmt::format("[{}, {}, {}, {}, {}]", p.counts[0], p.counts[1], p.counts[2], p.counts[3],
-                    p.counts[4]),
+      {{fmt::format("{}-{}-{}", tally.games().wins, tally.games().draws,
+                    tally.games().losses),
+        fmt::format("[{}, {}, {}, {}, {}]", p.counts[0], p.counts[1], p.counts[2],
+                    p.counts[3], p.counts[4]),
         WithIntervalOf(summary, "score"), WithIntervalOf(summary, "elo")}});
   return md;
 }
@@ -59,16 +63,19 @@ std::string Markdown(const SprtSection& s, const RunContext& c, const EncounterT
 std::string Text(const SprtSection& s, const EncounterTally& tally,
                  const stats::SprtResult& r, const nlohmann::ordered_json& summary) {
   const stats::Pentanomial& p = tally.pairs();
-  std::string out = fmt::format(
-      "SPRT elo0={} elo1={} alpha={} beta={}: {} after {} pairs\n", s.elo0, s.elo1, s.alpha,
-      s.beta,
-      r.status == stats::SprtStatus::kContinue ? "undecided (maximum reached)"
-                                               : std::string("accepted ") + stats::ToString(r.status),
-      p.Pairs());
+  std::string out =
+      fmt::format("SPRT elo0={} elo1={} alpha={} beta={}: {} after {} pairs\n", s.elo0,
+                  s.elo1, s.alpha, s.beta,
+                  r.status == stats::SprtStatus::kContinue
+                      ? "undecided (maximum reached)"
+                      : std::string("accepted ") + stats::ToString(r.status),
+                  p.Pairs());
   out += fmt::format(
-      "LLR {:.3f} (bounds {:.3f}, {:.3f}); W-D-L {}-{}-{}; pentanomial [{}, {}, {}, {}, {}]\n",
+      "LLR {:.3f} (bounds {:.3f}, {:.3f}); W-D-L {}-{}-{}; pentanomial [{}, {}, {}, {}, "
+      "{}]\n",
       r.llr, r.lower_bound, r.upper_bound, tally.games().wins, tally.games().draws,
-      tally.games().losses, p.counts[0], p.counts[1], p.counts[2], p.counts[3], p.counts[4]);
+      tally.games().losses, p.counts[0], p.counts[1], p.counts[2], p.counts[3],
+      p.counts[4]);
   if (summary.contains("elo")) out += "Elo " + WithIntervalOf(summary, "elo") + "\n";
   return out;
 }
@@ -85,7 +92,8 @@ class SprtKind final : public KindOf<SprtSection> {
       KindShortcut k;
       k.command = "test";
       k.description =
-          "SPRT of a candidate against a baseline on side-swapped pairs (fishtest-style); "
+          "SPRT of a candidate against a baseline on side-swapped pairs "
+          "(fishtest-style); "
           "rerun the same command to resume";
       k.config_name = "test";
       k.pairs = 2000;
@@ -129,7 +137,8 @@ class SprtKind final : public KindOf<SprtSection> {
 KindOutput SprtKind::RunSection(const SprtSection& s, const RunContext& c) const {
   const stats::SprtConfig config{s.elo0, s.elo1, s.alpha, s.beta};
   stats::ValidateSprtConfig(config);
-  const std::vector<EntrantPtr> entrants = MakeEntrants({s.candidate, s.baseline}, c.base_dir);
+  const std::vector<EntrantPtr> entrants =
+      MakeEntrants({s.candidate, s.baseline}, c.base_dir);
   const Schedule schedule(entrants, RoundRobin(2), c.pairs, c.seed,
                           std::make_shared<const MatchConfig>(c.match));
   nlohmann::ordered_json run;
@@ -150,8 +159,8 @@ KindOutput SprtKind::RunSection(const SprtSection& s, const RunContext& c) const
   result.lower_bound = sprt.lower_bound();
   result.upper_bound = sprt.upper_bound();
   auto status = [&] {
-    return fmt::format("{} LLR {:.2f} [{:.2f}, {:.2f}]", EncounterStatus(tally), result.llr,
-                       result.lower_bound, result.upper_bound);
+    return fmt::format("{} LLR {:.2f} [{:.2f}, {:.2f}]", EncounterStatus(tally),
+                       result.llr, result.lower_bound, result.upper_bound);
   };
   const GamesPlayed g = PlaySchedule(
       schedule, run, c.RunnerOptions({"max_pairs"}), c.progress, "sprt",

@@ -72,7 +72,8 @@ PooledValue PoolRows(const std::vector<nlohmann::ordered_json>& rows,
                      const std::vector<double>& weights, const std::string& key) {
   if (rows.empty() || rows.size() != weights.size()) {
     throw std::invalid_argument("sweep pooling: " + std::to_string(rows.size()) +
-                                " rows for " + std::to_string(weights.size()) + " weights");
+                                " rows for " + std::to_string(weights.size()) +
+                                " weights");
   }
   const std::vector<double> w = NormalisedWeights(weights);
   PooledValue out;
@@ -94,7 +95,8 @@ PooledValue PoolRows(const std::vector<nlohmann::ordered_json>& rows,
 }
 
 BestOfGroup BestInGroup(const std::string& param, const std::vector<int>& group,
-                        const std::vector<double>& x, const std::vector<PooledValue>& pooled,
+                        const std::vector<double>& x,
+                        const std::vector<PooledValue>& pooled,
                         std::optional<double> mark) {
   if (group.empty()) throw std::invalid_argument("sweep best: an empty group");
   BestOfGroup b;
@@ -134,8 +136,8 @@ BestOfGroup BestInGroup(const std::string& param, const std::vector<int>& group,
   const std::size_t n = resolutions.size();
   b.resolution = n % 2 == 1 ? resolutions[n / 2]
                             : 0.5 * (resolutions[n / 2 - 1] + resolutions[n / 2]);
-  b.on_bound = b.points.size() > 1 &&
-               (b.best == b.points.front() || b.best == b.points.back());
+  b.on_bound =
+      b.points.size() > 1 && (b.best == b.points.front() || b.best == b.points.back());
   b.mark = mark;
   if (mark) {
     // The nearest points at or below and at or above the mark must both be in.
@@ -154,16 +156,19 @@ nlohmann::ordered_json PooledJson(const PooledValue& v) {
     if (std::isfinite(d)) return d;
     return nullptr;
   };
-  return {{"value", v.value}, {"ci95", {num(v.lo), num(v.hi)}}, {"se", num(v.se)},
+  return {{"value", v.value},
+          {"ci95", {num(v.lo), num(v.hi)}},
+          {"se", num(v.se)},
           {"dof", num(v.dof)}};
 }
 
 nlohmann::ordered_json BestJson(const BestOfGroup& b) {
   nlohmann::ordered_json j;
   j["param"] = b.param;
-  j["best"] = {{"value", b.best_value}, {"point", b.best}, {"result", PooledJson(b.best_result)}};
-  j["within_noise"] = {{"points", b.within_noise}, {"range", {b.lo, b.hi}},
-                       {"contiguous", b.contiguous}};
+  j["best"] = {
+      {"value", b.best_value}, {"point", b.best}, {"result", PooledJson(b.best_result)}};
+  j["within_noise"] = {
+      {"points", b.within_noise}, {"range", {b.lo, b.hi}}, {"contiguous", b.contiguous}};
   j["on_bound"] = b.on_bound;
   j["resolution"] = std::isfinite(b.resolution) ? nlohmann::ordered_json(b.resolution)
                                                 : nlohmann::ordered_json(nullptr);

@@ -51,23 +51,25 @@ PooledValue PoolRows(const std::vector<nlohmann::ordered_json>& rows,
                      const std::vector<double>& weights, const std::string& key);
 
 struct BestOfGroup {
-  std::string param;             // the parameter the group moves
-  std::vector<int> points;       // the group's point indices, in increasing value
-  int best = -1;                 // point index of the best
-  double best_value = 0.0;       // its parameter value
-  PooledValue best_result;       // its pooled result
-  std::vector<int> within_noise; // point indices within noise of the best (best included)
-  double lo = 0.0, hi = 0.0;     // parameter values spanned by within_noise
-  bool contiguous = true;        // every group point in [lo, hi] is within noise
-  bool on_bound = false;         // the best is the group's smallest or largest value
-  double resolution = 0.0;       // median t sqrt(2) se over the group
-  std::optional<double> mark;    // the parameter's mark, when it has one
-  bool mark_inside = false;      // the points next to the mark are within noise
+  std::string param;        // the parameter the group moves
+  std::vector<int> points;  // the group's point indices, in increasing value
+  int best = -1;            // point index of the best
+  double best_value = 0.0;  // its parameter value
+  PooledValue best_result;  // its pooled result
+  std::vector<int>
+      within_noise;            // point indices within noise of the best (best included)
+  double lo = 0.0, hi = 0.0;   // parameter values spanned by within_noise
+  bool contiguous = true;      // every group point in [lo, hi] is within noise
+  bool on_bound = false;       // the best is the group's smallest or largest value
+  double resolution = 0.0;     // median t sqrt(2) se over the group
+  std::optional<double> mark;  // the parameter's mark, when it has one
+  bool mark_inside = false;    // the points next to the mark are within noise
 };
 
 // `pooled[p]` and the parameter value `x[p]` of each point p in `group` (point indices).
 BestOfGroup BestInGroup(const std::string& param, const std::vector<int>& group,
-                        const std::vector<double>& x, const std::vector<PooledValue>& pooled,
+                        const std::vector<double>& x,
+                        const std::vector<PooledValue>& pooled,
                         std::optional<double> mark);
 
 // {"param", "best": {"value", "point", "result": {"value", "ci95", "se", "dof"}},

@@ -6,7 +6,6 @@
 // (2-D grid) or scatter against each parameter (Latin hypercube).
 #include <fmt/format.h>
 
-
 #include "base/seed_streams.h"
 #include "engine/match_config_json.h"
 #include "experiments/config/opponent_pool.h"
@@ -34,7 +33,8 @@ nlohmann::ordered_json SweepHeader(const SweepSection& w, const RunContext& c,
   run["entrants"] = names;
   nlohmann::ordered_json resolved = nlohmann::ordered_json::array();
   resolved.push_back(base.resolved);
-  for (int q = 0; q < n_opp; ++q) resolved.push_back(entrants[n_points + q]->def->resolved);
+  for (int q = 0; q < n_opp; ++q)
+    resolved.push_back(entrants[n_points + q]->def->resolved);
   run["resolved"] = resolved;  // base and opponents: the points only add the swept values
   run["pairs"] = c.pairs;
   run["seed"] = c.seed;
@@ -63,7 +63,8 @@ class SweepKind final : public KindOf<SweepSection> {
     return "every point of a grid or Latin hypercube over a strategy's parameters and "
            "match conditions against opponents: points.csv, curves and heatmaps";
   }
-  nlohmann::ordered_json SeedsJson(const KindSection& s, std::uint64_t seed) const override {
+  nlohmann::ordered_json SeedsJson(const KindSection& s,
+                                   std::uint64_t seed) const override {
     nlohmann::ordered_json j = Kind::SeedsJson(s, seed);
     if (Of(s).design == "lhs") {
       j["lhs"] = fmt::format("Latin hypercube drawn from Rng(SeedFor(run_seed, 0x{:X}))",
@@ -77,57 +78,63 @@ class SweepKind final : public KindOf<SweepSection> {
     static const KeyTable<SweepSection> t = [] {
       KeyTable<SweepSection> k;
       k.Spec("strategy", &SweepSection::strategy, "the swept strategy's spec");
-      k.Custom("opponents", KeyType::kSpecList,
-               "the opponents' specs (or a pool file: pool)",
-               [](const TomlSection& s, const KeyContext& ctx, SweepSection& w) {
-                 OpponentList o = ReadOpponentList(s, ctx.base_dir);
-                 w.opponents = std::move(o.specs);
-                 w.weights = std::move(o.weights);
-                 w.pool = std::move(o.pool);
-               },
-               [](const SweepSection& w) { return nlohmann::ordered_json(w.opponents); })
+      k.Custom(
+           "opponents", KeyType::kSpecList, "the opponents' specs (or a pool file: pool)",
+           [](const TomlSection& s, const KeyContext& ctx, SweepSection& w) {
+             OpponentList o = ReadOpponentList(s, ctx.base_dir);
+             w.opponents = std::move(o.specs);
+             w.weights = std::move(o.weights);
+             w.pool = std::move(o.pool);
+           },
+           [](const SweepSection& w) { return nlohmann::ordered_json(w.opponents); })
           .Required();
       k.Custom("weights", KeyType::kNumberList,
                "one per opponent, > 0 (1 each when absent): their shares of the pooled "
                "result",
-               nullptr, [](const SweepSection& w) { return nlohmann::ordered_json(w.weights); })
+               nullptr,
+               [](const SweepSection& w) { return nlohmann::ordered_json(w.weights); })
           .ReadBy("opponents");
       k.Custom("pool", KeyType::kString,
                "an opponent pool file (experiments/config/opponent_pool.h) instead of "
                "opponents, read from the config's folder",
-               nullptr, [](const SweepSection& w) { return nlohmann::ordered_json(w.pool); })
+               nullptr,
+               [](const SweepSection& w) { return nlohmann::ordered_json(w.pool); })
           .ReadBy("opponents");
-      k.Choice("design", &SweepSection::design, "grid", {"grid", "lhs", "slices"},
-               "grid (1 or 2 parameters), lhs (a Latin hypercube of samples points) or "
-               "slices (each parameter's grid alone, the others at the strategy's values)");
-      k.Custom("samples", KeyType::kInteger, "lhs: the number of points",
-               [](const TomlSection& s, const KeyContext&, SweepSection& w) {
-                 w.samples = static_cast<int>(
-                     s.Int("samples", 10, 2, static_cast<std::int64_t>(kMaxSweepPoints)));
-                 if (w.design != "lhs" && s.Has("samples")) {
-                   throw std::invalid_argument(
-                       s.At("samples") +
-                       "only a Latin hypercube (design = \"lhs\") takes samples");
-                 }
-               },
-               [](const SweepSection& w) {
-                 return nlohmann::ordered_json(w.design == "lhs" ? w.samples : 0);
-               })
+      k.Choice(
+          "design", &SweepSection::design, "grid", {"grid", "lhs", "slices"},
+          "grid (1 or 2 parameters), lhs (a Latin hypercube of samples points) or "
+          "slices (each parameter's grid alone, the others at the strategy's values)");
+      k.Custom(
+           "samples", KeyType::kInteger, "lhs: the number of points",
+           [](const TomlSection& s, const KeyContext&, SweepSection& w) {
+             w.samples = static_cast<int>(
+                 s.Int("samples", 10, 2, static_cast<std::int64_t>(kMaxSweepPoints)));
+             if (w.design != "lhs" && s.Has("samples")) {
+               throw std::invalid_argument(
+                   s.At("samples") +
+                   "only a Latin hypercube (design = \"lhs\") takes samples");
+             }
+           },
+           [](const SweepSection& w) {
+             return nlohmann::ordered_json(w.design == "lhs" ? w.samples : 0);
+           })
           .DefaultText("10")
           .Range(2, kMaxSweepPoints);
-      k.Custom("params", KeyType::kTableList,
-               "one [[sweep.params]] table per swept parameter: name (a numeric parameter "
-               "or match.KEY), min and max with step or count, or values; mark, mark_label",
-               [](const TomlSection& s, const KeyContext& ctx, SweepSection& w) {
-                 ReadSweepParams(s, ctx.base_dir, w);
-               },
-               [](const SweepSection& w) { return SweepParamsJson(w.params); })
+      k.Custom(
+           "params", KeyType::kTableList,
+           "one [[sweep.params]] table per swept parameter: name (a numeric parameter "
+           "or match.KEY), min and max with step or count, or values; mark, mark_label",
+           [](const TomlSection& s, const KeyContext& ctx, SweepSection& w) {
+             ReadSweepParams(s, ctx.base_dir, w);
+           },
+           [](const SweepSection& w) { return SweepParamsJson(w.params); })
           .Required();
       return k;
     }();
     return t;
   }
-  void Check(const TomlSection& s, const SectionReading& r, SweepSection& w) const override {
+  void Check(const TomlSection& s, const SectionReading& r,
+             SweepSection& w) const override {
     CheckSweepMatch(s, w, r.config.match);
   }
   std::vector<std::string> SpecsOf(const SweepSection& w) const override {
@@ -154,12 +161,13 @@ KindOutput SweepKind::RunSection(const SweepSection& w, const RunContext& c) con
 
   std::vector<EncounterStats> stats(schedule.encounters().size());
   KindOutput out;
-  const GamesPlayed g = PlaySchedule(
-      schedule, SweepHeader(w, c, base, points, entrants),
-      c.RunnerOptions({"pairs"}, {"entrants", "resolved"}), c.progress, "sweep", [&](const Job& job, const nlohmann::ordered_json& game) {
-        stats[job.encounter].Add(job, game);
-        return true;
-      });
+  const GamesPlayed g =
+      PlaySchedule(schedule, SweepHeader(w, c, base, points, entrants),
+                   c.RunnerOptions({"pairs"}, {"entrants", "resolved"}), c.progress,
+                   "sweep", [&](const Job& job, const nlohmann::ordered_json& game) {
+                     stats[job.encounter].Add(job, game);
+                     return true;
+                   });
   out.games_played = g.played;
   out.games_resumed = g.resumed;
 
@@ -167,8 +175,7 @@ KindOutput SweepKind::RunSection(const SweepSection& w, const RunContext& c) con
   SweepTable table{w, c, points, {}, {}};
   if (w.design == "slices") table.base_values = BaseValues(w.params, base);
   auto& rows = table.rows;
-  rows.assign(
-      n_points, std::vector<nlohmann::ordered_json>(n_opp));
+  rows.assign(n_points, std::vector<nlohmann::ordered_json>(n_opp));
   for (std::size_t e = 0; e < schedule.encounters().size(); ++e) {
     const EncounterDef& d = schedule.encounters()[e];
     nlohmann::ordered_json j;
@@ -180,7 +187,8 @@ KindOutput SweepKind::RunSection(const SweepSection& w, const RunContext& c) con
     if (points[d.a].slice >= 0) j["slice"] = w.params[points[d.a].slice].name;
     j["opponent"] = entrants[d.b]->spec;
     j["spec"] = entrants[d.a]->spec;
-    const nlohmann::ordered_json enc = stats[e].Json(entrants[d.a]->spec, entrants[d.b]->spec);
+    const nlohmann::ordered_json enc =
+        stats[e].Json(entrants[d.a]->spec, entrants[d.b]->spec);
     for (const auto& [k, v] : enc.items()) {
       if (k != "a" && k != "b") j[k] = v;
     }

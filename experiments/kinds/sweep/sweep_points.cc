@@ -29,8 +29,9 @@ double Finish(const SweepParam& p, double v) {
 
 std::vector<double> GridValues(const SweepParam& p) {
   if (!(p.GridCount() <= kMaxSweepPoints)) {  // a config that was not loaded and checked
-    throw std::invalid_argument(fmt::format("sweep parameter '{}' gives {:.0f} values; at most {:.0f}",
-                                            p.name, p.GridCount(), kMaxSweepPoints));
+    throw std::invalid_argument(
+        fmt::format("sweep parameter '{}' gives {:.0f} values; at most {:.0f}", p.name,
+                    p.GridCount(), kMaxSweepPoints));
   }
   std::vector<double> out;
   auto push = [&](double v) {
@@ -68,8 +69,8 @@ std::vector<std::vector<double>> GridPoints(const std::vector<SweepParam>& param
 std::vector<std::vector<double>> LatinHypercube(const std::vector<SweepParam>& params,
                                                 int samples, std::uint64_t seed) {
   if (samples > kMaxSweepPoints) {
-    throw std::invalid_argument(fmt::format("a Latin hypercube of {} samples; at most {:.0f}",
-                                            samples, kMaxSweepPoints));
+    throw std::invalid_argument(fmt::format(
+        "a Latin hypercube of {} samples; at most {:.0f}", samples, kMaxSweepPoints));
   }
   const auto n = static_cast<std::size_t>(samples < 0 ? 0 : samples);
   std::vector<std::vector<double>> points(n, std::vector<double>(params.size()));
@@ -112,7 +113,8 @@ MatchConfig PointMatch(const MatchConfig& base, const std::vector<SweepParam>& p
   return m;
 }
 
-std::vector<double> BaseValues(const std::vector<SweepParam>& params, const StrategyDef& base) {
+std::vector<double> BaseValues(const std::vector<SweepParam>& params,
+                               const StrategyDef& base) {
   std::vector<double> out;
   for (const SweepParam& p : params) {
     out.push_back(p.integer ? static_cast<double>(base.values.GetInt(p.name))

@@ -59,7 +59,8 @@ MatchConfig PointMatch(const MatchConfig& base, const std::vector<SweepParam>& p
                        const std::vector<double>& values);
 
 // The base strategy's value of every swept (strategy) parameter, in the config's order.
-std::vector<double> BaseValues(const std::vector<SweepParam>& params, const StrategyDef& base);
+std::vector<double> BaseValues(const std::vector<SweepParam>& params,
+                               const StrategyDef& base);
 
 // A slices design: for each parameter in turn, its grid values with every other
 // parameter at `base_values` (so a value equal to the base appears once per slice).

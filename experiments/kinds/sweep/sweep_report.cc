@@ -12,8 +12,8 @@
 #include "experiments/config/opponent_pool.h"
 #include "experiments/plot/heatmap.h"
 #include "experiments/plot/line_chart.h"
-#include "strategies/core/display_name.h"
 #include "experiments/report/markdown.h"
+#include "strategies/core/display_name.h"
 
 namespace pitchlab {
 namespace {
@@ -55,7 +55,6 @@ std::array<double, 3> Value(const nlohmann::ordered_json& enc, const std::string
   return {Num(enc[key]), Num(ci[0]), Num(ci[1])};
 }
 
-
 Heatmap HeatmapOf(const SweepTable& t, const Headline& h, int q) {
   const SweepSection& w = t.sweep;
   Heatmap m;
@@ -65,7 +64,8 @@ Heatmap HeatmapOf(const SweepTable& t, const Headline& h, int q) {
   m.value_label = h.file;
   m.x = GridValues(w.params[1]);
   m.y = GridValues(w.params[0]);
-  for (std::size_t p = 0; p < t.points.size(); ++p) m.values.push_back(Value(t.rows[p][q], h.key)[0]);
+  for (std::size_t p = 0; p < t.points.size(); ++p)
+    m.values.push_back(Value(t.rows[p][q], h.key)[0]);
   return m;
 }
 
@@ -147,7 +147,8 @@ std::vector<std::size_t> Groups(const SweepTable& t) {
 }
 
 std::string Fmt(double v, int decimals = 2) {
-  return std::isfinite(v) ? fmt::format("{:.{}f}", v, decimals) : (v > 0 ? "inf" : "-inf");
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, decimals)
+                          : (v > 0 ? "inf" : "-inf");
 }
 
 std::string PooledText(const PooledValue& v) {
@@ -162,11 +163,15 @@ std::string AnswerMarkdown(const SweepTable& t, const SweepAnswer& a) {
   std::string md;
   if (!a.best.empty()) {
     md += "## The answer\n\n";
-    md += pooled ? "Ranked by goal difference per game against the opponents pooled by their "
-                   "weights (" : "Ranked by goal difference per game (";
-    md += "the best's 95% interval; \"within noise\": points the best does not beat at "
-          "95%, whose values span the interval given for the best value; resolution: "
-          "the difference two points must have to be told apart).\n\n";
+    md +=
+        pooled
+            ? "Ranked by goal difference per game against the opponents pooled by their "
+              "weights ("
+            : "Ranked by goal difference per game (";
+    md +=
+        "the best's 95% interval; \"within noise\": points the best does not beat at "
+        "95%, whose values span the interval given for the best value; resolution: "
+        "the difference two points must have to be told apart).\n\n";
     std::vector<std::vector<std::string>> rows;
     for (const BestOfGroup& b : a.best) {
       std::string mark = "n/a";
@@ -180,22 +185,24 @@ std::string AnswerMarkdown(const SweepTable& t, const SweepAnswer& a) {
                           (b.contiguous ? "" : ", with gaps") + ")",
                       mark, b.on_bound ? "yes" : "no", Fmt(b.resolution)});
     }
-    md += MarkdownTable({"parameter", "best value", "goal diff at best", "within noise of the best",
-                         "mark", "best on a bound", "resolution (goals/game)"},
-                        rows) +
+    md += MarkdownTable(
+              {"parameter", "best value", "goal diff at best", "within noise of the best",
+               "mark", "best on a bound", "resolution (goals/game)"},
+              rows) +
           "\n";
     for (const BestOfGroup& b : a.best) {
-      md += fmt::format("- **{}**: best {} ({} goals per game{}); values {} to {} are within "
-                        "noise of it{}{}{}.\n",
-                        b.param, FormatDouble(b.best_value), PooledText(b.best_result),
-                        pooled ? " against the pool" : "", FormatDouble(b.lo), FormatDouble(b.hi),
-                        b.contiguous ? "" : " (not all of them: some values between are worse)",
-                        b.mark ? fmt::format("; {} {} inside that interval", FormatDouble(*b.mark),
-                                             b.mark_inside ? "lies" : "does not lie")
-                               : "",
-                        b.on_bound ? "; the best is on the swept range's bound, so the optimum "
-                                     "may lie beyond it"
-                                   : "");
+      md += fmt::format(
+          "- **{}**: best {} ({} goals per game{}); values {} to {} are within "
+          "noise of it{}{}{}.\n",
+          b.param, FormatDouble(b.best_value), PooledText(b.best_result),
+          pooled ? " against the pool" : "", FormatDouble(b.lo), FormatDouble(b.hi),
+          b.contiguous ? "" : " (not all of them: some values between are worse)",
+          b.mark ? fmt::format("; {} {} inside that interval", FormatDouble(*b.mark),
+                               b.mark_inside ? "lies" : "does not lie")
+                 : "",
+          b.on_bound ? "; the best is on the swept range's bound, so the optimum "
+                       "may lie beyond it"
+                     : "");
     }
     md += "\n";
   }
@@ -203,7 +210,8 @@ std::string AnswerMarkdown(const SweepTable& t, const SweepAnswer& a) {
     md += "## vs the pool (weighted)\n\nWeights: ";
     const std::vector<double> shares = NormalisedWeights(w.weights);
     for (std::size_t q = 0; q < w.opponents.size(); ++q) {
-      md += fmt::format("{}`{}` {:.3g}", q ? ", " : "", DisplayName(w.opponents[q]), shares[q]);
+      md += fmt::format("{}`{}` {:.3g}", q ? ", " : "", DisplayName(w.opponents[q]),
+                        shares[q]);
     }
     md += ".\n\n";
     std::vector<std::string> header;
@@ -242,7 +250,8 @@ std::string PointsCsv(const SweepTable& t) {
   std::string csv = "point";
   for (const SweepParam& p : w.params) csv += "," + p.name;
   csv += ",opponent,pairs,games,wins,draws,losses";
-  for (const char* k : {"score", "elo", "goal_diff"}) csv += fmt::format(",{0},{0}_lo,{0}_hi", k);
+  for (const char* k : {"score", "elo", "goal_diff"})
+    csv += fmt::format(",{0},{0}_lo,{0}_hi", k);
   std::vector<std::string> stat_names;
   for (const auto& [k, v] : t.rows[0][0]["stats"]["a"].items()) stat_names.push_back(k);
   for (const std::string& k : stat_names) csv += fmt::format(",{0},{0}_lo,{0}_hi", k);
@@ -286,14 +295,15 @@ nlohmann::ordered_json AnswerJson(const SweepTable& t, const SweepAnswer& a) {
   const std::vector<double> shares = NormalisedWeights(w.weights);
   nlohmann::ordered_json weights = nlohmann::ordered_json::array();
   for (std::size_t q = 0; q < w.opponents.size(); ++q) {
-    weights.push_back({{"opponent", w.opponents[q]}, {"weight", w.weights[q]},
-                       {"share", shares[q]}});
+    weights.push_back(
+        {{"opponent", w.opponents[q]}, {"weight", w.weights[q]}, {"share", shares[q]}});
   }
   j["weights"] = weights;
   nlohmann::ordered_json pooled = nlohmann::ordered_json::array();
   for (std::size_t p = 0; p < t.points.size(); ++p) {
     nlohmann::ordered_json values;
-    for (std::size_t k = 0; k < w.params.size(); ++k) values[w.params[k].name] = t.points[p].values[k];
+    for (std::size_t k = 0; k < w.params.size(); ++k)
+      values[w.params[k].name] = t.points[p].values[k];
     nlohmann::ordered_json row = {{"point", p}, {"values", values}};
     if (t.points[p].slice >= 0) row["slice"] = w.params[t.points[p].slice].name;
     row["goal_diff"] = PooledJson(a.goal_diff[p]);
@@ -319,18 +329,22 @@ std::vector<std::pair<std::string, std::string>> SweepPlots(const SweepTable& t,
   for (const Headline& h : kHeadlines) {
     if (!lhs && !slices && w.params.size() == 2) {
       for (std::size_t q = 0; q < n_opp; ++q) {
-        files.emplace_back(fmt::format("{}{}.svg", h.file, n_opp > 1 ? fmt::format("_vs{}", q) : ""),
-                           HeatmapSvg(HeatmapOf(t, h, static_cast<int>(q))));
+        files.emplace_back(
+            fmt::format("{}{}.svg", h.file, n_opp > 1 ? fmt::format("_vs{}", q) : ""),
+            HeatmapSvg(HeatmapOf(t, h, static_cast<int>(q))));
       }
       continue;
     }
     const std::string key = h.key;
-    const std::vector<PooledValue>* pooled =
-        n_opp < 2 ? nullptr : key == "goal_diff" ? &a.goal_diff : key == "score" ? &a.score : nullptr;
+    const std::vector<PooledValue>* pooled = n_opp < 2            ? nullptr
+                                             : key == "goal_diff" ? &a.goal_diff
+                                             : key == "score"     ? &a.score
+                                                                  : nullptr;
     for (std::size_t k = 0; k < (lhs || slices ? w.params.size() : 1); ++k) {
       const std::vector<int> group = slices ? GroupPoints(t, static_cast<int>(k)) : all;
-      files.emplace_back(lhs || slices ? fmt::format("{}_{}.svg", h.file, w.params[k].name)
-                                       : fmt::format("{}.svg", h.file),
+      files.emplace_back(lhs || slices
+                             ? fmt::format("{}_{}.svg", h.file, w.params[k].name)
+                             : fmt::format("{}.svg", h.file),
                          LineChartSvg(ChartOf(t, h, k, lhs, group, pooled,
                                               lhs ? std::nullopt : MarkOf(t, k))));
     }
@@ -355,7 +369,8 @@ std::string SweepMarkdown(const SweepTable& t, const SweepAnswer& a,
   for (std::size_t q = 0; q < w.opponents.size(); ++q) {
     md += "## vs `" + w.opponents[q] + "`\n\n";
     std::vector<std::string> header = names;
-    for (const char* h : {"goal diff", "score", "Elo", "possession %", "passes", "fouls", "shots"}) {
+    for (const char* h :
+         {"goal diff", "score", "Elo", "possession %", "passes", "fouls", "shots"}) {
       header.push_back(h);
     }
     std::vector<std::vector<std::string>> table;

@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "experiments/kinds/sweep/sweep_section.h"
 #include "experiments/kinds/sweep/sweep_best.h"
 #include "experiments/kinds/sweep/sweep_points.h"
+#include "experiments/kinds/sweep/sweep_section.h"
 #include "experiments/run/run_context.h"
 
 namespace pitchlab {

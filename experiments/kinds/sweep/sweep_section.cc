@@ -1,5 +1,7 @@
 // The swept parameters of the [sweep] section (sweep_section.h), each a numeric
 // parameter of the strategy or a numeric match condition ("match.KEY").
+#include "experiments/kinds/sweep/sweep_section.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -10,7 +12,6 @@
 
 #include "base/number_format.h"
 #include "engine/match_config_fields.h"
-#include "experiments/kinds/sweep/sweep_section.h"
 #include "strategies/core/registry.h"
 #include "strategies/core/spec.h"
 
@@ -79,7 +80,8 @@ void CheckAt(const TomlSection& s, const std::string& key, const Domain& d, doub
 
 void ReadSweepParam(const TomlSection& s, const ParamTable& table,
                     const std::string& owner, bool lhs, SweepParam& p) {
-  s.CheckNoUnknownKeys({"name", "min", "max", "step", "count", "values", "mark", "mark_label"});
+  s.CheckNoUnknownKeys(
+      {"name", "min", "max", "step", "count", "values", "mark", "mark_label"});
   p.name = s.RequiredString(
       "name",
       "a numeric parameter of the swept strategy, or match.KEY for a match "
@@ -136,7 +138,8 @@ void ReadSweepParam(const TomlSection& s, const ParamTable& table,
     return;
   }
   p.step = s.Double("step", 0.0, 0.0, p.max - p.min);
-  p.count = static_cast<int>(s.Int("count", 0, 2, static_cast<std::int64_t>(kMaxSweepPoints)));
+  p.count =
+      static_cast<int>(s.Int("count", 0, 2, static_cast<std::int64_t>(kMaxSweepPoints)));
   if ((p.step > 0) == (p.count > 0)) {
     throw std::invalid_argument(
         s.At("step") +
@@ -145,10 +148,11 @@ void ReadSweepParam(const TomlSection& s, const ParamTable& table,
   // Counted before any value is made: step = 1e-12 must not build 10^12 of them.
   if (!(p.GridCount() <= kMaxSweepPoints)) {
     throw std::invalid_argument(
-        s.At("step") + fmt::format("step {} from {} to {} gives {:.0f} values; a sweep has "
-                                   "at most {:.0f} points (use a larger step)",
-                                   FormatDouble(p.step), FormatDouble(p.min),
-                                   FormatDouble(p.max), p.GridCount(), kMaxSweepPoints));
+        s.At("step") +
+        fmt::format("step {} from {} to {} gives {:.0f} values; a sweep has "
+                    "at most {:.0f} points (use a larger step)",
+                    FormatDouble(p.step), FormatDouble(p.min), FormatDouble(p.max),
+                    p.GridCount(), kMaxSweepPoints));
   }
 }
 
@@ -262,7 +266,8 @@ void ReadSweepParams(const TomlSection& s, const std::string& base_dir, SweepSec
   }
 }
 
-void CheckSweepMatch(const TomlSection& s, const SweepSection& w, const MatchConfig& base) {
+void CheckSweepMatch(const TomlSection& s, const SweepSection& w,
+                     const MatchConfig& base) {
   CheckMatchCorners(s, w.params, base);
 }
 

@@ -69,7 +69,8 @@ struct SweepSection {
 // config's folder.
 void ReadSweepParams(const TomlSection& s, const std::string& base_dir, SweepSection& w);
 // What needs the config's [match] as well: every point's match conditions valid.
-void CheckSweepMatch(const TomlSection& s, const SweepSection& w, const MatchConfig& base);
+void CheckSweepMatch(const TomlSection& s, const SweepSection& w,
+                     const MatchConfig& base);
 // The resolved config's "params".
 nlohmann::ordered_json SweepParamsJson(const std::vector<SweepParam>& params);
 

@@ -49,7 +49,9 @@ class TournamentKind final : public KindOf<TournamentDef> {
           "Round robin (or gauntlet) between strategies: crosstable, Elo with "
           "intervals, ratings. Rerun the same command to resume an interrupted run.";
       k.config_name = "tournament";
-      k.default_out = [](const ExperimentConfig&) { return std::string("results/tournament"); };
+      k.default_out = [](const ExperimentConfig&) {
+        return std::string("results/tournament");
+      };
       return k;
     }();
     return &s;
@@ -66,38 +68,42 @@ class TournamentKind final : public KindOf<TournamentDef> {
              "a gauntlet: the first `candidates` entrants play every other entrant")
           .Flag("--gauntlet",
                 "Gauntlet: the first --candidates entrants play every other entrant");
-      k.Integer("candidates", &TournamentDef::candidates, 1, 1, kMaxScheduleEntrants - 1,
-                "gauntlet: how many of the first entrants are candidates (at most all but "
-                "one)");
+      k.Integer(
+          "candidates", &TournamentDef::candidates, 1, 1, kMaxScheduleEntrants - 1,
+          "gauntlet: how many of the first entrants are candidates (at most all but "
+          "one)");
       k.String("anchor", &TournamentDef::anchor, "",
                "the entrant rated 0 (\"\" = the last one)")
           .JsonAs([](const TournamentDef& t) {
-            return nlohmann::ordered_json(t.anchor.empty() ? t.entrants.back() : t.anchor);
+            return nlohmann::ordered_json(t.anchor.empty() ? t.entrants.back()
+                                                           : t.anchor);
           });
       return k;
     }();
     return t;
   }
-  void Check(const TomlSection& s, const SectionReading& r, TournamentDef& t) const override {
-    if (const std::string e = DuplicateEntrantError(MakeEntrants(t.entrants, r.config.base_dir));
+  void Check(const TomlSection& s, const SectionReading& r,
+             TournamentDef& t) const override {
+    if (const std::string e =
+            DuplicateEntrantError(MakeEntrants(t.entrants, r.config.base_dir));
         !e.empty()) {
       throw std::invalid_argument(s.At("entrants") + e);
     }
     for (std::size_t i = 0; i < t.entrants.size(); ++i) {
       for (std::size_t j = 0; j < i; ++j) {
         if (DisplayName(t.entrants[i]) == DisplayName(t.entrants[j])) {
-          throw std::invalid_argument(s.At("entrants") + "entrants " + std::to_string(j + 1) +
-                                      " and " + std::to_string(i + 1) + " have the same name '" +
-                                      DisplayName(t.entrants[i]) +
-                                      "'; every entrant's name= must differ");
+          throw std::invalid_argument(
+              s.At("entrants") + "entrants " + std::to_string(j + 1) + " and " +
+              std::to_string(i + 1) + " have the same name '" +
+              DisplayName(t.entrants[i]) + "'; every entrant's name= must differ");
         }
       }
     }
     const std::int64_t most = static_cast<std::int64_t>(t.entrants.size()) - 1;
     if (t.candidates > most) {
-      throw std::invalid_argument(s.At("candidates") +
-                                  fmt::format("must be an integer in [1, {}], got {}", most,
-                                              t.candidates));
+      throw std::invalid_argument(
+          s.At("candidates") +
+          fmt::format("must be an integer in [1, {}], got {}", most, t.candidates));
     }
     if (!t.anchor.empty() &&
         std::find(t.entrants.begin(), t.entrants.end(), t.anchor) == t.entrants.end()) {
@@ -106,11 +112,14 @@ class TournamentKind final : public KindOf<TournamentDef> {
                                   SuggestionSuffix(t.anchor, t.entrants));
     }
   }
-  std::vector<std::string> SpecsOf(const TournamentDef& t) const override { return t.entrants; }
+  std::vector<std::string> SpecsOf(const TournamentDef& t) const override {
+    return t.entrants;
+  }
   KindOutput RunSection(const TournamentDef& t, const RunContext& c) const override;
 };
 
-KindOutput TournamentKind::RunSection(const TournamentDef& def, const RunContext& c) const {
+KindOutput TournamentKind::RunSection(const TournamentDef& def,
+                                      const RunContext& c) const {
   const TournamentResult r = RunTournament(def, c);
 
   KindOutput out;
@@ -120,8 +129,9 @@ KindOutput TournamentKind::RunSection(const TournamentDef& def, const RunContext
   out.files.emplace_back("crosstable.csv", CrosstableCsv(r));
   out.text = TournamentTable(r);
   if (r.replays_kept > 0) {
-    out.text += fmt::format("replays: {} game(s) selected by '{}', in {}/replays/job-<index>.pitchreplay\n",
-                            r.replays_kept, c.keep_replays.text(), c.out_dir);
+    out.text += fmt::format(
+        "replays: {} game(s) selected by '{}', in {}/replays/job-<index>.pitchreplay\n",
+        r.replays_kept, c.keep_replays.text(), c.out_dir);
   }
 
   // Ratings, best first (stable: ties keep the entrants' order).
@@ -145,9 +155,8 @@ KindOutput TournamentKind::RunSection(const TournamentDef& def, const RunContext
         {label, num(j["elo"]),
          j["elo_ci95"][0].is_number() ? num(j["elo_ci95"][0]) : -INFINITY,
          j["elo_ci95"][1].is_number() ? num(j["elo_ci95"][1]) : INFINITY});
-    rows.push_back({std::to_string(rank++), "`" + label + "`",
-                    WithIntervalOf(j, "elo"), Fixed2(j["points"]),
-                    std::to_string(j["games"].get<std::int64_t>())});
+    rows.push_back({std::to_string(rank++), "`" + label + "`", WithIntervalOf(j, "elo"),
+                    Fixed2(j["points"]), std::to_string(j["games"].get<std::int64_t>())});
   }
   if (!chart.items.empty())
     out.files.emplace_back("ratings.svg", IntervalChartSvg(chart));
@@ -155,15 +164,16 @@ KindOutput TournamentKind::RunSection(const TournamentDef& def, const RunContext
   std::string& md = out.markdown;
   md += fmt::format(
       "{} with {} entrants, {} pairs per encounter of {:g}-minute games, seed {}.\n\n",
-      def.gauntlet ? "Gauntlet" : "Round robin", def.entrants.size(),
-      c.pairs, c.minutes, c.seed);
+      def.gauntlet ? "Gauntlet" : "Round robin", def.entrants.size(), c.pairs, c.minutes,
+      c.seed);
   md += "## Ratings (maximum-likelihood Elo, anchored on `" +
         r.summary["anchor"].get<std::string>() + "` = 0)\n\n";
   md += MarkdownTable({"rank", "entrant", "Elo [95% CI]", "points", "games"}, rows);
   std::string legend;
   for (const auto& j : ratings) {
     if (j.contains("name")) {
-      legend += "- `" + j["name"].get<std::string>() + "` = `" + j["spec"].get<std::string>() + "`\n";
+      legend += "- `" + j["name"].get<std::string>() + "` = `" +
+                j["spec"].get<std::string>() + "`\n";
     }
   }
   if (!legend.empty()) md += "\nNames:\n\n" + legend;

@@ -43,10 +43,11 @@ std::string TuneChangeMarkdown(const std::vector<std::pair<std::string, double>>
                     fmt::format("{:.0f}%", 100.0 * at),
                     low ? "yes (low)" : (high ? "yes (high)" : "no")});
   }
-  return "What changed (the range searched, log = on a log scale; at = where the best lies "
+  return "What changed (the range searched, log = on a log scale; at = where the best "
+         "lies "
          "in it, in the search's coordinates):\n\n" +
-         MarkdownTable({"parameter", "start", "best", "change", "range", "at", "on a bound"},
-                       rows);
+         MarkdownTable(
+             {"parameter", "start", "best", "change", "range", "at", "on a bound"}, rows);
 }
 
 }  // namespace pitchlab

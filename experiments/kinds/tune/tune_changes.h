@@ -9,8 +9,8 @@
 // those coordinates: the optimum may lie beyond the range, and a step of the search is
 // that size, so widening the range there is worth a try.
 //
-// A sweep's rule differs (experiments/kinds/sweep/sweep_best.h): its best is "on a bound" when
-// it is the grid's first or last value, since a grid has only its points and nothing
+// A sweep's rule differs (experiments/kinds/sweep/sweep_best.h): its best is "on a bound"
+// when it is the grid's first or last value, since a grid has only its points and nothing
 // between them; a continuous search can end anywhere, so it needs a margin instead.
 #pragma once
 

@@ -21,7 +21,8 @@ namespace pitchlab {
 namespace {
 
 // A TOML scalar as spec text (for tune.fixed / tune.start / tune.algorithm_options).
-std::string ScalarText(const TomlSection& s, const std::string& key, const toml::node& n) {
+std::string ScalarText(const TomlSection& s, const std::string& key,
+                       const toml::node& n) {
   if (const auto* d = n.as_floating_point()) return FormatDouble(d->get());
   if (const auto* i = n.as_integer()) return std::to_string(i->get());
   if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
@@ -43,12 +44,6 @@ std::vector<std::pair<std::string, std::string>> Assignments(const TomlSection& 
   return out;
 }
 
-nlohmann::ordered_json AssignmentsJson(const std::vector<std::pair<std::string, std::string>>& a) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (const auto& [k, v] : a) j[k] = v;
-  return j;
-}
-
 // tune.params (names, or "all") with tune.bounds narrowing some of them.
 void ReadTunedParams(const TomlSection& s, TuneDef& d) {
   const std::vector<std::string> params = s.Strings("params", 1);
@@ -62,12 +57,14 @@ void ReadTunedParams(const TomlSection& s, TuneDef& d) {
   for (const auto& [k, n] : *bounds) {
     const std::string name(k.str());
     const std::vector<double> lohi = b.Doubles(name);
-    if (lohi.size() != 2) throw std::invalid_argument(b.At(name) + "must be [lo, hi] (two numbers)");
+    if (lohi.size() != 2)
+      throw std::invalid_argument(b.At(name) + "must be [lo, hi] (two numbers)");
     auto it = std::find_if(d.tune.begin(), d.tune.end(),
                            [&](const TunedParam& p) { return p.name == name; });
     if (it == d.tune.end()) {
-      throw std::invalid_argument(b.At(name) + "bounds for a parameter not in tune.params (" +
-                                  JoinNames(params) + ")" + SuggestionSuffix(name, params));
+      throw std::invalid_argument(
+          b.At(name) + "bounds for a parameter not in tune.params (" + JoinNames(params) +
+          ")" + SuggestionSuffix(name, params));
     }
     it->lo = lohi[0];
     it->hi = lohi[1];
@@ -156,51 +153,60 @@ const KeyTable<TuneDef>& TuneKeys() {
     k.String("strategy", &TuneDef::strategy, "principle",
              "the strategy to tune: a registry name, or a spec such as "
              "plugin(lib=team.so) for a library's own parameters");
-    k.Custom("params", KeyType::kStringList,
-             "the parameters to tune, in order, or [\"all\"] (every tunable one)",
-             [](const TomlSection& s, const KeyContext&, TuneDef& d) { ReadTunedParams(s, d); },
-             nullptr)
+    k.Custom(
+         "params", KeyType::kStringList,
+         "the parameters to tune, in order, or [\"all\"] (every tunable one)",
+         [](const TomlSection& s, const KeyContext&, TuneDef& d) {
+           ReadTunedParams(s, d);
+         },
+         nullptr)
         .Required()
-        .Flag("--tune",
-              "Parameters to tune: name[=lo:hi],... (bounds narrow the declared range) or "
-              "'all' (every tunable parameter)")
+        .Flag(
+            "--tune",
+            "Parameters to tune: name[=lo:hi],... (bounds narrow the declared range) or "
+            "'all' (every tunable parameter)")
         .FlagRequired()
         .FlagForm("LIST", TuneForm);
     k.Custom("bounds", KeyType::kTable,
-             "name = [lo, hi] narrowing a tuned parameter's declared range", nullptr, nullptr)
+             "name = [lo, hi] narrowing a tuned parameter's declared range", nullptr,
+             nullptr)
         .ReadBy("params")
         .FlagHidden();
-    k.Custom("fixed", KeyType::kTable, "name = value: fixed values (not tuned)",
-             [](const TomlSection& s, const KeyContext&, TuneDef& d) {
-               d.fixed = Assignments(s, "fixed");
-             },
-             nullptr)
+    k.Custom(
+         "fixed", KeyType::kTable, "name = value: fixed values (not tuned)",
+         [](const TomlSection& s, const KeyContext&, TuneDef& d) {
+           d.fixed = Assignments(s, "fixed");
+         },
+         nullptr)
         .Flag("--fix", "Fixed values: name=value,... (not tuned)")
         .FlagForm("LIST", AssignmentsForm("--fix", "fixed"));
-    k.Custom("start", KeyType::kTable,
-             "name = value: the start point of tuned parameters (others start at their "
-             "defaults)",
-             [](const TomlSection& s, const KeyContext&, TuneDef& d) {
-               d.start = Assignments(s, "start");
-             },
-             nullptr)
+    k.Custom(
+         "start", KeyType::kTable,
+         "name = value: the start point of tuned parameters (others start at their "
+         "defaults)",
+         [](const TomlSection& s, const KeyContext&, TuneDef& d) {
+           d.start = Assignments(s, "start");
+         },
+         nullptr)
         .Flag("--start",
               "Start point: name=value,... for tuned parameters (others start at their "
               "defaults)")
         .FlagForm("LIST", AssignmentsForm("--start", "start"));
-    k.Custom("opponents", KeyType::kSpecList,
-             "the opponents' specs (or a pool file: pool); required unless pool",
-             [](const TomlSection& s, const KeyContext& ctx, TuneDef& d) {
-               const OpponentList list = ReadOpponentList(s, ctx.base_dir);
-               d.opponents.clear();
-               for (std::size_t i = 0; i < list.specs.size(); ++i) {
-                 d.opponents.push_back({list.specs[i], list.weights[i]});
-               }
-             },
-             nullptr)
-        .Flag("--against",
-              "Opponents: spec[:weight][;spec[:weight]...] (weights default to 1); an item "
-              "@FILE adds a pool file's opponents with its weights")
+    k.Custom(
+         "opponents", KeyType::kSpecList,
+         "the opponents' specs (or a pool file: pool); required unless pool",
+         [](const TomlSection& s, const KeyContext& ctx, TuneDef& d) {
+           const OpponentList list = ReadOpponentList(s, ctx.base_dir);
+           d.opponents.clear();
+           for (std::size_t i = 0; i < list.specs.size(); ++i) {
+             d.opponents.push_back({list.specs[i], list.weights[i]});
+           }
+         },
+         nullptr)
+        .Flag(
+            "--against",
+            "Opponents: spec[:weight][;spec[:weight]...] (weights default to 1); an item "
+            "@FILE adds a pool file's opponents with its weights")
         .FlagRequired()
         .FlagForm("LIST", AgainstForm);
     k.Custom("weights", KeyType::kNumberList,
@@ -218,16 +224,18 @@ const KeyTable<TuneDef>& TuneKeys() {
              "per game) or elo");
     k.Choice("algorithm", &TuneDef::algorithm, "cmaes", OptimizerNames(),
              "the optimizer (optimizer/optimizer.h)");
-    k.Custom("algorithm_options", KeyType::kTable,
-             "key = value options of the algorithm (e.g. restarts = \"ipop\")",
-             [](const TomlSection& s, const KeyContext&, TuneDef& d) {
-               d.algorithm_options.clear();
-               for (const auto& [key, v] : Assignments(s, "algorithm_options")) {
-                 d.algorithm_options[key] = v;
-               }
-             },
-             nullptr)
-        .Flag("--algorithm-option", "Algorithm option key=value (repeatable), e.g. restarts=ipop")
+    k.Custom(
+         "algorithm_options", KeyType::kTable,
+         "key = value options of the algorithm (e.g. restarts = \"ipop\")",
+         [](const TomlSection& s, const KeyContext&, TuneDef& d) {
+           d.algorithm_options.clear();
+           for (const auto& [key, v] : Assignments(s, "algorithm_options")) {
+             d.algorithm_options[key] = v;
+           }
+         },
+         nullptr)
+        .Flag("--algorithm-option",
+              "Algorithm option key=value (repeatable), e.g. restarts=ipop")
         .FlagForm("KEY=VALUE", AlgorithmOptionForm, /*repeatable=*/true);
     k.Integer("population", &TuneDef::population, 0, 0, 10000,
               "candidates per generation (0 = the algorithm's default)");
@@ -241,13 +249,14 @@ const KeyTable<TuneDef>& TuneKeys() {
     k.Bool("racing", &TuneDef::racing, false,
            "race: play a generation's pairs in rounds and stop candidates clearly worse "
            "than the leader");
-    k.Integer("race_round_pairs", &TuneDef::race_round_pairs, std::int64_t{2}, 1, kMaxPairs,
-              "pairs per racing round");
+    k.Integer("race_round_pairs", &TuneDef::race_round_pairs, std::int64_t{2}, 1,
+              kMaxPairs, "pairs per racing round");
     k.Number("race_z", &TuneDef::race_z, 1.645, 0.0, 10.0,
              "racing: the one-sided z of 'clearly worse' (1.645 = 5%)");
-    k.Integer("validation_pairs", &TuneDef::validation_pairs, std::int64_t{40}, 0, kMaxPairs,
-              "pairs per validation encounter on fresh seeds (0 = no validation, else 2 or "
-              "more: an interval needs two pairs)");
+    k.Integer(
+        "validation_pairs", &TuneDef::validation_pairs, std::int64_t{40}, 0, kMaxPairs,
+        "pairs per validation encounter on fresh seeds (0 = no validation, else 2 or "
+        "more: an interval needs two pairs)");
     k.Number("sprt_elo0", &TuneDef::sprt_elo0, 0.0, -1000, 1000,
              "the validation SPRT of best vs defaults: Elo under H0");
     k.Number("sprt_elo1", &TuneDef::sprt_elo1, 10.0, -1000, 1000,
@@ -259,10 +268,10 @@ const KeyTable<TuneDef>& TuneKeys() {
     k.Integer("hall_of_fame", &TuneDef::hall_of_fame, std::int64_t{0}, 0, kMaxHallOfFame,
               "keep up to N of the run's own champions (its changing recommendation) as "
               "extra opponents; 0 = off");
-    k.Positive("hall_of_fame_weight", &TuneDef::hall_of_fame_weight, 1.0,
-               kMaxHallOfFameWeight,
-             "the objective weight of each champion, in (0, 1e6], beside the opponents' "
-             "weights");
+    k.Positive(
+        "hall_of_fame_weight", &TuneDef::hall_of_fame_weight, 1.0, kMaxHallOfFameWeight,
+        "the objective weight of each champion, in (0, 1e6], beside the opponents' "
+        "weights");
     return k;
   }();
   return t;
@@ -274,9 +283,11 @@ void ScaleBudgets(const SectionReading& r, TuneDef& d) {
   if (r.pairs_override <= 0 || r.pairs_override >= r.file_pairs) return;
   const auto scaled = [&](std::int64_t v) {
     if (v <= 0) return v;
-    return std::max<std::int64_t>(1, (v * r.pairs_override + r.file_pairs / 2) / r.file_pairs);
+    return std::max<std::int64_t>(
+        1, (v * r.pairs_override + r.file_pairs / 2) / r.file_pairs);
   };
-  if (!r.Given("tune.budget_games")) d.budget_games = std::max<std::int64_t>(2, scaled(d.budget_games));
+  if (!r.Given("tune.budget_games"))
+    d.budget_games = std::max<std::int64_t>(2, scaled(d.budget_games));
   if (!r.Given("tune.reeval_pairs")) d.reeval_pairs = scaled(d.reeval_pairs);
   if (!r.Given("tune.validation_pairs") && d.validation_pairs > 0) {
     d.validation_pairs = std::max<std::int64_t>(2, scaled(d.validation_pairs));  // >= 2
@@ -297,7 +308,8 @@ class TuneKind final : public KindOf<TuneDef> {
     // The stream's header: the space with its bounds and start, every opponent resolved.
     return TuneRunJson(Of(s), c.Context("", 0, false));
   }
-  nlohmann::ordered_json SeedsJson(const KindSection&, std::uint64_t seed) const override {
+  nlohmann::ordered_json SeedsJson(const KindSection&,
+                                   std::uint64_t seed) const override {
     return {{"run_seed", seed},
             {"game_seeds",
              "per seed set of the tuning run (experiments/tune/tune_objective.h); every "

@@ -31,25 +31,25 @@ std::string UseSpec(const std::string& strategy, const std::string& out_dir) {
 }
 
 std::string ValidationText(const nlohmann::ordered_json& v) {
-  std::string out = fmt::format("validation on fresh seeds ({} pairs each):\n",
-                                v["pairs"].get<int>());
+  std::string out =
+      fmt::format("validation on fresh seeds ({} pairs each):\n", v["pairs"].get<int>());
   for (const auto& a : v["against"]) {
     const std::string champion =
         a.value("champion", false)
             ? fmt::format(" (champion {})", a["opponent_index"].get<std::int64_t>())
             : "";
     out += fmt::format("  vs {}{}: best {} {}, start {} {}, difference {} {}{}\n",
-                       a["opponent"].get<std::string>(), champion, Num(a["best"]["value"]),
-                       Interval(a["best"]["ci95"]), Num(a["start"]["value"]),
-                       Interval(a["start"]["ci95"]), Num(a["difference"]["mean"]),
-                       Interval(a["difference"]["ci95"]),
+                       a["opponent"].get<std::string>(), champion,
+                       Num(a["best"]["value"]), Interval(a["best"]["ci95"]),
+                       Num(a["start"]["value"]), Interval(a["start"]["ci95"]),
+                       Num(a["difference"]["mean"]), Interval(a["difference"]["ci95"]),
                        a["difference"]["improved"].get<bool>() ? " (improved)" : "");
   }
   const auto& h = v["head_to_head"];
   out += fmt::format("  head to head vs {}: score {}, Elo {} {}, SPRT [{}, {}]: {}\n",
                      h["opponent"].get<std::string>(), Num(h["score"]), Num(h["elo"]),
-                     Interval(h["elo_ci95"]), Num(h["sprt"]["elo0"]), Num(h["sprt"]["elo1"]),
-                     h["sprt"]["status"].get<std::string>());
+                     Interval(h["elo_ci95"]), Num(h["sprt"]["elo0"]),
+                     Num(h["sprt"]["elo1"]), h["sprt"]["status"].get<std::string>());
   return out;
 }
 
@@ -71,18 +71,18 @@ std::string ValidationMarkdown(const nlohmann::ordered_json& v) {
                     WithInterval(a["start"]["value"], a["start"]["ci95"]),
                     WithInterval(d), d.value("improved", false) ? "yes" : "no"});
     if (hall) {
-      rows.back().insert(rows.back().begin() + 2,
-                         a["champion"].get<bool>()
-                             ? "yes (" + a["opponent_index"].dump() + ")"
-                             : "no");
+      rows.back().insert(
+          rows.back().begin() + 2,
+          a["champion"].get<bool>() ? "yes (" + a["opponent_index"].dump() + ")" : "no");
     }
   }
-  std::vector<std::string> header = {"opponent", "weight", "best", "start", "difference",
-                                     "improved"};
+  std::vector<std::string> header = {"opponent", "weight",     "best",
+                                     "start",    "difference", "improved"};
   if (hall) {
     header.insert(header.begin() + 2, "champion (index)");
-    md += "The weighted objective is over the fixed opponents (the champions are "
-          "listed apart).\n\n";
+    md +=
+        "The weighted objective is over the fixed opponents (the champions are "
+        "listed apart).\n\n";
   }
   md += MarkdownTable(header, rows);
   const auto& h = v["head_to_head"];
@@ -95,8 +95,8 @@ std::string ValidationMarkdown(const nlohmann::ordered_json& v) {
       {{std::to_string(h["pairs"].get<std::int64_t>()), "[" + penta + "]",
         WithIntervalOf(h, "score"), WithIntervalOf(h, "elo"), Fixed2(h["los"]),
         fmt::format("[{}, {}]: {} (LLR {})", Rounded(sprt["elo0"].get<double>()),
-                    Rounded(sprt["elo1"].get<double>()), sprt["status"].get<std::string>(),
-                    Fixed2(sprt["llr"]))}});
+                    Rounded(sprt["elo1"].get<double>()),
+                    sprt["status"].get<std::string>(), Fixed2(sprt["llr"]))}});
   return md + "\n";
 }
 
@@ -110,26 +110,28 @@ std::string HallOfFameMarkdown(const nlohmann::ordered_json& h) {
       h["size"].get<std::int64_t>(), Rounded(h["weight"].get<double>(), 3));
   std::vector<std::vector<std::string>> rows;
   for (const auto& c : h["champions"]) {
-    rows.push_back({c["opponent_index"].dump(), "`" + c["spec"].get<std::string>() + "`",
-                    c["admitted_generation"].dump(),
-                    c["dropped_generation"].is_null() ? "kept"
-                                                      : c["dropped_generation"].dump(),
-                    WithInterval(c["value"], c["ci95"])});
+    rows.push_back(
+        {c["opponent_index"].dump(), "`" + c["spec"].get<std::string>() + "`",
+         c["admitted_generation"].dump(),
+         c["dropped_generation"].is_null() ? "kept" : c["dropped_generation"].dump(),
+         WithInterval(c["value"], c["ci95"])});
   }
   if (rows.empty()) return md + "No champion was admitted.\n\n";
-  return md + MarkdownTable({"index", "champion", "admitted (generation)", "dropped",
-                             "value"},
-                            rows) +
+  return md +
+         MarkdownTable({"index", "champion", "admitted (generation)", "dropped", "value"},
+                       rows) +
          "\n";
 }
 
 // The console report of `pitchlab tune`.
 std::string Text(const TuneDef& d, const TuneResult& r) {
   std::string out = fmt::format(
-      "tuned {} ({} {} evaluations, {} games{}):\n", d.strategy, d.algorithm, r.evaluations,
-      r.summary["games_total"].get<std::int64_t>(),
-      r.games_resumed > 0 ? fmt::format(", {} resumed from the stream", r.games_resumed) : "");
-  for (const auto& [name, v] : r.best) out += fmt::format("  {} = {}\n", name, FormatDouble(v));
+      "tuned {} ({} {} evaluations, {} games{}):\n", d.strategy, d.algorithm,
+      r.evaluations, r.summary["games_total"].get<std::int64_t>(),
+      r.games_resumed > 0 ? fmt::format(", {} resumed from the stream", r.games_resumed)
+                          : "");
+  for (const auto& [name, v] : r.best)
+    out += fmt::format("  {} = {}\n", name, FormatDouble(v));
   out += fmt::format("best {}: {} {} (pooled, {} games)\n", d.objective,
                      Num(r.summary["best"]["value"]), Interval(r.summary["best"]["ci95"]),
                      r.best_games);
@@ -142,8 +144,9 @@ std::string Text(const TuneDef& d, const TuneResult& r) {
     for (const auto& c : h["champions"]) {
       out += fmt::format("  [{}] {} (generation {}{})\n", c["opponent_index"].dump(),
                          c["spec"].get<std::string>(), c["admitted_generation"].dump(),
-                         c["kept"].get<bool>() ? ", kept"
-                                               : ", dropped at " + c["dropped_generation"].dump());
+                         c["kept"].get<bool>()
+                             ? ", kept"
+                             : ", dropped at " + c["dropped_generation"].dump());
     }
   }
   if (!r.validation.is_null()) out += ValidationText(r.validation);
@@ -162,8 +165,8 @@ KindOutput TuneOutput(const TuneDef& def, const RunContext& c, const TuneResult&
   md += fmt::format(
       "Tuning `{}` with {} ({} objective), {} pairs per candidate and opponent, "
       "{:g}-minute games, budget {} games, seed {}.\n\n",
-      def.strategy, def.algorithm, def.objective, c.pairs, c.minutes,
-      def.budget_games, c.seed);
+      def.strategy, def.algorithm, def.objective, c.pairs, c.minutes, def.budget_games,
+      c.seed);
   md += fmt::format("Best (re-evaluated, {} games): {} = {} [{}, {}]\n\n", r.best_games,
                     def.objective, Fixed2(r.best_value), Fixed2(r.best_lo),
                     Fixed2(r.best_hi));
@@ -171,7 +174,8 @@ KindOutput TuneOutput(const TuneDef& def, const RunContext& c, const TuneResult&
   md += TuneChangeMarkdown(r.best, r.summary);
   md += "\nExact values: best.toml.\n";
   md += "\nLoad it as `" + UseSpec(def.strategy, c.out_dir) + "`.\n\n";
-  if (r.summary.contains("hall_of_fame")) md += HallOfFameMarkdown(r.summary["hall_of_fame"]);
+  if (r.summary.contains("hall_of_fame"))
+    md += HallOfFameMarkdown(r.summary["hall_of_fame"]);
   if (!r.validation.is_null()) {
     md += ValidationMarkdown(r.validation);
   }

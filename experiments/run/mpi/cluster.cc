@@ -58,7 +58,8 @@ ClusterSession::ClusterSession() {
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
   if (provided < MPI_THREAD_SERIALIZED) {
     throw std::runtime_error(
-        "MPI: this MPI library does not support MPI_THREAD_SERIALIZED, which pitchlab needs "
+        "MPI: this MPI library does not support MPI_THREAD_SERIALIZED, which pitchlab "
+        "needs "
         "(one thread talks to the other ranks while others play)");
   }
   // Every rank's default thread count, so rank 0 sizes each rank's batches.

@@ -33,7 +33,8 @@ std::uint64_t WireReader::U64() {
   if (bytes_.size() - pos_ < 8) Short();
   std::uint64_t v = 0;
   for (int i = 0; i < 8; ++i) {
-    v |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes_[pos_ + i])) << (8 * i);
+    v |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes_[pos_ + i]))
+         << (8 * i);
   }
   pos_ += 8;
   return v;
@@ -214,8 +215,8 @@ EntrantPtr JobDecoder::Entrant(const std::string& spec, const std::string& canon
   try {
     def = ResolveStrategy(canonical, base_dir);
   } catch (const std::exception& e) {
-    throw std::runtime_error(fmt::format("rank {} cannot resolve '{}': {}", rank_,
-                                         canonical, e.what()));
+    throw std::runtime_error(
+        fmt::format("rank {} cannot resolve '{}': {}", rank_, canonical, e.what()));
   }
   if (def.resolved != resolved) {
     throw std::runtime_error(fmt::format(
@@ -235,10 +236,11 @@ std::shared_ptr<const MatchConfig> JobDecoder::Match(const std::string& json) {
   if (it != matches_.end()) return it->second;
   auto config = std::make_shared<const MatchConfig>(MatchConfigFromJson(json));
   if (MatchConfigJson(*config) != json) {
-    throw std::runtime_error(fmt::format(
-        "rank {} reads the match config differently from rank 0 (another pitchlab build?): "
-        "{} vs {}",
-        rank_, MatchConfigJson(*config), json));
+    throw std::runtime_error(
+        fmt::format("rank {} reads the match config differently from rank 0 (another "
+                    "pitchlab build?): "
+                    "{} vs {}",
+                    rank_, MatchConfigJson(*config), json));
   }
   matches_.emplace(json, config);
   return config;

@@ -29,12 +29,14 @@ void WriteKeptReplay(const Replay& replay, const Job& job, std::uint64_t expecte
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) {
-    throw std::runtime_error("cannot create the replay folder '" + dir + "': " + ec.message());
+    throw std::runtime_error("cannot create the replay folder '" + dir +
+                             "': " + ec.message());
   }
   WriteReplay(replay, KeptReplayPath(dir, job.index));
 }
 
-void WriteKeptReplay(const Job& job, std::uint64_t expected_hash, const std::string& dir) {
+void WriteKeptReplay(const Job& job, std::uint64_t expected_hash,
+                     const std::string& dir) {
   WriteKeptReplay(RecordGame(job, expected_hash), job, expected_hash, dir);
 }
 

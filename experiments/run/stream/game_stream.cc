@@ -114,7 +114,8 @@ bool HoldsOnlyStartOf(const std::string& path, const std::string& header_line) {
 }  // namespace
 
 GameStream::GameStream(std::string path, const nlohmann::ordered_json& run,
-                       std::vector<std::string> growable, std::vector<std::string> appendable,
+                       std::vector<std::string> growable,
+                       std::vector<std::string> appendable,
                        std::function<void()> before_start_over)
     : path_(std::move(path)),
       growable_(std::move(growable)),
@@ -145,7 +146,8 @@ GameStream::GameStream(std::string path, const nlohmann::ordered_json& run,
 std::string GameStream::KeepCutOff(std::int64_t offset, std::int64_t line) const {
   std::ifstream in(path_, std::ios::binary);
   if (!in.seekg(offset)) throw std::runtime_error("cannot read '" + path_ + "'");
-  const std::string tail{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string tail{std::istreambuf_iterator<char>(in),
+                         std::istreambuf_iterator<char>()};
   if (tail.find('\n') == std::string::npos) return "";
   const std::string kept = fmt::format("{}.cut-at-line-{}", path_, line);
   WriteFileAtomically(kept, tail);
@@ -173,34 +175,38 @@ void GameStream::Resume(const nlohmann::ordered_json& header) {
     std::string hint;
     for (const std::string& key : growable_) {
       if (diff.path == "run." + key) {
-        hint = fmt::format(" (a run is extended with more {0}, never cut to fewer: it has "
-                           "{1}, this run asks for {2})",
-                           key, diff.a->dump(), diff.b->dump());
+        hint = fmt::format(
+            " (a run is extended with more {0}, never cut to fewer: it has "
+            "{1}, this run asks for {2})",
+            key, diff.a->dump(), diff.b->dump());
       }
     }
     for (const std::string& key : appendable_) {
       if (diff.path.starts_with("run." + key)) {
-        hint = fmt::format(" (a run is extended with {0} added at the end of its list; the "
-                           "stored run's {0} must stay first, unchanged and in order)",
-                           key);
+        hint = fmt::format(
+            " (a run is extended with {0} added at the end of its list; the "
+            "stored run's {0} must stay first, unchanged and in order)",
+            key);
       }
     }
     throw std::runtime_error(fmt::format(
-        "'{}' holds games of a different run ('{}' differs from this run's{}{}); refusing "
+        "'{}' holds games of a different run ('{}' differs from this run's{}{}); "
+        "refusing "
         "to mix them. Use another --out folder, or delete the file to start over",
         path_, diff.path,
-        specs ? SpecDifference(diff.a->get<std::string>(), diff.b->get<std::string>()) : "",
+        specs ? SpecDifference(diff.a->get<std::string>(), diff.b->get<std::string>())
+              : "",
         hint));
   }
   nlohmann::ordered_json game;
   while (reader.Next(&game)) ++existing_;
   if (!reader.problem().empty()) {
     const std::string kept = KeepCutOff(reader.good_bytes(), reader.problem_line());
-    recovery_ = fmt::format("{}; the {} games before it are kept, the rest are played "
-                            "again{}",
-                            reader.problem(), existing_,
-                            kept.empty() ? "" : " (the lines from there on are kept in '" +
-                                                    kept + "')");
+    recovery_ = fmt::format(
+        "{}; the {} games before it are kept, the rest are played "
+        "again{}",
+        reader.problem(), existing_,
+        kept.empty() ? "" : " (the lines from there on are kept in '" + kept + "')");
     if (ftruncate(fd_, static_cast<off_t>(reader.good_bytes())) != 0) {
       throw std::runtime_error("cannot cut the bad end off '" + path_ +
                                "': " + std::strerror(errno));
@@ -221,8 +227,10 @@ void GameStream::Resume(const nlohmann::ordered_json& header) {
     bool ignored_appended = false;
     if (!Extends(reusable_->header(), header, &ignored, &ignored_appended)) {
       throw std::runtime_error(fmt::format(
-          "'{}' holds the games of a run that was being extended to another run than this "
-          "one ('{}' differs); finish that extension first (rerun the larger config it was being "
+          "'{}' holds the games of a run that was being extended to another run than "
+          "this "
+          "one ('{}' differs); finish that extension first (rerun the larger config it "
+          "was being "
           "extended to), or move the file away to start this run without them",
           side_file, FirstDiff(reusable_->header(), header, "").path));
     }
@@ -279,18 +287,20 @@ bool GameStream::Extends(const nlohmann::ordered_json& was_header,
 // same games and is written again.
 void GameStream::StartOverKeepingGames(const nlohmann::ordered_json& header,
                                        const nlohmann::ordered_json& was_header,
-                                       std::int64_t good_bytes, const std::string& side_file) {
+                                       std::int64_t good_bytes,
+                                       const std::string& side_file) {
   std::error_code ec;
   if (std::filesystem::exists(side_file, ec) &&
       ReusableGames(side_file).header() != was_header) {
-    throw std::runtime_error(fmt::format(
-        "'{}' holds the games of an earlier extension that is not finished; finish it first "
-        "(rerun the config it was extended to), or move the file away",
-        side_file));
+    throw std::runtime_error(
+        fmt::format("'{}' holds the games of an earlier extension that is not finished; "
+                    "finish it first "
+                    "(rerun the config it was extended to), or move the file away",
+                    side_file));
   }
-  WriteFileAtomically(
-      side_file, ReadTextFile(path_, "game stream", static_cast<std::size_t>(good_bytes) + 1)
-                     .substr(0, static_cast<std::size_t>(good_bytes)));
+  WriteFileAtomically(side_file, ReadTextFile(path_, "game stream",
+                                              static_cast<std::size_t>(good_bytes) + 1)
+                                     .substr(0, static_cast<std::size_t>(good_bytes)));
   if (before_start_over_) before_start_over_();
   WriteFileAtomically(path_, SealRecord(header) + "\n");
   close(fd_);  // the old file's; the new one takes its place
@@ -328,7 +338,8 @@ bool GameStream::ReadExisting(nlohmann::ordered_json* game) {
   if (read_ >= existing_) return false;
   if (reader_ != nullptr) last_offset_ = reader_->good_bytes();
   if (reader_ == nullptr || !reader_->Next(game)) {
-    throw std::runtime_error(fmt::format("'{}': cannot read back game {}: {}", path_, read_,
+    throw std::runtime_error(fmt::format("'{}': cannot read back game {}: {}", path_,
+                                         read_,
                                          reader_ ? reader_->problem() : "no reader"));
   }
   ++read_;
@@ -365,7 +376,8 @@ nlohmann::ordered_json GameJson(const Job& job, const MatchResult& r) {
   g["seed"] = job.seed;
   g["score"] = {r.score[0], r.score[1]};
   g["hash"] = fmt::format("{:016x}", r.hash);
-  g["stats"] = {{"home", TeamStatsJson(r.stats.team[0])}, {"away", TeamStatsJson(r.stats.team[1])}};
+  g["stats"] = {{"home", TeamStatsJson(r.stats.team[0])},
+                {"away", TeamStatsJson(r.stats.team[1])}};
   // Only when there is one, so the line of every game played to the end is what it
   // always was (committed results keep reproducing byte for byte).
   if (r.forfeit) {

@@ -47,10 +47,9 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "engine/match.h"
 #include "experiments/run/job.h"
@@ -70,7 +69,8 @@ class GameStream {
   // side file, just before the stream starts over (GameRun removes the kept replays
   // named by the old job numbers there, so a kill at any point leaves none behind).
   GameStream(std::string path, const nlohmann::ordered_json& run,
-             std::vector<std::string> growable = {}, std::vector<std::string> appendable = {},
+             std::vector<std::string> growable = {},
+             std::vector<std::string> appendable = {},
              std::function<void()> before_start_over = {});
   ~GameStream();
   GameStream(const GameStream&) = delete;
@@ -109,11 +109,12 @@ class GameStream {
   void Extend(const nlohmann::ordered_json& header, std::int64_t good_bytes);
   // True when `header` is `was_header` made larger (growable keys grown, appendable lists
   // appended to); `grew` says how, `appended` whether a list was appended to.
-  bool Extends(const nlohmann::ordered_json& was_header, const nlohmann::ordered_json& header,
-               std::string* grew, bool* appended) const;
+  bool Extends(const nlohmann::ordered_json& was_header,
+               const nlohmann::ordered_json& header, std::string* grew,
+               bool* appended) const;
   void StartOverKeepingGames(const nlohmann::ordered_json& header,
-                             const nlohmann::ordered_json& was_header, std::int64_t good_bytes,
-                             const std::string& side_file);
+                             const nlohmann::ordered_json& was_header,
+                             std::int64_t good_bytes, const std::string& side_file);
   std::string KeepCutOff(std::int64_t offset, std::int64_t line) const;
 
   std::string path_;
@@ -137,7 +138,8 @@ nlohmann::ordered_json GameJson(const Job& job, const MatchResult& result);
 // A key path where `a` and `b` first differ ("run.pairs", "run.resolved[2]"), or ""
 // when equal. (A refused resume also says how two differing specs differ: which
 // parameter, or which SimuroSot library file changed.)
-std::string FirstDifference(const nlohmann::ordered_json& a, const nlohmann::ordered_json& b,
+std::string FirstDifference(const nlohmann::ordered_json& a,
+                            const nlohmann::ordered_json& b,
                             const std::string& prefix = "");
 
 }  // namespace pitchlab

@@ -14,8 +14,8 @@
 #include "engine/match_config_fields.h"
 #include "engine/match_config_json.h"
 #include "experiments/run/batch_runner.h"
-#include "experiments/run/stream/game_stream.h"
 #include "experiments/run/replays/kept_replays_check.h"
+#include "experiments/run/stream/game_stream.h"
 #include "experiments/run/stream/stream_reader.h"
 
 namespace pitchlab {
@@ -73,7 +73,8 @@ std::shared_ptr<const MatchConfig> EncounterMatch(const Json& run,
 
 // The job that wrote `line`, rebuilt from it.
 Job JobOf(const Json& line, const Json& run, const MatchConfig& base,
-          const std::map<std::string, std::string>& resolved, const std::string& specs_dir) {
+          const std::map<std::string, std::string>& resolved,
+          const std::string& specs_dir) {
   Job job;
   job.index = line.at("job").get<std::int64_t>();
   job.encounter = line.at("encounter").get<int>();
@@ -191,7 +192,8 @@ VerifyReport VerifyStream(const std::string& path, const VerifyOptions& options)
   const std::vector<Json> lines = ReadChosen(path, chosen);
   std::vector<Job> jobs;
   try {
-    for (const Json& line : lines) jobs.push_back(JobOf(line, run, base, resolved, options.specs_dir));
+    for (const Json& line : lines)
+      jobs.push_back(JobOf(line, run, base, resolved, options.specs_dir));
   } catch (const nlohmann::json::exception& e) {  // a header of another build's shape
     report.problems.push_back(
         path + ":1: the header cannot define its games again: " + JsonErrorText(e));

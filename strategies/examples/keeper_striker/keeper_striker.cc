@@ -33,10 +33,14 @@ const ParamTable& KeeperStrikerParams() {
   static const ParamTable table =
       ParamTable()
           .Double("speed", 1.6, 0.3, 2.9, "m/s", "cruise speed of the field robots")
-          .Double("approach", 0.12, 0.03, 0.4, "m", "how far behind the ball a striker lines up")
-          .Double("keeper_line", 0.05, 0.0, 0.14, "m", "the keeper's line, from our goal line")
-          .Double("defend_depth", 0.45, 0.2, 0.9, "m", "defenders' distance from our goal")
-          .Double("turn_gain", 6.0, 1.0, 20.0, "1/s", "turn rate per radian of heading error")
+          .Double("approach", 0.12, 0.03, 0.4, "m",
+                  "how far behind the ball a striker lines up")
+          .Double("keeper_line", 0.05, 0.0, 0.14, "m",
+                  "the keeper's line, from our goal line")
+          .Double("defend_depth", 0.45, 0.2, 0.9, "m",
+                  "defenders' distance from our goal")
+          .Double("turn_gain", 6.0, 1.0, 20.0, "1/s",
+                  "turn rate per radian of heading error")
           .Log();
   return table;
 }
@@ -60,7 +64,9 @@ class KeeperStriker : public pitchlab::Strategy {
 
   void Reset(std::uint64_t /*seed*/) override {}  // deterministic: nothing to seed
 
-  LabelSet Labels() const override { return {{"defend", "attack"}, {"keeper", "defender", "striker"}}; }
+  LabelSet Labels() const override {
+    return {{"defend", "attack"}, {"keeper", "defender", "striker"}};
+  }
 
   TeamCommand Decide(const TeamView& v) override {
     TeamCommand c;
@@ -97,10 +103,12 @@ class KeeperStriker : public pitchlab::Strategy {
       err = Wrap(err + kPi);
       dir = -1.0;
     }
-    const double forward = dir * std::min(speed, 4.0 * dist) * std::max(0.0, std::cos(err));
+    const double forward =
+        dir * std::min(speed, 4.0 * dist) * std::max(0.0, std::cos(err));
     const double turn = turn_gain_ * err * v.wheel_track / 2;
     double l = forward - turn, r = forward + turn;
-    const double over = std::max({std::abs(l), std::abs(r), v.max_wheel_speed}) / v.max_wheel_speed;
+    const double over =
+        std::max({std::abs(l), std::abs(r), v.max_wheel_speed}) / v.max_wheel_speed;
     c->wheels[i] = {l / over, r / over};
   }
 
@@ -116,14 +124,16 @@ class KeeperStriker : public pitchlab::Strategy {
       spot = spot + Vec2{-to_goal.y, to_goal.x} * (side * (behind + 0.08));
     }
     const bool lined_up = pitchlab::Distance(v.us[i].pos, spot) < 0.6 * behind + 0.03;
-    Drive(v, i, OutsideOwnGoalArea(v, lined_up ? v.ball.pos + to_goal * 0.1 : spot), speed_, c);
+    Drive(v, i, OutsideOwnGoalArea(v, lined_up ? v.ball.pos + to_goal * 0.1 : spot),
+          speed_, c);
     c->roles[i] = kStriker;
   }
 
   // Our goal area is the keeper's: a second robot in it is a foul (a penalty kick).
   static Vec2 OutsideOwnGoalArea(const TeamView& v, Vec2 p) {
     const double edge = -v.field->HalfLength() + v.field->goal_area_depth + v.robot_size;
-    if (p.x < edge && std::abs(p.y) < v.field->goal_area_width / 2 + v.robot_size) p.x = edge;
+    if (p.x < edge && std::abs(p.y) < v.field->goal_area_width / 2 + v.robot_size)
+      p.x = edge;
     return p;
   }
 
@@ -143,6 +153,8 @@ class KeeperStriker : public pitchlab::Strategy {
 
 }  // namespace
 
-PITCHLAB_EXPORT_TEAM(KeeperStriker, "keeper_striker: a keeper, strikers that line up "
-                     "behind the ball, defenders outside the penalty area (strategies/examples)",
-                     KeeperStrikerParams())
+PITCHLAB_EXPORT_TEAM(
+    KeeperStriker,
+    "keeper_striker: a keeper, strikers that line up "
+    "behind the ball, defenders outside the penalty area (strategies/examples)",
+    KeeperStrikerParams())

@@ -3,7 +3,8 @@
  * state in env->userData), in the simulator's inches and degrees. The tests build it as
  * a shared library and play it through `simurosot(lib=...)`:
  *
- *   gcc -shared -fPIC -I<pitchlab source> strategies/examples/sample_team/sample_team.c -o team.so
+ *   gcc -shared -fPIC -I<pitchlab source> strategies/examples/sample_team/sample_team.c
+ * -o team.so
  *
  * Play: home[0] keeps goal (on a line just in front of its goal line, at the y where
  * the ball is heading, within the goal mouth); home[1..4] chase the ball: each drives to
@@ -148,19 +149,25 @@ SIMUROSOT_EXTERN_C TEAM_API void Strategy(Environment* env) {
   for (i = 1; i < SIMUROSOT_PLAYERS_PER_SIDE; ++i) Chaser(&env->home[i], env, data);
 }
 
-/* What pitchlab may set, list and tune (strategies/foreign/simurosot/README.md, Parameters and
- * labels): the thresholds above, at their defaults. */
+/* What pitchlab may set, list and tune (strategies/foreign/simurosot/README.md,
+ * Parameters and labels): the thresholds above, at their defaults. */
 static const SimuroSotParam kParams[] = {
-    {"keeper_line", "double", 3.0, 0.5, 6.0, "in", "goalkeeper's line, in front of its goal line", 1},
-    {"behind_ball", "double", 4.0, 1.0, 12.0, "in", "how far behind the ball chasers line up", 1},
-    {"push_angle", "double", 25.0, 5.0, 60.0, "deg", "lined up within this angle: push", 1},
+    {"keeper_line", "double", 3.0, 0.5, 6.0, "in",
+     "goalkeeper's line, in front of its goal line", 1},
+    {"behind_ball", "double", 4.0, 1.0, 12.0, "in",
+     "how far behind the ball chasers line up", 1},
+    {"push_angle", "double", 25.0, 5.0, 60.0, "deg", "lined up within this angle: push",
+     1},
     {"max_speed", "double", 110.0, 30.0, 125.0, "wheel", "chasers' wheel command", 1},
-    {"turn_gain", "double", 1.2, 0.2, 5.0, "wheel/deg", "turn command per degree of error", 1},
+    {"turn_gain", "double", 1.2, 0.2, 5.0, "wheel/deg",
+     "turn command per degree of error", 1},
     {NULL, NULL, 0, 0, 0, NULL, NULL, 0}};
 static double* const kValues[] = {&kKeeperLine, &kBehindBall, &kPushAngle, &kMaxSpeed,
                                   &kTurnGain};
 
-SIMUROSOT_EXTERN_C TEAM_API const SimuroSotParam* SimuroSotParams(void) { return kParams; }
+SIMUROSOT_EXTERN_C TEAM_API const SimuroSotParam* SimuroSotParams(void) {
+  return kParams;
+}
 
 SIMUROSOT_EXTERN_C TEAM_API int SimuroSotSetParam(const char* name, double value) {
   int i;
@@ -181,8 +188,8 @@ SIMUROSOT_EXTERN_C TEAM_API const SimuroSotLabelNames* SimuroSotLabels(void) {
   return &kLabelNames;
 }
 
-SIMUROSOT_EXTERN_C TEAM_API void SimuroSotCurrentLabels(const Environment* env, int* mode,
-                                                        int roles[SIMUROSOT_PLAYERS_PER_SIDE]) {
+SIMUROSOT_EXTERN_C TEAM_API void SimuroSotCurrentLabels(
+    const Environment* env, int* mode, int roles[SIMUROSOT_PLAYERS_PER_SIDE]) {
   int i;
   (void)env;
   *mode = -1;

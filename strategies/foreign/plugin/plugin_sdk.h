@@ -1,8 +1,9 @@
 // Writing a team outside pitchlab: one class deriving from Strategy (strategies/
-// strategy.h), its parameters declared in a ParamTable (strategies/core/params.h) exactly as
-// the built-in teams declare theirs, and one line that exports it:
+// strategy.h), its parameters declared in a ParamTable (strategies/core/params.h) exactly
+// as the built-in teams declare theirs, and one line that exports it:
 //
-//   #include <pitchlab/strategies/foreign/plugin/plugin_sdk.h>     (installed: find_package(pitchlab))
+//   #include <pitchlab/strategies/foreign/plugin/plugin_sdk.h>     (installed:
+//   find_package(pitchlab))
 //
 //   const pitchlab::ParamTable& MyParams() {
 //     static const pitchlab::ParamTable t =
@@ -11,8 +12,8 @@
 //   }
 //   class MyTeam : public pitchlab::Strategy {
 //    public:
-//     explicit MyTeam(const pitchlab::ParamValues& p) : Strategy(p), speed_(p.GetDouble("speed")) {}
-//     void Reset(std::uint64_t seed) override;
+//     explicit MyTeam(const pitchlab::ParamValues& p) : Strategy(p),
+//     speed_(p.GetDouble("speed")) {} void Reset(std::uint64_t seed) override;
 //     pitchlab::TeamCommand Decide(const pitchlab::TeamView& view) override;
 //     pitchlab::LabelSet Labels() const override;   // optional
 //    private:
@@ -24,7 +25,8 @@
 // plays as `plugin(lib=team.so,speed=2)`. The frame and units of the view are the
 // built-in teams' (engine/team.h: metres, radians, seconds; every team attacks +x).
 // Labels() must not depend on parameter values: pitchlab reads them once, from a team
-// made with the defaults. The calls the macro exports: strategies/foreign/plugin/plugin_abi.h.
+// made with the defaults. The calls the macro exports:
+// strategies/foreign/plugin/plugin_abi.h.
 #pragma once
 
 #include <cstdio>
@@ -32,9 +34,9 @@
 #include <string>
 
 #include "strategies/core/params.h"
-#include "strategies/foreign/plugin/plugin_abi.h"
-#include "strategies/foreign/library_description.h"
 #include "strategies/core/strategy.h"
+#include "strategies/foreign/library_description.h"
+#include "strategies/foreign/plugin/plugin_abi.h"
 
 namespace pitchlab::plugin_sdk {
 
@@ -62,7 +64,9 @@ void* Create(const ParamTable& table, const char* values) {
   return instance.release();
 }
 
-inline void Reset(void* p, std::uint64_t seed) { static_cast<Instance*>(p)->team->Reset(seed); }
+inline void Reset(void* p, std::uint64_t seed) {
+  static_cast<Instance*>(p)->team->Reset(seed);
+}
 
 inline void Decide(void* p, const PluginView* in, TeamCommand* out) {
   auto* instance = static_cast<Instance*>(p);
@@ -83,21 +87,21 @@ inline void Destroy(void* p) { delete static_cast<Instance*>(p); }
 
 // Exports `Class` (a Strategy with a constructor taking `const ParamValues&`) with a
 // one-line `summary` and its ParamTable `table` (an lvalue that outlives the calls).
-#define PITCHLAB_EXPORT_TEAM(Class, summary, table)                                    \
-  PITCHLAB_PLUGIN_EXPORT int pitchlab_plugin_abi() { return ::pitchlab::kPluginAbi; }  \
-  PITCHLAB_PLUGIN_EXPORT long pitchlab_plugin_describe(char* out, long size) {         \
-    return ::pitchlab::plugin_sdk::Describe<Class>((summary), (table), out, size);     \
-  }                                                                                    \
-  PITCHLAB_PLUGIN_EXPORT void* pitchlab_plugin_create(const char* values) {            \
-    return ::pitchlab::plugin_sdk::Create<Class>((table), values);                     \
-  }                                                                                    \
-  PITCHLAB_PLUGIN_EXPORT void pitchlab_plugin_reset(void* team, std::uint64_t seed) {  \
-    ::pitchlab::plugin_sdk::Reset(team, seed);                                         \
-  }                                                                                    \
-  PITCHLAB_PLUGIN_EXPORT void pitchlab_plugin_decide(                                  \
-      void* team, const ::pitchlab::PluginView* view, ::pitchlab::TeamCommand* out) {  \
-    ::pitchlab::plugin_sdk::Decide(team, view, out);                                   \
-  }                                                                                    \
-  PITCHLAB_PLUGIN_EXPORT void pitchlab_plugin_destroy(void* team) {                    \
-    ::pitchlab::plugin_sdk::Destroy(team);                                             \
+#define PITCHLAB_EXPORT_TEAM(Class, summary, table)                                   \
+  PITCHLAB_PLUGIN_EXPORT int pitchlab_plugin_abi() { return ::pitchlab::kPluginAbi; } \
+  PITCHLAB_PLUGIN_EXPORT long pitchlab_plugin_describe(char* out, long size) {        \
+    return ::pitchlab::plugin_sdk::Describe<Class>((summary), (table), out, size);    \
+  }                                                                                   \
+  PITCHLAB_PLUGIN_EXPORT void* pitchlab_plugin_create(const char* values) {           \
+    return ::pitchlab::plugin_sdk::Create<Class>((table), values);                    \
+  }                                                                                   \
+  PITCHLAB_PLUGIN_EXPORT void pitchlab_plugin_reset(void* team, std::uint64_t seed) { \
+    ::pitchlab::plugin_sdk::Reset(team, seed);                                        \
+  }                                                                                   \
+  PITCHLAB_PLUGIN_EXPORT void pitchlab_plugin_decide(                                 \
+      void* team, const ::pitchlab::PluginView* view, ::pitchlab::TeamCommand* out) { \
+    ::pitchlab::plugin_sdk::Decide(team, view, out);                                  \
+  }                                                                                   \
+  PITCHLAB_PLUGIN_EXPORT void pitchlab_plugin_destroy(void* team) {                   \
+    ::pitchlab::plugin_sdk::Destroy(team);                                            \
   }

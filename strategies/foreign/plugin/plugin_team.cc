@@ -1,12 +1,12 @@
 // `plugin(lib=team.so, ...its own parameters...)`: a team written in C++ against
-// pitchlab's installed SDK (strategies/foreign/plugin/plugin_sdk.h) and built outside pitchlab. The
-// library declares its parameter table and labels exactly as a built-in team does;
-// they are read when the spec is resolved (library_strategy.h), so its parameters are
-// checked, listed (`pitchlab strategies --lib team.so`), tuned and swept like a
-// built-in team's, and its labels reach replays and statistics.
+// pitchlab's installed SDK (strategies/foreign/plugin/plugin_sdk.h) and built outside
+// pitchlab. The library declares its parameter table and labels exactly as a built-in
+// team does; they are read when the spec is resolved (library_strategy.h), so its
+// parameters are checked, listed (`pitchlab strategies --lib team.so`), tuned and swept
+// like a built-in team's, and its labels reach replays and statistics.
 //
-// It runs like a SimuroSot library (strategies/foreign/simurosot/README.md, Isolation): by
-// default in a pitchlab-team-host process of its own, a fresh one for each Reset, so a
+// It runs like a SimuroSot library (strategies/foreign/simurosot/README.md, Isolation):
+// by default in a pitchlab-team-host process of its own, a fresh one for each Reset, so a
 // plugin that crashes, exits, throws or hangs past call_timeout forfeits only its game;
 // with isolate=none a private dlopen'ed copy per team (its globals its own, but a crash
 // ends the run). The view it gets and the command it returns are the built-in teams'
@@ -30,8 +30,9 @@ class PluginTeam : public Strategy {
   PluginTeam(const ParamValues& values,
              std::shared_ptr<const simurosot::LibraryDescription> d)
       : Strategy(values),
-        description_(d != nullptr ? std::move(d)
-                                  : std::make_shared<const simurosot::LibraryDescription>()),
+        description_(d != nullptr
+                         ? std::move(d)
+                         : std::make_shared<const simurosot::LibraryDescription>()),
         options_(simurosot::ReadLibraryOptions(values, kName)),
         in_process_(simurosot::ReadInProcess(values, kName)) {}
   ~PluginTeam() override {
@@ -87,17 +88,18 @@ class PluginTeam : public Strategy {
   bool in_process_ = false;
   std::unique_ptr<simurosot::TeamLibrary> library_;
   const FieldGeometry* field_ = nullptr;  // the field last converted into the block
-  long calls_ = 0;                         // Decide calls since Reset
+  long calls_ = 0;                        // Decide calls since Reset
 };
 
-std::unique_ptr<Strategy> MakePlugin(const ParamValues& values,
-                                     std::shared_ptr<const simurosot::LibraryDescription> d) {
+std::unique_ptr<Strategy> MakePlugin(
+    const ParamValues& values, std::shared_ptr<const simurosot::LibraryDescription> d) {
   return std::make_unique<PluginTeam>(values, std::move(d));
 }
 
 const ParamTable& PluginParams() {
-  static const ParamTable table =
-      ParamTable().Include(simurosot::LibraryFileParams()).Include(simurosot::IsolationParams());
+  static const ParamTable table = ParamTable()
+                                      .Include(simurosot::LibraryFileParams())
+                                      .Include(simurosot::IsolationParams());
   return table;
 }
 
@@ -110,8 +112,7 @@ const ParamTable& PluginParams() {
     [](StrategyDef& def) { simurosot::DeriveLibraryFile(def, kName); },
     [](const StrategyInfo& base, const Spec& spec, const std::string& base_dir) {
       return simurosot::SpecialiseForLibrary(base, spec, base_dir,
-                                             simurosot::LibraryKind::kPlugin,
-                                             MakePlugin);
+                                             simurosot::LibraryKind::kPlugin, MakePlugin);
     }});
 
 }  // namespace

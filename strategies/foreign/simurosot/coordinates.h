@@ -36,8 +36,8 @@ inline constexpr double kMaxWheelUnits = 125.0;          // |velocityLeft/Right|
 enum class FieldSide { kLeft, kRight };
 
 // Our colour in SimuroSot's whosBall codes. In the simulator the blue team defends the
-// right goal and the yellow team the left one (strategies/foreign/simurosot/README.md, Sides
-// and colours).
+// right goal and the yellow team the left one (strategies/foreign/simurosot/README.md,
+// Sides and colours).
 enum class TeamColour { kBlue, kYellow };
 // Parses "blue", "yellow"; std::invalid_argument otherwise.
 TeamColour ParseTeamColour(const std::string& text, const std::string& what);

@@ -59,8 +59,9 @@ const ParamTable& SimuroSotParams() {
 SimuroSotTeam::SimuroSotTeam(const ParamValues& values,
                              std::shared_ptr<const simurosot::LibraryDescription> d)
     : Strategy(values),
-      description_(d != nullptr ? std::move(d)
-                                : std::make_shared<const simurosot::LibraryDescription>()),
+      description_(d != nullptr
+                       ? std::move(d)
+                       : std::make_shared<const simurosot::LibraryDescription>()),
       options_(simurosot::ReadLibraryOptions(values, kName)),
       in_process_(simurosot::ReadInProcess(values, kName)),
       side_(simurosot::ParseSideRule(values.GetString("side"), kName)),
@@ -124,9 +125,8 @@ TeamCommand SimuroSotTeam::Decide(const TeamView& view) {
     [](const ParamValues& values) { return MakeSimuroSot(values, nullptr); },
     DeriveSimuroSot,
     [](const StrategyInfo& base, const Spec& spec, const std::string& base_dir) {
-      return simurosot::SpecialiseForLibrary(base, spec, base_dir,
-                                             simurosot::LibraryKind::kSimuroSot,
-                                             MakeSimuroSot);
+      return simurosot::SpecialiseForLibrary(
+          base, spec, base_dir, simurosot::LibraryKind::kSimuroSot, MakeSimuroSot);
     }});
 
 }  // namespace pitchlab

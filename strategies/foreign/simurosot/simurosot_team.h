@@ -1,6 +1,6 @@
 // `simurosot(lib=path/to/team.so)`: a team played by a strategy library written for the
-// FIRA SimuroSot interface (strategies/foreign/simurosot/sdk/simurosot_api.h; parameters and
-// conventions: strategies/foreign/simurosot/README.md).
+// FIRA SimuroSot interface (strategies/foreign/simurosot/sdk/simurosot_api.h; parameters
+// and conventions: strategies/foreign/simurosot/README.md).
 //
 // Life cycle: the spec is checked when it is resolved (the file exists; its content
 // hash goes into `lib_hash`). Each Reset starts a fresh, private instance of the
@@ -45,10 +45,10 @@
 #include <memory>
 #include <string>
 
-#include "strategies/foreign/simurosot/coordinates.h"
-#include "strategies/foreign/library_description.h"
-#include "strategies/foreign/team_library.h"
 #include "strategies/core/strategy.h"
+#include "strategies/foreign/library_description.h"
+#include "strategies/foreign/simurosot/coordinates.h"
+#include "strategies/foreign/team_library.h"
 
 namespace pitchlab {
 

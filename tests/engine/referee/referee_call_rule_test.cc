@@ -34,11 +34,14 @@ std::optional<Call> Play(Referee& ref, Scene& s, int ticks) {
 TEST(CallRule, NamesAreTheRulesNamesAndDistinct) {
   const RefereeConfig rc;
   EXPECT_STREQ(CallRuleName(CallRule::kGoal), GoalRule(rc).Name());
-  EXPECT_STREQ(CallRuleName(CallRule::kGoalAreaDefenders), GoalAreaDefendersRule(rc).Name());
+  EXPECT_STREQ(CallRuleName(CallRule::kGoalAreaDefenders),
+               GoalAreaDefendersRule(rc).Name());
   EXPECT_STREQ(CallRuleName(CallRule::kPenaltyAreaDefenders),
                PenaltyAreaDefendersRule(rc).Name());
-  EXPECT_STREQ(CallRuleName(CallRule::kGoalAreaAttackers), GoalAreaAttackersRule(rc).Name());
-  EXPECT_STREQ(CallRuleName(CallRule::kGoalkeeperCharge), GoalkeeperChargeRule(rc).Name());
+  EXPECT_STREQ(CallRuleName(CallRule::kGoalAreaAttackers),
+               GoalAreaAttackersRule(rc).Name());
+  EXPECT_STREQ(CallRuleName(CallRule::kGoalkeeperCharge),
+               GoalkeeperChargeRule(rc).Name());
   EXPECT_STREQ(CallRuleName(CallRule::kStalemate), StalemateRule(rc).Name());
   EXPECT_STREQ(CallRuleName(CallRule::kWallPin), WallPinRule(rc).Name());
   EXPECT_STREQ(CallRuleName(CallRule::kGoalkeeperHolding), "goalkeeper_holding");

@@ -20,7 +20,9 @@
 namespace pitchlab {
 namespace {
 
-std::string Example() { return "plugin(lib=" + FormatSpecScalar(PITCHLAB_EXAMPLE_PLUGIN_SO) + ")"; }
+std::string Example() {
+  return "plugin(lib=" + FormatSpecScalar(PITCHLAB_EXAMPLE_PLUGIN_SO) + ")";
+}
 
 TEST(StrategyCheckTest, TheExamplePluginPasses) {
   CheckOptions o;
@@ -45,8 +47,10 @@ TEST(StrategyCheckTest, TheSimuroSotSampleIsWarnedAboutItsFouls) {
 
 TEST(StrategyCheckTest, ACrashIsAFailureAndIdleRobotsAWarning) {
   CheckOptions o;
-  o.spec = "plugin(lib=" +
-           FormatSpecScalar(std::string(PITCHLAB_TEST_TEAMS_DIR) + "/plugin_segfault.so") + ")";
+  o.spec =
+      "plugin(lib=" +
+      FormatSpecScalar(std::string(PITCHLAB_TEST_TEAMS_DIR) + "/plugin_segfault.so") +
+      ")";
   o.games = 1;
   o.minutes = 0.2;
   const CheckReport r = CheckStrategy(o);
@@ -112,11 +116,13 @@ TEST(StrategyCheckTest, ALibrarysParametersAreTunable) {
 }
 
 TEST(StrategyCheckTest, StrategiesLibListsTheLibrarysTable) {
-  const testing::CliResult r = testing::RunPitchlab("strategies --lib " + std::string(PITCHLAB_EXAMPLE_PLUGIN_SO));
+  const testing::CliResult r =
+      testing::RunPitchlab("strategies --lib " + std::string(PITCHLAB_EXAMPLE_PLUGIN_SO));
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("plugin — keeper_striker"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("defend_depth"), std::string::npos) << r.out;
-  const testing::CliResult c = testing::RunPitchlab("check --strategy idle --games 1 --minutes 0.1");
+  const testing::CliResult c =
+      testing::RunPitchlab("check --strategy idle --games 1 --minutes 0.1");
   EXPECT_EQ(c.exit_code, 0) << c.out;
 }
 

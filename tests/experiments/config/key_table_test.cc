@@ -1,13 +1,13 @@
 // Key tables (experiments/config/key_table.h): one declaration per key reads the TOML
 // section (defaults, types, ranges, unknown keys), resolves it in table order, and turns
 // a flag's text into TOML values.
+#include "experiments/config/key_table.h"
+
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include "experiments/config/key_table.h"
 
 namespace pitchlab {
 namespace {
@@ -80,15 +80,18 @@ TEST(KeyTable, DefaultsWhenAbsentAndValuesWhenGiven) {
 }
 
 TEST(KeyTable, EveryKeyIsCheckedWithItsPositionAndRange) {
-  EXPECT_EQ(ErrorOf("count = 11\n"), "t.toml:1:9: key 'sec.count': must be an integer in [1, 10], got 11");
+  EXPECT_EQ(ErrorOf("count = 11\n"),
+            "t.toml:1:9: key 'sec.count': must be an integer in [1, 10], got 11");
   EXPECT_EQ(ErrorOf("small = 1.5\n"),
             "t.toml:1:9: key 'sec.small': must be an integer in [0, 5], got a float");
   EXPECT_EQ(ErrorOf("weight = 2\n"),
             "t.toml:1:10: key 'sec.weight': must be a number in [0, 1], got 2");
-  EXPECT_EQ(ErrorOf("share = 0\n"), "t.toml:1:9: key 'sec.share': must be in (0, 100], got 0");
+  EXPECT_EQ(ErrorOf("share = 0\n"),
+            "t.toml:1:9: key 'sec.share': must be in (0, 100], got 0");
   EXPECT_NE(ErrorOf("on = 1\n").find("key 'sec.on'"), std::string::npos);
   EXPECT_NE(ErrorOf("mode = \"lhss\"\n").find("did you mean 'lhs'"), std::string::npos);
-  EXPECT_NE(ErrorOf("specs = [\"chasr\"]\n").find("chaser"), std::string::npos);  // suggestion
+  EXPECT_NE(ErrorOf("specs = [\"chasr\"]\n").find("chaser"),
+            std::string::npos);  // suggestion
   const std::string unknown = ErrorOf("counts = 1\n");
   EXPECT_NE(unknown.find("counts"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("did you mean 'count'"), std::string::npos) << unknown;
@@ -98,8 +101,8 @@ TEST(KeyTable, TheResolvedObjectFollowsTheTableAndLeavesOutOmittedKeys) {
   const nlohmann::ordered_json j = Table().Json(Read("name = \"n\"\n"));
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.items()) keys.push_back(k);
-  EXPECT_EQ(keys, (std::vector<std::string>{"count", "small", "weight", "share", "on", "name",
-                                            "mode", "specs"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"count", "small", "weight", "share", "on",
+                                            "name", "mode", "specs"}));
   Section s = Read("note = \"kept\"\n");
   EXPECT_EQ(Table().Json(s)["note"], "kept");
 }

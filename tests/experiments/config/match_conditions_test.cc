@@ -80,8 +80,9 @@ TEST(MatchTable, EveryKeyOfTheTableIsAccepted) {
     SetMatchField(expected, f, v);
   }
   // The match length is the top level's minutes, never half_duration itself.
-  std::string toml = "kind = \"series\"\nminutes = " +
-                     FormatDouble(expected.half_duration / 30.0) + "\n";
+  std::string toml =
+      "kind = \"series\"\nminutes = " + FormatDouble(expected.half_duration / 30.0) +
+      "\n";
   std::string top, groups;
   const nlohmann::ordered_json json = MatchConfigJsonObject(expected);
   for (const auto& [key, value] : json.items()) {
@@ -145,8 +146,9 @@ TEST(MatchTable, StatsDefinitionsByName) {
   EXPECT_HAS(e, "key 'match.stats.passes': must be one of control, touch; got 'touches'");
   EXPECT_HAS(e, "did you mean 'touch'");
   e = ErrorOf(std::string(kSeries) + "[match.stats]\nstalemates = 2\n");
-  EXPECT_HAS(e, "key 'match.stats.stalemates': must be one of pinning, half, nobody, got an "
-                "integer");
+  EXPECT_HAS(e,
+             "key 'match.stats.stalemates': must be one of pinning, half, nobody, got an "
+             "integer");
 }
 
 // The match length has one unit: minutes, the whole match. half_duration (s per
@@ -156,8 +158,9 @@ TEST(MatchTable, TheMatchLengthIsMinutesOnly) {
   EXPECT_EQ(c.match.half_duration, 45.0);
   EXPECT_EQ(c.minutes, 1.5);
   const std::string e = ErrorOf(std::string(kSeries) + "[match]\nhalf_duration = 45\n");
-  EXPECT_HAS(e, "exp.toml:6:1: key 'match.half_duration': the match length is set by "
-                "minutes (the whole match, two equal halves");
+  EXPECT_HAS(e,
+             "exp.toml:6:1: key 'match.half_duration': the match length is set by "
+             "minutes (the whole match, two equal halves");
   EXPECT_HAS(e, "write minutes = N");
   // --minutes, the quick-look knob, wins over the file's minutes.
   ConfigOverrides o;

@@ -1,6 +1,8 @@
 // Opponent pools: the file format, its errors (file:line, key, what is allowed), paths
 // read from the pool's folder and rebased to the naming config's, and a sweep played
 // against a pool equal to the same sweep with the opponents and weights listed.
+#include "experiments/config/opponent_pool.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,7 +10,6 @@
 #include <nlohmann/json.hpp>
 
 #include "base/text_file.h"
-#include "experiments/config/opponent_pool.h"
 #include "tests/cli_runner.h"
 #include "tests/test_dir.h"
 
@@ -70,9 +71,11 @@ TEST(OpponentPool, ParamsFilesAreReadFromThePoolsFolderAndRebased) {
 TEST(OpponentPool, ErrorsNameTheFileTheKeyAndWhatIsAllowed) {
   const fs::path dir = testing::FreshTestDir("opponent_pool");
   const std::string base = dir.string();
-  EXPECT_TRUE(testing::Contains(ErrorOf("missing.toml", base), "pool file 'missing.toml'"));
+  EXPECT_TRUE(
+      testing::Contains(ErrorOf("missing.toml", base), "pool file 'missing.toml'"));
   Write(dir / "empty.toml", "title = \"x\"\n");
-  EXPECT_TRUE(testing::Contains(ErrorOf("empty.toml", base), "at least one [[opponent]]"));
+  EXPECT_TRUE(
+      testing::Contains(ErrorOf("empty.toml", base), "at least one [[opponent]]"));
   Write(dir / "weight.toml", "[[opponent]]\nspec = \"chaser\"\nweight = -1\n");
   const std::string w = ErrorOf("weight.toml", base);
   EXPECT_TRUE(testing::Contains(w, "weight.toml:3:")) << w;
@@ -83,7 +86,8 @@ TEST(OpponentPool, ErrorsNameTheFileTheKeyAndWhatIsAllowed) {
   EXPECT_TRUE(testing::Contains(s, "did you mean 'chaser'")) << s;
   Write(dir / "key.toml", "[[opponent]]\nspec = \"chaser\"\nwieght = 2\n");
   EXPECT_TRUE(testing::Contains(ErrorOf("key.toml", base), "did you mean 'weight'"));
-  Write(dir / "twice.toml", "[[opponent]]\nspec = \"chaser\"\n[[opponent]]\nspec = \"chaser\"\n");
+  Write(dir / "twice.toml",
+        "[[opponent]]\nspec = \"chaser\"\n[[opponent]]\nspec = \"chaser\"\n");
   EXPECT_TRUE(testing::Contains(ErrorOf("twice.toml", base), "the same name 'chaser'"));
   Write(dir / "bad.toml", "[[opponent]\n");
   EXPECT_TRUE(testing::Contains(ErrorOf("bad.toml", base), "invalid TOML"));
@@ -91,7 +95,9 @@ TEST(OpponentPool, ErrorsNameTheFileTheKeyAndWhatIsAllowed) {
 
 std::string Sweep(const std::string& opponents) {
   return "kind = \"sweep\"\nseed = 9\npairs = 2\nminutes = 0.1\n[sweep]\n"
-         "strategy = \"chaser\"\n" + opponents + "\ndesign = \"grid\"\n"
+         "strategy = \"chaser\"\n" +
+         opponents +
+         "\ndesign = \"grid\"\n"
          "[[sweep.params]]\nname = \"keeper_line\"\nvalues = [0.02, 0.1]\nmark = 0.05\n";
 }
 
@@ -100,15 +106,17 @@ TEST(OpponentPool, ASweepAgainstAPoolPlaysTheListedSweepsGamesAndPoolsByWeight) 
   Write(dir / "pools" / "p.toml",
         "[[opponent]]\nspec = \"wall\"\nweight = 3\n[[opponent]]\nspec = \"idle\"\n");
   const std::string a = testing::WriteConfig(dir, "a", Sweep("pool = \"pools/p.toml\""));
-  const std::string b =
-      testing::WriteConfig(dir, "b", Sweep("opponents = [\"wall\", \"idle\"]\nweights = [3, 1]"));
+  const std::string b = testing::WriteConfig(
+      dir, "b", Sweep("opponents = [\"wall\", \"idle\"]\nweights = [3, 1]"));
   for (const auto& [cfg, out] : {std::pair{a, "oa"}, std::pair{b, "ob"}}) {
-    const auto r = testing::RunPitchlab("run " + cfg + " --quiet --out " + (dir / out).string());
+    const auto r =
+        testing::RunPitchlab("run " + cfg + " --quiet --out " + (dir / out).string());
     ASSERT_EQ(r.exit_code, 0) << r.out;
   }
   EXPECT_EQ(ReadTextFile((dir / "oa" / "games.jsonl").string(), "t"),
             ReadTextFile((dir / "ob" / "games.jsonl").string(), "t"));
-  const auto j = nlohmann::json::parse(ReadTextFile((dir / "oa" / "summary.json").string(), "t"));
+  const auto j =
+      nlohmann::json::parse(ReadTextFile((dir / "oa" / "summary.json").string(), "t"));
   const auto& s = j["sweep"];
   ASSERT_TRUE(s.contains("pooled")) << j.dump().substr(0, 400);
   // Pooled = 0.75 wall + 0.25 idle, per point.
@@ -118,8 +126,8 @@ TEST(OpponentPool, ASweepAgainstAPoolPlaysTheListedSweepsGamesAndPoolsByWeight) 
       if (row["point"] != p) continue;
       (row["opponent"] == "wall" ? wall : idle) = row["goal_diff"].get<double>();
     }
-    EXPECT_NEAR(s["pooled"][p]["goal_diff"]["value"].get<double>(), 0.75 * wall + 0.25 * idle,
-                1e-12);
+    EXPECT_NEAR(s["pooled"][p]["goal_diff"]["value"].get<double>(),
+                0.75 * wall + 0.25 * idle, 1e-12);
   }
   EXPECT_EQ(s["pool"], "pools/p.toml");
   ASSERT_EQ(s["best"].size(), 1u);
@@ -133,10 +141,11 @@ TEST(OpponentPool, ASweepAgainstAPoolPlaysTheListedSweepsGamesAndPoolsByWeight) 
 
   const std::string both = testing::WriteConfig(
       dir, "c", Sweep("pool = \"pools/p.toml\"\nopponents = [\"wall\"]"));
-  const auto r =
-      testing::RunPitchlab("run " + both + " --quiet --out " + (dir / "oc").string(), true);
+  const auto r = testing::RunPitchlab(
+      "run " + both + " --quiet --out " + (dir / "oc").string(), true);
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_TRUE(testing::Contains(r.out, "either as a pool file (pool) or as opponents")) << r.out;
+  EXPECT_TRUE(testing::Contains(r.out, "either as a pool file (pool) or as opponents"))
+      << r.out;
   EXPECT_FALSE(fs::exists(dir / "oc" / "games.jsonl"));
 }
 

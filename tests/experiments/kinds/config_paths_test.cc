@@ -1,6 +1,6 @@
 // Paths in a config are read from the config file's folder (ExperimentConfig::base_dir,
-// strategies/core/registry.h): a params= file beside a config is found whatever the current
-// directory and the run's records are byte for byte the same from anywhere; an
+// strategies/core/registry.h): a params= file beside a config is found whatever the
+// current directory and the run's records are byte for byte the same from anywhere; an
 // absolute path works; a command-line spec is read from the current directory; a
 // --set value from the config's folder; a file not found is named as tried, with the
 // path to write; the committed configs load from another directory.
@@ -14,8 +14,8 @@
 
 #include "base/text_file.h"
 #include "experiments/kinds/experiment_config.h"
-#include "experiments/tournament/tournament.h"
 #include "experiments/kinds/series/series_section.h"
+#include "experiments/tournament/tournament.h"
 #include "tests/cli_runner.h"
 #include "tests/test_dir.h"
 
@@ -77,10 +77,10 @@ TEST(ConfigPaths, VerifyReadsALibraryWhereTheRunDid) {
   const fs::path dir = testing::FreshTestDir("ConfigPathsVerify");
   fs::create_directories(dir / "cfg");
   fs::copy_file(PITCHLAB_EXAMPLE_PLUGIN_SO, dir / "cfg" / "team.so");
-  const std::string cfg = testing::WriteConfig(
-      dir / "cfg", "series",
-      "kind = \"series\"\nseed = 3\npairs = 1\nminutes = 0.05\n"
-      "[series]\nhome = \"plugin(lib=team.so)\"\naway = \"wall\"\n");
+  const std::string cfg =
+      testing::WriteConfig(dir / "cfg", "series",
+                           "kind = \"series\"\nseed = 3\npairs = 1\nminutes = 0.05\n"
+                           "[series]\nhome = \"plugin(lib=team.so)\"\naway = \"wall\"\n");
   const fs::path out = dir / "runs" / "lib";
   const auto run = testing::RunPitchlab(
       "run " + cfg + " --quiet --threads 1 --out " + out.string(), true, dir.string());

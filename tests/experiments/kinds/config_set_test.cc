@@ -10,8 +10,8 @@
 
 #include "base/text_file.h"
 #include "experiments/kinds/experiment_config.h"
-#include "experiments/tune/tune.h"
 #include "experiments/tournament/tournament.h"
+#include "experiments/tune/tune.h"
 #include "tests/cli_runner.h"
 
 namespace pitchlab {
@@ -47,7 +47,8 @@ TEST(ConfigSet, ReplacesTopLevelSectionAndMatchKeys) {
            "match.camera.position_noise=0.002", "title=plain words"};
   const ExperimentConfig c = Parse(kTour, o);
   EXPECT_EQ(c.seed, 7u);
-  EXPECT_EQ(c.Section<TournamentDef>().entrants, (std::vector<std::string>{"chaser", "idle"}));
+  EXPECT_EQ(c.Section<TournamentDef>().entrants,
+            (std::vector<std::string>{"chaser", "idle"}));
   EXPECT_DOUBLE_EQ(c.match.camera.position_noise, 0.002);
   EXPECT_EQ(c.title, "plain words");  // not a TOML value: taken as a string
   EXPECT_EQ(c.pairs, 3);
@@ -79,7 +80,8 @@ TEST(ConfigSet, BadValuesAreCheckedLikeTheFilesAndNameTheFlag) {
   EXPECT_NE(e.find("'pairs' of key 'pairs.x' is not a table"), std::string::npos) << e;
   // The file is checked as it is, whatever --set replaces.
   o.set = {"pairs=2"};
-  e = ErrorOf("kind = \"series\"\npairs = 0\n[series]\nhome = \"chaser\"\naway = \"wall\"\n", o);
+  e = ErrorOf(
+      "kind = \"series\"\npairs = 0\n[series]\nhome = \"chaser\"\naway = \"wall\"\n", o);
   EXPECT_NE(e.find("exp.toml:2:"), std::string::npos) << e;
 }
 
@@ -107,7 +109,8 @@ TEST(ConfigSet, RunCommandTakesSetAndSeed) {
   fs::create_directories(dir);
   const fs::path cfg = dir / "tour.toml";
   std::ofstream(cfg) << kTour;
-  const auto a = testing::RunPitchlab("run " + cfg.string() + " --quiet --seed 5 --set pairs=1 --out " +
+  const auto a = testing::RunPitchlab("run " + cfg.string() +
+                                      " --quiet --seed 5 --set pairs=1 --out " +
                                       (dir / "a").string());
   ASSERT_EQ(a.exit_code, 0) << a.out;
   const auto b = testing::RunPitchlab("run " + cfg.string() +
@@ -116,7 +119,8 @@ TEST(ConfigSet, RunCommandTakesSetAndSeed) {
   ASSERT_EQ(b.exit_code, 0) << b.out;
   const std::string sa = ReadTextFile((dir / "a" / "summary.json").string(), "summary");
   EXPECT_EQ(sa, ReadTextFile((dir / "b" / "summary.json").string(), "summary"));
-  const auto m = nlohmann::json::parse(ReadTextFile((dir / "a" / "manifest.json").string(), "m"));
+  const auto m =
+      nlohmann::json::parse(ReadTextFile((dir / "a" / "manifest.json").string(), "m"));
   EXPECT_EQ(m["config"]["seed"], 5);
   const auto bad = testing::RunPitchlab(
       "run " + cfg.string() + " --quiet --set tournament.anchor=nobody --out " +
@@ -133,11 +137,13 @@ TEST(ConfigSet, SeedsRunOneFolderPerSeedAndACombinedSummary) {
   fs::create_directories(dir);
   const fs::path cfg = dir / "tour.toml";
   std::ofstream(cfg) << kTour;
-  const auto r = testing::RunPitchlab("run " + cfg.string() + " --quiet --pairs 1 --seeds 4,9 --out " +
+  const auto r = testing::RunPitchlab("run " + cfg.string() +
+                                      " --quiet --pairs 1 --seeds 4,9 --out " +
                                       (dir / "multi").string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  const auto one = testing::RunPitchlab("run " + cfg.string() + " --quiet --pairs 1 --seed 9 --out " +
-                                        (dir / "one").string());
+  const auto one =
+      testing::RunPitchlab("run " + cfg.string() + " --quiet --pairs 1 --seed 9 --out " +
+                           (dir / "one").string());
   ASSERT_EQ(one.exit_code, 0) << one.out;
   for (const char* f : {"games.jsonl", "summary.json", "summary.md", "crosstable.csv"}) {
     EXPECT_EQ(ReadTextFile((dir / "multi" / "seed-9" / f).string(), "a"),
@@ -147,14 +153,14 @@ TEST(ConfigSet, SeedsRunOneFolderPerSeedAndACombinedSummary) {
   EXPECT_TRUE(fs::exists(dir / "multi" / "seed-4" / "summary.md"));
   const std::string md = ReadTextFile((dir / "multi" / "seeds.md").string(), "seeds.md");
   EXPECT_NE(md.find("| entrant | Elo, seed 4 | Elo, seed 9 |"), std::string::npos) << md;
-  const auto j = nlohmann::json::parse(ReadTextFile((dir / "multi" / "seeds.json").string(), "j"));
+  const auto j =
+      nlohmann::json::parse(ReadTextFile((dir / "multi" / "seeds.json").string(), "j"));
   ASSERT_EQ(j["runs"].size(), 2u);
   EXPECT_EQ(j["runs"][1]["seed"], 9);
   EXPECT_EQ(j["runs"][1]["folder"], "seed-9");
   EXPECT_TRUE(j["runs"][0]["headline"].contains("chaser"));
-  const auto dup = testing::RunPitchlab("run " + cfg.string() + " --seeds 4,4 --out " +
-                                            (dir / "dup").string(),
-                                        true);
+  const auto dup = testing::RunPitchlab(
+      "run " + cfg.string() + " --seeds 4,4 --out " + (dir / "dup").string(), true);
   EXPECT_EQ(dup.exit_code, 1);
   EXPECT_NE(dup.out.find("seed 4 is given twice"), std::string::npos) << dup.out;
 }
@@ -164,7 +170,8 @@ TEST(TuneMessages, TooSmallBudgetAndOneValidationPairAreExplained) {
       (fs::path(PITCHLAB_BINARY_DIR) / "test_tmp" / "TuneMessages").string();
   fs::remove_all(out);
   auto r = testing::RunPitchlab(
-      "tune --tune k1 --against wall --budget-games 8 --minutes 0.1 --quiet --out " + out, true);
+      "tune --tune k1 --against wall --budget-games 8 --minutes 0.1 --quiet --out " + out,
+      true);
   EXPECT_EQ(r.exit_code, 1) << r.out;
   EXPECT_NE(r.out.find("budget_games: 8 games do not pay for the two candidates"),
             std::string::npos)
@@ -172,7 +179,8 @@ TEST(TuneMessages, TooSmallBudgetAndOneValidationPairAreExplained) {
   EXPECT_NE(r.out.find("give at least 16"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("population size"), std::string::npos) << r.out;
   r = testing::RunPitchlab(
-      "tune --tune k1 --against wall --budget-games 80 --validation-pairs 1 --out " + out, true);
+      "tune --tune k1 --against wall --budget-games 80 --validation-pairs 1 --out " + out,
+      true);
   EXPECT_NE(r.exit_code, 0);
   // The config key's rule, named by the flag that gave it.
   EXPECT_NE(r.out.find("--validation-pairs: key 'tune.validation_pairs': must be 0 (no "

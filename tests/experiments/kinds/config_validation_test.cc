@@ -66,9 +66,7 @@ TEST(ConfigValidation, MissingRequired) {
 
 TEST(ConfigValidation, BadChoiceAndBadSpecAndSweepParameter) {
   const std::string kind = ErrorOf("kind = \"sweeep\"\n");
-  EXPECT_NE(kind.find("must be one of series, sprt, sweep, "),
-            std::string::npos)
-      << kind;
+  EXPECT_NE(kind.find("must be one of series, sprt, sweep, "), std::string::npos) << kind;
   EXPECT_NE(kind.find("did you mean 'sweep'"), std::string::npos) << kind;
   const std::string spec =
       ErrorOf("kind = \"series\"\n[series]\nhome = \"chaserr\"\naway = \"wall\"\n");
@@ -90,33 +88,44 @@ TEST(ConfigValidation, BadChoiceAndBadSpecAndSweepParameter) {
 
 TEST(ConfigValidation, SweepWeightsMarksAndSlicesAreChecked) {
   const std::string head =
-      "kind = \"sweep\"\n[sweep]\nstrategy = \"principle\"\nopponents = [\"idle\", \"wall\"]\n";
+      "kind = \"sweep\"\n[sweep]\nstrategy = \"principle\"\nopponents = [\"idle\", "
+      "\"wall\"]\n";
   const std::string k1 = "[[sweep.params]]\nname = \"k1\"\nvalues = [0.5, 1.0]\n";
   const std::string count = ErrorOf(head + "weights = [1.0]\n" + k1);
-  EXPECT_NE(count.find("exp.toml:5:11: key 'sweep.weights': needs one weight per opponent (2), got 1"),
-            std::string::npos)
+  EXPECT_NE(
+      count.find(
+          "exp.toml:5:11: key 'sweep.weights': needs one weight per opponent (2), got 1"),
+      std::string::npos)
       << count;
   const std::string zero = ErrorOf(head + "weights = [1.0, 0]\n" + k1);
-  EXPECT_NE(zero.find("every weight must be a finite number > 0"), std::string::npos) << zero;
+  EXPECT_NE(zero.find("every weight must be a finite number > 0"), std::string::npos)
+      << zero;
   const std::string mark = ErrorOf(head + k1 + "mark = 1.5\n");
   EXPECT_NE(mark.find("key 'sweep.params[0].mark': must be a number in [0, 1], got 1.5"),
             std::string::npos)
       << mark;
   const std::string label = ErrorOf(head + k1 + "mark_label = \"paper\"\n");
   EXPECT_NE(label.find("labels a mark: give mark too"), std::string::npos) << label;
-  const std::string slices = ErrorOf(
-      head + "design = \"slices\"\n" + k1 +
-      "[[sweep.params]]\nname = \"match.camera.position_noise\"\nvalues = [0.0, 0.002]\n");
-  EXPECT_NE(slices.find("a slices design sweeps the strategy's parameters"), std::string::npos)
+  const std::string slices =
+      ErrorOf(head + "design = \"slices\"\n" + k1 +
+              "[[sweep.params]]\nname = \"match.camera.position_noise\"\nvalues = [0.0, "
+              "0.002]\n");
+  EXPECT_NE(slices.find("a slices design sweeps the strategy's parameters"),
+            std::string::npos)
       << slices;
   const std::string pool = ErrorOf(
-      "kind = \"sweep\"\n[sweep]\nstrategy = \"principle\"\npool = \"no_such_pool.toml\"\n" + k1);
+      "kind = \"sweep\"\n[sweep]\nstrategy = \"principle\"\npool = "
+      "\"no_such_pool.toml\"\n" +
+      k1);
   EXPECT_NE(pool.find("exp.toml:4:8: key 'sweep.pool': pool file 'no_such_pool.toml'"),
             std::string::npos)
       << pool;
-  const std::string two_d = ErrorOf(head + k1 + "mark = 0.75\n[[sweep.params]]\nname = \"swap_margin\"\nvalues = [0.1, 0.2]\n");
-  EXPECT_NE(two_d.find("it goes with a 1-parameter grid or a slices design, not a 2-D grid"),
-            std::string::npos)
+  const std::string two_d = ErrorOf(
+      head + k1 +
+      "mark = 0.75\n[[sweep.params]]\nname = \"swap_margin\"\nvalues = [0.1, 0.2]\n");
+  EXPECT_NE(
+      two_d.find("it goes with a 1-parameter grid or a slices design, not a 2-D grid"),
+      std::string::npos)
       << two_d;
   // Three parameters in slices are fine (a grid takes two at most).
   EXPECT_EQ(ErrorOf(head + "design = \"slices\"\n" + k1 +
@@ -134,7 +143,9 @@ TEST(ConfigValidation, KeepReplaysIsASelectionWithItsPosition) {
   const std::string tune = ErrorOf(
       "kind = \"tune\"\nkeep_replays = \"all\"\n"
       "[tune]\nparams = [\"k1\"]\nopponents = [\"chaser\"]\n");
-  EXPECT_NE(tune.find("keep_replays is for kinds series, sprt, sweep, "), std::string::npos) << tune;
+  EXPECT_NE(tune.find("keep_replays is for kinds series, sprt, sweep, "),
+            std::string::npos)
+      << tune;
   const ExperimentConfig ok = ParseExperimentConfig(
       "kind = \"series\"\nkeep_replays = \"own_goals\"\n"
       "[series]\nhome = \"chaser\"\naway = \"wall\"\n",

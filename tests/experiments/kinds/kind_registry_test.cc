@@ -38,18 +38,21 @@ class EchoKind final : public KindOf<EchoSection> {
     }();
     return t;
   }
-  std::vector<std::string> SpecsOf(const EchoSection& s) const override { return {s.team}; }
+  std::vector<std::string> SpecsOf(const EchoSection& s) const override {
+    return {s.team};
+  }
   KindOutput RunSection(const EchoSection& s, const RunContext& c) const override {
-    const Schedule schedule(MakeEntrants({s.team, "idle"}, c.base_dir), RoundRobin(2), c.pairs,
-                            c.seed, std::make_shared<const MatchConfig>(c.match));
+    const Schedule schedule(MakeEntrants({s.team, "idle"}, c.base_dir), RoundRobin(2),
+                            c.pairs, c.seed,
+                            std::make_shared<const MatchConfig>(c.match));
     nlohmann::ordered_json header = {{"kind", "test_echo"}, {"team", s.team}};
     int goals = 0;
-    const GamesPlayed g = PlaySchedule(
-        schedule, header, c.RunnerOptions(), false, "echo",
-        [&](const Job& job, const nlohmann::ordered_json& line) {
-          goals += line["score"][job.side].get<int>();
-          return true;
-        });
+    const GamesPlayed g =
+        PlaySchedule(schedule, header, c.RunnerOptions(), false, "echo",
+                     [&](const Job& job, const nlohmann::ordered_json& line) {
+                       goals += line["score"][job.side].get<int>();
+                       return true;
+                     });
     KindOutput out;
     out.summary = {{"goals", goals}, {"rounds", s.rounds}};
     out.markdown = "echo\n";
@@ -68,14 +71,16 @@ TEST(KindRegistry, AKindDeclaredInOneFileIsReadResolvedAndRun) {
   EXPECT_EQ(c.kind_name(), "test_echo");
   EXPECT_EQ(c.Section<EchoSection>().rounds, 4);
   const nlohmann::ordered_json resolved = ResolvedConfigJson(c);
-  EXPECT_EQ(resolved["test_echo"], (nlohmann::ordered_json{{"team", "chaser"}, {"rounds", 4}}));
+  EXPECT_EQ(resolved["test_echo"],
+            (nlohmann::ordered_json{{"team", "chaser"}, {"rounds", 4}}));
   EXPECT_TRUE(resolved["resolved"].contains("chaser"));
   // Its keys are checked as every kind's are.
   try {
     ParseExperimentConfig(text + "roundz = 2\n", "echo.toml");
     FAIL() << "an unknown key was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("did you mean 'rounds'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("did you mean 'rounds'"), std::string::npos)
+        << e.what();
   }
   // --set and the runner know it too.
   ConfigOverrides o;
@@ -103,7 +108,8 @@ TEST(KindRegistry, EveryKindResolvesToItsTablesKeys) {
     }
     EXPECT_FALSE(keys.empty()) << k->name();
   }
-  for (const char* kind : {"series", "sprt", "sweep", "tournament", "tune", "test_echo"}) {
+  for (const char* kind :
+       {"series", "sprt", "sweep", "tournament", "tune", "test_echo"}) {
     EXPECT_TRUE(names.count(kind)) << kind;
   }
   EXPECT_EQ(FindKind("nosuch"), nullptr);

@@ -34,9 +34,11 @@ class RunExtendTest : public ::testing::Test {
   }
   // `pitchlab run SMALL` then `run LARGE` into one folder (each a config and its
   // options), LARGE alone into another; every file equal. Returns the extension's output.
-  std::string ExpectExtensionMatchesFreshRun(const std::string& small, const std::string& large) {
+  std::string ExpectExtensionMatchesFreshRun(const std::string& small,
+                                             const std::string& large) {
     const fs::path ext = dir_ / "extended", fresh = dir_ / "fresh";
-    const auto a = testing::RunPitchlab("run " + small + " --quiet --out " + ext.string());
+    const auto a =
+        testing::RunPitchlab("run " + small + " --quiet --out " + ext.string());
     EXPECT_EQ(a.exit_code, 0) << a.out;
     const auto b =
         testing::RunPitchlab("run " + large + " --quiet --out " + ext.string(), true);
@@ -84,12 +86,14 @@ class RunExtendTest : public ::testing::Test {
     }
     auto manifest = [](const fs::path& p) {
       nlohmann::json m = nlohmann::json::parse(Read(p / "manifest.json"));
-      for (const char* k : {"command", "git", "threads", "games", "wall_seconds", "machine"})
+      for (const char* k :
+           {"command", "git", "threads", "games", "wall_seconds", "machine"})
         m.erase(k);
       // The lines an extended run cut off its stream are kept beside it (never lost).
       nlohmann::json files = nlohmann::json::array();
       for (const auto& f : m["files"]) {
-        if (f.get<std::string>().rfind("games.jsonl.cut-at-line-", 0) != 0) files.push_back(f);
+        if (f.get<std::string>().rfind("games.jsonl.cut-at-line-", 0) != 0)
+          files.push_back(f);
       }
       m["files"] = files;
       return m;
@@ -109,10 +113,12 @@ TEST_F(RunExtendTest, TournamentWithMorePairsMatchesFreshRun) {
 // Four entrants instead of three (and one more pair): the stored games are written again
 // in the larger run's order, only the new encounters are played.
 const char* const kThreeEntrants =
-    "kind = \"tournament\"\nseed = 3\npairs = 1\nminutes = 0.1\nkeep_replays = \"first:5,goals\"\n"
+    "kind = \"tournament\"\nseed = 3\npairs = 1\nminutes = 0.1\nkeep_replays = "
+    "\"first:5,goals\"\n"
     "[tournament]\nentrants = [\"chaser\", \"wall\", \"idle\"]\n";
 const char* const kFourEntrants =
-    "kind = \"tournament\"\nseed = 3\npairs = 2\nminutes = 0.1\nkeep_replays = \"first:5,goals\"\n"
+    "kind = \"tournament\"\nseed = 3\npairs = 2\nminutes = 0.1\nkeep_replays = "
+    "\"first:5,goals\"\n"
     "[tournament]\nentrants = [\"chaser\", \"wall\", \"idle\", \"random\"]\n";
 
 TEST_F(RunExtendTest, TournamentWithAnEntrantAddedMatchesFreshRun) {
@@ -128,8 +134,12 @@ TEST_F(RunExtendTest, AnEntrantExtensionKilledMidwayResumesToTheFreshRun) {
   const std::string small = Config("three", kThreeEntrants);
   const std::string large = Config("four", kFourEntrants);
   const fs::path fresh = dir_ / "fresh", cut = dir_ / "cut", early = dir_ / "early";
-  ASSERT_EQ(testing::RunPitchlab("run " + large + " --quiet --out " + fresh.string()).exit_code, 0);
-  ASSERT_EQ(testing::RunPitchlab("run " + small + " --quiet --out " + cut.string()).exit_code, 0);
+  ASSERT_EQ(
+      testing::RunPitchlab("run " + large + " --quiet --out " + fresh.string()).exit_code,
+      0);
+  ASSERT_EQ(
+      testing::RunPitchlab("run " + small + " --quiet --out " + cut.string()).exit_code,
+      0);
   fs::copy(cut, early, fs::copy_options::recursive);
   const std::string small_stream = Read(cut / "games.jsonl");
   // Killed after 9 games of the extension: the stream holds the larger run's header and
@@ -138,9 +148,11 @@ TEST_F(RunExtendTest, AnEntrantExtensionKilledMidwayResumesToTheFreshRun) {
   std::size_t pos = 0;
   for (int line = 0; line < 10; ++line) pos = games.find('\n', pos) + 1;
   WriteFileAtomically((cut / "games.jsonl.extending").string(), small_stream);
-  WriteFileAtomically((cut / "games.jsonl").string(), games.substr(0, pos) + games.substr(pos, 30));
+  WriteFileAtomically((cut / "games.jsonl").string(),
+                      games.substr(0, pos) + games.substr(pos, 30));
   fs::remove_all(cut / "replays");  // the extension removed them before starting over
-  const auto r = testing::RunPitchlab("run " + large + " --quiet --out " + cut.string(), true);
+  const auto r =
+      testing::RunPitchlab("run " + large + " --quiet --out " + cut.string(), true);
   EXPECT_EQ(r.exit_code, 0) << r.out;
   // The 9 games in the stream include all 6 stored ones (pair 0 of the 3 old encounters
   // comes first): none is written twice, 15 are played.
@@ -149,7 +161,8 @@ TEST_F(RunExtendTest, AnEntrantExtensionKilledMidwayResumesToTheFreshRun) {
   // Killed between moving the games aside and starting the stream over: both files hold
   // the smaller run.
   WriteFileAtomically((early / "games.jsonl.extending").string(), small_stream);
-  const auto e = testing::RunPitchlab("run " + large + " --quiet --out " + early.string(), true);
+  const auto e =
+      testing::RunPitchlab("run " + large + " --quiet --out " + early.string(), true);
   EXPECT_EQ(e.exit_code, 0) << e.out;
   EXPECT_NE(e.out.find("18 games played, 6 resumed"), std::string::npos) << e.out;
   ExpectSameFiles(early, fresh);
@@ -157,15 +170,18 @@ TEST_F(RunExtendTest, AnEntrantExtensionKilledMidwayResumesToTheFreshRun) {
 
 TEST_F(RunExtendTest, AnEntrantInsertedBeforeTheStoredOnesIsRefused) {
   const std::string small = Config("three", kThreeEntrants);
-  const std::string other = Config(
-      "other",
-      "kind = \"tournament\"\nseed = 3\npairs = 1\nminutes = 0.1\n"
-      "keep_replays = \"first:5,goals\"\n"
-      "[tournament]\nentrants = [\"random\", \"chaser\", \"wall\", \"idle\"]\n");
+  const std::string other =
+      Config("other",
+             "kind = \"tournament\"\nseed = 3\npairs = 1\nminutes = 0.1\n"
+             "keep_replays = \"first:5,goals\"\n"
+             "[tournament]\nentrants = [\"random\", \"chaser\", \"wall\", \"idle\"]\n");
   const fs::path out = dir_ / "o";
-  ASSERT_EQ(testing::RunPitchlab("run " + small + " --quiet --out " + out.string()).exit_code, 0);
+  ASSERT_EQ(
+      testing::RunPitchlab("run " + small + " --quiet --out " + out.string()).exit_code,
+      0);
   const std::string before = Read(out / "games.jsonl");
-  const auto r = testing::RunPitchlab("run " + other + " --quiet --out " + out.string(), true);
+  const auto r =
+      testing::RunPitchlab("run " + other + " --quiet --out " + out.string(), true);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.out.find("'run.entrants' differs"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("added at the end of its list"), std::string::npos) << r.out;
@@ -224,16 +240,15 @@ TEST_F(RunExtendTest, TuningWithLargerBudgetMatchesFreshRun) {
 }
 
 TEST_F(RunExtendTest, SmallerRerunIsRefusedAndLeavesTheStream) {
-  const std::string cfg =
-      Config("cfg",
-             "kind = \"series\"\npairs = 2\nminutes = 0.1\n"
-             "[series]\nhome = \"chaser\"\naway = \"wall\"\n");
+  const std::string cfg = Config("cfg",
+                                 "kind = \"series\"\npairs = 2\nminutes = 0.1\n"
+                                 "[series]\nhome = \"chaser\"\naway = \"wall\"\n");
   const fs::path out = dir_ / "o";
-  ASSERT_EQ(testing::RunPitchlab("run " + cfg + " --quiet --out " + out.string()).exit_code,
-            0);
+  ASSERT_EQ(
+      testing::RunPitchlab("run " + cfg + " --quiet --out " + out.string()).exit_code, 0);
   const std::string before = Read(out / "games.jsonl");
-  const auto r =
-      testing::RunPitchlab("run " + cfg + " --quiet --pairs 1 --out " + out.string(), true);
+  const auto r = testing::RunPitchlab(
+      "run " + cfg + " --quiet --pairs 1 --out " + out.string(), true);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.out.find("'run.pairs' differs"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("extended with more pairs, never cut to fewer: it has 2, this run "

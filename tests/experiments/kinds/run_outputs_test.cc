@@ -43,26 +43,30 @@ const char* kTour =
     "[tournament]\nentrants = [\"chaser\", \"wall\", \"idle\"]\n";
 
 TEST_F(RunOutputsTest, GamesCsvHasOneFlatRowPerGameWithExactSeeds) {
-  const auto r =
-      testing::RunPitchlab("run " + Config("t", kTour) + " --quiet --out " + (dir_ / "o").string());
+  const auto r = testing::RunPitchlab("run " + Config("t", kTour) + " --quiet --out " +
+                                      (dir_ / "o").string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const std::vector<std::string> games = Lines(Read(dir_ / "o" / "games.jsonl"));
   const std::vector<std::string> csv = Lines(Read(dir_ / "o" / "games.csv"));
   ASSERT_EQ(csv.size(), games.size());  // header row for header line, one row per game
-  EXPECT_EQ(csv[0].rfind("job,encounter,pair,side,home,away,seed,home_goals,away_goals,hash,"
-                         "forfeit_team,forfeit_tick,forfeit_reason,home.",
-                         0),
-            0u)
+  EXPECT_EQ(
+      csv[0].rfind("job,encounter,pair,side,home,away,seed,home_goals,away_goals,hash,"
+                   "forfeit_team,forfeit_tick,forfeit_reason,home.",
+                   0),
+      0u)
       << csv[0];
   for (std::size_t i = 1; i < games.size(); ++i) {
     const nlohmann::json g = nlohmann::json::parse(games[i]);
     const std::string seed = std::to_string(g["seed"].get<std::uint64_t>());
-    const std::string start =
-        std::to_string(g["job"].get<int>()) + "," + std::to_string(g["encounter"].get<int>()) +
-        "," + std::to_string(g["pair"].get<int>()) + "," + std::to_string(g["side"].get<int>()) +
-        "," + g["home"].get<std::string>() + "," + g["away"].get<std::string>() + "," + seed +
-        "," + std::to_string(g["score"][0].get<int>()) + "," +
-        std::to_string(g["score"][1].get<int>()) + "," + g["hash"].get<std::string>() + ",,,,";
+    const std::string start = std::to_string(g["job"].get<int>()) + "," +
+                              std::to_string(g["encounter"].get<int>()) + "," +
+                              std::to_string(g["pair"].get<int>()) + "," +
+                              std::to_string(g["side"].get<int>()) + "," +
+                              g["home"].get<std::string>() + "," +
+                              g["away"].get<std::string>() + "," + seed + "," +
+                              std::to_string(g["score"][0].get<int>()) + "," +
+                              std::to_string(g["score"][1].get<int>()) + "," +
+                              g["hash"].get<std::string>() + ",,,,";
     EXPECT_EQ(csv[i].rfind(start, 0), 0u) << csv[i] << "\n" << start;
     EXPECT_EQ(std::count(csv[i].begin(), csv[i].end(), ','),
               std::count(csv[0].begin(), csv[0].end(), ','));
@@ -79,8 +83,8 @@ TEST_F(RunOutputsTest, GamesCsvHasOneFlatRowPerGameWithExactSeeds) {
 
 TEST_F(RunOutputsTest, PngBesideEverySvgOrOneNoteWithoutTheTool) {
   const std::string cfg = Config("t", kTour);
-  const auto a = testing::RunPitchlab("run " + cfg + " --quiet --out " + (dir_ / "a").string(),
-                                      true);
+  const auto a = testing::RunPitchlab(
+      "run " + cfg + " --quiet --out " + (dir_ / "a").string(), true);
   ASSERT_EQ(a.exit_code, 0) << a.out;
   if (std::system("command -v rsvg-convert >/dev/null 2>&1") != 0) {
     GTEST_SKIP() << "rsvg-convert (librsvg2-bin) is not installed";
@@ -93,14 +97,15 @@ TEST_F(RunOutputsTest, PngBesideEverySvgOrOneNoteWithoutTheTool) {
   EXPECT_NE(std::find(files.begin(), files.end(), "ratings.png"), files.end());
   EXPECT_NE(std::find(files.begin(), files.end(), "games.csv"), files.end());
   // Same SVG, same PNG bytes.
-  const auto b = testing::RunPitchlab("run " + cfg + " --quiet --out " + (dir_ / "b").string());
+  const auto b =
+      testing::RunPitchlab("run " + cfg + " --quiet --out " + (dir_ / "b").string());
   ASSERT_EQ(b.exit_code, 0) << b.out;
   EXPECT_EQ(png, Read(dir_ / "b" / "ratings.png"));
   // Without the tool on PATH: the SVG alone and one note.
   const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
   setenv("PATH", "/nonexistent", 1);
-  const auto c = testing::RunPitchlab("run " + cfg + " --quiet --out " + (dir_ / "c").string(),
-                                      true);
+  const auto c = testing::RunPitchlab(
+      "run " + cfg + " --quiet --out " + (dir_ / "c").string(), true);
   setenv("PATH", path.c_str(), 1);
   ASSERT_EQ(c.exit_code, 0) << c.out;
   EXPECT_TRUE(fs::exists(dir_ / "c" / "ratings.svg"));
@@ -113,10 +118,11 @@ TEST_F(RunOutputsTest, PngBesideEverySvgOrOneNoteWithoutTheTool) {
 TEST_F(RunOutputsTest, PerfectScoreGivesOneSidedBoundAndNullNotInf) {
   // chaser, not principle: against a team that never moves, principle drives the ball
   // through the standing goalkeeper, and nearly every such goal is disallowed.
-  const std::string cfg = Config(
-      "s", "kind = \"series\"\nseed = 3\npairs = 2\nminutes = 2.0\n"
-           "[series]\nhome = \"chaser\"\naway = \"idle\"\n");
-  const auto r = testing::RunPitchlab("run " + cfg + " --quiet --out " + (dir_ / "o").string());
+  const std::string cfg = Config("s",
+                                 "kind = \"series\"\nseed = 3\npairs = 2\nminutes = 2.0\n"
+                                 "[series]\nhome = \"chaser\"\naway = \"idle\"\n");
+  const auto r =
+      testing::RunPitchlab("run " + cfg + " --quiet --out " + (dir_ / "o").string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const std::string json = Read(dir_ / "o" / "summary.json");
   EXPECT_EQ(json.find("\"inf\""), std::string::npos) << json;
@@ -132,10 +138,12 @@ TEST_F(RunOutputsTest, PerfectScoreGivesOneSidedBoundAndNullNotInf) {
 }
 
 TEST_F(RunOutputsTest, PrefixOfAllPairsIsNotRepeated) {
-  const std::string cfg = Config(
-      "p", "kind = \"series\"\npairs = 1\nminutes = 0.1\n[series]\nhome = \"chaser\"\n"
-           "away = \"wall\"\nprefix_pairs = 1\ncompare_paper = true\n");
-  const auto r = testing::RunPitchlab("run " + cfg + " --quiet --out " + (dir_ / "o").string());
+  const std::string cfg =
+      Config("p",
+             "kind = \"series\"\npairs = 1\nminutes = 0.1\n[series]\nhome = \"chaser\"\n"
+             "away = \"wall\"\nprefix_pairs = 1\ncompare_paper = true\n");
+  const auto r =
+      testing::RunPitchlab("run " + cfg + " --quiet --out " + (dir_ / "o").string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const std::string md = Read(dir_ / "o" / "summary.md");
   EXPECT_EQ(md.find("## The paper's size"), std::string::npos) << md;
@@ -145,10 +153,12 @@ TEST_F(RunOutputsTest, PrefixOfAllPairsIsNotRepeated) {
 }
 
 TEST_F(RunOutputsTest, SprtJsonSaysUndecidedAsItsTextDoes) {
-  const std::string cfg = Config(
-      "p", "kind = \"sprt\"\nseed = 1\npairs = 1\nminutes = 0.1\n"
-           "[sprt]\ncandidate = \"chaser\"\nbaseline = \"wall\"\nelo0 = 0\nelo1 = 5\n");
-  const auto r = testing::RunPitchlab("run " + cfg + " --quiet --out " + (dir_ / "o").string());
+  const std::string cfg =
+      Config("p",
+             "kind = \"sprt\"\nseed = 1\npairs = 1\nminutes = 0.1\n"
+             "[sprt]\ncandidate = \"chaser\"\nbaseline = \"wall\"\nelo0 = 0\nelo1 = 5\n");
+  const auto r =
+      testing::RunPitchlab("run " + cfg + " --quiet --out " + (dir_ / "o").string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto s = nlohmann::json::parse(Read(dir_ / "o" / "summary.json"));
   EXPECT_EQ(s["sprt"]["sprt"]["result"], "undecided") << s.dump(2);
@@ -163,19 +173,21 @@ TEST_F(RunOutputsTest, SprtJsonSaysUndecidedAsItsTextDoes) {
 }
 
 TEST_F(RunOutputsTest, TuningSummaryIsMarkdownNotRawJson) {
-  const std::string cfg = Config(
-      "tune", "kind = \"tune\"\nseed = 5\npairs = 1\nminutes = 0.1\n"
-              "[tune]\nparams = [\"k1\"]\nopponents = [\"wall\"]\npopulation = 3\n"
-              "budget_games = 24\nvalidation_pairs = 2\n");
-  const auto r =
-      testing::RunPitchlab("run " + cfg + " --quiet --out " + (dir_ / "o").string(), true);
+  const std::string cfg =
+      Config("tune",
+             "kind = \"tune\"\nseed = 5\npairs = 1\nminutes = 0.1\n"
+             "[tune]\nparams = [\"k1\"]\nopponents = [\"wall\"]\npopulation = 3\n"
+             "budget_games = 24\nvalidation_pairs = 2\n");
+  const auto r = testing::RunPitchlab(
+      "run " + cfg + " --quiet --out " + (dir_ / "o").string(), true);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const std::string md = Read(dir_ / "o" / "summary.md");
   EXPECT_EQ(md.find("```json"), std::string::npos) << md;
   EXPECT_NE(md.find("| opponent | weight | best | start | difference | improved |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| pairs | pentanomial | score | Elo | LOS | SPRT |"), std::string::npos)
+  EXPECT_NE(md.find("| pairs | pentanomial | score | Elo | LOS | SPRT |"),
+            std::string::npos)
       << md;
   EXPECT_TRUE(fs::exists(dir_ / "o" / "games.csv"));
   // The convergence legend is whole, not cut at its 24 characters.
@@ -188,13 +200,16 @@ TEST_F(RunOutputsTest, TuningSummaryIsMarkdownNotRawJson) {
 
 TEST_F(RunOutputsTest, NamesLabelEntrantsWithoutChangingTheGames) {
   const std::string plain = Config("plain", kTour);
-  const std::string named = Config(
-      "named", "kind = \"tournament\"\nseed = 12345678901234567\npairs = 1\nminutes = 0.1\n"
-               "[tournament]\nentrants = [\"chaser(name=runner)\", \"wall\", "
-               "\"idle(name=still)\"]\n");
-  const auto a = testing::RunPitchlab("run " + plain + " --quiet --out " + (dir_ / "a").string());
+  const std::string named =
+      Config("named",
+             "kind = \"tournament\"\nseed = 12345678901234567\npairs = 1\nminutes = 0.1\n"
+             "[tournament]\nentrants = [\"chaser(name=runner)\", \"wall\", "
+             "\"idle(name=still)\"]\n");
+  const auto a =
+      testing::RunPitchlab("run " + plain + " --quiet --out " + (dir_ / "a").string());
   ASSERT_EQ(a.exit_code, 0) << a.out;
-  const auto b = testing::RunPitchlab("run " + named + " --quiet --out " + (dir_ / "b").string());
+  const auto b =
+      testing::RunPitchlab("run " + named + " --quiet --out " + (dir_ / "b").string());
   ASSERT_EQ(b.exit_code, 0) << b.out;
   // The same games, line for line (header included), and the same flat table.
   EXPECT_EQ(Read(dir_ / "a" / "games.jsonl"), Read(dir_ / "b" / "games.jsonl"));
@@ -216,21 +231,25 @@ TEST_F(RunOutputsTest, NamesLabelEntrantsWithoutChangingTheGames) {
   const std::string md = Read(dir_ / "b" / "summary.md");
   EXPECT_NE(md.find("| `runner` |"), std::string::npos) << md;
   EXPECT_NE(md.find("- `still` = `idle`"), std::string::npos) << md;
-  EXPECT_NE(Read(dir_ / "b" / "ratings.svg").find("data-label=\"runner\""), std::string::npos);
+  EXPECT_NE(Read(dir_ / "b" / "ratings.svg").find("data-label=\"runner\""),
+            std::string::npos);
   EXPECT_NE(Read(dir_ / "b" / "crosstable.csv").find("runner,wall,"), std::string::npos);
   // A sweep's plots name an opponent by its name= too; its games record the spec.
   const std::string sweep = Config(
-      "sweep", "kind = \"sweep\"\npairs = 1\nminutes = 0.1\n[sweep]\nstrategy = \"principle\"\n"
-               "opponents = [\"wall(name=w)\"]\n[[sweep.params]]\nname = \"k1\"\nmin = 0.0\n"
-               "max = 1.0\ncount = 2\n");
-  const auto sw = testing::RunPitchlab("run " + sweep + " --quiet --out " + (dir_ / "s").string());
+      "sweep",
+      "kind = \"sweep\"\npairs = 1\nminutes = 0.1\n[sweep]\nstrategy = \"principle\"\n"
+      "opponents = [\"wall(name=w)\"]\n[[sweep.params]]\nname = \"k1\"\nmin = 0.0\n"
+      "max = 1.0\ncount = 2\n");
+  const auto sw =
+      testing::RunPitchlab("run " + sweep + " --quiet --out " + (dir_ / "s").string());
   ASSERT_EQ(sw.exit_code, 0) << sw.out;
   EXPECT_NE(Read(dir_ / "s" / "goal_diff.svg").find("vs w<"), std::string::npos);
   EXPECT_EQ(Read(dir_ / "s" / "games.jsonl").find("name=w"), std::string::npos);
   // Two entrants with one name are refused before any game.
-  const std::string twice = Config(
-      "twice", "kind = \"tournament\"\n[tournament]\nentrants = [\"chaser(name=x)\", "
-               "\"wall(name=x)\"]\n");
+  const std::string twice =
+      Config("twice",
+             "kind = \"tournament\"\n[tournament]\nentrants = [\"chaser(name=x)\", "
+             "\"wall(name=x)\"]\n");
   const auto c =
       testing::RunPitchlab("run " + twice + " --out " + (dir_ / "c").string(), true);
   EXPECT_EQ(c.exit_code, 1);

@@ -125,15 +125,16 @@ TEST_F(RunCommandTest, TournamentWritesRatingsPlot) {
 }
 
 TEST_F(RunCommandTest, KeepReplaysKeepsTheSelectedGamesOfEveryKind) {
-  const std::string series = Config(
-      "keep_series",
-      "kind = \"series\"\npairs = 2\nminutes = 0.1\nkeep_replays = \"first:3\"\n"
-      "[series]\nhome = \"chaser\"\naway = \"wall\"\n");
+  const std::string series =
+      Config("keep_series",
+             "kind = \"series\"\npairs = 2\nminutes = 0.1\nkeep_replays = \"first:3\"\n"
+             "[series]\nhome = \"chaser\"\naway = \"wall\"\n");
   const auto a =
       testing::RunPitchlab("run " + series + " --quiet --out " + (dir_ / "s").string());
   ASSERT_EQ(a.exit_code, 0) << a.out;
   for (int job = 0; job < 4; ++job) {
-    EXPECT_EQ(fs::exists(dir_ / "s" / "replays" / ("job-" + std::to_string(job) + ".pitchreplay")),
+    EXPECT_EQ(fs::exists(dir_ / "s" / "replays" /
+                         ("job-" + std::to_string(job) + ".pitchreplay")),
               job < 3)
         << job;
   }
@@ -159,7 +160,8 @@ TEST_F(RunCommandTest, KeepReplaysKeepsTheSelectedGamesOfEveryKind) {
       "keep_tour",
       "kind = \"tournament\"\npairs = 1\nminutes = 0.1\nkeep_replays = \"jobs:1\"\n"
       "[tournament]\nentrants = [\"chaser\", \"wall\"]\n");
-  const auto t = testing::RunPitchlab("run " + tour + " --quiet --out " + (dir_ / "t").string());
+  const auto t =
+      testing::RunPitchlab("run " + tour + " --quiet --out " + (dir_ / "t").string());
   ASSERT_EQ(t.exit_code, 0) << t.out;
   EXPECT_FALSE(fs::exists(dir_ / "t" / "replays" / "job-0.pitchreplay"));
   EXPECT_TRUE(fs::exists(dir_ / "t" / "replays" / "job-1.pitchreplay"));

@@ -29,7 +29,8 @@ TeamStats Stats(int goals, int passes, double possession) {
   return s;
 }
 
-double Value(const std::vector<std::pair<std::string, double>>& v, const std::string& key) {
+double Value(const std::vector<std::pair<std::string, double>>& v,
+             const std::string& key) {
   for (const auto& [k, x] : v) {
     if (k == key) return x;
   }
@@ -48,7 +49,8 @@ TEST(TeamMetrics, EveryKeyOnceAndEveryEntryDescribed) {
   }
   // One entry per foul kind.
   for (int k = 1; k < static_cast<int>(FoulKind::kCount); ++k) {
-    EXPECT_TRUE(keys.count(std::string("fouls.") + FoulKindName(static_cast<FoulKind>(k))));
+    EXPECT_TRUE(
+        keys.count(std::string("fouls.") + FoulKindName(static_cast<FoulKind>(k))));
   }
   // The paper's figures (Tables 2-4) hang on the metrics they belong to.
   EXPECT_EQ(*FindTeamMetric("goals")->paper_home, 3.0);
@@ -72,7 +74,8 @@ TEST(TeamMetrics, ValuesOfOneGame) {
   EXPECT_DOUBLE_EQ(Value(v, "possession_pct"), 60.0);
   EXPECT_EQ(Value(v, "mode.attack_pct"), 75.0);
   EXPECT_EQ(Value(v, "mode.defense_pct"), 25.0);
-  for (const auto& [k, x] : v) EXPECT_NE(k, "mode._pct") << "unlabelled ticks are no mode";
+  for (const auto& [k, x] : v)
+    EXPECT_NE(k, "mode._pct") << "unlabelled ticks are no mode";
   // Report order: the table's, modes last.
   EXPECT_EQ(v.front().first, "wins_pct");
   EXPECT_EQ(v.back().first, "mode.defense_pct");
@@ -158,7 +161,8 @@ TEST(TeamMetrics, SeriesAndEncounterSummariesUseTheTable) {
     enc.Add(job, GameJson(job, r));
   }
   ASSERT_EQ(s.a.size(), enc.StatNames(0).size());
-  for (std::size_t i = 0; i < s.a.size(); ++i) EXPECT_EQ(s.a[i].name, enc.StatNames(0)[i]);
+  for (std::size_t i = 0; i < s.a.size(); ++i)
+    EXPECT_EQ(s.a[i].name, enc.StatNames(0)[i]);
 }
 
 // The definitions a run used are named in its outputs: the metric's definition text

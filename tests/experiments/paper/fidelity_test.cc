@@ -38,7 +38,8 @@ const FidelityRow& Find(const std::vector<FidelityRow>& rows, const std::string&
 }
 
 TEST(Fidelity, RangeFromPerGameValuesAndInsideIncludesTheBounds) {
-  const auto rows = FidelityRows({Synthetic(Mean(5.0, 4.0, 6.0), Mean(9.9, 9.0, 11.0))}, {});
+  const auto rows =
+      FidelityRows({Synthetic(Mean(5.0, 4.0, 6.0), Mean(9.9, 9.0, 11.0))}, {});
   ASSERT_EQ(rows.size(), 2u);
   const FidelityRow& home = Find(rows, "home");
   EXPECT_EQ(home.paper_mean, 3.0);
@@ -64,7 +65,8 @@ TEST(Fidelity, ANoteExplainsItsMetricAndTeamOnly) {
       "evidence = \"Our default team | shoots less.\"\n",
       "notes.toml");
   ASSERT_EQ(notes.size(), 1u);
-  const auto rows = FidelityRows({Synthetic(Mean(0.0, -1.0, 1.0), Mean(30, 29, 31))}, notes);
+  const auto rows =
+      FidelityRows({Synthetic(Mean(0.0, -1.0, 1.0), Mean(30, 29, 31))}, notes);
   EXPECT_FALSE(Find(rows, "home").note.has_value());
   ASSERT_TRUE(Find(rows, "default").note.has_value());
   const std::string md = FidelityTableMarkdown(rows);
@@ -98,8 +100,9 @@ TEST(Fidelity, EveryPaperFigureIsARowWithItsTenGames) {
   // 7 statistics for both teams, and the 2 tactic shares of the paper's team.
   EXPECT_EQ(fidelity.size(), 16u);
   for (const PaperRow& r : rows) {
-    for (const auto& [avg, games] : {std::pair{r.metric.paper_home, r.metric.paper_home_games},
-                                     std::pair{r.metric.paper_away, r.metric.paper_away_games}}) {
+    for (const auto& [avg, games] :
+         {std::pair{r.metric.paper_home, r.metric.paper_home_games},
+          std::pair{r.metric.paper_away, r.metric.paper_away_games}}) {
       if (!avg) continue;
       ASSERT_EQ(games.size(), 10u) << r.metric.key;
       // The paper's averages are its games' means (to its rounding).
@@ -119,13 +122,14 @@ TEST(Fidelity, BadNotesAreRefusedSayingWhatIsAllowed) {
     return std::string("no error");
   };
   const std::string head = "[[note]]\nmetric = \"passes\"\nteam = \"home\"\n";
-  EXPECT_NE(error(head + "category = \"luck\"\nevidence = \"x\"\n").find(
-                "definition, rules, opponent, physics, strategy"),
+  EXPECT_NE(error(head + "category = \"luck\"\nevidence = \"x\"\n")
+                .find("definition, rules, opponent, physics, strategy"),
             std::string::npos);
-  EXPECT_NE(error("[[note]]\nmetric = \"shots\"\nteam = \"home\"\ncategory = \"physics\"\n"
-                  "evidence = \"x\"\n")
-                .find("'shots'"),
-            std::string::npos);
+  EXPECT_NE(
+      error("[[note]]\nmetric = \"shots\"\nteam = \"home\"\ncategory = \"physics\"\n"
+            "evidence = \"x\"\n")
+          .find("'shots'"),
+      std::string::npos);
   EXPECT_NE(error(head + "category = \"physics\"\n").find("evidence"), std::string::npos);
   EXPECT_NE(error("[[note]]\nmetric = \"mode.attack_pct\"\nteam = \"default\"\n"
                   "category = \"physics\"\nevidence = \"x\"\n")

@@ -36,8 +36,8 @@ TEST(PaperTables, MeansIntervalsAndPaperValues) {
                                         Game(0, 2, 2, 0.3, 0.5)};
   const std::vector<PaperRow> rows = PaperRowsOfGames(games);
   const PaperRow& wins = Row(rows, "wins_pct");
-  EXPECT_NEAR(wins.a->mean, 100.0 / 3, 1e-9);   // one win of three
-  EXPECT_NEAR(wins.b->mean, 100.0 / 3, 1e-9);   // one loss, one draw for home
+  EXPECT_NEAR(wins.a->mean, 100.0 / 3, 1e-9);  // one win of three
+  EXPECT_NEAR(wins.b->mean, 100.0 / 3, 1e-9);  // one loss, one draw for home
   EXPECT_EQ(*wins.metric.paper_home, 100.0);
   const PaperRow& goals = Row(rows, "goals");
   EXPECT_NEAR(goals.a->mean, 4.0 / 3, 1e-12);
@@ -101,10 +101,12 @@ TEST(PaperTables, EncounterRowsCarryTheSameMetricsAndPaperFigures) {
     EXPECT_EQ(from_enc[i].metric.key, from_games[i].metric.key);
   }
   const std::string md = PaperTableMarkdown(from_enc, "home", "default team");
-  EXPECT_NE(md.find("| goals scored | 3.0 | 2.50 [2.00, 3.00] | 1.0 | 0.50 [0.00, 1.00] |"),
-            std::string::npos)
+  EXPECT_NE(
+      md.find("| goals scored | 3.0 | 2.50 [2.00, 3.00] | 1.0 | 0.50 [0.00, 1.00] |"),
+      std::string::npos)
       << md;
-  EXPECT_NE(md.find("| ball possession (%) | 72.3 | n/a | 27.7 | n/a |"), std::string::npos)
+  EXPECT_NE(md.find("| ball possession (%) | 72.3 | n/a | 27.7 | n/a |"),
+            std::string::npos)
       << md;
 }
 

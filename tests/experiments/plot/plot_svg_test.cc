@@ -30,7 +30,8 @@ void ExpectWellFormed(const std::string& svg) {
   // Every attribute value: the text between =" and the next ". (A plain scan: GCC 12
   // warns falsely inside <regex> under the sanitizer build's -Werror.)
   int values = 0;
-  for (std::size_t at = svg.find("=\""); at != std::string::npos; at = svg.find("=\"", at)) {
+  for (std::size_t at = svg.find("=\""); at != std::string::npos;
+       at = svg.find("=\"", at)) {
     const std::size_t begin = at + 2;
     const std::size_t end = svg.find('"', begin);
     ASSERT_NE(end, std::string::npos) << "unterminated attribute at " << at;
@@ -122,7 +123,8 @@ TEST(SvgCanvas, NiceAxisAndNumbers) {
 }
 
 TEST(SvgCanvas, EscapeMakesAnyTextValidXml) {
-  EXPECT_EQ(svg::Escape("a<b & \"c\" 'd'>"), "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
+  EXPECT_EQ(svg::Escape("a<b & \"c\" 'd'>"),
+            "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
   // Control characters XML 1.0 forbids become spaces; tab, newline and return stay.
   EXPECT_EQ(svg::Escape(std::string("x\x01y\x1fz\tw\n")), "x y z\tw\n");
 }

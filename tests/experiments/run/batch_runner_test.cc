@@ -3,10 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <map>
-#include <tuple>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <tuple>
 
 #include "base/rng.h"
 #include "base/text_file.h"
@@ -43,7 +43,9 @@ SmallRun SmallTournament(const std::string& out, int threads) {
   return t;
 }
 
-TournamentResult RunTournament(const SmallRun& t) { return pitchlab::RunTournament(t.def, t.run); }
+TournamentResult RunTournament(const SmallRun& t) {
+  return pitchlab::RunTournament(t.def, t.run);
+}
 
 std::shared_ptr<const MatchConfig> AnyMatch() {
   return std::make_shared<const MatchConfig>();
@@ -154,7 +156,8 @@ TEST(Tournament, AStreamOfADifferentRunIsRefusedAndLeftAlone) {
   RunTournament(SmallTournament(dir, 2));
   const std::string before = Slurp(dir + "/games.jsonl");
   SmallRun other = SmallTournament(dir, 2);
-  other.run.pairs = 1;  // more pairs would extend the run (run_extend_test.cc); fewer never
+  other.run.pairs =
+      1;  // more pairs would extend the run (run_extend_test.cc); fewer never
   try {
     RunTournament(other);
     FAIL() << "expected a refusal";
@@ -176,14 +179,17 @@ TEST(Tournament, BadEntrantsFailBeforeAnyGame) {
 
 TEST(TournamentCommand, JsonHasTheDocumentedShape) {
   const std::string dir = FreshDir("cli");
-  const auto r = testing::RunPitchlab("tournament --entrants 'chaser;idle' --pairs 2 --minutes 0.5 "
-                                      "--json --quiet --out " + dir);
+  const auto r = testing::RunPitchlab(
+      "tournament --entrants 'chaser;idle' --pairs 2 --minutes 0.5 "
+      "--json --quiet --out " +
+      dir);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["encounters"].size(), 1u);
   const auto& e = j["encounters"][0];
-  for (const char* k : {"a", "b", "games", "wins", "draws", "losses", "score", "score_ci95",
-                        "elo", "elo_ci95", "goal_diff", "goal_diff_ci95", "pentanomial"}) {
+  for (const char* k :
+       {"a", "b", "games", "wins", "draws", "losses", "score", "score_ci95", "elo",
+        "elo_ci95", "goal_diff", "goal_diff_ci95", "pentanomial"}) {
     EXPECT_TRUE(e.contains(k)) << k;
   }
   EXPECT_EQ(e["games"], 4);
@@ -198,8 +204,10 @@ TEST(TournamentCommand, JsonHasTheDocumentedShape) {
 
 TEST(TestCommand, SprtAcceptsH1ForAClearlyStrongerCandidate) {
   const std::string dir = FreshDir("sprt");
-  const auto r = testing::RunPitchlab("test --candidate chaser --baseline idle --elo0 0 --elo1 50 "
-                                      "--minutes 0.1 --max-pairs 100 --json --quiet --out " + dir);
+  const auto r = testing::RunPitchlab(
+      "test --candidate chaser --baseline idle --elo0 0 --elo1 50 "
+      "--minutes 0.1 --max-pairs 100 --json --quiet --out " +
+      dir);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["sprt"]["result"], "H1");

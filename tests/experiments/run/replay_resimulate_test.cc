@@ -1,5 +1,5 @@
-// Re-simulating replays from their header alone (experiments/run/replays/replay_check.h): for
-// every registered strategy (but simurosot, which needs a library) a recorded game
+// Re-simulating replays from their header alone (experiments/run/replays/replay_check.h):
+// for every registered strategy (but simurosot, which needs a library) a recorded game
 // against chaser, written to disk and read back, plays again identically tick by tick;
 // a tampered replay is caught at the tick where it was changed.
 #include <gtest/gtest.h>

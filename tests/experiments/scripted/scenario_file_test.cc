@@ -108,7 +108,7 @@ TEST(ScenarioFile, MissingPosNamesTheRobot) {
 
 TEST(ScenarioFile, SomeWheelsAndNoSpecIsAnError) {
   std::string home = Robots("home", -0.3);
-  home.insert(home.find("heading") , "wheels = [0.5, 0.5]\n");  // robot 0 only
+  home.insert(home.find("heading"), "wheels = [0.5, 0.5]\n");  // robot 0 only
   const std::string e = Error(kTop + home + Robots("away", 0.9));
   EXPECT_TRUE(Has(e, "s.toml:")) << e;
   EXPECT_TRUE(Has(e, "home[1].wheels")) << e;
@@ -116,8 +116,9 @@ TEST(ScenarioFile, SomeWheelsAndNoSpecIsAnError) {
   EXPECT_TRUE(Has(e, "allowed:")) << e;
   // With a spec for the others it reads; a spec that drives nobody does not.
   EXPECT_EQ(Error("home_spec = \"idle\"\n" + kTop + home + Robots("away", 0.9)), "");
-  const std::string all = Error("home_spec = \"idle\"\n" + kTop +
-                                Robots("home", -0.3, "wheels = [0, 0]\n") + Robots("away", 0.9));
+  const std::string all =
+      Error("home_spec = \"idle\"\n" + kTop + Robots("home", -0.3, "wheels = [0, 0]\n") +
+            Robots("away", 0.9));
   EXPECT_TRUE(Has(all, "key 'home_spec'") && Has(all, "drives no robot")) << all;
 }
 
@@ -135,7 +136,8 @@ TEST(ScenarioFile, ValuesOutOfRangeSayWhatIsAllowed) {
   e = with("seconds = 1\nkickoff = \"none\"\nsecs = 2\n");
   EXPECT_TRUE(Has(e, "unknown key 'secs'") && Has(e, "seconds")) << e;
   e = Error("seconds = 1\nkickoff = \"none\"\n[ball]\npos = [3.0, 0.0]\n" + robots);
-  EXPECT_TRUE(Has(e, "s.toml:4:") && Has(e, "'ball.pos'") && Has(e, "off the field")) << e;
+  EXPECT_TRUE(Has(e, "s.toml:4:") && Has(e, "'ball.pos'") && Has(e, "off the field"))
+      << e;
   // Behind an end wall beside the goal: off the field; inside the goal box: allowed.
   e = Error("seconds = 1\nkickoff = \"none\"\n[ball]\npos = [1.2, 0.8]\n" + robots);
   EXPECT_TRUE(Has(e, "'ball.pos'") && Has(e, "off the field")) << e;

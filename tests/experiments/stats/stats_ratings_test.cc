@@ -2,11 +2,11 @@
 //
 // Published reference: the Bradley-Terry fit of Agresti, Categorical Data Analysis (2nd
 // ed., 2002), section 10.6, Table 10.11, as reproduced by the R package BradleyTerry2
-// (hturner/BradleyTerry2: its data/baseball.csv and the package's own test of that table): 1987
-// American League East, 7 teams, Baltimore the reference; the other six abilities
-// (natural-log odds units) sorted are 0.68, 1.11, 1.25, 1.29, 1.44, 1.58, and every
-// standard error rounds to 0.3. No draws in baseball, so our draw-as-half-win model is
-// exactly that Bradley-Terry model on the Elo scale (Elo = ability * 400 / ln 10).
+// (hturner/BradleyTerry2: its data/baseball.csv and the package's own test of that
+// table): 1987 American League East, 7 teams, Baltimore the reference; the other six
+// abilities (natural-log odds units) sorted are 0.68, 1.11, 1.25, 1.29, 1.44, 1.58, and
+// every standard error rounds to 0.3. No draws in baseball, so our draw-as-half-win model
+// is exactly that Bradley-Terry model on the Elo scale (Elo = ability * 400 / ln 10).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -7,7 +7,6 @@
 // file is refused, naming it. The test teams: tests/strategies/foreign/libs/test_team.c.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>

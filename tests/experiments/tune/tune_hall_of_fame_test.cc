@@ -18,15 +18,17 @@
 #include "experiments/tune/tune_objective.h"
 #include "experiments/tune/tune_recommend.h"
 #include "optimizer/optimizer.h"
-#include "tests/test_dir.h"
 #include "tests/experiments/tune/tune_test_def.h"
+#include "tests/test_dir.h"
 
 namespace pitchlab {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadFile(const std::string& path) { return ReadTextFile(path, "test output"); }
+std::string ReadFile(const std::string& path) {
+  return ReadTextFile(path, "test output");
+}
 
 std::vector<nlohmann::json> ReadLines(const std::string& path) {
   std::vector<nlohmann::json> out;
@@ -40,7 +42,8 @@ std::vector<nlohmann::json> ReadLines(const std::string& path) {
 // one machine must not meet), per test and name.
 std::string TempDir(const std::string& name) {
   const fs::path p = fs::path(PITCHLAB_BINARY_DIR) / "test_tmp" / "tune_hall_of_fame" /
-                     ::testing::UnitTest::GetInstance()->current_test_info()->name() / name;
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name() /
+                     name;
   fs::remove_all(p);
   fs::create_directories(p.parent_path());
   return p.string();
@@ -73,7 +76,8 @@ testing::TestTune HofDef(const std::string& out, std::int64_t n) {
 
 TuneResult RunAndWrite(const testing::TestTune& d) {
   TuneResult r = RunTune(d);
-  for (const auto& [name, text] : r.files) WriteFileAtomically(d.out_dir + "/" + name, text);
+  for (const auto& [name, text] : r.files)
+    WriteFileAtomically(d.out_dir + "/" + name, text);
   WriteFileAtomically(d.out_dir + "/summary.json", r.summary.dump(2) + "\n");
   return r;
 }
@@ -82,7 +86,8 @@ const char* kFiles[] = {"trace.jsonl",     "trace.csv",    "best.toml",
                         "validation.json", "summary.json", "convergence.svg",
                         "games.jsonl"};
 
-void ExpectSameFiles(const std::string& a, const std::string& b, const std::string& what) {
+void ExpectSameFiles(const std::string& a, const std::string& b,
+                     const std::string& what) {
   for (const char* f : kFiles)
     EXPECT_EQ(ReadFile(a + "/" + f), ReadFile(b + "/" + f)) << f << " differs: " << what;
 }
@@ -132,7 +137,8 @@ TEST(TuneHallOfFameTest, ChampionsJoinWithStableSeedIndicesAndTheCapHolds) {
   EXPECT_EQ(static_cast<int>(indices.size()), h.admitted);
   EXPECT_EQ(*indices.begin(), 2);
   EXPECT_EQ(*indices.rbegin(), 2 + h.admitted - 1);
-  for (const auto& [g, specs] : h.playing) EXPECT_LE(specs.size(), 1u) << "generation " << g;
+  for (const auto& [g, specs] : h.playing)
+    EXPECT_LE(specs.size(), 1u) << "generation " << g;
 
   // Every seed the run may use: (phase, generation, opponent index) of each. Every game
   // must have one, with its opponent's index: idle 0, random 1, champion j 2 + j.
@@ -175,15 +181,16 @@ TEST(TuneHallOfFameTest, ChampionsJoinWithStableSeedIndicesAndTheCapHolds) {
       EXPECT_EQ(opponent, "chaser") << "game " << i;
       continue;
     }
-    EXPECT_EQ(rl.index, index_of(opponent))
-        << "game " << i << " against " << opponent << " has the seed of index " << rl.index;
+    EXPECT_EQ(rl.index, index_of(opponent)) << "game " << i << " against " << opponent
+                                            << " has the seed of index " << rl.index;
     if (rl.phase == "search") {
       met[rl.generation].insert(opponent);
       if (h.index.count(opponent)) ++checked[opponent];
     }
   }
   for (const auto& [spec, i] : h.index) {
-    EXPECT_GT(checked[spec], 0) << spec << " (index " << i << ") never played a search game";
+    EXPECT_GT(checked[spec], 0)
+        << spec << " (index " << i << ") never played a search game";
   }
   // Each generation's search met the fixed opponents and exactly its champions.
   for (const auto& [g, specs] : h.playing) {
@@ -222,7 +229,8 @@ TEST(TuneHallOfFameTest, ChampionsJoinWithStableSeedIndicesAndTheCapHolds) {
   std::set<std::uint64_t> validation_seeds;
   const std::string last = validation["against"][2]["opponent"];
   for (std::size_t i = 1; i < games.size(); ++i) {
-    const std::string opponent = games[i]["side"] == 0 ? games[i]["away"] : games[i]["home"];
+    const std::string opponent =
+        games[i]["side"] == 0 ? games[i]["away"] : games[i]["home"];
     if (opponent == last) validation_seeds.insert(games[i]["seed"].get<std::uint64_t>());
   }
   EXPECT_TRUE(validation_seeds.count(
@@ -255,7 +263,8 @@ TEST(TuneHallOfFameTest, OneAndTwoThreadsAndAResumeGiveTheSameFiles) {
     std::ifstream in(a + "/games.jsonl");
     std::ofstream cut(c + "/games.jsonl", std::ios::binary);
     std::string line;
-    for (std::int64_t i = 0; i < 1 + k && std::getline(in, line); ++i) cut << line << "\n";
+    for (std::int64_t i = 0; i < 1 + k && std::getline(in, line); ++i)
+      cut << line << "\n";
     std::getline(in, line);
     cut << line.substr(0, line.size() / 2);
   }
@@ -289,7 +298,8 @@ TEST(TuneHallOfFameTest, ZeroIsTheRunWithoutTheKey) {
   const ExperimentConfig zero = ParseExperimentConfig(
       config + "hall_of_fame = 0\nhall_of_fame_weight = 3.0\n", "zero.toml");
   EXPECT_EQ(zero.Section<TuneDef>().hall_of_fame, 0);
-  EXPECT_EQ(TuneRunJson(testing::FromConfig(absent)).dump(), TuneRunJson(testing::FromConfig(zero)).dump());
+  EXPECT_EQ(TuneRunJson(testing::FromConfig(absent)).dump(),
+            TuneRunJson(testing::FromConfig(zero)).dump());
   EXPECT_FALSE(TuneRunJson(testing::FromConfig(absent)).contains("hall_of_fame"));
   const std::string a = TempDir("absent"), b = TempDir("zero");
   testing::TestTune da = testing::FromConfig(absent), db = testing::FromConfig(zero);
@@ -390,7 +400,8 @@ TEST(TuneHallOfFameTest, TheRecommendationFallsBackOnTheFixedOpponents) {
   // Minimized values: the optimizer's best is candidate 0, the fixed opponents' is 2.
   opt->Tell(batch, {{-5.0, 0.1, 2}, {0.0, 0.1, 2}, {1.0, 0.1, 2}});
   EvaluationArchive fixed;
-  EXPECT_EQ(TuneRecommendation(&fixed, *opt), opt->Recommendation()) << "nothing evaluated";
+  EXPECT_EQ(TuneRecommendation(&fixed, *opt), opt->Recommendation())
+      << "nothing evaluated";
   const double fixed_values[] = {3.0, 2.0, -1.0};
   for (std::size_t c = 0; c < batch.size(); ++c)
     fixed.Add(fixed.Register(batch[c].x), {fixed_values[c], 0.1, 2});

@@ -13,8 +13,8 @@
 #include "experiments/tune/tune.h"
 #include "experiments/tune/tune_space.h"
 #include "tests/cli_runner.h"
-#include "tests/test_dir.h"
 #include "tests/experiments/tune/tune_test_def.h"
+#include "tests/test_dir.h"
 
 namespace pitchlab {
 namespace {
@@ -27,7 +27,9 @@ void Write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
 }
 
-std::string ReadFile(const std::string& path) { return ReadTextFile(path, "test output"); }
+std::string ReadFile(const std::string& path) {
+  return ReadTextFile(path, "test output");
+}
 
 const char kTuneHead[] =
     "kind = \"tune\"\nseed = 3\npairs = 1\nminutes = 0.2\n[tune]\nstrategy = \"chaser\"\n"
@@ -44,20 +46,22 @@ TEST(TunePool, APoolFileIsTheRunWithItsOpponentsListed) {
   Write(dir / "pools" / "cheap.toml", kPool);
   fs::create_directories(dir / "exp");
   // The pool is read from the config's folder; its params= path is rebased to it.
-  const ExperimentConfig pooled = ParseExperimentConfig(
-      std::string(kTuneHead) + "pool = \"../pools/cheap.toml\"\n",
-      (dir / "exp" / "pooled.toml").string());
+  const ExperimentConfig pooled =
+      ParseExperimentConfig(std::string(kTuneHead) + "pool = \"../pools/cheap.toml\"\n",
+                            (dir / "exp" / "pooled.toml").string());
   ASSERT_EQ(pooled.Section<TuneDef>().opponents.size(), 2u);
   EXPECT_EQ(pooled.Section<TuneDef>().opponents[0].spec, "idle");
   EXPECT_EQ(pooled.Section<TuneDef>().opponents[0].weight, 2.0);
-  EXPECT_EQ(pooled.Section<TuneDef>().opponents[1].spec, "chaser(params=../results/keeper.toml)");
+  EXPECT_EQ(pooled.Section<TuneDef>().opponents[1].spec,
+            "chaser(params=../results/keeper.toml)");
   EXPECT_EQ(pooled.Section<TuneDef>().opponents[1].weight, 1.0);
   const ExperimentConfig listed = ParseExperimentConfig(
       std::string(kTuneHead) +
           "opponents = [\"idle\", \"chaser(params=../results/keeper.toml)\"]\n"
           "weights = [2.0, 1.0]\n",
       (dir / "exp" / "listed.toml").string());
-  EXPECT_EQ(TuneRunJson(testing::FromConfig(pooled)).dump(), TuneRunJson(testing::FromConfig(listed)).dump());
+  EXPECT_EQ(TuneRunJson(testing::FromConfig(pooled)).dump(),
+            TuneRunJson(testing::FromConfig(listed)).dump());
   // Played: the same games and files.
   testing::TestTune a = testing::FromConfig(pooled), b = testing::FromConfig(listed);
   a.out_dir = (dir / "a").string();
@@ -69,7 +73,8 @@ TEST(TunePool, APoolFileIsTheRunWithItsOpponentsListed) {
   const TuneResult ra = RunTune(a), rb = RunTune(b);
   EXPECT_EQ(ReadFile(a.out_dir + "/games.jsonl"), ReadFile(b.out_dir + "/games.jsonl"));
   EXPECT_EQ(ra.summary.dump(), rb.summary.dump());
-  EXPECT_EQ(ra.validation["against"][1]["opponent"], "chaser(params=../results/keeper.toml)");
+  EXPECT_EQ(ra.validation["against"][1]["opponent"],
+            "chaser(params=../results/keeper.toml)");
 }
 
 TEST(TunePool, PoolAndOpponentsTogetherOrABadPoolAreErrorsWithTheirPlace) {
@@ -126,11 +131,13 @@ TEST(TunePool, AgainstAtFileExpandsThePoolInPlace) {
   EXPECT_EQ(against[1]["weight"], 2.0);
   EXPECT_EQ(against[2]["spec"], "random");
   EXPECT_EQ(against[2]["weight"], 1.0);
-  auto bad = RunPitchlab("tune --strategy chaser --tune keeper_line --against '@' "
-                         "--budget-games 40",
-                         true);
+  auto bad = RunPitchlab(
+      "tune --strategy chaser --tune keeper_line --against '@' "
+      "--budget-games 40",
+      true);
   EXPECT_NE(bad.exit_code, 0);
-  EXPECT_NE(bad.out.find("--against: '@' names no pool file"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("--against: '@' names no pool file"), std::string::npos)
+      << bad.out;
   bad = RunPitchlab("tune --strategy chaser --tune keeper_line --against '@" +
                         (dir / "nope.toml").string() + "' --budget-games 40",
                     true);
@@ -145,9 +152,10 @@ TEST(TunePool, AgainstAtFileRefusesAWeight) {
   const fs::path dir = testing::FreshTestDir("tune_pool_weight");
   const std::string file = (dir / "pools" / "cheap.toml").string();
   Write(file, "[[opponent]]\nspec = \"idle\"\nweight = 2\n");
-  const auto bad = RunPitchlab("tune --strategy chaser --tune keeper_line --against 'wall;@" +
-                                   file + ":2' --budget-games 40",
-                               true);
+  const auto bad =
+      RunPitchlab("tune --strategy chaser --tune keeper_line --against 'wall;@" + file +
+                      ":2' --budget-games 40",
+                  true);
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.out.find("a pool file takes no ':weight' (the file's weights are used)"),
             std::string::npos)

@@ -12,9 +12,9 @@
 #include <string>
 
 #include "base/text_file.h"
+#include "experiments/run/game_run.h"
 #include "experiments/stats/elo.h"
 #include "experiments/tune/tune.h"
-#include "experiments/run/game_run.h"
 #include "experiments/tune/tune_objective.h"
 #include "tests/experiments/tune/tune_test_def.h"
 
@@ -23,7 +23,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadFile(const std::string& path) { return ReadTextFile(path, "test output"); }
+std::string ReadFile(const std::string& path) {
+  return ReadTextFile(path, "test output");
+}
 
 std::vector<nlohmann::json> ReadLines(const std::string& path) {
   std::vector<nlohmann::json> out;
@@ -63,7 +65,8 @@ testing::TestTune SmallDef(const std::string& out) {
 // RunTune, and its files written as the experiment runner writes them.
 TuneResult RunAndWrite(const testing::TestTune& d) {
   TuneResult r = RunTune(d);
-  for (const auto& [name, text] : r.files) WriteFileAtomically(d.out_dir + "/" + name, text);
+  for (const auto& [name, text] : r.files)
+    WriteFileAtomically(d.out_dir + "/" + name, text);
   WriteFileAtomically(d.out_dir + "/summary.json", r.summary.dump(2) + "\n");
   return r;
 }
@@ -249,7 +252,8 @@ TEST(TuneRunTest, OneJobListForManySubjectsIsTheStreamOfOnePlayEach) {
     o.threads = 2;
     GameRun run(header, o);
     GamePlayer player(&run, match);
-    for (const EntrantPtr& s : subjects) each.push_back(player.Play(s, opponents, 11, 1, 2));
+    for (const EntrantPtr& s : subjects)
+      each.push_back(player.Play(s, opponents, 11, 1, 2));
     each_seeds = player.seeds();
   }
   EXPECT_EQ(ReadFile(a + "/games.jsonl"), ReadFile(b + "/games.jsonl"));

@@ -1,5 +1,4 @@
 // Parameter tables: declarations, typed values, and the errors for bad user values.
-#include "base/number_format.h"
 #include "strategies/core/params.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/number_format.h"
 #include "base/suggest.h"
 
 namespace pitchlab {

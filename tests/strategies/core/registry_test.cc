@@ -127,7 +127,8 @@ TEST(RegistryTest, ResolvedSpecHoldsEveryParameterAndResolvesAgainToItself) {
       if (testing::SampleTeamLibrary().empty()) continue;
       bare = "simurosot(lib=" + FormatSpecScalar(testing::SampleTeamLibrary()) + ")";
     }
-    if (bare == "plugin") bare = "plugin(lib=" + FormatSpecScalar(PITCHLAB_EXAMPLE_PLUGIN_SO) + ")";
+    if (bare == "plugin")
+      bare = "plugin(lib=" + FormatSpecScalar(PITCHLAB_EXAMPLE_PLUGIN_SO) + ")";
     const std::string resolved = ResolveSpec(bare);
     const Spec spec = ParseSpec(resolved);
     // A library's strategy has the library's table too (the resolved definition's).

@@ -1,9 +1,9 @@
 // Team libraries that declare their own parameters and labels: the example C++ plugin
-// (strategies/examples/keeper_striker) and the SimuroSot sample (strategies/examples/sample_team/
-// sample_team.c). Their tables are read when a spec is resolved: arguments are checked
-// against them, WithValues and the canonical/resolved texts work as for a built-in
-// team, labels are reported, and a plugin that fails forfeits only its game in both
-// isolation modes.
+// (strategies/examples/keeper_striker) and the SimuroSot sample
+// (strategies/examples/sample_team/ sample_team.c). Their tables are read when a spec is
+// resolved: arguments are checked against them, WithValues and the canonical/resolved
+// texts work as for a built-in team, labels are reported, and a plugin that fails
+// forfeits only its game in both isolation modes.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -22,7 +22,8 @@ std::string PluginSpec(const std::string& args = "") {
 }
 
 std::string FailingPlugin(const std::string& name) {
-  return "plugin(lib=\"" + std::string(PITCHLAB_TEST_TEAMS_DIR) + "/plugin_" + name + ".so\")";
+  return "plugin(lib=\"" + std::string(PITCHLAB_TEST_TEAMS_DIR) + "/plugin_" + name +
+         ".so\")";
 }
 
 MatchResult Play(const std::string& home, const std::string& away, double half = 3.0) {
@@ -59,7 +60,8 @@ TEST(PluginTest, TheLibrarysTableIsTheSpecsTable) {
 }
 
 TEST(PluginTest, ArgumentsAreCheckedAgainstTheLibrarysTable) {
-  EXPECT_NE(ErrorOf(PluginSpec(",sped=2")).find("did you mean 'speed'"), std::string::npos)
+  EXPECT_NE(ErrorOf(PluginSpec(",sped=2")).find("did you mean 'speed'"),
+            std::string::npos)
       << ErrorOf(PluginSpec(",sped=2"));
   EXPECT_NE(ErrorOf(PluginSpec(",speed=9")).find("[0.3, 2.9]"), std::string::npos);
   const std::string sample = testing::SampleTeamLibrary();
@@ -92,9 +94,11 @@ TEST(PluginTest, LabelsAreReported) {
 }
 
 TEST(PluginTest, BothIsolationModesPlayTheSameGame) {
-  EXPECT_EQ(Play(PluginSpec(), "chaser").hash, Play(PluginSpec(",isolate=none"), "chaser").hash);
+  EXPECT_EQ(Play(PluginSpec(), "chaser").hash,
+            Play(PluginSpec(",isolate=none"), "chaser").hash);
   // A parameter changes the game.
-  EXPECT_NE(Play(PluginSpec(), "chaser").hash, Play(PluginSpec(",speed=0.8"), "chaser").hash);
+  EXPECT_NE(Play(PluginSpec(), "chaser").hash,
+            Play(PluginSpec(",speed=0.8"), "chaser").hash);
 }
 
 TEST(PluginTest, APluginThatFailsForfeitsItsGame) {

@@ -1,6 +1,6 @@
 // SimuroSot's inch/degree frame against pitchlab's metre/radian view: the constants of
-// strategies/foreign/simurosot/README.md, round trips for both sides, bounds, codes and the
-// wheel mapping.
+// strategies/foreign/simurosot/README.md, round trips for both sides, bounds, codes and
+// the wheel mapping.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,8 +39,8 @@ TEST(SimuroSotCoordinatesTest, WallsAndGoalPostsLandOnLeagueConstants) {
 }
 
 TEST(SimuroSotCoordinatesTest, CentimetresFromTheWallsAreTheFieldCoordinates) {
-  // strategies/foreign/simurosot/README.md, Field constants: cm = (inches - left or bottom
-  // wall) * 2.54.
+  // strategies/foreign/simurosot/README.md, Field constants: cm = (inches - left or
+  // bottom wall) * 2.54.
   for (double x : {-1.1, -0.55, 0.0, 0.37, 1.1}) {
     for (double y : {-0.9, -0.2, 0.0, 0.45}) {
       const Vector3D in = simurosot::ToInches({x, y}, FieldSide::kLeft);

@@ -1,13 +1,13 @@
-// Whole matches of the sample SimuroSot team (strategies/examples/sample_team/sample_team.c) through
-// `simurosot(lib=...)`: finite commands, reproducibility (also with two teams of one
-// library and matches on two threads), the change of ends. The library comes from
-// PITCHLAB_SAMPLE_TEAM_SO; the tests skip when it is not set.
+// Whole matches of the sample SimuroSot team
+// (strategies/examples/sample_team/sample_team.c) through `simurosot(lib=...)`: finite
+// commands, reproducibility (also with two teams of one library and matches on two
+// threads), the change of ends. The library comes from PITCHLAB_SAMPLE_TEAM_SO; the tests
+// skip when it is not set.
 #include <gtest/gtest.h>
 
 #include <array>
-#include <optional>
-
 #include <cmath>
+#include <optional>
 #include <thread>
 
 #include "engine/match.h"

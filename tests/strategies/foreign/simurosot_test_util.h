@@ -54,9 +54,9 @@ inline void StepKinematics(TeamView& v, const TeamCommand& cmd) {
   v.time += v.dt;
 }
 
-// The shared library of the sample SimuroSot team (strategies/examples/sample_team/sample_team.c),
-// from the compile definition or the environment variable PITCHLAB_SAMPLE_TEAM_SO;
-// empty when neither is set.
+// The shared library of the sample SimuroSot team
+// (strategies/examples/sample_team/sample_team.c), from the compile definition or the
+// environment variable PITCHLAB_SAMPLE_TEAM_SO; empty when neither is set.
 inline std::string SampleTeamLibrary() {
 #ifdef PITCHLAB_SAMPLE_TEAM_SO
   return PITCHLAB_SAMPLE_TEAM_SO;
@@ -68,8 +68,10 @@ inline std::string SampleTeamLibrary() {
 
 inline constexpr const char* kNoSampleMessage =
     "the sample SimuroSot team library is not available: build "
-    "strategies/examples/sample_team/sample_team.c as a shared library (gcc -shared -fPIC "
-    "-I<source dir> strategies/examples/sample_team/sample_team.c -o sample_team.so) and set "
+    "strategies/examples/sample_team/sample_team.c as a shared library (gcc -shared "
+    "-fPIC "
+    "-I<source dir> strategies/examples/sample_team/sample_team.c -o sample_team.so) and "
+    "set "
     "PITCHLAB_SAMPLE_TEAM_SO to its path";
 
 // A fresh directory for one test's files.

@@ -13,8 +13,8 @@ namespace pitchlab {
 namespace {
 
 std::string Sources(const std::string& team) {
-  return std::string(PITCHLAB_SOURCE_DIR) + "/tests/strategies/foreign/simurosot_sources/" +
-         team;
+  return std::string(PITCHLAB_SOURCE_DIR) +
+         "/tests/strategies/foreign/simurosot_sources/" + team;
 }
 
 std::string OutDir(const std::string& name) {

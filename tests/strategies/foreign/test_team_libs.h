@@ -1,5 +1,5 @@
-// The test teams built from tests/strategies/foreign/libs/ (tests/CMakeLists.txt) and the spec
-// that plays one, shared by the loader's isolation and tournament tests.
+// The test teams built from tests/strategies/foreign/libs/ (tests/CMakeLists.txt) and the
+// spec that plays one, shared by the loader's isolation and tournament tests.
 #pragma once
 
 #include <string>

@@ -2,8 +2,8 @@
 // respected), role re-assignment at restarts, labels, parameters and determinism.
 #include <gtest/gtest.h>
 
-#include "strategies/principle/principle.h"
 #include "strategies/core/registry.h"
+#include "strategies/principle/principle.h"
 #include "tests/strategies/principle/principle_views.h"
 
 namespace pitchlab {

@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "strategies/principle/principle.h"
 #include "strategies/core/registry.h"
+#include "strategies/principle/principle.h"
 #include "tests/strategies/test_views.h"
 
 namespace pitchlab::test {

@@ -161,11 +161,11 @@ TEST(InterceptTest, AimsAheadOfAMovingBall) {
   EXPECT_NE(c.left, c.right);
 }
 
-
 // The interception search as first written: every sample up to the horizon, the ball's
 // position from PredictBall. PredictInterception skips the samples after the ball has
 // stopped; it must give exactly this, bit for bit.
-Interception InterceptionBySampling(const TeamView& view, int robot, const SkillParams& p) {
+Interception InterceptionBySampling(const TeamView& view, int robot,
+                                    const SkillParams& p) {
   const Vec2 self = view.us[robot].pos;
   const double contact = 0.5 * view.robot_size + view.ball_radius;
   const double step = view.dt > 0.0 ? view.dt : 1.0 / 60.0;

@@ -2,12 +2,13 @@
 // independent enumeration on many matrices), ties go to the lowest permutation, the
 // switching cost keeps the current one, and in play the roles do not flicker between
 // two nearly equal situations.
+#include "strategies/teams/assign.h"
+
 #include <gtest/gtest.h>
 
 #include <limits>
 #include <vector>
 
-#include "strategies/teams/assign.h"
 #include "tests/strategies/teams/team_views.h"
 
 namespace pitchlab {
@@ -64,7 +65,7 @@ TEST(AssignTest, SwitchingCostKeepsTheCurrentAssignment) {
   CostMatrix c{};
   for (auto& row : c) row.fill(1.0);
   for (int k = 0; k < kTargets; ++k) c[k][k] = 0.0;  // identity costs 0
-  const Assignment swapped{2, 1, 3, 4};               // costs 2
+  const Assignment swapped{2, 1, 3, 4};              // costs 2
   EXPECT_EQ(OptimalAssignment(c, &swapped, 2.5), swapped);
   EXPECT_EQ(OptimalAssignment(c, &swapped, 1.5), (Assignment{1, 2, 3, 4}));
   const Assignment invalid{1, 1, 3, 4};
@@ -73,8 +74,8 @@ TEST(AssignTest, SwitchingCostKeepsTheCurrentAssignment) {
 
 TEST(AssignTest, TheRobotNearestTheBallGoesForItAndTheOthersTakeTheirPoints) {
   auto s = MakeTeam<Assign>("assign");
-  const std::array<Vec2, kRobotsPerTeam> us{Vec2{-1.05, 0.0}, {-0.7, 0.0}, {0.1, 0.3},
-                                            {-0.3, -0.5}, {-0.4, 0.4}};
+  const std::array<Vec2, kRobotsPerTeam> us{
+      Vec2{-1.05, 0.0}, {-0.7, 0.0}, {0.1, 0.3}, {-0.3, -0.5}, {-0.4, 0.4}};
   const TeamView v = ScriptedView({0.2, 0.2}, us, FarOpponents());
   DecideTicks(*s, v);
   EXPECT_EQ(s->assignment()[kBallTarget], 2);
@@ -91,8 +92,8 @@ TEST(AssignTest, TheRobotNearestTheBallGoesForItAndTheOthersTakeTheirPoints) {
 }
 
 TEST(AssignTest, RolesDoNotFlickerBetweenNearlyEqualRobots) {
-  const std::array<Vec2, kRobotsPerTeam> us{Vec2{-1.05, 0.0}, {-0.7, 0.0}, {-0.3, -0.1},
-                                            {0.3, -0.1}, {-0.4, 0.6}};
+  const std::array<Vec2, kRobotsPerTeam> us{
+      Vec2{-1.05, 0.0}, {-0.7, 0.0}, {-0.3, -0.1}, {0.3, -0.1}, {-0.4, 0.6}};
   constexpr double kBallY = -0.05;  // the support point stays on the +y side
   auto view_at = [&](double x) { return ScriptedView({x, kBallY}, us, FarOpponents()); };
   // Find where, with the ball moving from robot 2 to robot 3, the optimum without a

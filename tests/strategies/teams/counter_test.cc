@@ -1,9 +1,10 @@
 // counter: the low block presses with the blocker nearer to the ball and kicks it
 // long to the open forward; the forwards wait high; past press_line the nearer
 // forward attacks and the blockers stay deep; block/break switch with hysteresis.
+#include "strategies/teams/counter.h"
+
 #include <gtest/gtest.h>
 
-#include "strategies/teams/counter.h"
 #include "tests/strategies/teams/team_views.h"
 
 namespace pitchlab {
@@ -16,7 +17,8 @@ using test::MakeTeam;
 using test::ScriptedView;
 
 using Shape = std::array<Vec2, kRobotsPerTeam>;
-const Shape kShape{Vec2{-1.05, 0.0}, {-0.65, 0.3}, {-0.65, -0.3}, {0.4, 0.4}, {0.4, -0.4}};
+const Shape kShape{
+    Vec2{-1.05, 0.0}, {-0.65, 0.3}, {-0.65, -0.3}, {0.4, 0.4}, {0.4, -0.4}};
 
 TEST(CounterTest, NearerBlockerWinsTheBallInTheHomeHalfForwardsStayHigh) {
   auto s = MakeTeam<Counter>("counter");

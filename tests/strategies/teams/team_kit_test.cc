@@ -14,10 +14,9 @@ namespace pitchlab {
 namespace {
 
 const char* const kKitNames[] = {
-    "possession_distance", "shot_margin",        "keeper_line",
-    "keeper_reach",        "keeper_clear_angle", "defender_clear_cone",
-    "area_margin",         "ball_standoff",      "keeper_keep_off",
-    "wall_guard",
+    "possession_distance", "shot_margin",         "keeper_line", "keeper_reach",
+    "keeper_clear_angle",  "defender_clear_cone", "area_margin", "ball_standoff",
+    "keeper_keep_off",     "wall_guard",
 };
 
 TEST(TeamKitTest, DeclaresPrinciplesSpecsUnchanged) {

@@ -40,7 +40,8 @@ Outcome Play(const std::string& spec, const std::string& opponent_spec,
 
 std::vector<Outcome> PlayAll(const std::string& spec, const std::string& opponent) {
   std::vector<Outcome> out;
-  for (int g = 0; g < kGames; ++g) out.push_back(Play(spec, opponent, 2000 + g / 2, g % 2 == 0));
+  for (int g = 0; g < kGames; ++g)
+    out.push_back(Play(spec, opponent, 2000 + g / 2, g % 2 == 0));
   return out;
 }
 
@@ -52,8 +53,10 @@ TEST_P(TeamsMatch, BeatsTheSimuroSotDefaultTeamAndKeepsTheRules) {
   for (const Outcome& o : outcomes) sum += o.goal_difference;
   const double mean = sum / kGames;
   double ss = 0.0;
-  for (const Outcome& o : outcomes) ss += (o.goal_difference - mean) * (o.goal_difference - mean);
-  const double half_width = kT975Dof15 * std::sqrt(ss / (kGames - 1)) / std::sqrt(1.0 * kGames);
+  for (const Outcome& o : outcomes)
+    ss += (o.goal_difference - mean) * (o.goal_difference - mean);
+  const double half_width =
+      kT975Dof15 * std::sqrt(ss / (kGames - 1)) / std::sqrt(1.0 * kGames);
   // Under the league's pushing rule (engine/referee/RULES.md, Disallowed goal) the
   // default team's goalkeeper, always in its goal area, cancels many goals (3-4 a game
   // disallowed), and 16 games do not resolve a margin of about 0.5-1.3 goals a game
@@ -87,7 +90,8 @@ TEST_P(TeamsMatch, DoesNotLoseToChaser) {
   EXPECT_GT(sum / kGames, 0.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Teams, TeamsMatch, ::testing::Values("counter", "zone", "assign"));
+INSTANTIATE_TEST_SUITE_P(Teams, TeamsMatch,
+                         ::testing::Values("counter", "zone", "assign"));
 
 }  // namespace
 }  // namespace pitchlab

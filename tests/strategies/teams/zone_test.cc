@@ -1,9 +1,10 @@
 // zone: who owns which zone (lanes with hysteresis, the sweeper's zone behind), only
 // the owner presses even when another robot is nearer to the ball, the others hold
 // their home spots and the sweeper its line behind them.
+#include "strategies/teams/zone.h"
+
 #include <gtest/gtest.h>
 
-#include "strategies/teams/zone.h"
 #include "tests/strategies/teams/team_views.h"
 
 namespace pitchlab {
@@ -15,7 +16,8 @@ using test::MakeTeam;
 using test::ScriptedView;
 
 using Shape = std::array<Vec2, kRobotsPerTeam>;
-const Shape kShape{Vec2{-1.05, 0.0}, {-0.2, 0.55}, {-0.35, 0.0}, {-0.2, -0.55}, {-0.7, 0.0}};
+const Shape kShape{
+    Vec2{-1.05, 0.0}, {-0.2, 0.55}, {-0.35, 0.0}, {-0.2, -0.55}, {-0.7, 0.0}};
 
 TEST(ZoneTest, EachZoneHasItsOwner) {
   auto s = MakeTeam<Zone>("zone");
@@ -23,9 +25,9 @@ TEST(ZoneTest, EachZoneHasItsOwner) {
   EXPECT_EQ(s->ZoneOwner(v, {0.2, 0.6}, 0), 1);
   EXPECT_EQ(s->ZoneOwner(v, {0.2, 0.0}, 0), 2);
   EXPECT_EQ(s->ZoneOwner(v, {0.2, -0.6}, 0), 3);
-  EXPECT_EQ(s->ZoneOwner(v, {-0.9, 0.5}, 0), 4);   // behind the line: the sweeper's
+  EXPECT_EQ(s->ZoneOwner(v, {-0.9, 0.5}, 0), 4);  // behind the line: the sweeper's
   EXPECT_EQ(s->ZoneOwner(v, {-0.9, -0.5}, 0), 4);
-  EXPECT_EQ(s->ZoneOwner(v, {1.0, 0.7}, 0), 1);    // the lanes run to their goal line
+  EXPECT_EQ(s->ZoneOwner(v, {1.0, 0.7}, 0), 1);  // the lanes run to their goal line
 }
 
 TEST(ZoneTest, ZoneBordersHaveHysteresis) {

@@ -14,8 +14,8 @@
 #include <stdexcept>
 
 #include "base/text_file.h"
-#include "strategies/foreign/simurosot/build/team_build_diagnostics.h"
 #include "pitchlab_sdk_assets.h"
+#include "strategies/foreign/simurosot/build/team_build_diagnostics.h"
 
 namespace pitchlab {
 namespace fs = std::filesystem;
@@ -238,17 +238,11 @@ void CompileAndLink(const TeamBuildOptions& o, const std::vector<Source>& source
   for (std::size_t i = 0; i < sources.size(); ++i) {
     const Source& s = sources[i];
     any_cxx = any_cxx || s.cxx;
-    std::vector<std::string> args{s.cxx ? o.cxx : o.cc,
-                                  "-c",
-                                  "-fPIC",
-                                  "-O2",
-                                  "-w",
+    std::vector<std::string> args{s.cxx ? o.cxx : o.cc, "-c", "-fPIC", "-O2", "-w",
                                   // columns in bytes, not with tabs expanded to 8: the
                                   // explanations index the line's text by them
-                                  "-fdiagnostics-column-unit=byte",
-                                  "-ffp-contract=off",
-                                  "-fno-fast-math",
-                                  "-DSTRATEGY_EXPORTS"};
+                                  "-fdiagnostics-column-unit=byte", "-ffp-contract=off",
+                                  "-fno-fast-math", "-DSTRATEGY_EXPORTS"};
     // -fno-gnu-unique: g++ gives statics of inline functions and templates
     // STB_GNU_UNIQUE binding, which the dynamic loader shares between every copy of the
     // library in a process; without it, isolate=none copies would share that state.

@@ -5,11 +5,12 @@
 // What it does:
 //   - compiles every .c (as C, with gcc) and .cpp/.cc/.cxx (as C++, g++ -std=gnu++14
 //     -fpermissive) under SRC_DIR, -fPIC -O2, warnings off, with STRATEGY_EXPORTS
-//     defined and the include path: the sources kit first (strategies/foreign/simurosot/sdk:
-//     the drop-in Strategy.h, windows.h, stdafx.h/StdAfx.h, fstream.h, iostream.h), then
-//     SRC_DIR, then case aliases (Windows file names are not case-sensitive: an
-//     #include "Constants.h" of constants.h finds it); a team's own header of a kit
-//     name (its own Strategy.h) wins, being next to the file that includes it;
+//     defined and the include path: the sources kit first
+//     (strategies/foreign/simurosot/sdk: the drop-in Strategy.h, windows.h,
+//     stdafx.h/StdAfx.h, fstream.h, iostream.h), then SRC_DIR, then case aliases (Windows
+//     file names are not case-sensitive: an #include "Constants.h" of constants.h finds
+//     it); a team's own header of a kit name (its own Strategy.h) wins, being next to the
+//     file that includes it;
 //   - checks the layout of Environment in a team's own header that declares it
 //     (simurosot_layout_check.h), since a header with another layout compiles fine
 //     and then reads every field from the wrong place;

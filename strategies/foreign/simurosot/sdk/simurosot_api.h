@@ -6,8 +6,8 @@
  * Strategy.h beside this file, for unchanged team sources (strategies/foreign/simurosot/
  * README.md, Building team sources). A new library may write
  *
- *   #include "strategies/foreign/simurosot/sdk/windows.h"   // BOOL, APIENTRY, __declspec...
- *   #include "strategies/foreign/simurosot/sdk/simurosot_api.h"
+ *   #include "strategies/foreign/simurosot/sdk/windows.h"   // BOOL, APIENTRY,
+ * __declspec... #include "strategies/foreign/simurosot/sdk/simurosot_api.h"
  *
  *   SIMUROSOT_EXTERN_C SIMUROSOT_EXPORT void Strategy(Environment* env) { ... }
  *
@@ -21,7 +21,8 @@
  * in [-180, 180). centimetres = (inches - FLEFTX or FBOT) * 2.54, which gives the
  * 220 x 180 cm field with a 40 cm goal. In the simulator the blue team defends the
  * right goal (x large) and the yellow team the left; pitchlab's loader follows that by
- * default (its `side` and `colour` parameters, strategies/foreign/simurosot/simurosot_team.h).
+ * default (its `side` and `colour` parameters,
+ * strategies/foreign/simurosot/simurosot_team.h).
  *
  * Wheel commands: Robot.velocityLeft / velocityRight, -125 ... +125 (125 = top speed;
  * larger finite values are clamped; a non-finite one forfeits the game). Positive

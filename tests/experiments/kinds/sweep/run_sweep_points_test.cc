@@ -78,14 +78,16 @@ TEST(SweepSpec, PointDefSetsTypedValuesOnTheBase) {
   EXPECT_EQ(p.values.GetDouble("k1"), 0.25);
   // Arguments of the base stay; a swept one is replaced; the canonical spec lists them
   // in declaration order and resolves back to the same values.
-  const StrategyDef q = PointDef(ResolveStrategy("principle(swap_margin=0.1,k1=0.5)"), {k1}, {0.75});
+  const StrategyDef q =
+      PointDef(ResolveStrategy("principle(swap_margin=0.1,k1=0.5)"), {k1}, {0.75});
   EXPECT_EQ(q.canonical, "principle(k1=0.75,swap_margin=0.1)");
   EXPECT_EQ(ResolveStrategy(q.canonical).values, q.values);
   const StrategyDef r = PointDef(ResolveStrategy("random"), {interval}, {12});
   EXPECT_EQ(r.canonical, "random(interval=12)");
   EXPECT_EQ(r.values.GetInt("interval"), 12);
   // Out of range: the table says so.
-  EXPECT_THROW(PointDef(ResolveStrategy("principle"), {k1}, {1.5}), std::invalid_argument);
+  EXPECT_THROW(PointDef(ResolveStrategy("principle"), {k1}, {1.5}),
+               std::invalid_argument);
 }
 
 // A point sets strategy parameters on its entrant and match conditions on its own match

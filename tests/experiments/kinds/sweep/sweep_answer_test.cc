@@ -20,7 +20,8 @@ nlohmann::ordered_json Row(double m, double se, int n) {
 }
 
 TEST(SweepAnswer, PoolingWeightsTheMeansAndAddsTheVariances) {
-  const PooledValue v = PoolRows({Row(1.0, 0.2, 50), Row(-1.0, 0.4, 50)}, {3.0, 1.0}, "goal_diff");
+  const PooledValue v =
+      PoolRows({Row(1.0, 0.2, 50), Row(-1.0, 0.4, 50)}, {3.0, 1.0}, "goal_diff");
   EXPECT_NEAR(v.value, 0.75 * 1.0 + 0.25 * -1.0, 1e-12);
   EXPECT_NEAR(v.se, std::sqrt(0.75 * 0.75 * 0.04 + 0.25 * 0.25 * 0.16), 1e-12);
   // Welch-Satterthwaite degrees of freedom: a single heavy term keeps them near 49.
@@ -32,16 +33,17 @@ TEST(SweepAnswer, PoolingWeightsTheMeansAndAddsTheVariances) {
   EXPECT_NEAR(few.dof, 4.0, 1e-12);
   EXPECT_NEAR(few.hi - few.value, stats::StudentTQuantile(0.975, 4) * 0.5, 1e-12);
   // One pair: no spread, an unbounded interval.
-  const PooledValue one = PoolRows({{{"pairs", 1}, {"goal_diff", 2.0},
-                                     {"goal_diff_ci95", {nullptr, nullptr}}}},
-                                   {1.0}, "goal_diff");
+  const PooledValue one = PoolRows(
+      {{{"pairs", 1}, {"goal_diff", 2.0}, {"goal_diff_ci95", {nullptr, nullptr}}}}, {1.0},
+      "goal_diff");
   EXPECT_TRUE(std::isinf(one.se));
   EXPECT_THROW(PoolRows({Row(0, 1, 5)}, {1.0, 1.0}, "goal_diff"), std::invalid_argument);
 }
 
 TEST(SweepAnswer, ScoreErrorsComeFromThePairScores) {
   // Pentanomial [0, 0, 2, 0, 2]: pair scores 0.5, 0.5, 1, 1 -> mean 0.75, sd 0.2887.
-  const nlohmann::ordered_json row = {{"pairs", 4}, {"score", 0.75},
+  const nlohmann::ordered_json row = {{"pairs", 4},
+                                      {"score", 0.75},
                                       {"score_ci95", {0.47, 1.0}},  // clamped: not used
                                       {"pentanomial", {0, 0, 2, 0, 2}}};
   const RowEstimate e = EstimateOfRow(row, "score");
@@ -57,19 +59,21 @@ TEST(SweepAnswer, ScoreErrorsComeFromThePairScores) {
 TEST(SweepAnswer, TiesUnboundedErrorsAndGaps) {
   const std::vector<double> x = {0.0, 0.5, 1.0};
   // An exact tie with no spread stays within noise (a mirror match has se 0).
-  const std::vector<PooledValue> tie = {{1.0, 1, 1, 0.0, INFINITY}, {1.0, 1, 1, 0.0, INFINITY},
-                                        {0.0, 0, 0, 0.0, INFINITY}};
+  const std::vector<PooledValue> tie = {
+      {1.0, 1, 1, 0.0, INFINITY}, {1.0, 1, 1, 0.0, INFINITY}, {0.0, 0, 0, 0.0, INFINITY}};
   const BestOfGroup t = BestInGroup("k", {0, 1, 2}, x, tie, std::nullopt);
   EXPECT_EQ(t.within_noise, (std::vector<int>{0, 1}));
   // An unbounded standard error (one pair) keeps a far worse point in.
-  const std::vector<PooledValue> unbounded = {{1.0, 0, 0, 0.1, 9}, {-5.0, 0, 0, INFINITY, 1},
-                                              {0.0, 0, 0, 0.1, 9}};
+  const std::vector<PooledValue> unbounded = {
+      {1.0, 0, 0, 0.1, 9}, {-5.0, 0, 0, INFINITY, 1}, {0.0, 0, 0, 0.1, 9}};
   EXPECT_EQ(BestInGroup("k", {0, 1, 2}, x, unbounded, std::nullopt).within_noise,
             (std::vector<int>{0, 1}));
   // Within noise at both ends, clearly worse between: gaps, and a mark between is out.
   const std::vector<double> x5 = {0.0, 0.25, 0.5, 0.75, 1.0};
-  const std::vector<PooledValue> gapped = {{1.0, 0, 0, 0.1, 99}, {0.0, 0, 0, 0.1, 99},
-                                           {0.0, 0, 0, 0.1, 99}, {0.0, 0, 0, 0.1, 99},
+  const std::vector<PooledValue> gapped = {{1.0, 0, 0, 0.1, 99},
+                                           {0.0, 0, 0, 0.1, 99},
+                                           {0.0, 0, 0, 0.1, 99},
+                                           {0.0, 0, 0, 0.1, 99},
                                            {0.95, 0, 0, 0.1, 99}};
   const BestOfGroup g = BestInGroup("k", {0, 1, 2, 3, 4}, x5, gapped, 0.5);
   EXPECT_EQ(g.within_noise, (std::vector<int>{0, 4}));
@@ -78,11 +82,13 @@ TEST(SweepAnswer, TiesUnboundedErrorsAndGaps) {
   EXPECT_FALSE(g.contiguous);
   EXPECT_FALSE(g.mark_inside);
   EXPECT_TRUE(BestInGroup("k", {0, 1, 2, 3, 4}, x5, gapped, 0.0).mark_inside);
-  EXPECT_FALSE(BestInGroup("k", {0, 1, 2, 3, 4}, x5, gapped, -0.5).mark_inside);  // off the grid
+  EXPECT_FALSE(
+      BestInGroup("k", {0, 1, 2, 3, 4}, x5, gapped, -0.5).mark_inside);  // off the grid
 }
 
 TEST(SweepAnswer, BestAndThePointsWithinNoiseOfIt) {
-  // x: 0, 0.25, 0.5, 0.75, 1; values peak at 0.5; 0.25 and 0.75 within noise, the ends not.
+  // x: 0, 0.25, 0.5, 0.75, 1; values peak at 0.5; 0.25 and 0.75 within noise, the ends
+  // not.
   const std::vector<double> x = {0.0, 0.25, 0.5, 0.75, 1.0};
   const std::vector<PooledValue> pooled = {{0.0, 0, 0, 0.1, INFINITY},
                                            {0.9, 0, 0, 0.1, INFINITY},
@@ -102,9 +108,11 @@ TEST(SweepAnswer, BestAndThePointsWithinNoiseOfIt) {
   EXPECT_NEAR(b.resolution, 1.959963984540054 * std::sqrt(2.0) * 0.1, 1e-12);
   EXPECT_FALSE(BestInGroup("k1", {0, 1, 2, 3, 4}, x, pooled, 0.95).mark_inside);
   // A rising curve: the best is on the bound.
-  const std::vector<PooledValue> rising = {
-      {0.0, 0, 0, 0.1, INFINITY}, {0.5, 0, 0, 0.1, INFINITY}, {1.0, 0, 0, 0.1, INFINITY},
-      {1.5, 0, 0, 0.1, INFINITY}, {2.0, 0, 0, 0.1, INFINITY}};
+  const std::vector<PooledValue> rising = {{0.0, 0, 0, 0.1, INFINITY},
+                                           {0.5, 0, 0, 0.1, INFINITY},
+                                           {1.0, 0, 0, 0.1, INFINITY},
+                                           {1.5, 0, 0, 0.1, INFINITY},
+                                           {2.0, 0, 0, 0.1, INFINITY}};
   const BestOfGroup r = BestInGroup("k1", {0, 1, 2, 3, 4}, x, rising, std::nullopt);
   EXPECT_EQ(r.best, 4);
   EXPECT_TRUE(r.on_bound);

@@ -1,18 +1,18 @@
 // The "What changed" table of a tuning summary (experiments/kinds/tune/tune_changes.h):
 // "at" and "on a bound" in the search's coordinates.
+#include "experiments/kinds/tune/tune_changes.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "experiments/kinds/tune/tune_changes.h"
-
 namespace pitchlab {
 namespace {
 
-nlohmann::ordered_json Dim(const std::string& name, double lo, double hi, const char* scale,
-                           bool integer, double start) {
-  return {{"name", name}, {"lo", lo},           {"hi", hi},
+nlohmann::ordered_json Dim(const std::string& name, double lo, double hi,
+                           const char* scale, bool integer, double start) {
+  return {{"name", name},   {"lo", lo},           {"hi", hi},
           {"scale", scale}, {"integer", integer}, {"start", start}};
 }
 
@@ -58,7 +58,8 @@ TEST(TuneChangesTest, LogScaleIsMeasuredInLogSpace) {
   EXPECT_NE(Row(md, "position_gain").find("| 0% | yes (low) |"), std::string::npos) << md;
   // Near the top: 19 is 98.6% of the log range (linearly 92%, not on a bound).
   md = TuneChangeMarkdown({{"position_gain", 19.0}}, s);
-  EXPECT_NE(Row(md, "position_gain").find("| 99% | yes (high) |"), std::string::npos) << md;
+  EXPECT_NE(Row(md, "position_gain").find("| 99% | yes (high) |"), std::string::npos)
+      << md;
 }
 
 // Integers by their value: the range's ends are 0% and 100% (on a bound), 5 of 1..9 is
@@ -85,8 +86,9 @@ TEST(TuneChangesTest, AParameterMissingFromTheSpaceHasItsValueAlone) {
   EXPECT_EQ(row.find('%'), std::string::npos) << row;
   EXPECT_EQ(row.find("yes"), std::string::npos) << row;
   // No run.tune at all: the same.
-  EXPECT_FALSE(Row(TuneChangeMarkdown({{"k1", 1.0}}, nlohmann::ordered_json::object()), "k1")
-                   .empty());
+  EXPECT_FALSE(
+      Row(TuneChangeMarkdown({{"k1", 1.0}}, nlohmann::ordered_json::object()), "k1")
+          .empty());
 }
 
 }  // namespace

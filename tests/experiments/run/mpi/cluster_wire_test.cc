@@ -12,8 +12,8 @@
 
 #include "engine/match_config_json.h"
 #include "experiments/run/mpi/wire.h"
-#include "experiments/run/stream/game_stream.h"
 #include "experiments/run/play_game.h"
+#include "experiments/run/stream/game_stream.h"
 #include "tests/engine/team_stats_test_util.h"
 
 namespace pitchlab {
@@ -149,7 +149,8 @@ TEST(ClusterWireTest, ARankThatResolvesATeamDifferentlyRefusesTheJob) {
     decoder.Read(in);
     FAIL() << "expected a refusal";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("rank 2 resolves"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rank 2 resolves"), std::string::npos)
+        << e.what();
   }
   WireReader cut(std::string_view(w.bytes()).substr(0, 20));
   EXPECT_THROW(decoder.Read(cut), std::runtime_error);
@@ -157,7 +158,8 @@ TEST(ClusterWireTest, ARankThatResolvesATeamDifferentlyRefusesTheJob) {
 
 TEST(ClusterWireTest, AJobCarriesEachEntrantsBaseFolder) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::absolute(fs::path(::testing::TempDir()) / "pitchlab_wire_base");
+  const fs::path dir =
+      fs::absolute(fs::path(::testing::TempDir()) / "pitchlab_wire_base");
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "p.toml") << "keeper_line = 0.08\n";
@@ -194,7 +196,8 @@ TEST(ClusterWireTest, AJobCarriesEachEntrantsBaseFolder) {
     decoder.Read(in2);
     FAIL() << "expected a refusal";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("rank 1 cannot resolve"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rank 1 cannot resolve"), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find((dir / "missing" / "p.toml").string()),
               std::string::npos)
         << e.what();

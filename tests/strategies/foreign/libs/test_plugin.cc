@@ -1,6 +1,6 @@
-// A C++ plugin (strategies/foreign/plugin/plugin_sdk.h) that fails on purpose, for the plugin loader's
-// isolation tests: built once per behaviour (tests/CMakeLists.txt), chosen by one
-// constant. Until it fails it drives every robot forward at `speed`.
+// A C++ plugin (strategies/foreign/plugin/plugin_sdk.h) that fails on purpose, for the
+// plugin loader's isolation tests: built once per behaviour (tests/CMakeLists.txt),
+// chosen by one constant. Until it fails it drives every robot forward at `speed`.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>

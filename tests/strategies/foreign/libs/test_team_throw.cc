@@ -1,5 +1,5 @@
-// A test team (tests/strategies/foreign/libs/test_team.c) written in C++ that throws an int,
-// not a std::exception, out of Strategy at call 30.
+// A test team (tests/strategies/foreign/libs/test_team.c) written in C++ that throws an
+// int, not a std::exception, out of Strategy at call 30.
 #include <cstdlib>
 
 #include "strategies/foreign/simurosot/sdk/simurosot_api.h"
