@@ -10,6 +10,8 @@ packages=(
   libbox2d-dev libeigen3-dev libnlopt-cxx-dev libtbb-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # The format check (ctest format_check: every C and C++ file as .clang-format says).
+  clang-format
   # The Python module (python/) and its tests: for Debian's /usr/bin/python3.
   python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest python3-pandas
   # MPI: `mpirun -np N pitchlab ...` across ranks (experiments/run/mpi/).

@@ -1,7 +1,7 @@
 # Checks that every C and C++ file of the tree is formatted as .clang-format says.
 # Run as
 #   cmake -DSOURCE=<tree> -DCLANG_FORMAT=<clang-format> -P cmake/check_format.cmake
-# The files are git's tracked ones (a tree without git: every .h/.cc/.c but build/),
+# The files are git's tracked ones (a tree git does not track: every .h/.cc/.c but build/),
 # except the SimuroSot team sources written as their authors would
 # (tests/strategies/foreign/simurosot_sources/). Prints each file that differs and how to
 # fix it, and fails when one does.
@@ -12,9 +12,9 @@ if(NOT SOURCE OR NOT CLANG_FORMAT)
 endif()
 execute_process(COMMAND git ls-files -- "*.h" "*.cc" "*.c" WORKING_DIRECTORY ${SOURCE}
                 OUTPUT_VARIABLE listed RESULT_VARIABLE git_rc ERROR_QUIET)
-if(git_rc EQUAL 0)
+if(git_rc EQUAL 0 AND NOT listed STREQUAL "")
   string(REPLACE "\n" ";" files "${listed}")
-else()
+else()  # not a checkout (or a folder git ignores): every source file under it
   file(GLOB_RECURSE files RELATIVE ${SOURCE} ${SOURCE}/*.h ${SOURCE}/*.cc ${SOURCE}/*.c)
   list(FILTER files EXCLUDE REGEX "(^|/)(build|node_modules)/")
 endif()

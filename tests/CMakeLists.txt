@@ -211,3 +211,17 @@ add_test(NAME docs_paths_exist
          COMMAND ${PITCHLAB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_paths.py
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_paths_exist PROPERTIES LABELS docs)
+
+# Every C and C++ file is formatted as .clang-format says (cmake/check_format.cmake): a
+# difference fails the suite, so CI fails on it.
+find_program(PITCHLAB_CLANG_FORMAT NAMES clang-format clang-format-14)
+add_test(NAME format_check
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DCLANG_FORMAT=${PITCHLAB_CLANG_FORMAT}
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_format.cmake)
+add_test(NAME format_planted_difference
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DCLANG_FORMAT=${PITCHLAB_CLANG_FORMAT} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/format
+                 -DCHECKER=${PROJECT_SOURCE_DIR}/cmake/check_format.cmake
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/format/planted_format.cmake)
+set_tests_properties(format_check format_planted_difference PROPERTIES LABELS format)
