@@ -76,8 +76,7 @@ int RunSeeds(const RunCommandOptions& o, const ConfigOverrides& base) {
     std::cout << ")\n";
     runs.push_back(std::move(run));
   }
-  const auto [json, md] =
-      SeedsSummary(configs.front().name, configs.front().kind_name(), runs);
+  const auto [json, md] = SeedsSummary(configs.front().name, *configs.front().kind, runs);
   WriteFileAtomically(out + "/seeds.json", json.dump(2) + "\n");
   WriteFileAtomically(out + "/seeds.md", md);
   std::cout << "\n"

@@ -67,6 +67,14 @@ struct SectionReading {
   }
 };
 
+// One run of `pitchlab run --seeds`: its seed, its folder (relative to the combined one)
+// and the numbers of its summary compared across seeds (Kind::SeedsHeadline).
+struct SeedHeadline {
+  std::uint64_t seed = 0;
+  std::string folder;
+  nlohmann::ordered_json headline;
+};
+
 // The command that runs a kind from flags (`pitchlab NAME --KEY VALUE ...`).
 struct KindShortcut {
   std::string command;      // the subcommand
@@ -109,6 +117,12 @@ class Kind {
                                            std::uint64_t seed) const;
   // Its shortcut command, if it has one.
   virtual const KindShortcut* shortcut() const { return nullptr; }
+  // `pitchlab run --seeds`: the numbers of a run's summary (its part of summary.json) a
+  // reader compares across seeds, and their table in seeds.md (by default a row per seed
+  // linking its folder: seeds_tables.h has the shared forms).
+  virtual nlohmann::ordered_json SeedsHeadline(
+      const nlohmann::ordered_json& summary) const;
+  virtual std::string SeedsTable(const std::vector<SeedHeadline>& runs) const;
 };
 
 // Registers `kind` (at static initialization: PITCHLAB_REGISTER_KIND). Two kinds of one

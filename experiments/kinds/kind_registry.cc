@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "experiments/kinds/kind.h"
+#include "experiments/kinds/seeds_tables.h"
 
 namespace pitchlab {
 namespace {
@@ -20,6 +21,14 @@ nlohmann::ordered_json Kind::SeedsJson(const KindSection&, std::uint64_t seed) c
            "pair p of the encounter between entrants a < b plays with SeedFor(run_seed, "
            "(b(b-1)/2 + a) * 2^32 + p) (experiments/run/job.h); every game's seed is in "
            "games.jsonl"}};
+}
+
+nlohmann::ordered_json Kind::SeedsHeadline(const nlohmann::ordered_json&) const {
+  return nlohmann::ordered_json::object();
+}
+
+std::string Kind::SeedsTable(const std::vector<SeedHeadline>& runs) const {
+  return ValueSeedsTable(runs, "result");
 }
 
 bool RegisterKind(std::unique_ptr<Kind> kind) {

@@ -10,6 +10,7 @@
 #include "engine/match_config_json.h"
 #include "engine/replay.h"
 #include "experiments/kinds/kind_of.h"
+#include "experiments/kinds/seeds_tables.h"
 #include "experiments/kinds/series/series_console.h"
 #include "experiments/paper/fidelity.h"
 #include "experiments/paper/paper_tables.h"
@@ -61,6 +62,12 @@ class SeriesKind final : public KindOf<SeriesSection> {
   std::string_view summary() const override {
     return "one home spec against one away spec, `pairs` side-swapped pairs: every "
            "statistic with its interval, the paper's tables beside ours on request";
+  }
+  nlohmann::ordered_json SeedsHeadline(const nlohmann::ordered_json& s) const override {
+    return EncounterHeadline(s.value("all", nlohmann::ordered_json::object()));
+  }
+  std::string SeedsTable(const std::vector<SeedHeadline>& runs) const override {
+    return EncounterSeedsTable(runs);
   }
   const KindShortcut* shortcut() const override {
     static const KindShortcut s = [] {

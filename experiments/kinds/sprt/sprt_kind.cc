@@ -6,6 +6,7 @@
 
 #include "engine/match_config_json.h"
 #include "experiments/kinds/kind_of.h"
+#include "experiments/kinds/seeds_tables.h"
 #include "experiments/report/markdown.h"
 #include "experiments/run/game_run.h"
 #include "experiments/stats/sprt.h"
@@ -86,6 +87,14 @@ class SprtKind final : public KindOf<SprtSection> {
   std::string_view summary() const override {
     return "an SPRT of a candidate against a baseline on side-swapped pairs, as fishtest "
            "runs it: pairs until the log-likelihood ratio crosses a bound (or `pairs`)";
+  }
+  nlohmann::ordered_json SeedsHeadline(const nlohmann::ordered_json& s) const override {
+    nlohmann::ordered_json h = EncounterHeadline(s);
+    if (s.contains("sprt")) h["result"] = s["sprt"].value("result", std::string());
+    return h;
+  }
+  std::string SeedsTable(const std::vector<SeedHeadline>& runs) const override {
+    return EncounterSeedsTable(runs);
   }
   const KindShortcut* shortcut() const override {
     static const KindShortcut s = [] {

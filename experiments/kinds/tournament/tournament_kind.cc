@@ -7,6 +7,7 @@
 
 #include "base/suggest.h"
 #include "experiments/kinds/kind_of.h"
+#include "experiments/kinds/seeds_tables.h"
 #include "experiments/plot/interval_chart.h"
 #include "experiments/report/markdown.h"
 #include "experiments/tournament/tournament.h"
@@ -40,6 +41,38 @@ class TournamentKind final : public KindOf<TournamentDef> {
   std::string_view summary() const override {
     return "a round robin (or gauntlet) between strategy specs: crosstable, Elo with "
            "intervals, ratings";
+  }
+  // Every entrant's rating per seed: a row per entrant, a column per seed.
+  nlohmann::ordered_json SeedsHeadline(const nlohmann::ordered_json& s) const override {
+    nlohmann::ordered_json h = nlohmann::ordered_json::object();
+    for (const auto& r : s.value("ratings", nlohmann::ordered_json::array())) {
+      h[r["spec"].get<std::string>()] =
+          PickKeys(r, {"elo", "elo_ci95", "points", "games"});
+    }
+    return h;
+  }
+  std::string SeedsTable(const std::vector<SeedHeadline>& runs) const override {
+    std::vector<std::string> entrants;
+    for (const SeedHeadline& r : runs) {
+      for (auto it = r.headline.begin(); it != r.headline.end(); ++it) {
+        if (std::find(entrants.begin(), entrants.end(), it.key()) == entrants.end()) {
+          entrants.push_back(it.key());
+        }
+      }
+    }
+    std::vector<std::string> header = {"entrant"};
+    for (const SeedHeadline& r : runs)
+      header.push_back("Elo, seed " + std::to_string(r.seed));
+    std::vector<std::vector<std::string>> rows;
+    for (const std::string& e : entrants) {
+      std::vector<std::string> row = {"`" + e + "`"};
+      for (const SeedHeadline& r : runs) {
+        row.push_back(r.headline.contains(e) ? WithIntervalOf(r.headline[e], "elo")
+                                             : "n/a");
+      }
+      rows.push_back(row);
+    }
+    return MarkdownTable(header, rows);
   }
   const KindShortcut* shortcut() const override {
     static const KindShortcut s = [] {

@@ -11,6 +11,7 @@
 #include "base/suggest.h"
 #include "experiments/config/opponent_pool.h"
 #include "experiments/kinds/kind_of.h"
+#include "experiments/kinds/seeds_tables.h"
 #include "experiments/kinds/tune/tune_report.h"
 #include "experiments/tune/tune_def.h"
 #include "experiments/tune/tune_space.h"
@@ -314,6 +315,12 @@ class TuneKind final : public KindOf<TuneDef> {
             {"game_seeds",
              "per seed set of the tuning run (experiments/tune/tune_objective.h); every "
              "game's seed is in games.jsonl"}};
+  }
+  nlohmann::ordered_json SeedsHeadline(const nlohmann::ordered_json& s) const override {
+    return PickKeys(s.value("best", nlohmann::ordered_json::object()), {"value", "ci95"});
+  }
+  std::string SeedsTable(const std::vector<SeedHeadline>& runs) const override {
+    return ValueSeedsTable(runs, "best value");
   }
   const KindShortcut* shortcut() const override {
     static const KindShortcut s = [] {
