@@ -7,9 +7,7 @@
 
 #include <algorithm>
 #include <fstream>
-#include <regex>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -84,13 +82,19 @@ TEST(TeamStatFields, ATotalFollowsTheCountsItSums) {
 TEST(TeamStatFields, EveryStatisticIsDefinedInMatchStatsHeader) {
   std::ifstream in(std::string(PITCHLAB_SOURCE_DIR) + "/engine/match_stats.h");
   ASSERT_TRUE(in) << "engine/match_stats.h not found";
-  std::stringstream header;
+  // No <regex>: GCC 12 warns falsely inside it, and the sanitizer build uses -Werror.
+  std::vector<std::string> lines;
   for (std::string line; std::getline(in, line) && line.rfind("//", 0) == 0;) {
-    header << line << '\n';
+    lines.push_back(line);
   }
   for (const TeamStatField& f : TeamStatFields()) {
-    const std::regex defined("(^|\n)//  " + std::string(f.key) + "[ \\[]");
-    EXPECT_TRUE(std::regex_search(header.str(), defined))
+    const std::string start = "//  " + std::string(f.key);
+    const bool defined =
+        std::any_of(lines.begin(), lines.end(), [&](const std::string& l) {
+          return l.rfind(start, 0) == 0 && l.size() > start.size() &&
+                 (l[start.size()] == ' ' || l[start.size()] == '[');
+        });
+    EXPECT_TRUE(defined)
         << "'" << f.key
         << "' is not defined in the header comment of engine/match_stats.h";
   }
