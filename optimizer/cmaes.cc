@@ -29,6 +29,7 @@ CmaesOptimizer::CmaesOptimizer(const OptimizerOptions& options)
   const int base =
       options.population > 0 ? options.population : DefaultCmaLambda(options.dimension);
   default_lambda_ = std::max(2, static_cast<int>(std::floor(base * popsize_factor)));
+  step_lambda_ = default_lambda_;
   if (options.budget < 2) {
     finished_ = true;  // CMA-ES needs at least two candidates per generation
     default_lambda_ = 2;

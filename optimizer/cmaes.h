@@ -48,6 +48,7 @@ class CmaesOptimizer : public Optimizer {
  public:
   explicit CmaesOptimizer(const OptimizerOptions& options);
   std::string Name() const override { return "cmaes"; }
+  std::int64_t StepCandidates() const override { return step_lambda_; }
 
   // For tests and traces.
   const CmaRun& run() const { return *run_; }
@@ -69,6 +70,7 @@ class CmaesOptimizer : public Optimizer {
   Restarts mode_ = Restarts::kIpop;
   CmaRunSettings settings_;
   int default_lambda_ = 0;  // lambda of the first run
+  int step_lambda_ = 2;     // lambda of the first run before the budget cuts it
   double ipop_factor_ = 2.0;
   int max_restarts_ = 9;
   Rng rng_;

@@ -43,6 +43,7 @@ class NloptOptimizer : public Optimizer {
   NloptOptimizer(const std::string& name, const OptimizerOptions& options);
   ~NloptOptimizer() override;
   std::string Name() const override { return name_; }
+  std::int64_t StepCandidates() const override { return 1; }  // one point per Ask
 
   // How NLopt ended ("" while running): success, stopval, ftol, xtol, maxeval,
   // roundoff_limited, forced_stop.

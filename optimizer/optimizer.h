@@ -89,6 +89,13 @@ class Optimizer {
   std::vector<Candidate> Leaders(std::size_t k) const;
 
   virtual std::string Name() const = 0;  // the registry name
+  // The candidates one step of the algorithm asks for at once when the budget does not
+  // cut the batch: CMA-ES its population lambda (population, or its default times
+  // popsize_factor), SPSA 2 (theta +- c), random its batch (population, default 10),
+  // grid its batch (at most the grid's points when `points` is given), NLopt 1. It
+  // depends on the options, never on the budget, so a driver can compute the smallest
+  // budget that pays for one step before it runs (experiments/tune/tune_def.h).
+  virtual std::int64_t StepCandidates() const = 0;
   const EvaluationArchive& archive() const { return archive_; }
   std::int64_t asked() const { return asked_; }  // candidates handed out by Ask
   const OptimizerOptions& options() const { return options_; }

@@ -56,6 +56,10 @@ GridSearch::GridSearch(const OptimizerOptions& options) : Optimizer(options) {
   reader.CheckAllUsed();
   batch_ = options.population > 0 ? options.population : kDefaultBatch;
   total_ = PowCapped(points_, d, options.budget);
+  // Without `points` the grid grows with the budget: the batch alone is budget-free.
+  step_ = options.algorithm_options.contains("points")
+              ? PowCapped(points_, d, batch_)
+              : static_cast<std::int64_t>(batch_);
 }
 
 std::vector<std::vector<double>> GridSearch::NextBatch() {

@@ -26,6 +26,7 @@ class RandomSearch : public Optimizer {
  public:
   explicit RandomSearch(const OptimizerOptions& options);
   std::string Name() const override { return "random"; }
+  std::int64_t StepCandidates() const override { return batch_; }
 
  protected:
   std::vector<std::vector<double>> NextBatch() override;
@@ -41,6 +42,8 @@ class GridSearch : public Optimizer {
  public:
   explicit GridSearch(const OptimizerOptions& options);
   std::string Name() const override { return "grid"; }
+  // Its batch, or the whole grid when `points` is given and the grid is smaller.
+  std::int64_t StepCandidates() const override { return step_; }
   int points_per_dimension() const { return points_; }
   std::int64_t total_points() const { return total_; }
 
@@ -55,6 +58,7 @@ class GridSearch : public Optimizer {
   int batch_;
   std::int64_t total_;  // min(points^d, budget)
   std::int64_t next_ = 0;
+  std::int64_t step_ = 0;  // StepCandidates()
 };
 
 }  // namespace pitchlab

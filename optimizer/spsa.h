@@ -32,6 +32,7 @@ class SpsaOptimizer : public Optimizer {
  public:
   explicit SpsaOptimizer(const OptimizerOptions& options);
   std::string Name() const override { return "spsa"; }
+  std::int64_t StepCandidates() const override { return 2; }  // theta + c, theta - c
 
   const std::vector<double>& theta() const { return theta_; }
   std::int64_t iteration() const { return k_; }  // completed iterations

@@ -163,10 +163,20 @@ struct TuneResult {
 // std::invalid_argument as RunTune does for a bad definition.
 nlohmann::ordered_json TuneRunJson(const TuneDef& def, const RunContext& run);
 
+// Every check that can refuse the run, and nothing written: the definition's ranges
+// (CheckTuneDef, tune_def.h), the strategy, parameters and opponents resolved, the
+// optimizer made from its name and options, and the budget against the smallest
+// meaningful one (TuneBudgetFloor, tune_def.h). Throws std::invalid_argument naming the
+// field. RunTune and TuneRunJson (the kind's resolved config, which the experiment
+// runner builds before it creates the folder) call it first.
+void ValidateTuneDef(const TuneDef& def, const RunContext& run);
+
 // Runs (or resumes) the tuning. Throws std::invalid_argument naming the field for a bad
-// definition (unknown strategy or parameter with "did you mean", bad bounds, no opponent,
-// bad weight, unknown objective or algorithm, budget too small for one candidate...)
-// before any game, and std::runtime_error for I/O errors or a stream of another run.
+// definition (ValidateTuneDef: unknown strategy or parameter with "did you mean", bad
+// bounds, no opponent, bad weight, unknown objective or algorithm, bad algorithm
+// options, budget below the smallest meaningful one...) before anything is written (the
+// stream's header included), and std::runtime_error for I/O errors or a stream of
+// another run.
 TuneResult RunTune(const TuneDef& def, const RunContext& run);
 
 }  // namespace pitchlab

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -44,6 +45,47 @@ void CheckTuneDef(const TuneDef& d, const RunContext& run) {
   if (d.population < 0) bad("population: must be >= 0 (0 = the algorithm's default)");
   ValidateMatchConfig(run.match);
   stats::ValidateSprtConfig({d.sprt_elo0, d.sprt_elo1, d.sprt_alpha, d.sprt_beta});
+}
+
+TuneBudgetFloor MinimumTuneBudget(std::int64_t step_candidates, std::int64_t pairs,
+                                  std::int64_t reeval_pairs, std::int64_t opponents) {
+  TuneBudgetFloor f;
+  f.step_candidates = std::max<std::int64_t>(1, step_candidates);
+  f.generations = f.step_candidates >= 2 ? 1 : 2;
+  f.pairs = pairs;
+  f.reeval_pairs = reeval_pairs;
+  f.opponents = opponents;
+  f.candidate_games = 2 * pairs * opponents;
+  f.reeval_games = 2 * reeval_pairs * opponents;
+  f.generation_games = f.step_candidates * f.candidate_games + 2 * f.reeval_games;
+  f.minimum = f.generations * f.generation_games;
+  return f;
+}
+
+std::string TuneBudgetFloor::Explain() const {
+  return fmt::format(
+      "{} = {} generation{} x ({} candidate{} x {} games + 2 re-evaluations x {} games); "
+      "a candidate's evaluation plays {} pair{} x 2 games x {} opponent{}, a "
+      "re-evaluation {} pair{} x 2 games x {} opponent{}",
+      minimum, generations, generations == 1 ? "" : "s", step_candidates,
+      step_candidates == 1 ? "" : "s", candidate_games, reeval_games, pairs,
+      pairs == 1 ? "" : "s", opponents, opponents == 1 ? "" : "s", reeval_pairs,
+      reeval_pairs == 1 ? "" : "s", opponents, opponents == 1 ? "" : "s");
+}
+
+void CheckTuneBudget(std::int64_t budget, const TuneBudgetFloor& f,
+                     const std::string& algorithm) {
+  if (budget >= f.minimum) return;
+  const std::string step =
+      f.step_candidates >= 2
+          ? fmt::format("one generation of {} ({} candidates at once)", algorithm,
+                        f.step_candidates)
+          : fmt::format("two generations of {} (one candidate at a time)", algorithm);
+  throw std::invalid_argument(fmt::format(
+      "budget_games: {} games are fewer than the smallest meaningful budget, {}: "
+      "{} with the re-evaluation of its incumbent and leader. {}. Give at least {}, or "
+      "lower pairs_per_candidate, reeval_pairs or population",
+      budget, f.minimum, step, f.Explain(), f.minimum));
 }
 
 nlohmann::ordered_json TuneRunJson(const TuneDef& d, const RunContext& run,

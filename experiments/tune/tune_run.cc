@@ -125,10 +125,21 @@ class TuneLoop {
     return def_.budget_games + def_.validation_pairs * 2 * (2 * m + 1);
   }
 
+  // Makes the optimizer once (its name and options checked) and checks the budget
+  // against the smallest meaningful one (tune_def.h): everything that could refuse the
+  // run, before anything is written.
+  void Validate() const;
+
   TuneResult Run(GameRun* run, Progress* progress);
 
  private:
-  std::unique_ptr<Optimizer> MakeTheOptimizer() const;
+  // The optimizer of the run; with `budget` > 0 (candidates) one with that budget
+  // instead of the run's (Validate: a budget that cuts no batch).
+  std::unique_ptr<Optimizer> MakeTheOptimizer(std::int64_t budget = 0) const;
+  TuneBudgetFloor BudgetFloor(const Optimizer& opt) const {
+    return MinimumTuneBudget(opt.StepCandidates(), run_.pairs, reeval_pairs_,
+                             static_cast<std::int64_t>(opponents_.size()));
+  }
   BatchValues EvaluateBatch(const std::vector<Candidate>& batch, const OpponentSet& set,
                             std::uint64_t seeds, std::int64_t pairs);
   // One generation: ask, evaluate, tell, re-evaluate; false when the budget is spent.
@@ -179,27 +190,38 @@ class TuneLoop {
   std::vector<ConvergencePoint> convergence_;
 };
 
-std::unique_ptr<Optimizer> TuneLoop::MakeTheOptimizer() const {
+std::unique_ptr<Optimizer> TuneLoop::MakeTheOptimizer(std::int64_t budget) const {
   OptimizerOptions oo;
   oo.dimension = static_cast<int>(ts_.space.size());
-  if (def_.budget_games < 2 * candidate_games_) {
-    // Else the optimizer would say "population size must be >= 2", which names neither
-    // the budget nor what it must be.
-    throw std::invalid_argument(fmt::format(
-        "budget_games: {} games do not pay for the two candidates a search needs at the "
-        "least ({} games each: {} pairs x 2 games x {} opponent(s)); give at least {}, "
-        "or "
-        "lower pairs_per_candidate",
-        def_.budget_games, candidate_games_, run_.pairs, opponents_.size(),
-        2 * candidate_games_));
-  }
-  oo.budget = std::max<std::int64_t>(1, def_.budget_games / candidate_games_);
+  oo.budget = budget > 0
+                  ? budget
+                  : std::max<std::int64_t>(1, def_.budget_games / candidate_games_);
   oo.seed = SeedFor(run_.seed, kTuneOptimizerStream);
   oo.initial = ts_.space.Encode(ts_.start);
   oo.step = def_.step;
   oo.population = def_.population;
   oo.algorithm_options = def_.algorithm_options;
   return MakeOptimizer(def_.algorithm, oo);
+}
+
+void TuneLoop::Validate() const {
+  // The options are checked whatever the budget; the step (StepCandidates) does not
+  // depend on it. A budget below the floor would make some algorithms fail on their own
+  // terms ("population size must be >= 2"), naming neither the budget nor what it must
+  // be: the probe has one that cuts no batch, and the floor says what the budget needs.
+  constexpr std::int64_t kProbeCandidates = 1'000'000;
+  std::unique_ptr<Optimizer> opt;
+  try {
+    opt = MakeTheOptimizer(
+        std::max(kProbeCandidates, def_.budget_games / candidate_games_));
+  } catch (const std::invalid_argument& e) {
+    // Name the key: the options when some were given (OptionReader's messages list the
+    // allowed keys and values), else the algorithm.
+    throw std::invalid_argument(
+        (def_.algorithm_options.empty() ? "algorithm: " : "algorithm_options: ") +
+        std::string(e.what()));
+  }
+  CheckTuneBudget(def_.budget_games, BudgetFloor(*opt), def_.algorithm);
 }
 
 void TuneLoop::Trace(const char* kind, std::int64_t generation, const Candidate& c,
@@ -399,11 +421,12 @@ bool TuneLoop::Generation(Optimizer* opt, std::int64_t gen, std::int64_t* used) 
       static_cast<std::int64_t>(batch.size()) * candidate_games + 2 * reeval_games;
   if (*used + cost > def_.budget_games) {
     if (gen == 0) {
-      throw std::invalid_argument(fmt::format(
-          "budget_games: {} games cannot pay for one generation ({} candidates x {} "
-          "games "
-          "+ re-evaluation {} = {} games); raise the budget or lower pairs_per_candidate",
-          def_.budget_games, batch.size(), candidate_games_, 2 * reeval_games_, cost));
+      // Validate() refused every budget below the floor, and the first batch is never
+      // larger than a step (StepCandidates): this is a bug, not bad input.
+      throw std::logic_error(fmt::format(
+          "tune: the first generation ({} candidates, {} games) does not fit in a budget "
+          "of {} games that passed the floor ({})",
+          batch.size(), cost, def_.budget_games, BudgetFloor(*opt).Explain()));
     }
     return false;
   }
@@ -559,14 +582,22 @@ TuneResult TuneLoop::Run(GameRun* run, Progress* progress) {
 
 }  // namespace
 
+void ValidateTuneDef(const TuneDef& def, const RunContext& run) {
+  CheckTuneDef(def, run);
+  TuneLoop(def, run).Validate();
+}
+
 nlohmann::ordered_json TuneRunJson(const TuneDef& def, const RunContext& run) {
   CheckTuneDef(def, run);
-  return TuneLoop(def, run).Header();
+  const TuneLoop loop(def, run);
+  loop.Validate();
+  return loop.Header();
 }
 
 TuneResult RunTune(const TuneDef& def, const RunContext& ctx) {
   CheckTuneDef(def, ctx);
   TuneLoop loop(def, ctx);
+  loop.Validate();  // before the stream's header is written
   Progress progress("tune " + loop.space().strategy, loop.TotalGames(), ctx.progress);
   // A larger budget extends a finished run: the search games both budgets play are kept
   // (game_run.h), and from the first game that differs (the smaller run's validation,

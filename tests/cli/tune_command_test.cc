@@ -146,5 +146,31 @@ TEST(TuneCommandTest, BadInputNamesTheOption) {
   EXPECT_FALSE(fs::exists("/tmp/pitchlab_tune_never/games.jsonl"));
 }
 
+// A refused algorithm option or budget leaves no stream, so the corrected command then
+// runs in the same folder (it was refused as "a different run").
+TEST(TuneCommandTest, ARefusedRunLeavesNothingThatBlocksTheCorrectedOne) {
+  const std::string out = testing::FreshTestDir("tune_command").string() + "/out";
+  fs::remove_all(out);
+  const std::string head =
+      "tune --strategy chaser --tune keeper_line --against idle --population 2 "
+      "--pairs-per-candidate 1 --minutes 0.1 --seed 3 --threads 2 --validation-pairs 0 "
+      "--quiet --out " +
+      out + " ";
+  for (const char* bad : {"--budget-games 40 --algorithm-option restarts=sometimes",
+                          "--budget-games 40 --algorithm-option nope=1",
+                          "--budget-games 7"}) {  // the minimum: 2 x 2 + 2 x 2 = 8
+    const auto r = RunPitchlab(head + bad, true);
+    EXPECT_NE(r.exit_code, 0) << bad;
+    EXPECT_FALSE(fs::exists(out + "/games.jsonl")) << bad << ": " << r.out;
+  }
+  const auto small = RunPitchlab(head + "--budget-games 7", true);
+  EXPECT_NE(small.out.find("smallest meaningful budget, 8:"), std::string::npos)
+      << small.out;
+  const auto ok = RunPitchlab(head + "--budget-games 8");
+  ASSERT_EQ(ok.exit_code, 0) << ok.out;
+  EXPECT_TRUE(fs::exists(out + "/games.jsonl"));
+  fs::remove_all(out);
+}
+
 }  // namespace
 }  // namespace pitchlab

@@ -243,7 +243,10 @@ const KeyTable<TuneDef>& TuneKeys() {
     k.Number("step", &TuneDef::step, 0.3, 1e-6, 1.0,
              "the initial step, as a fraction of every range (CMA-ES sigma0)");
     k.Integer("budget_games", &TuneDef::budget_games, std::int64_t{400}, 2, 100'000'000,
-              "games the search may play (search and re-evaluation; validation is extra)")
+              "games the search may play (search and re-evaluation; validation is "
+              "extra); at least generations x (S x C + 2 x R): S = the candidates the "
+              "algorithm asks at once, C (R) = 2 x pairs (reeval pairs) x opponents, 1 "
+              "generation when S >= 2, else 2 (experiments/README.md)")
         .FlagRequired();
     k.Integer("reeval_pairs", &TuneDef::reeval_pairs, std::int64_t{0}, 0, kMaxPairs,
               "pairs per opponent when re-evaluating the incumbent (0 = pairs)");

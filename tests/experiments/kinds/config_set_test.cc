@@ -173,10 +173,17 @@ TEST(TuneMessages, TooSmallBudgetAndOneValidationPairAreExplained) {
       "tune --tune k1 --against wall --budget-games 8 --minutes 0.1 --quiet --out " + out,
       true);
   EXPECT_EQ(r.exit_code, 1) << r.out;
-  EXPECT_NE(r.out.find("budget_games: 8 games do not pay for the two candidates"),
+  // cmaes on one parameter asks 4 candidates at once; 4 pairs x 2 games x 1 opponent
+  // each, and the incumbent's and the leader's re-evaluations (8 games each).
+  EXPECT_NE(r.out.find("budget_games: 8 games are fewer than the smallest meaningful "
+                       "budget, 48: one generation of cmaes (4 candidates at once)"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("give at least 16"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("48 = 1 generation x (4 candidates x 8 games + 2 re-evaluations "
+                       "x 8 games)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("Give at least 48"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("population size"), std::string::npos) << r.out;
   r = testing::RunPitchlab(
       "tune --tune k1 --against wall --budget-games 80 --validation-pairs 1 --out " + out,

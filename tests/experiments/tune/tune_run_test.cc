@@ -284,5 +284,41 @@ TEST(TuneRunTest, BadDefinitionsFailBeforeAnyGame) {
   EXPECT_THROW(RunAndWrite(d), std::invalid_argument);
 }
 
+// A definition refused for its algorithm, its options or its budget is refused before
+// the stream's header is written: nothing in the folder blocks the corrected command.
+TEST(TuneRunTest, RefusedDefinitionsWriteNoStream) {
+  const std::string out = TempDir("refused");
+  const auto refused = [&](testing::TestTune d, const char* field) {
+    d.out_dir = out;
+    try {
+      RunAndWrite(d);
+      ADD_FAILURE() << "expected an error naming " << field;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(out + "/games.jsonl")) << field << ": a stream was written";
+  };
+  testing::TestTune d = SmallDef(out);
+  d.algorithm = "cmaez";
+  refused(d, "algorithm");
+  d = SmallDef(out);
+  d.algorithm_options = {{"restarts", "sometimes"}};
+  refused(d, "algorithm_options");
+  d = SmallDef(out);
+  d.algorithm_options = {{"popsize", "8"}};  // popsize_factor is the key
+  refused(d, "algorithm_options");
+  d = SmallDef(out);
+  d.budget_games = 23;  // one generation: 4 x 4 + 2 x 4 = 24
+  refused(d, "budget_games");
+  d = SmallDef(out);
+  d.algorithm = "nlopt_ln_bobyqa";
+  d.algorithm_options = {{"local", "nlopt_ln_cobyla"}};  // MLSL's option only
+  refused(d, "algorithm_options");
+  // The corrected definition then runs in the same folder.
+  EXPECT_NO_THROW(RunAndWrite(SmallDef(out)));
+  EXPECT_TRUE(fs::exists(out + "/games.jsonl"));
+  fs::remove_all(out);
+}
+
 }  // namespace
 }  // namespace pitchlab
