@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "base/interval_text.h"
 #include "base/json_number.h"
 #include "base/suggest.h"
 #include "base/toml_section.h"
@@ -33,6 +34,8 @@ std::string OursCell(const std::optional<stats::MeanSummary>& om) {
   if (!std::isfinite(om->ci95.lo) || !std::isfinite(om->ci95.hi)) {
     return fmt::format("{:.2f}", om->mean);
   }
+  if (IsZeroWidth((*om).ci95.lo, (*om).ci95.hi))
+    return fmt::format("{:.2f} {}", (*om).mean, kNoSpreadText);
   return fmt::format("{:.2f} [{:.2f}, {:.2f}]", om->mean, om->ci95.lo, om->ci95.hi);
 }
 

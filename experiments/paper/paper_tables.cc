@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "base/interval_text.h"
 #include "base/json_number.h"
 #include "strategies/core/spec.h"
 
@@ -30,6 +31,8 @@ std::string Cell(const std::optional<stats::MeanSummary>& om) {
   const stats::MeanSummary& m = *om;
   if (!std::isfinite(m.ci95.lo) || !std::isfinite(m.ci95.hi))
     return fmt::format("{:.2f}", m.mean);
+  if (IsZeroWidth(m.ci95.lo, m.ci95.hi))
+    return fmt::format("{:.2f} {}", m.mean, kNoSpreadText);
   return fmt::format("{:.2f} [{:.2f}, {:.2f}]", m.mean, m.ci95.lo, m.ci95.hi);
 }
 

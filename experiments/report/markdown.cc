@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "base/interval_text.h"
+
 namespace pitchlab {
 
 std::string MarkdownTable(const std::vector<std::string>& header,
@@ -24,6 +26,11 @@ std::string MarkdownTable(const std::vector<std::string>& header,
     out += "\n";
   }
   return out;
+}
+
+bool IsZeroSpread(const nlohmann::ordered_json& ci) {
+  return ci.is_array() && ci.size() == 2 && ci[0].is_number() && ci[1].is_number() &&
+         IsZeroWidth(ci[0].get<double>(), ci[1].get<double>());
 }
 
 std::string Fixed2(double v) {
@@ -48,6 +55,7 @@ std::string End(const nlohmann::ordered_json& v, bool low) {
 std::string WithInterval(const nlohmann::ordered_json& value,
                          const nlohmann::ordered_json& ci) {
   if (!ci.is_array() || ci.size() != 2) return Fixed2(value);
+  if (IsZeroSpread(ci)) return Fixed2(value) + " " + kNoSpreadText;
   return Fixed2(value) + " [" + End(ci[0], true) + ", " + End(ci[1], false) + "]";
 }
 

@@ -13,8 +13,11 @@ std::string MarkdownTable(const std::vector<std::string>& header,
 // "1.23" (two decimals); "n/a" for non-finite or null.
 std::string Fixed2(double v);
 std::string Fixed2(const nlohmann::ordered_json& v);
+// Whether `ci` is a zero-width interval [x, x] (base/interval_text.h).
+bool IsZeroSpread(const nlohmann::ordered_json& ci);
 // "1.23 [0.98, 1.48]" from a {"mean", "ci95": [lo, hi]} object (MeanJson) or from
-// a value and a two-element interval; infinite ends print as "-inf" / "inf".
+// a value and a two-element interval; infinite ends print as "-inf" / "inf"; a
+// zero-width interval as "0.00 (every sample alike: no spread to estimate)".
 std::string WithInterval(const nlohmann::ordered_json& mean_ci);
 std::string WithInterval(const nlohmann::ordered_json& value,
                          const nlohmann::ordered_json& ci);

@@ -39,6 +39,19 @@ double EloToScore(double elo) {
   return 1.0 / (1.0 + std::pow(10.0, -elo / 400.0));
 }
 
+double UnseenShareBound95(std::int64_t samples) {
+  if (samples < 1) {
+    throw std::invalid_argument("UnseenShareBound95: samples = " +
+                                std::to_string(samples) + "; need at least one");
+  }
+  return 1.0 - std::pow(0.025, 1.0 / static_cast<double>(samples));
+}
+
+Interval ZeroSpreadScoreInterval(double score, std::int64_t samples) {
+  const double q = UnseenShareBound95(samples);
+  return {score * (1.0 - q), score + (1.0 - score) * q};
+}
+
 EloSummary SummarizeScore(double score, double sample_variance, std::int64_t samples,
                           int games_per_sample, double per_game_variance_factor) {
   if (!(score >= 0.0 && score <= 1.0)) {
@@ -64,8 +77,12 @@ EloSummary SummarizeScore(double score, double sample_variance, std::int64_t sam
   out.score = score;
   out.sample_variance = sample_variance;
   out.score_stderr = std::sqrt(sample_variance / static_cast<double>(samples));
-  const double half = kZ95 * out.score_stderr;
-  out.score_ci95 = {std::max(0.0, score - half), std::min(1.0, score + half)};
+  if (sample_variance == 0.0) {
+    out.score_ci95 = ZeroSpreadScoreInterval(score, samples);
+  } else {
+    const double half = kZ95 * out.score_stderr;
+    out.score_ci95 = {std::max(0.0, score - half), std::min(1.0, score + half)};
+  }
   out.elo = ScoreToElo(score);
   out.elo_ci95 = {ScoreToElo(out.score_ci95.lo), ScoreToElo(out.score_ci95.hi)};
   // An infinite end makes the half-width infinite (also avoids inf - inf = NaN).

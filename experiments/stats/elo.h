@@ -18,8 +18,19 @@
 // - 95% intervals use the normal approximation of the mean score (z = 1.95996...) and
 //   are mapped to Elo by the monotone score -> Elo transform, as cutechess, fastchess
 //   and fishtest's get_elo do. The score interval is clipped to [0, 1]. With few
-//   samples near a perfect score this interval is too narrow (a 10-0 record gives
-//   [1, 1]); it is the convention of those tools, not an exact interval.
+//   samples near a perfect score this interval is too narrow; it is the convention of
+//   those tools, not an exact interval.
+// - Zero spread (every sample scored the same: all pairs drawn or level, all games
+//   won, ...): the normal interval would have zero width ("0.50 [0.50, 0.50]" from 4
+//   drawn pairs), which reads as certainty. Then the interval is exact instead: the
+//   share q of samples with any other outcome, 0 of n observed, is at most
+//   q+ = 1 - 0.025^(1/n) with 97.5% confidence (the Clopper-Pearson bound for zero
+//   events in n trials, C. J. Clopper and E. S. Pearson, Biometrika 26 (1934) 404-413;
+//   about 3.7 / n, the "rule of three" at 97.5%), and since every score lies in
+//   [0, 1] the mean score lies in [v (1 - q+), v + (1 - v) q+] for the observed
+//   score v: a 95% interval (2.5% each side) that is never zero-width, e.g. 4 drawn
+//   pairs give 0.50 [0.20, 0.80] and 8 pairs all won 1.00 [0.63, 1.00]. Samples with
+//   any spread keep the normal interval (unchanged).
 #pragma once
 
 #include <cstdint>
@@ -53,7 +64,8 @@ struct EloSummary {
   double score = 0.5;          // A's mean points per game, [0, 1]
   double sample_variance = 0;  // variance of one sample's per-game score (ML, 1/n)
   double score_stderr = 0;     // standard error of `score`: sqrt(variance / samples)
-  Interval score_ci95;         // score +- z * stderr, clipped to [0, 1]
+  Interval score_ci95;         // score +- z * stderr, clipped to [0, 1]; zero spread:
+                               // ZeroSpreadScoreInterval (above)
   double elo = 0;              // ScoreToElo(score)
   Interval elo_ci95;           // ScoreToElo of the score interval's ends
   // Half the width of elo_ci95: the "+/-" number cutechess, fastchess and fishtest
@@ -67,6 +79,13 @@ struct EloSummary {
   // variance it is 1, 0 or 0.5 for a score above, below or at 0.5.
   double los = 0.5;
 };
+
+// q+ = 1 - 0.025^(1/n): the 97.5% Clopper-Pearson upper bound on the share of an
+// outcome seen in none of n >= 1 samples (throws std::invalid_argument for n < 1).
+double UnseenShareBound95(std::int64_t samples);
+// The 95% interval of a mean score when all n samples scored `score` (above):
+// [score (1 - q+), score + (1 - score) q+].
+Interval ZeroSpreadScoreInterval(double score, std::int64_t samples);
 
 // Fills an EloSummary from the mean score per game, the variance of one sample's
 // per-game score, the number of samples and how many games each sample holds

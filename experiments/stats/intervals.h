@@ -5,7 +5,11 @@
 // deviation (n - 1 in the denominator) and t the exact Student quantile
 // (distributions.h), for every n >= 2: no switch to the normal quantile at some n, so
 // there is no jump in the interval (t_{0.975, 29} = 2.045 vs z = 1.960). With n = 1 the
-// spread is unknown and the interval is (-inf, +inf).
+// spread is unknown and the interval is (-inf, +inf). With n >= 2 values all equal the
+// interval is [mean, mean]: the values' range is not known here, so no sound interval
+// can be made from them; reports print such an interval as the value and "(every
+// sample alike: no spread to estimate)" (base/interval_text.h), never as "[x, x]". A
+// score, whose range [0, 1] is known, gets an exact interval instead (elo.h).
 #pragma once
 
 #include <cstdint>

@@ -188,8 +188,11 @@ KindOutput TournamentKind::RunSection(const TournamentDef& def,
         {label, num(j["elo"]),
          j["elo_ci95"][0].is_number() ? num(j["elo_ci95"][0]) : -INFINITY,
          j["elo_ci95"][1].is_number() ? num(j["elo_ci95"][1]) : INFINITY});
-    rows.push_back({std::to_string(rank++), "`" + label + "`", WithIntervalOf(j, "elo"),
-                    Fixed2(j["points"]), std::to_string(j["games"].get<std::int64_t>())});
+    // The anchor's rating is 0 by definition, not a sample without spread.
+    const std::string elo = IsZeroSpread(j["elo_ci95"]) ? Fixed2(j["elo"]) + " (anchor)"
+                                                        : WithIntervalOf(j, "elo");
+    rows.push_back({std::to_string(rank++), "`" + label + "`", elo, Fixed2(j["points"]),
+                    std::to_string(j["games"].get<std::int64_t>())});
   }
   if (!chart.items.empty())
     out.files.emplace_back("ratings.svg", IntervalChartSvg(chart));

@@ -45,5 +45,19 @@ TEST(ReportMarkdown, TablesAndIntervals) {
   EXPECT_EQ(Fixed2(NAN), "n/a");
 }
 
+// A zero-width interval (every sample alike) is not printed as one: "[0.00, 0.00]"
+// would read as certainty. Any other interval prints as before.
+TEST(ReportMarkdown, AZeroWidthIntervalSaysWhy) {
+  const nlohmann::ordered_json none = {{"mean", 100.0}, {"ci95", {100.0, 100.0}}};
+  EXPECT_EQ(WithInterval(none), "100.00 (every sample alike: no spread to estimate)");
+  EXPECT_EQ(WithInterval(0.0, {0.0, 0.0}),
+            "0.00 (every sample alike: no spread to estimate)");
+  EXPECT_EQ(WithInterval(0.5, {0.5, 0.5000001}), "0.50 [0.50, 0.50]");
+  EXPECT_EQ(WithInterval(1.0, {nullptr, nullptr}), "1.00 [-inf, inf]");
+  const nlohmann::ordered_json enc = {{"score", 0.5}, {"score_ci95", {0.5, 0.5}}};
+  EXPECT_EQ(WithIntervalOf(enc, "score"),
+            "0.50 (every sample alike: no spread to estimate)");
+}
+
 }  // namespace
 }  // namespace pitchlab

@@ -183,7 +183,9 @@ TEST(EloSummary, PairingRemovesSeedVariance) {
   // all (every pair scores 1), the trinomial sees coin flips.
   const PentanomialSummary paired = Summarize(Pentanomial{{0, 0, 40, 0, 0}});
   EXPECT_EQ(paired.elo.sample_variance, 0.0);
-  EXPECT_EQ(paired.elo.elo_error95, 0.0);
+  // No spread, but not certainty: the exact zero-spread interval (elo.h).
+  EXPECT_GT(paired.elo.elo_error95, 0.0);
+  EXPECT_TRUE(std::isfinite(paired.elo.elo_error95));
   EXPECT_EQ(paired.level_pair_ratio, 1.0);
   const TrinomialSummary games =
       Summarize(Trinomial{.wins = 40, .draws = 0, .losses = 40});
@@ -195,7 +197,11 @@ TEST(EloSummary, PerfectScoresAreInfiniteNotInvented) {
   const PentanomialSummary all_won = Summarize(Pentanomial{{0, 0, 0, 0, 10}});
   EXPECT_EQ(all_won.elo.score, 1.0);
   EXPECT_EQ(all_won.elo.elo, kInf);
-  EXPECT_EQ(all_won.elo.elo_ci95.lo, kInf);
+  // The lower end is the exact bound of 10 pairs all won: score >= 0.025^(1/10).
+  EXPECT_NEAR(all_won.elo.score_ci95.lo, std::pow(0.025, 0.1), 1e-15);
+  EXPECT_EQ(all_won.elo.score_ci95.hi, 1.0);
+  EXPECT_TRUE(std::isfinite(all_won.elo.elo_ci95.lo));
+  EXPECT_EQ(all_won.elo.elo_ci95.hi, kInf);
   EXPECT_EQ(all_won.elo.elo_error95, kInf);
   EXPECT_EQ(all_won.elo.nelo, kInf);
   EXPECT_EQ(all_won.elo.los, 1.0);
@@ -217,7 +223,46 @@ TEST(EloSummary, AllDrawsIsZeroWithNoSpread) {
   EXPECT_EQ(s.elo.nelo, 0.0);
   EXPECT_EQ(s.elo.los, 0.5);
   EXPECT_EQ(s.draw_ratio, 1.0);
-  EXPECT_EQ(s.elo.elo_error95, 0.0);
+  // 16700 games all drawn: an interval of a few thousandths around 0.5, not zero.
+  EXPECT_GT(s.elo.score_ci95.hi - s.elo.score_ci95.lo, 0.0);
+  EXPECT_LT(s.elo.score_ci95.hi - s.elo.score_ci95.lo, 0.001);
+  EXPECT_NEAR(s.elo.score_ci95.lo + s.elo.score_ci95.hi, 1.0, 1e-15);
+}
+
+// Zero spread: the Clopper-Pearson bound on the outcomes never seen, q = 1 -
+// 0.025^(1/n), and the score's range [0, 1] give [v (1 - q), v + (1 - v) q].
+TEST(EloSummary, ZeroSpreadSamplesGetAnExactIntervalNotAZeroWidthOne) {
+  // 4 pairs, all drawn (DD: class 2): "0.50 [0.50, 0.50]" before.
+  const PentanomialSummary drawn = Summarize(Pentanomial{{0, 0, 4, 0, 0}});
+  const double q4 = 1.0 - std::pow(0.025, 0.25);
+  EXPECT_EQ(drawn.elo.score, 0.5);
+  EXPECT_NEAR(drawn.elo.score_ci95.lo, 0.5 * (1.0 - q4), 1e-15);
+  EXPECT_NEAR(drawn.elo.score_ci95.hi, 0.5 + 0.5 * q4, 1e-15);
+  EXPECT_NEAR(drawn.elo.score_ci95.lo, 0.1988, 1e-4);
+  EXPECT_NEAR(drawn.elo.score_ci95.hi, 0.8012, 1e-4);
+  EXPECT_LT(drawn.elo.elo_ci95.lo, 0.0);
+  EXPECT_GT(drawn.elo.elo_ci95.hi, 0.0);
+  EXPECT_NEAR(drawn.elo.elo_ci95.lo, -drawn.elo.elo_ci95.hi, 1e-9);
+  // 8 pairs all won (a 100% gauntlet row): "[1.00, 1.00]" before.
+  const PentanomialSummary won = Summarize(Pentanomial{{0, 0, 0, 0, 8}});
+  EXPECT_NEAR(won.elo.score_ci95.lo, std::pow(0.025, 1.0 / 8), 1e-15);
+  EXPECT_NEAR(won.elo.score_ci95.lo, 0.6306, 1e-4);
+  EXPECT_EQ(won.elo.score_ci95.hi, 1.0);
+  // All lost, games (trinomial): the mirror image.
+  const TrinomialSummary lost = Summarize(Trinomial{.wins = 0, .draws = 0, .losses = 5});
+  EXPECT_EQ(lost.elo.score_ci95.lo, 0.0);
+  EXPECT_NEAR(lost.elo.score_ci95.hi, 1.0 - std::pow(0.025, 0.2), 1e-15);
+  // More samples, narrower; one sample, nearly the whole range.
+  EXPECT_LT(Summarize(Pentanomial{{0, 0, 40, 0, 0}}).elo.score_ci95.hi,
+            drawn.elo.score_ci95.hi);
+  EXPECT_NEAR(UnseenShareBound95(1), 0.975, 1e-15);
+  EXPECT_THROW(UnseenShareBound95(0), std::invalid_argument);
+  // With any spread the normal interval is unchanged: score +- z * stderr.
+  const PentanomialSummary spread = Summarize(Pentanomial{{0, 0, 3, 1, 0}});
+  const double half = kZ95 * spread.elo.score_stderr;
+  EXPECT_GT(half, 0.0);
+  EXPECT_EQ(spread.elo.score_ci95.lo, spread.elo.score - half);
+  EXPECT_EQ(spread.elo.score_ci95.hi, spread.elo.score + half);
 }
 
 TEST(Pentanomial, PairIndexFollowsTheFishtestOrder) {
