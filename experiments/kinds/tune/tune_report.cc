@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "base/interval_text.h"
 #include "base/number_format.h"
 #include "experiments/kinds/tune/tune_changes.h"
 #include "experiments/report/markdown.h"
@@ -15,7 +16,9 @@ std::string Num(const nlohmann::ordered_json& j) {
   return j.is_number() ? fmt::format("{:.3f}", j.get<double>()) : "n/a";
 }
 
+// "[lo, hi]"; a zero-width interval (samples all alike) says so instead.
 std::string Interval(const nlohmann::ordered_json& ci) {
+  if (IsZeroSpread(ci)) return kNoSpreadText;
   return "[" + Num(ci.at(0)) + ", " + Num(ci.at(1)) + "]";
 }
 
@@ -153,7 +156,62 @@ std::string Text(const TuneDef& d, const TuneResult& r) {
   return out;
 }
 
+bool Below0(const nlohmann::ordered_json& ci) {
+  return ci.is_array() && ci.size() == 2 && ci[1].is_number() && ci[1].get<double>() < 0;
+}
+
 }  // namespace
+
+TuneConclusion ConcludeTuning(const nlohmann::ordered_json& v,
+                              const std::string& use_spec,
+                              const std::string& start_spec) {
+  TuneConclusion c;
+  if (v.is_null()) {
+    c.verdict = "not validated";
+    const std::string why =
+        "no validation was run (validation_pairs = 0), so nothing shows that the tuned "
+        "point is better than the start";
+    c.text = "conclusion: " + why + "; to test it, validate `" + use_spec + "`\n";
+    c.markdown = "**Conclusion:** " + why + "; validate `" + use_spec +
+                 "` (e.g. rerun with validation_pairs) before using it.\n\n";
+    return c;
+  }
+  const auto& d = v["weighted"]["difference"];
+  const auto& h = v["head_to_head"];
+  const std::string diff =
+      fmt::format("best - start {} {} {} on fresh seeds", Num(d["mean"]),
+                  Interval(d["ci95"]), d.value("metric", std::string("per game")));
+  const std::string elo = fmt::format("head-to-head Elo against the defaults `{}` {} {}",
+                                      h["opponent"].get<std::string>(), Num(h["elo"]),
+                                      Interval(h["elo_ci95"]));
+  const bool h2h_worse = Below0(h["elo_ci95"]);
+  std::string why, advice;
+  if (d.value("improved", false) && !h2h_worse) {
+    c.verdict = "better";
+    why = "validation shows the tuned point is better than the start (" + diff +
+          ", interval above 0; " + elo + ")";
+    c.text = "conclusion: " + why + "\nuse: " + use_spec + "\n";
+    c.markdown = "**Conclusion:** " + why + ": use `" + use_spec + "`.\n\n";
+    return c;
+  }
+  if (Below0(d["ci95"]) || h2h_worse) {
+    c.verdict = "worse";
+    why = Below0(d["ci95"])
+              ? "the tuned point is worse than the start point (" + diff +
+                    ", interval entirely below 0)"
+              : "the tuned point loses to the strategy's defaults head to head (" + elo +
+                    ", interval entirely below 0)";
+  } else {
+    c.verdict = "no improvement";
+    why = "the tuning found no improvement the validation can confirm (" + diff +
+          ", not above 0)";
+  }
+  c.text = "conclusion: " + why + "\nkeep the start point: " + start_spec +
+           " (best.toml is not recommended)\n";
+  c.markdown = "**Conclusion:** " + why + ": keep the start point `" + start_spec +
+               "`; best.toml is not recommended.\n\n";
+  return c;
+}
 
 KindOutput TuneOutput(const TuneDef& def, const RunContext& c, const TuneResult& r) {
   KindOutput out;
@@ -179,9 +237,12 @@ KindOutput TuneOutput(const TuneDef& def, const RunContext& c, const TuneResult&
   if (!r.validation.is_null()) {
     md += ValidationMarkdown(r.validation);
   }
+  const TuneConclusion verdict =
+      ConcludeTuning(r.validation, UseSpec(def.strategy, c.out_dir), r.start_spec);
+  md += verdict.markdown;
   md += "![convergence](convergence.svg)\n\nTrace: trace.csv / trace.jsonl.\n";
   out.text = Text(def, r);
-  out.text += "use: " + UseSpec(def.strategy, c.out_dir) + "\n";
+  out.text += verdict.text;
   return out;
 }
 
