@@ -31,11 +31,12 @@ CmaesOptimizer::CmaesOptimizer(const OptimizerOptions& options)
   default_lambda_ = std::max(2, static_cast<int>(std::floor(base * popsize_factor)));
   step_lambda_ = default_lambda_;
   if (options.budget < 2) {
-    finished_ = true;  // CMA-ES needs at least two candidates per generation
-    default_lambda_ = 2;
+    finished_ = true;     // CMA-ES needs at least two candidates per generation
+    default_lambda_ = 2;  // (cutting it to the budget would make a run of one: refused)
+  } else {
+    default_lambda_ =
+        static_cast<int>(std::min<std::int64_t>(default_lambda_, options.budget));
   }
-  default_lambda_ =
-      static_cast<int>(std::min<std::int64_t>(default_lambda_, options.budget));
   settings_.lambda = default_lambda_;
   last_large_lambda_ = default_lambda_;
 

@@ -175,5 +175,39 @@ TEST_P(Determinism, SameSeedSameSequence) {
 INSTANTIATE_TEST_SUITE_P(AllAlgorithms, Determinism,
                          ::testing::ValuesIn(OptimizerNames()));
 
+// StepCandidates: the candidates one step asks for, whatever the budget (a tuning run
+// derives its smallest budget from it before it runs): the first batch of an uncut
+// budget has that size, and no budget makes a first batch larger.
+TEST(StepCandidates, IsTheFirstBatchOfAnUncutBudgetAndNeverDependsOnTheBudget) {
+  for (const auto& name : OptimizerNames()) {
+    for (int population : {0, 3}) {
+      SCOPED_TRACE(name + " population " + std::to_string(population));
+      OptimizerOptions big = Options(2, 1'000'000);
+      big.population = population;
+      auto opt = MakeOptimizer(name, big);
+      const std::int64_t step = opt->StepCandidates();
+      EXPECT_GE(step, 1);
+      EXPECT_EQ(static_cast<std::int64_t>(opt->Ask().size()), step);
+      for (std::int64_t budget : {std::int64_t{1}, std::int64_t{2}, step, step + 1}) {
+        OptimizerOptions o = big;
+        o.budget = budget;
+        auto small = MakeOptimizer(name, o);
+        EXPECT_EQ(small->StepCandidates(), step) << "budget " << budget;
+        EXPECT_LE(static_cast<std::int64_t>(small->Ask().size()), step)
+            << "budget " << budget;
+      }
+    }
+  }
+  // The options that set it.
+  OptimizerOptions o = Options(2, 1'000'000);
+  EXPECT_EQ(MakeOptimizer("cmaes", o)->StepCandidates(), 6);  // 4 + floor(3 ln 2)
+  o.algorithm_options = {{"popsize_factor", "2"}};
+  EXPECT_EQ(MakeOptimizer("cmaes", o)->StepCandidates(), 12);
+  o.algorithm_options = {{"points", "2"}};
+  EXPECT_EQ(MakeOptimizer("grid", o)->StepCandidates(), 4);  // the whole 2 x 2 grid
+  EXPECT_EQ(MakeOptimizer("spsa", Options(2, 1'000'000))->StepCandidates(), 2);
+  EXPECT_EQ(MakeOptimizer("random", Options(2, 1'000'000))->StepCandidates(), 10);
+}
+
 }  // namespace
 }  // namespace pitchlab
