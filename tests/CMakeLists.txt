@@ -211,6 +211,12 @@ add_test(NAME docs_paths_exist
          COMMAND ${PITCHLAB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_paths.py
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_paths_exist PROPERTIES LABELS docs)
+# The README's main-job and test commands, .ci/run and .ci/install-deps.sh agree
+# (tests/docs/check_readme_commands.py; nothing is installed).
+add_test(NAME readme_commands
+         COMMAND ${PITCHLAB_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme_commands.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(readme_commands PROPERTIES LABELS docs)
 
 # Every C and C++ file is formatted as .clang-format says (cmake/check_format.cmake): a
 # difference fails the suite, so CI fails on it.
