@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -11,6 +12,12 @@ namespace pitchlab {
 namespace {
 
 constexpr double kWidth = 760, kHeight = 440;
+constexpr double kMargin = 8;       // kept free at the canvas's right edge
+constexpr double kLegendGap = 16;   // from the frame to a legend entry's swatch
+constexpr double kLegendText = 20;  // from the swatch to its text
+constexpr int kLegendSize = 11;
+
+std::string LegendName(const Series& s) { return svg::FirstChars(s.name, 24); }
 
 void Check(const Series& s) {
   if (s.y.size() != s.x.size()) {
@@ -74,7 +81,13 @@ std::string LineChartSvg(const LineChart& chart) {
     if (std::isfinite(m.x)) svg::FiniteRange({m.x}, &xlo, &xhi, &xany);
   }
   svg::Frame f;
-  f.width = 520;
+  // The legend sits right of the frame and must end on the canvas: the frame gives up
+  // what the longest entry needs (svg::TextWidth, a bound for the font drawn).
+  double legend = 0;
+  for (const Series& s : chart.series) {
+    legend = std::max(legend, kLegendText + svg::TextWidth(LegendName(s), kLegendSize));
+  }
+  f.width = std::min(520.0, kWidth - kMargin - kLegendGap - legend - f.left);
   f.x = svg::NiceAxis(xany ? xlo : 0.0, xany ? xhi : 1.0);
   f.y = svg::NiceAxis(yany ? ylo : 0.0, yany ? yhi : 1.0);
 
@@ -113,11 +126,11 @@ std::string LineChartSvg(const LineChart& chart) {
     out += "</g>\n";
     // Legend entry, right of the frame.
     const double ly = f.top + 10 + 20 * static_cast<double>(si);
-    const double lx = f.left + f.width + 16;
+    const double lx = f.left + f.width + kLegendGap;
     out +=
         fmt::format("<rect x=\"{}\" y=\"{}\" width=\"14\" height=\"4\" fill=\"{}\"/>\n",
                     svg::Num(lx), svg::Num(ly - 4), colour);
-    out += svg::Text(lx + 20, ly, s.name.substr(0, 24), "start", 11);
+    out += svg::Text(lx + kLegendText, ly, LegendName(s), "start", kLegendSize);
   }
   for (const LineChart::XMark& m : chart.marks) {
     if (!std::isfinite(m.x)) continue;
@@ -126,7 +139,10 @@ std::string LineChartSvg(const LineChart& chart) {
         "<line class=\"mark\" x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" "
         "stroke=\"#555\" stroke-width=\"1.5\" stroke-dasharray=\"6,4\"/>\n",
         svg::Num(x), svg::Num(f.top), svg::Num(f.top + f.height));
-    out += svg::Text(x + 4, f.top + 12, m.label.substr(0, 40), "start", 11);
+    // The label right of its line, or left of it where it would leave the canvas.
+    const std::string label = svg::FirstChars(m.label, 40);
+    const bool fits = x + 4 + svg::TextWidth(label, 11) <= kWidth - kMargin;
+    out += svg::Text(fits ? x + 4 : x - 4, f.top + 12, label, fits ? "start" : "end", 11);
   }
   out += svg::Close();
   return out;

@@ -82,6 +82,40 @@ double Frame::Y(double v) const {
   return top + height - (v - y.lo) / (y.hi - y.lo) * height;
 }
 
+double TextWidth(std::string_view text, double size) {
+  // DejaVu Sans's advance widths (fonts-dejavu-core) of ' ' (32) to '~' (126), in units
+  // of 1/2048 em.
+  static constexpr int kAdvance[95] = {
+      651,  821,  942,  1716, 1303, 1946, 1597, 563,  799,  799,  1024, 1716, 651,  739,
+      651,  690,  1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 690,  690,
+      1716, 1716, 1716, 1087, 2048, 1401, 1405, 1430, 1577, 1294, 1178, 1587, 1540, 604,
+      604,  1343, 1141, 1767, 1532, 1612, 1235, 1612, 1423, 1300, 1251, 1499, 1401, 2025,
+      1403, 1251, 1403, 799,  690,  799,  1716, 1024, 1024, 1255, 1300, 1126, 1300, 1260,
+      721,  1300, 1298, 569,  569,  1186, 569,  1995, 1298, 1253, 1300, 1300, 842,  1067,
+      803,  1298, 1212, 1675, 1212, 1212, 1075, 1303, 690,  1303, 1716,
+  };
+  constexpr double kEm = 2048.0;
+  double units = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 32 && c < 127) {
+      units += kAdvance[c - 32];
+    } else if ((c & 0xC0) != 0x80) {  // the first byte of any other character
+      units += kEm;
+    }
+  }
+  return units / kEm * size;
+}
+
+std::string FirstChars(std::string_view text, std::size_t max_chars) {
+  std::size_t chars = 0, end = 0;
+  for (; end < text.size(); ++end) {
+    if ((static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) continue;
+    if (chars++ == max_chars) break;
+  }
+  return std::string(text.substr(0, end));
+}
+
 std::string Open(double width, double height, std::string_view title) {
   std::string s = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" "

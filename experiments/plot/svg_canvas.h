@@ -48,6 +48,14 @@ std::string Axes(const Frame& f, std::string_view x_label, std::string_view y_la
 std::string Text(double x, double y, std::string_view text,
                  std::string_view anchor = "start", int size = 12,
                  std::string_view extra = "");
+// The width in pixels of `text` drawn at font size `size` in DejaVu Sans (Debian's
+// sans-serif, which rsvg-convert and the browsers use here): the sum of its glyphs'
+// advance widths, read from Debian 12's DejaVuSans.ttf for ASCII; any other character
+// counts as the widest ASCII glyph (one em). Narrower fonts (Liberation Sans, Arial) fit
+// within it, so a layout that reserves this much keeps the text on the canvas.
+double TextWidth(std::string_view text, double size);
+// The first `max_chars` characters of `text` (UTF-8: never half a character).
+std::string FirstChars(std::string_view text, std::size_t max_chars);
 // The i-th colour of a fixed, colour-blind friendly palette (cycles).
 const char* Colour(std::size_t i);
 

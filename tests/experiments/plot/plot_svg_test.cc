@@ -3,12 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "experiments/plot/heatmap.h"
 #include "experiments/plot/interval_chart.h"
 #include "experiments/plot/line_chart.h"
 #include "experiments/plot/svg_canvas.h"
+#include "experiments/tune/tune_outputs.h"
 
 namespace pitchlab {
 namespace {
@@ -61,6 +65,97 @@ TEST(LineChartSvg, DrawsSeriesBandsAndSkipsNonFinite) {
   // b's NaN splits it into two subpaths of one point each.
   EXPECT_NE(svg.find("d=\"M70.00,370.00 M590.00,287.50\""), std::string::npos) << svg;
   EXPECT_EQ(svg, LineChartSvg(c));  // deterministic
+}
+
+// A number attribute `name` of the element starting at `at` (NaN when absent).
+double Attribute(const std::string& svg, std::size_t at, const std::string& name) {
+  const std::size_t end = svg.find('>', at);
+  const std::size_t p = svg.find(" " + name + "=\"", at);
+  if (p == std::string::npos || p > end) return NAN;
+  return std::stod(svg.substr(p + name.size() + 3));
+}
+
+// Every <text> (but rotated ones) and <rect> lies inside the viewBox "0 0 W H": a text's
+// box from its anchor and svg::TextWidth, its height the font size above the baseline.
+void ExpectInsideViewBox(const std::string& svg) {
+  const std::size_t vb = svg.find("viewBox=\"0 0 ");
+  ASSERT_NE(vb, std::string::npos);
+  std::istringstream dims(svg.substr(vb + 13));
+  double w = 0, h = 0;
+  dims >> w >> h;
+  ASSERT_GT(w, 0);
+  int texts = 0;
+  for (std::size_t at = svg.find("<text "); at != std::string::npos;
+       at = svg.find("<text ", at + 1)) {
+    const std::size_t open_end = svg.find('>', at);
+    if (svg.substr(at, open_end - at).find("transform=") != std::string::npos) continue;
+    const std::size_t close = svg.find("</text>", open_end);
+    std::string content = svg.substr(open_end + 1, close - open_end - 1);
+    for (const auto& [entity, ch] : {std::pair{"&amp;", "&"},
+                                     {"&lt;", "<"},
+                                     {"&gt;", ">"},
+                                     {"&quot;", "\""},
+                                     {"&apos;", "'"}}) {
+      for (std::size_t e = content.find(entity); e != std::string::npos;
+           e = content.find(entity, e)) {
+        content.replace(e, std::string(entity).size(), ch);
+      }
+    }
+    const double x = Attribute(svg, at, "x"), y = Attribute(svg, at, "y");
+    const double size = Attribute(svg, at, "font-size");
+    const double tw = svg::TextWidth(content, size);
+    const std::string head = svg.substr(at, open_end - at);
+    const double left = head.find("text-anchor=\"end\"") != std::string::npos ? x - tw
+                        : head.find("text-anchor=\"middle\"") != std::string::npos
+                            ? x - tw / 2
+                            : x;
+    EXPECT_GE(left, 0) << content;
+    EXPECT_LE(left + tw, w) << "'" << content << "' ends at " << left + tw
+                            << ", beyond the canvas's " << w;
+    EXPECT_GE(y - size, 0) << content;
+    EXPECT_LE(y, h) << content;
+    ++texts;
+  }
+  EXPECT_GT(texts, 0);
+  for (std::size_t at = svg.find("<rect "); at != std::string::npos;
+       at = svg.find("<rect ", at + 1)) {
+    const double x = Attribute(svg, at, "x"), rw = Attribute(svg, at, "width");
+    EXPECT_GE(x, 0);
+    EXPECT_LE(x + rw, w) << svg.substr(at, svg.find('>', at) - at);
+  }
+}
+
+TEST(LineChartSvg, TheConvergencePlotsLegendStaysOnTheCanvas) {
+  // The tuning run's plot: its legend "recommended, 95% band" ran 9 px off the right.
+  std::vector<ConvergencePoint> points;
+  for (int g = 1; g <= 5; ++g) {
+    ConvergencePoint p;
+    p.generation = g;
+    p.games = 100 * g;
+    p.batch_best = 0.1 * g;
+    p.recommended = 0.05 * g;
+    p.recommended_lo = p.recommended - 0.2;
+    p.recommended_hi = p.recommended + 0.2;
+    points.push_back(p);
+  }
+  const std::string svg = ConvergenceSvg(points, "principle", "goal_diff");
+  ExpectWellFormed(svg);
+  ExpectInsideViewBox(svg);
+  // Any legend text, however long, and a mark near the right edge stay on it too.
+  LineChart c;
+  c.title = "t";
+  c.series.push_back({"WWWWWWWWWWWWWWWWWWWWWWWWWWWW", {0, 1}, {0, 1}, {}, {}});
+  c.series.push_back({"é±≥ a label in UTF-8 ±±±±±", {0, 1}, {1, 0}, {}, {}});
+  c.marks.push_back({0.999, "paper: 0.75 and a long mark label"});
+  ExpectInsideViewBox(LineChartSvg(c));
+}
+
+TEST(SvgCanvas, TextWidthIsDejaVuSansAdvances) {
+  // DejaVu Sans: 'W' 2025, 'i' 569, ' ' 651 units of 2048 per em.
+  EXPECT_NEAR(svg::TextWidth("W", 2048), 2025, 1e-9);
+  EXPECT_NEAR(svg::TextWidth("i i", 11), (569 + 651 + 569) / 2048.0 * 11, 1e-9);
+  EXPECT_NEAR(svg::TextWidth("±", 10), 10, 1e-9);  // not ASCII: one em
+  EXPECT_EQ(svg::TextWidth("", 11), 0);
 }
 
 TEST(LineChartSvg, RejectsMismatchedLengths) {
