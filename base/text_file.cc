@@ -2,6 +2,7 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -227,8 +228,14 @@ void FlushStandardOutput() {
   const bool stream_ok = static_cast<bool>(std::cout);
   const bool file_ok = std::fflush(stdout) == 0 && std::ferror(stdout) == 0;
   if (!stream_ok || !file_ok) {
-    const int error = errno != 0 ? errno : EIO;
-    throw std::runtime_error("cannot write to standard output: " + Reason(error));
+    int error = errno != 0 ? errno : EIO;
+    // A write that failed earlier left no errno; a pipe whose reader has gone says so
+    // (POLLERR on its write end): "Broken pipe", not "Input/output error".
+    pollfd p{STDOUT_FILENO, POLLOUT, 0};
+    if (error == EIO && poll(&p, 1, 0) == 1 && (p.revents & POLLERR) != 0) error = EPIPE;
+    std::string text = "cannot write to standard output: " + Reason(error);
+    if (error == EPIPE) text += " (its reader closed it, e.g. `| head`)";
+    throw std::runtime_error(text);
   }
 }
 

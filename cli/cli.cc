@@ -1,6 +1,7 @@
 // The app: every registered command and every kind's shortcut, parsed once; under
 // mpirun rank 0 runs the command and the other ranks serve its games.
 #include <algorithm>
+#include <csignal>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
@@ -111,6 +112,10 @@ void SetInvocation(int argc, char** argv) {
 // Under mpirun or srun (experiments/run/mpi/cluster.h) rank 0 runs the command and the
 // other ranks serve its games; otherwise nothing differs from a plain run.
 int RunCli(int argc, char** argv) {
+  // A closed pipe on stdout (`pitchlab strategies | head -1`) is a write error that
+  // FlushStandardOutput reports (exit 1, a message on stderr), not a SIGPIPE death
+  // (exit 141). Child processes get the default back (posix_spawn's SETSIGDEF).
+  std::signal(SIGPIPE, SIG_IGN);
   std::optional<ClusterSession> cluster;
   try {
     cluster.emplace();

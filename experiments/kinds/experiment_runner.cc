@@ -74,7 +74,9 @@ ManifestInput Manifest(const ExperimentConfig& config, const RunOptions& options
 }
 
 // NAME.png beside every NAME.svg of the run (experiments/report/png_export.h); without
-// rsvg-convert, one note and the SVGs alone.
+// rsvg-convert, one note and the SVGs alone; an SVG the tool cannot render, a warning.
+// The PNG is written as every output file is: a failed write (a full disk, a folder in
+// the way) fails the run.
 void WritePngs(const std::string& dir,
                const std::vector<std::pair<std::string, std::string>>& files) {
   std::vector<std::string> svgs;
@@ -91,11 +93,14 @@ void WritePngs(const std::string& dir,
   }
   for (const std::string& svg : svgs) {
     const std::string png = svg.substr(0, svg.size() - 4) + ".png";
-    const std::string why = SvgToPng(tool, dir + "/" + svg, dir + "/" + png);
+    std::string bytes;
+    const std::string why = SvgToPngBytes(tool, dir + "/" + svg, &bytes);
     if (!why.empty()) {
       std::cerr << "pitchlab: warning: no " << png << ": " << why
                 << " (the SVG is kept)\n";
+      continue;
     }
+    WriteFileAtomically(dir + "/" + png, bytes);
   }
 }
 

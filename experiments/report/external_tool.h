@@ -3,6 +3,7 @@
 // it with its output kept away from pitchlab's own progress lines.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -18,5 +19,11 @@ std::string FindOnPath(const std::string& name);
 // or "TOOL exited with status N" / "TOOL was killed by signal N" (TOOL: the file name).
 std::string RunTool(const std::vector<std::string>& args,
                     const std::string& stderr_file = "");
+
+// The same, with the tool's standard output read into *output (at most
+// kMaxToolOutputBytes; more is an error) instead of dropped.
+inline constexpr std::size_t kMaxToolOutputBytes = std::size_t{256} << 20;
+std::string RunTool(const std::vector<std::string>& args, const std::string& stderr_file,
+                    std::string* output);
 
 }  // namespace pitchlab

@@ -31,4 +31,15 @@ std::string SvgToPng(const std::string& tool, const std::string& svg,
   return "";
 }
 
+std::string SvgToPngBytes(const std::string& tool, const std::string& svg,
+                          std::string* png) {
+  const std::string why = RunTool({tool, "--format", "png", svg}, "", png);
+  if (why.rfind("cannot ", 0) == 0) return why;
+  if (!why.empty()) return why + " on '" + svg + "'";
+  if (png->rfind("\x89PNG\r\n\x1a\n", 0) != 0) {
+    return "the output of '" + tool + "' on '" + svg + "' is no PNG";
+  }
+  return "";
+}
+
 }  // namespace pitchlab

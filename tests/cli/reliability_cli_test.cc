@@ -2,8 +2,11 @@
 // into a locked folder (naming the holder), inputs that are too large or endless,
 // sweeps with too many points however they are given, duplicate entrants, NaN and
 // negative numbers, invalid config values an override replaces; and it fails, rather
-// than exit 0, when what it prints cannot be written (/dev/full).
+// than exit 0, when what it prints cannot be written (/dev/full, a closed pipe).
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -202,6 +205,61 @@ TEST_F(ReliabilityCli, OutputThatCannotBeWrittenIsAnError) {
   EXPECT_EQ(RunTo("replay " + P("r.pitchreplay"), "/dev/full", &err), 1);
   EXPECT_EQ(RunTo("replay " + P("r.pitchreplay") + " --jsonl -", "/dev/full", &err), 1);
   EXPECT_TRUE(Contains(err, "error")) << err;
+}
+
+// `pitchlab ARGS` with stdout a pipe whose reader closed it before the first byte (as
+// `| head -1` does early) and SIGPIPE at its default action, as in a shell: the exit
+// status (-SIGNAL when killed by one) and stderr.
+int RunIntoClosedPipe(const std::vector<std::string>& args, const std::string& err_file,
+                      std::string* err) {
+  int fds[2];
+  if (pipe(fds) != 0) return -1000;
+  close(fds[0]);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
+  posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
+  sigset_t pipe_signal;
+  sigemptyset(&pipe_signal);
+  sigaddset(&pipe_signal, SIGPIPE);
+  posix_spawnattr_setsigdefault(&attr, &pipe_signal);
+  const std::string binary = std::string(PITCHLAB_BINARY_DIR) + "/pitchlab";
+  std::vector<std::string> owned = {binary};
+  owned.insert(owned.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : owned) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, binary.c_str(), &actions, &attr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  close(fds[1]);
+  if (rc != 0) return -1001;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  *err = ReadTextFile(err_file, "stderr");
+  if (WIFSIGNALED(status)) return -WTERMSIG(status);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1002;
+}
+
+TEST_F(ReliabilityCli, AClosedPipeIsAnErrorNotADeathBySignal) {
+  // The README: a write error exits 1. SIGPIPE killed pitchlab instead (a shell's 141).
+  std::string err;
+  EXPECT_EQ(RunIntoClosedPipe({"strategies"}, P("err.txt"), &err), 1) << err;
+  EXPECT_TRUE(
+      Contains(err, "pitchlab: error: cannot write to standard output: Broken pipe"))
+      << err;
+  EXPECT_EQ(RunIntoClosedPipe({"match", "--home", "chaser", "--away", "wall", "--games",
+                               "2", "--minutes", "0.05", "--quiet", "--out", P("m")},
+                              P("err.txt"), &err),
+            1)
+      << err;
+  EXPECT_TRUE(Contains(err, "Broken pipe")) << err;
+  EXPECT_TRUE(fs::exists(P("m/summary.json")));  // the run's files are all written
 }
 
 TEST_F(ReliabilityCli, DevicesAreWrittenIntoNeverReplaced) {

@@ -115,6 +115,31 @@ TEST_F(RunOutputsTest, PngBesideEverySvgOrOneNoteWithoutTheTool) {
   EXPECT_EQ(c.out.find("rsvg-convert is not installed", note + 1), std::string::npos);
 }
 
+TEST_F(RunOutputsTest, APngThatCannotBeWrittenFailsTheRun) {
+  if (std::system("command -v rsvg-convert >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "rsvg-convert (librsvg2-bin) is not installed";
+  }
+  const std::string cfg = Config("t", kTour);
+  // A folder where ratings.png goes: its write fails as a full disk's would. The run
+  // must say so and fail, not warn and exit 0.
+  fs::create_directories(dir_ / "w" / "ratings.png");
+  const auto r = testing::RunPitchlab(
+      "run " + cfg + " --quiet --out " + (dir_ / "w").string(), true);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("pitchlab: error:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find((dir_ / "w" / "ratings.png").string()), std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::is_directory(dir_ / "w" / "ratings.png"));  // nothing replaced
+  EXPECT_FALSE(fs::exists(dir_ / "w" / "manifest.json"));     // the run did not finish
+  // The same folder once the way is clear: the run completes, games resumed.
+  fs::remove(dir_ / "w" / "ratings.png");
+  const auto again = testing::RunPitchlab(
+      "run " + cfg + " --quiet --out " + (dir_ / "w").string(), true);
+  ASSERT_EQ(again.exit_code, 0) << again.out;
+  EXPECT_EQ(Read(dir_ / "w" / "ratings.png").substr(1, 3), "PNG");
+}
+
 TEST_F(RunOutputsTest, PerfectScoreGivesOneSidedBoundAndNullNotInf) {
   // chaser, not principle: against a team that never moves, principle drives the ball
   // through the standing goalkeeper, and nearly every such goal is disallowed.
