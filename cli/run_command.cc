@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "base/parse_number.h"
 #include "base/suggest.h"
@@ -12,6 +13,7 @@
 #include "cli/commands.h"
 #include "cli/run_report.h"
 #include "cli/shared_flags.h"
+#include "experiments/config/key_table.h"
 #include "experiments/kinds/experiment_runner.h"
 #include "experiments/kinds/kinds_doc.h"
 #include "experiments/kinds/seeds_summary.h"
@@ -46,17 +48,60 @@ void PrintOutcome(const RunOutcome& r, const ExperimentConfig& config, bool json
   std::cout << r.markdown << "\n" << RunReportLines(r);
 }
 
+// The seeds of --seeds (each occurrence split at ','), in order: an empty item, a seed
+// that is no whole number in [0, kMaxRunSeed] or one given twice is refused, naming it.
+std::vector<std::string> SeedList(const std::vector<std::string>& texts) {
+  std::vector<std::string> seeds;
+  for (const std::string& text : texts) {
+    std::size_t start = 0, index = 0;
+    for (;;) {
+      const std::size_t end = text.find(',', start);
+      std::string item =
+          text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+      const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+      item = b == std::string::npos ? "" : item.substr(b, e - b + 1);
+      if (item.empty()) {
+        throw std::invalid_argument("--seeds: " + EmptyItem(text, index, "seeds", ','));
+      }
+      const std::optional<std::uint64_t> v = ParseUint64(item);
+      if (!v || *v > kMaxRunSeed) {
+        throw std::invalid_argument("--seeds: seed '" + item +
+                                    "' must be a whole number from 0 to " +
+                                    std::to_string(kMaxRunSeed));
+      }
+      const std::string seed = std::to_string(*v);
+      if (std::find(seeds.begin(), seeds.end(), seed) != seeds.end()) {
+        throw std::invalid_argument("--seeds: seed " + seed + " is given twice");
+      }
+      seeds.push_back(seed);
+      if (end == std::string::npos) break;
+      start = end + 1;
+      ++index;
+    }
+  }
+  return seeds;
+}
+
 // --seeds: one run per seed into OUT/seed-N, then OUT/seeds.md and seeds.json.
 int RunSeeds(const RunCommandOptions& o, const ConfigOverrides& base) {
   // Every seed's config is checked before any game.
+  const std::vector<std::string> seeds = SeedList(o.seeds);
   std::vector<ExperimentConfig> configs;
-  for (const std::string& seed : o.seeds) {
-    if (std::count(o.seeds.begin(), o.seeds.end(), seed) > 1) {
-      throw std::invalid_argument("--seeds: seed " + seed + " is given twice");
-    }
+  for (const std::string& seed : seeds) {
     ConfigOverrides overrides = base;
     overrides.set.push_back("seed=" + seed);
     configs.push_back(LoadExperimentConfig(o.config, overrides));
+  }
+  if (o.dry_run) {  // each seed's resolved config, and no game
+    nlohmann::ordered_json all = nlohmann::ordered_json::array();
+    for (const ExperimentConfig& config : configs) {
+      const nlohmann::ordered_json resolved = ResolvedConfigJson(config);
+      all.push_back({{"seed", config.seed},
+                     {"config_hash", ConfigHash(resolved)},
+                     {"resolved", resolved}});
+    }
+    std::cout << all.dump(2) << "\n";
+    return 0;
   }
   const std::string out = o.out.empty() ? "results/" + configs.front().name : o.out;
   std::vector<SeedRun> runs;
@@ -172,9 +217,8 @@ CommandRunner AddRunCommand(CLI::App& app) {
       cmd->add_option("--seeds", o->seeds,
                       "Run once per seed (comma-separated), each into OUT/seed-N, with "
                       "OUT/seeds.md and seeds.json side by side")
-          ->delimiter(',')
-          ->allow_extra_args(false)
-          ->check(SeedText());
+          ->type_name("SEED,SEED...")
+          ->allow_extra_args(false);
   seeds->excludes(seed);
   AddQuietFlag(cmd, &o->quiet);
   AddJsonFlag(cmd, &o->json,

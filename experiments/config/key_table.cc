@@ -110,6 +110,12 @@ std::vector<std::string> SplitTrimmed(const std::string& text, char sep) {
 
 }  // namespace
 
+std::string EmptyItem(const std::string& text, std::size_t index, const char* what,
+                      char sep) {
+  return fmt::format("'{}' has an empty item, item {} ({} are separated by '{}')", text,
+                     index + 1, what, sep);
+}
+
 std::vector<FlagAssignment> DefaultFlagForm(const KeyInfo& key, const std::string& text) {
   switch (key.type) {
     case KeyType::kInteger:
@@ -120,23 +126,22 @@ std::vector<FlagAssignment> DefaultFlagForm(const KeyInfo& key, const std::strin
     case KeyType::kSpecList:
     case KeyType::kStringList: {
       std::string list = "[";
-      for (const std::string& item : SplitTrimmed(text, ';')) {
-        if (item.empty()) {
-          throw std::invalid_argument("'" + text +
-                                      "' has an empty item (specs are separated by ';')");
-        }
-        list += (list.size() > 1 ? ", " : "") + TomlString(item);
+      const std::vector<std::string> items = SplitTrimmed(text, ';');
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        if (items[i].empty())
+          throw std::invalid_argument(EmptyItem(text, i, "specs", ';'));
+        list += (list.size() > 1 ? ", " : "") + TomlString(items[i]);
       }
       return {{key.name, list + "]"}};
     }
     case KeyType::kNumberList: {
       std::string list = "[";
-      for (const std::string& item : SplitTrimmed(text, ',')) {
-        if (item.empty()) {
-          throw std::invalid_argument(
-              "'" + text + "' has an empty item (numbers are separated by ',')");
+      const std::vector<std::string> items = SplitTrimmed(text, ',');
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        if (items[i].empty()) {
+          throw std::invalid_argument(EmptyItem(text, i, "numbers", ','));
         }
-        list += (list.size() > 1 ? ", " : "") + item;
+        list += (list.size() > 1 ? ", " : "") + items[i];
       }
       return {{key.name, list + "]"}};
     }
@@ -232,7 +237,15 @@ std::vector<std::string> CheckedSpecsAt(const TomlSection& s, const std::string&
                                         std::size_t min_items,
                                         const std::string& base_dir) {
   std::vector<std::string> specs = s.Strings(key, min_items);
-  for (const std::string& spec : specs) CheckedSpecAt(s, key, spec, base_dir);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (specs[i].find_first_not_of(" \t") == std::string::npos) {
+      throw std::invalid_argument(s.At(key) +
+                                  fmt::format("entry {} is an empty spec; every "
+                                              "entry names a strategy",
+                                              i + 1));
+    }
+    CheckedSpecAt(s, key, specs[i], base_dir);
+  }
   return specs;
 }
 

@@ -91,6 +91,10 @@ struct KeyInfo {
 // reader checks them), text quoted, a spec list split at top-level ';' (a spec's own
 // text never holds one), a number list split at ','.
 std::vector<FlagAssignment> DefaultFlagForm(const KeyInfo& key, const std::string& text);
+// "'chaser;;wall' has an empty item, item 2 (specs are separated by ';')": the message
+// of every flag list that holds an empty item (`index` from 0).
+std::string EmptyItem(const std::string& text, std::size_t index, const char* what,
+                      char sep);
 
 // The table of one section type S.
 template <class S>

@@ -138,6 +138,18 @@ OpponentList ReadOpponentList(const TomlSection& s, const std::string& base_dir)
     return out;
   }
   out.specs = CheckedSpecsAt(s, "opponents", 1, base_dir);
+  // As in a pool file: an opponent given twice would count twice in silence.
+  for (std::size_t i = 0; i < out.specs.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (DisplayName(out.specs[j]) == DisplayName(out.specs[i])) {
+        throw std::invalid_argument(
+            s.At("opponents") + "opponents " + std::to_string(j + 1) + " and " +
+            std::to_string(i + 1) + " have the same name '" + DisplayName(out.specs[i]) +
+            "'; give each opponent once (a weight counts it more), or a name= of its "
+            "own");
+      }
+    }
+  }
   out.weights = s.Doubles("weights");
   if (out.weights.empty()) out.weights.assign(out.specs.size(), 1.0);
   if (out.weights.size() != out.specs.size()) {

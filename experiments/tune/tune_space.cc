@@ -303,8 +303,16 @@ std::vector<std::pair<std::string, std::string>> ParseAssignments(const std::str
 
 std::vector<TuneOpponent> ParseOpponents(const std::string& text) {
   std::vector<TuneOpponent> out;
-  for (const std::string& item : Split(text, ';')) {
-    if (item.empty()) continue;
+  const std::vector<std::string> items = Split(text, ';');
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::string& item = items[i];
+    if (item.empty()) {
+      // 'a;;b' is a typo, never one opponent fewer in silence.
+      throw std::invalid_argument(
+          fmt::format("--against: '{}' has an empty item, item {} (opponents are "
+                      "separated by ';')",
+                      text, i + 1));
+    }
     TuneOpponent o{item, 1.0};
     // A pool file (@FILE) is kept whole, its weights are the file's: the command
     // expands it (experiments/config/opponent_pool.h).

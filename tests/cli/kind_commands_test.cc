@@ -49,6 +49,18 @@ TEST(KindCommands, EmptyOrHollowEntrantListsAreClearErrorsNotCrashes) {
              "--entrants: key 'tournament.entrants': needs at least 2 entries, got 1");
 }
 
+TEST(KindCommands, AgainstWithAnEmptyItemIsRefused) {
+  const std::filesystem::path dir = testing::FreshTestDir("kind_commands_against");
+  const auto r = RunPitchlab(
+      "tune --strategy chaser --tune keeper_line --against 'idle;;wall' --budget-games "
+      "1000 --quiet --out " +
+          (dir / "t").string(),
+      true);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_HAS(r.out, "--against: 'idle;;wall' has an empty item, item 2");
+  EXPECT_FALSE(std::filesystem::exists(dir / "t" / "games.jsonl"));
+}
+
 TEST(KindCommands, ANegativeOrHugeSeedIsRefusedByEveryCommand) {
   for (const std::string cmd :
        {"match --home chaser --away idle", "tournament --entrants 'chaser;idle'",

@@ -104,6 +104,17 @@ void ReadSweepParam(const TomlSection& s, const ParamTable& table,
   }
   p.values = s.Doubles("values");
   for (double v : p.values) CheckAt(s, "values", d, v);
+  // A value given twice would be one point played twice in silence.
+  for (std::size_t i = 0; i < p.values.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (p.values[j] == p.values[i]) {
+        throw std::invalid_argument(
+            s.At("values") + fmt::format("value {} is given twice (entries {} and {}); "
+                                         "give every value once",
+                                         FormatDouble(p.values[i]), j + 1, i + 1));
+      }
+    }
+  }
   if (!p.values.empty()) {
     if (lhs)
       throw std::invalid_argument(s.At("values") +

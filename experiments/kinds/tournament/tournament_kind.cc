@@ -108,8 +108,9 @@ class TournamentKind final : public KindOf<TournamentDef> {
       k.String("anchor", &TournamentDef::anchor, "",
                "the entrant rated 0 (\"\" = the last one)")
           .JsonAs([](const TournamentDef& t) {
-            return nlohmann::ordered_json(t.anchor.empty() ? t.entrants.back()
-                                                           : t.anchor);
+            // (entrants are at least two once read; never back() of none)
+            return nlohmann::ordered_json(
+                t.anchor.empty() && !t.entrants.empty() ? t.entrants.back() : t.anchor);
           });
       return k;
     }();

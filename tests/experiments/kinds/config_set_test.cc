@@ -165,6 +165,37 @@ TEST(ConfigSet, SeedsRunOneFolderPerSeedAndACombinedSummary) {
   EXPECT_NE(dup.out.find("seed 4 is given twice"), std::string::npos) << dup.out;
 }
 
+TEST(ConfigSet, SeedsWithAnEmptyOrBadItemAreRefusedBeforeAnyGame) {
+  const fs::path dir = fs::path(PITCHLAB_BINARY_DIR) / "test_tmp" / "ConfigSetSeedsBad";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path cfg = dir / "tour.toml";
+  std::ofstream(cfg) << kTour;
+  const std::pair<const char*, const char*> cases[] = {
+      {"1,,2", "--seeds: '1,,2' has an empty item, item 2 (seeds are separated by ',')"},
+      {"1,", "--seeds: '1,' has an empty item, item 2"},
+      {",", "--seeds: ',' has an empty item, item 1"},
+      {"1,x", "--seeds: seed 'x' must be a whole number from 0 to"},
+      {"3,03", "--seeds: seed 3 is given twice"}};
+  for (const auto& [seeds, message] : cases) {
+    const auto r = testing::RunPitchlab("run " + cfg.string() + " --quiet --seeds '" +
+                                            seeds + "' --out " + (dir / "s").string(),
+                                        true);
+    EXPECT_EQ(r.exit_code, 1) << seeds << "\n" << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << seeds << "\n" << r.out;
+    EXPECT_FALSE(fs::exists(dir / "s")) << seeds;
+  }
+  // --dry-run with --seeds checks every seed's config and plays nothing.
+  const auto dry = testing::RunPitchlab(
+      "run " + cfg.string() + " --seeds 4,9 --dry-run --out " + (dir / "d").string());
+  ASSERT_EQ(dry.exit_code, 0) << dry.out;
+  const auto j = nlohmann::json::parse(dry.out);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[1]["seed"], 9);
+  EXPECT_EQ(j[1]["resolved"]["seed"], 9);
+  EXPECT_FALSE(fs::exists(dir / "d"));
+}
+
 TEST(TuneMessages, TooSmallBudgetAndOneValidationPairAreExplained) {
   const std::string out =
       (fs::path(PITCHLAB_BINARY_DIR) / "test_tmp" / "TuneMessages").string();

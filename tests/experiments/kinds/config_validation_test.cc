@@ -187,6 +187,40 @@ TEST(ConfigDefaults, ResolvedConfigHoldsEveryDefault) {
   EXPECT_NE(chaser.find("max_speed="), std::string::npos);
 }
 
+TEST(ConfigValidation, EmptyAndDuplicateListItemsAreRefusedNamingTheEntry) {
+  const std::string empty = ErrorOf(
+      "kind = \"tournament\"\n[tournament]\nentrants = [\"chaser\", \" \", "
+      "\"wall\"]\n");
+  EXPECT_NE(empty.find("exp.toml:3:12: key 'tournament.entrants': entry 2 is an empty "
+                       "spec"),
+            std::string::npos)
+      << empty;
+  const std::string tune_twice = ErrorOf(
+      "kind = \"tune\"\n[tune]\nstrategy = \"chaser\"\nparams = [\"keeper_line\"]\n"
+      "opponents = [\"idle\", \"wall\", \"idle\"]\nbudget_games = 1000\n");
+  EXPECT_NE(tune_twice.find("key 'tune.opponents': opponents 1 and 3 have the same name "
+                            "'idle'"),
+            std::string::npos)
+      << tune_twice;
+  const std::string head =
+      "kind = \"sweep\"\n[sweep]\nstrategy = \"principle\"\nopponents = [\"idle\"]\n"
+      "[[sweep.params]]\nname = \"k1\"\n";
+  const std::string values = ErrorOf(head + "values = [0.5, 1.0, 0.5]\n");
+  EXPECT_NE(values.find("key 'sweep.params[0].values': value 0.5 is given twice "
+                        "(entries 1 and 3)"),
+            std::string::npos)
+      << values;
+  EXPECT_EQ(ErrorOf(head + "values = [0.5, 1.0, 0.75]\n"), "");
+  const std::string sweep_twice = ErrorOf(
+      "kind = \"sweep\"\n[sweep]\nstrategy = \"principle\"\nopponents = [\"wall\", "
+      "\"wall(name=wall)\"]\n[[sweep.params]]\nname = \"k1\"\nvalues = [0.5]\n");
+  EXPECT_NE(
+      sweep_twice.find("key 'sweep.opponents': opponents 1 and 2 have the same name "
+                       "'wall'"),
+      std::string::npos)
+      << sweep_twice;
+}
+
 TEST(ConfigDefaults, OverridesReplaceSizeKnobs) {
   ConfigOverrides o;
   o.pairs = 3;

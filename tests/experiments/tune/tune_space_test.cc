@@ -149,6 +149,18 @@ TEST(TuneSpaceTest, CommandLineForms) {
   EXPECT_EQ(o[2].weight, 0.5);
   EXPECT_THROW(ParseOpponents("chaser:-1"), std::invalid_argument);
   EXPECT_THROW(ParseOpponents(" ; "), std::invalid_argument);
+  // An empty item is a typo, never an opponent dropped in silence.
+  for (const char* text : {"idle;;wall", "idle;", ";idle"}) {
+    try {
+      ParseOpponents(text);
+      ADD_FAILURE() << text << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("--against: '" + std::string(text) +
+                                           "' has an empty item"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 }  // namespace
