@@ -1,5 +1,6 @@
 #include "python/env_core.h"
 
+#include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -58,6 +59,17 @@ void ControlledGame::Reset(std::uint64_t seed) {
   match_ = std::make_unique<Match>(setup_->match, home, away, seed);
 }
 
+std::string NonFiniteAction(const double* action) {
+  for (int i = 0; i < kActionSize; ++i) {
+    if (std::isfinite(action[i])) continue;
+    return fmt::format(
+        "the action is not a finite number: action[{}] (robot {}, {} wheel) = {}; a NaN "
+        "or an infinity is no command (the driven team forfeits, as a C++ team does)",
+        i, i / 2, i % 2 == 0 ? "left" : "right", action[i]);
+  }
+  return "";
+}
+
 StepOutcome ControlledGame::Step(const double* action) {
   StepOutcome out;
   if (!match_ || match_->Finished()) {
@@ -68,14 +80,16 @@ StepOutcome ControlledGame::Step(const double* action) {
   TeamCommand cmd;
   for (int r = 0; r < kRobotsPerTeam; ++r) {
     double l = action[2 * r], rr = action[2 * r + 1];
-    if (setup_->normalised) {
-      // NaN stays NaN (the engine makes it 0); the rest is clipped to [-1, 1].
+    if (setup_->normalised) {  // clipped to [-1, 1]; a NaN is caught below
       l = std::isnan(l) ? l : std::clamp(l, -1.0, 1.0);
       rr = std::isnan(rr) ? rr : std::clamp(rr, -1.0, 1.0);
     }
     cmd.wheels[r] = {l * scale, rr * scale};
   }
   driven_.SetCommand(cmd);
+  if (std::string why = NonFiniteAction(action); !why.empty()) {
+    driven_.SetFailure(std::move(why));
+  }
   const auto before = match_->world().score;
   match_->Step();
   const auto after = match_->world().score;

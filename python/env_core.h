@@ -33,19 +33,35 @@ inline constexpr int kObsSize = 4 + 2 * kRobotsPerTeam * kBodyValues + 6;
 inline constexpr int kActionSize = 2 * kRobotsPerTeam;  // left, right per robot
 void WriteObservation(const TeamView& view, float* out);
 
-// A team whose commands come from outside (the last SetCommand).
+// A team whose commands come from outside (the last SetCommand). An action that is no
+// command (SetFailure: a NaN or an infinity) makes its next Decide throw TeamFailure, so
+// the driven team forfeits as a C++ plugin or SimuroSot library that returns one does
+// (strategies/foreign/plugin/plugin_team.cc): the match ends, Result().forfeit says why.
 class ExternalTeam : public Team {
  public:
   explicit ExternalTeam(std::string name) : name_(std::move(name)) {}
   void Reset(std::uint64_t) override {}
-  TeamCommand Decide(const TeamView&) override { return command_; }
+  TeamCommand Decide(const TeamView&) override {
+    if (!failure_.empty()) throw TeamFailure(failure_);
+    return command_;
+  }
   std::string Name() const override { return name_; }
-  void SetCommand(const TeamCommand& command) { command_ = command; }
+  void SetCommand(const TeamCommand& command) {
+    command_ = command;
+    failure_.clear();
+  }
+  void SetFailure(std::string why) { failure_ = std::move(why); }
 
  private:
   std::string name_;
   TeamCommand command_;
+  std::string failure_;
 };
+
+// "" when every value of `action` (kActionSize, robot-major) is finite, else the
+// forfeit's reason, naming the first value that is not ("action[3] (robot 1, right
+// wheel) = nan is not a finite number ...").
+std::string NonFiniteAction(const double* action);
 
 struct GameSetup {
   MatchConfig match;

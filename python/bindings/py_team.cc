@@ -7,10 +7,12 @@
 // released (every binding that plays games releases it), so each PyTeam takes the GIL
 // for each call into Python (creation, reset, decide, deletion). Python teams' decisions
 // are therefore serialised; the C++ side of their games runs in parallel.
+#include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <map>
 #include <mutex>
 
@@ -71,9 +73,18 @@ class PyTeam : public Strategy {
             std::string(py::str(out)));
       }
       const double* p = wheels.data();
+      // A NaN or an infinity is no command: the team forfeits, as a C++ plugin does
+      // (strategies/foreign/plugin/plugin_team.cc), never plays on with a made-up 0.
+      for (int i = 0; i < 2 * kRobotsPerTeam; ++i) {
+        if (std::isfinite(p[i])) continue;
+        throw TeamFailure(fmt::format(
+            "python team '{}' decide returned a wheel speed that is not a finite number "
+            "(robot {}, {} wheel = {})",
+            name_, i / 2, i % 2 == 0 ? "left" : "right", p[i]));
+      }
       for (int r = 0; r < kRobotsPerTeam; ++r) {
         auto scaled = [&](double v) {
-          v = v > 1.0 ? 1.0 : (v < -1.0 ? -1.0 : v);  // NaN passes: the engine zeroes it
+          v = v > 1.0 ? 1.0 : (v < -1.0 ? -1.0 : v);
           return v * view.max_wheel_speed;
         };
         cmd.wheels[r] = {scaled(p[2 * r]), scaled(p[2 * r + 1])};

@@ -68,6 +68,9 @@ class Reward:
             r = r + np.where(restart, 0.0, shaped)
         if w["energy"]:
             a = np.asarray(action, np.float64)
+            # A non-finite action forfeits the match (env.py); its step's energy is 0,
+            # never a NaN reward.
+            a = np.where(np.isfinite(a), a, 0.0)
             a = a.reshape(np.shape(r) + (-1,)) if np.ndim(r) else a.reshape(-1)
             r = r - w["energy"] * np.mean(np.square(a), axis=-1)
         return r

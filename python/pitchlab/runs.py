@@ -146,21 +146,28 @@ def _flatten(record, prefix, out):
             out[name] = value
 
 
-def _column(values, pd):
+def _is_seed(name):
+    return name == "seed" or name.endswith(".seed") or name.endswith("_seed")
+
+
+def _column(name, values, pd):
     present = [v for v in values if v is not None]
     if present and all(isinstance(v, int) and not isinstance(v, bool) for v in present):
-        big = max(present) > np.iinfo(np.int64).max
+        # Seeds are uint64 whatever their values, so that two runs' frames concatenate
+        # without a seed turning into float64 (int64 + uint64 does).
+        unsigned = _is_seed(name) or max(present) > np.iinfo(np.int64).max
         if len(present) == len(values):
-            return np.array(values, dtype=np.uint64 if big else np.int64)
-        return pd.array(values, dtype="UInt64" if big else "Int64")
+            return np.array(values, dtype=np.uint64 if unsigned else np.int64)
+        return pd.array(values, dtype="UInt64" if unsigned else "Int64")
     return values
 
 
 def read_games(path, strict=True):
     """games.jsonl (or a run folder holding it) as a pandas DataFrame: one row per game,
     the header left out (in df.attrs["header"]), statistics flattened ("home.goals",
-    "away.fouls.goalkeeper_charge"), the score as score.home / score.away, seeds as exact
-    uint64. Every line's checksum is checked by the C++ reader; a bad record raises
+    "away.fouls.goalkeeper_charge"), the score as score.home / score.away, seeds always
+    as exact uint64 (whatever their values, so that frames of two runs concatenate
+    without a seed becoming float64). Every line's checksum is checked by the C++ reader; a bad record raises
     ValueError (strict=False: the good lines before it, and df.attrs["problem"])."""
     try:
         import pandas as pd
@@ -183,7 +190,7 @@ def read_games(path, strict=True):
     for row in rows:
         for k in row:
             columns.setdefault(k, None)
-    data = {k: _column([row.get(k) for row in rows], pd) for k in columns}
+    data = {k: _column(k, [row.get(k) for row in rows], pd) for k in columns}
     df = pd.DataFrame(data, columns=list(columns))
     df.attrs["header"] = json.loads(header) if header else None
     df.attrs["problem"] = problem

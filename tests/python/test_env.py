@@ -108,3 +108,43 @@ def test_reset_without_seed_continues_the_seeded_episodes():
     a, _ = pitchlab.Env(opponent="chaser", minutes=1 / 60).reset(seed=info["seed"])
     b, _ = env.reset(seed=info["seed"])
     np.testing.assert_array_equal(a, b)
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_a_non_finite_action_forfeits_as_a_cpp_team_does(bad):
+    # A C++ plugin whose Decide returns a NaN forfeits (plugin_team.cc); the Env's
+    # driven team does the same, never plays on with the NaN made 0.
+    env = pitchlab.Env(opponent="chaser", minutes=2 / 60, control="away",
+                       reward={"goal": 1, "energy": 0.01})
+    env.reset(seed=4)
+    for _ in range(3):
+        assert not env.step(np.zeros(10))[2]
+    action = np.zeros(10)
+    action[3] = bad
+    obs, reward, terminated, truncated, info = env.step(action)
+    assert terminated and not truncated and np.isfinite(reward)
+    forfeit = info["result"]["forfeit"]
+    assert forfeit["team"] == "away" and forfeit["tick"] == 3
+    assert "action[3] (robot 1, right wheel)" in forfeit["reason"]
+    assert "not a finite number" in forfeit["reason"]
+    assert env.result()["forfeit"] == forfeit
+    # A finite action, however large, is clipped and plays on.
+    env.reset(seed=4)
+    assert not env.step(np.full(10, 1e6))[2]
+    assert env.result()["forfeit"] is None
+
+
+def test_a_nan_action_ends_only_its_own_game_in_a_vector_env():
+    venv = pitchlab.VectorEnv(2, opponent="idle", minutes=2 / 60)
+    venv.reset(seed=7)
+    actions = np.zeros((2, 5, 2))
+    actions[1, 0, 0] = np.nan
+    obs, reward, terminated, truncated, info = venv.step(actions)
+    assert list(terminated) == [False, True]
+    assert np.all(np.isfinite(reward))
+    assert info["final_info"][0] is None
+    forfeit = info["final_info"][1]["forfeit"]
+    assert forfeit["team"] == "home" and "action[0] (robot 0, left wheel)" in forfeit["reason"]
+    # The ended game was reset at once (auto-reset) and plays on.
+    obs, reward, terminated, truncated, info = venv.step(np.zeros((2, 5, 2)))
+    assert not terminated.any()

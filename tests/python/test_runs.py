@@ -55,6 +55,28 @@ def test_read_games_flat_exact_and_checked(tmp_path, source_dir):
     assert len(partial) == 2 and partial.attrs["problem"]
 
 
+def test_seeds_are_uint64_whatever_their_values(tmp_path, source_dir):
+    # A run whose seeds all fit int64 still reads them as uint64, so concatenating it
+    # with a run that has larger ones keeps every seed exact (int64 + uint64 would give
+    # float64 and corrupt them).
+    small = None
+    for seed in range(1, 40):
+        r = pitchlab.tournament(entrants=["idle", "wall"], pairs=1, minutes=0.01,
+                                seed=seed, out=str(tmp_path / f"t{seed}"), threads=1)
+        df = r.games()
+        if all(int(s) < 2**63 for s in df["seed"]):
+            small = df
+            break
+    assert small is not None, "no run with seeds below 2^63 in 39 tries"
+    assert small["seed"].dtype == np.uint64
+    big = pitchlab.read_games(source_dir / "results" / "paper_replication")
+    assert big["seed"].dtype == np.uint64 and int(big["seed"].max()) >= 2**63
+    both = pd.concat([small, big], ignore_index=True)
+    assert both["seed"].dtype == np.uint64
+    assert [int(s) for s in both["seed"]] == ([int(s) for s in small["seed"]] +
+                                              [int(s) for s in big["seed"]])
+
+
 def test_tune_from_python(tmp_path):
     r = pitchlab.tune(strategy="chaser", params=["keeper_line"], opponents=["idle"],
                       pairs=1, minutes=0.01, out=str(tmp_path / "tune"), threads=2,

@@ -91,3 +91,21 @@ def test_a_simurosot_library_runs_in_its_host_from_python():
     assert os.environ["PITCHLAB_TEAM_HOST"].endswith("pitchlab-team-host")
     game = pitchlab.play_match(f'simurosot(lib="{lib}")', "idle", seed=1, minutes=1 / 60)
     assert "forfeit" not in game
+
+
+class NanWheels(pitchlab.Team):
+    def decide(self, view):
+        out = np.zeros((5, 2))
+        if view.tick == 2:
+            out[4, 1] = np.nan
+        return out
+
+
+pitchlab.register_team("py_nan", NanWheels)
+
+
+def test_a_python_team_returning_nan_forfeits_as_a_cpp_team_does():
+    game = pitchlab.play_match("idle", "py_nan", seed=1, minutes=2 / 60)
+    assert game["forfeit"]["team"] == "away" and game["forfeit"]["tick"] == 2
+    assert "py_nan" in game["forfeit"]["reason"]
+    assert "robot 4, right wheel = nan" in game["forfeit"]["reason"]
