@@ -59,8 +59,27 @@ struct Client {
   std::string out;
   std::size_t sent = 0;
   bool answering = false;
+  Clock::time_point accepted;
   Clock::time_point last_activity;
 };
+
+// When the connection is closed unless it does something: idle, or still not asking.
+Clock::time_point Deadline(const Client& c, const PageServerLimits& limits) {
+  const Clock::time_point idle = c.last_activity + limits.idle_timeout;
+  return c.answering ? idle : std::min(idle, c.accepted + limits.request_timeout);
+}
+
+// The connection that has waited longest without a whole request (clients.end() when
+// every one is being answered): the one a new connection replaces when all are taken.
+std::vector<Client>::iterator LongestSilent(std::vector<Client>& clients) {
+  auto best = clients.end();
+  for (auto it = clients.begin(); it != clients.end(); ++it) {
+    if (!it->answering && (best == clients.end() || it->accepted < best->accepted)) {
+      best = it;
+    }
+  }
+  return best;
+}
 
 // Reads what the client sent; once its request is complete, prepares the answer.
 // Returns true when the connection is done (closed, failed or asking too much).
@@ -209,8 +228,10 @@ void PageServer::Serve(std::size_t max_answers) {
     // Done: finish the answers in flight, drop connections that asked nothing yet.
     if (!accepting) CloseWhere(clients, [](const Client& c) { return !c.answering; });
     const Clock::time_point now = Clock::now();
-    const bool listen =
-        accepting && clients.size() < limits_.max_connections && now >= accept_again;
+    // All places taken: a new connection may still replace one that asks nothing.
+    const bool room = clients.size() < limits_.max_connections ||
+                      LongestSilent(clients) != clients.end();
+    const bool listen = accepting && room && now >= accept_again;
     std::vector<pollfd> fds;
     fds.push_back({wake_pipe_[0], POLLIN, 0});
     fds.push_back({listen_fd_, static_cast<short>(listen ? POLLIN : 0), 0});
@@ -218,7 +239,7 @@ void PageServer::Serve(std::size_t max_answers) {
         now >= accept_again ? Clock::time_point::max() : accept_again;
     for (const Client& c : clients) {
       fds.push_back({c.fd, static_cast<short>(c.answering ? POLLOUT : POLLIN), 0});
-      wake = std::min(wake, c.last_activity + limits_.idle_timeout);
+      wake = std::min(wake, Deadline(c, limits_));
     }
     const int timeout_ms =
         wake == Clock::time_point::max()
@@ -235,7 +256,7 @@ void PageServer::Serve(std::size_t max_answers) {
     const Clock::time_point after = Clock::now();
     for (std::size_t i = 0; i < clients.size(); ++i) {
       Client& c = clients[i];
-      bool done = after - c.last_activity >= limits_.idle_timeout;  // idle: close it
+      bool done = after >= Deadline(c, limits_);  // idle, or never asked: close it
       if (!done && fds[i + 2].revents != 0) {
         done = c.answering ? WriteAnswer(c, &answered) : ReadRequest(c, page_);
       }
@@ -246,7 +267,9 @@ void PageServer::Serve(std::size_t max_answers) {
     }
     std::erase_if(clients, [](const Client& c) { return c.fd < 0; });
     if (listen && (fds[1].revents & POLLIN) != 0) {
-      while (clients.size() < limits_.max_connections) {
+      for (;;) {
+        const bool full = clients.size() >= limits_.max_connections;
+        if (full && LongestSilent(clients) == clients.end()) break;
         const int fd =
             accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
         if (fd < 0) {
@@ -255,9 +278,14 @@ void PageServer::Serve(std::size_t max_answers) {
           }
           break;  // EAGAIN: no more waiting; anything else: try again later
         }
+        if (full) {  // the new one takes the place of the longest silent one
+          const auto silent = LongestSilent(clients);
+          close(silent->fd);
+          clients.erase(silent);
+        }
         Client c;
         c.fd = fd;
-        c.last_activity = Clock::now();
+        c.accepted = c.last_activity = Clock::now();
         clients.push_back(std::move(c));
       }
     }

@@ -4,11 +4,13 @@
 // and 405 for any other method, closes every connection after one answer (HTTP/1.0 style)
 // and serves several connections at once from one thread with poll(), so a browser's
 // speculative extra connections never stall the page. A request may end its lines in
-// CRLF or a bare LF. Idle connections are closed after a timeout, and at most
-// max_connections are open at once (further ones wait in the listen queue), so
-// connections that send nothing can neither exhaust the file descriptors nor make the
-// server spin; when accept() fails for lack of descriptors it pauses instead of retrying
-// at once.
+// CRLF or a bare LF. A connection must send its whole request within a short timeout and
+// is closed when idle for longer, and at most max_connections are open at once: when
+// they are all taken, a new connection takes the place of the one that has waited
+// longest without asking anything (a slow or silent client never makes a real request
+// wait). So connections that send nothing can neither exhaust the file descriptors,
+// nor delay others, nor make the server spin; when accept() fails for lack of
+// descriptors it pauses instead of retrying at once.
 #pragma once
 
 #include <atomic>
@@ -22,6 +24,9 @@ struct PageServerLimits {
   // A connection that sends or takes nothing for this long is closed.
   std::chrono::milliseconds idle_timeout{10'000};
   std::size_t max_connections = 64;
+  // A connection that has not sent its whole request this long after it was accepted
+  // is closed (a browser sends it at once).
+  std::chrono::milliseconds request_timeout{2'000};
 };
 
 class PageServer {

@@ -1,7 +1,7 @@
-// The replay page server's limits (viewer/page_server.h): idle connections
-// are closed after the timeout, at most max_connections are open at once (the rest wait
-// and are served once a place is free), and a request whose lines end in a bare LF is
-// answered.
+// The replay page server's limits (viewer/page_server.h): idle connections and those
+// that never ask are closed after their timeouts, at most max_connections are open at
+// once (a new one replaces the longest silent one), a silent connection never delays a
+// real request, and a request whose lines end in a bare LF is answered.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
@@ -67,27 +67,63 @@ TEST(PageServerLimits, RequestsEndingInBareLineFeedsAreAnswered) {
   serving.join();
 }
 
-TEST(PageServerLimits, IdleConnectionsAreClosedAndTheCapMakesOthersWait) {
-  PageServer server("page", 0, PageServerLimits{200ms, 2});
+TEST(PageServerLimits, IdleConnectionsAreClosed) {
+  PageServer server("page", 0, PageServerLimits{200ms, 2, 200ms});
   std::thread serving([&server] { server.Serve(/*max_answers=*/1); });
-  // Two connections that send nothing take every place.
   const int idle1 = Connect(server.port());
   const int idle2 = Connect(server.port());
-  std::this_thread::sleep_for(50ms);
-  const auto start = std::chrono::steady_clock::now();
-  const int asking = Connect(server.port());  // waits in the listen queue
+  // Closed by the server, not left open.
+  EXPECT_EQ(ReadAll(idle1, 2000ms), "<closed>");
+  EXPECT_EQ(ReadAll(idle2, 2000ms), "<closed>");
+  const int asking = Connect(server.port());
   const std::string request = "GET / HTTP/1.1\r\n\r\n";
   ASSERT_EQ(send(asking, request.data(), request.size(), 0),
             static_cast<ssize_t>(request.size()));
-  const std::string reply = ReadAll(asking, 5000ms);
-  const auto waited = std::chrono::steady_clock::now() - start;
-  EXPECT_EQ(reply.rfind("HTTP/1.0 200 OK", 0), 0u) << reply;
-  EXPECT_GE(waited, 100ms) << "answered while both places were taken";
-  // The idle ones were closed by the server, not left open.
-  EXPECT_EQ(ReadAll(idle1, 1000ms), "<closed>");
-  EXPECT_EQ(ReadAll(idle2, 1000ms), "<closed>");
+  EXPECT_EQ(ReadAll(asking, 5000ms).rfind("HTTP/1.0 200 OK", 0), 0u);
   for (int fd : {idle1, idle2, asking}) close(fd);
   serving.join();
+}
+
+// A slowloris: connections that open and send nothing must not delay a real request,
+// whether places are left (poll serves them side by side) or all are taken (the new
+// one replaces the longest silent one). The order is checked, not the speed: the
+// answer comes while a silent connection is still open (the timeouts are a minute).
+TEST(PageServerLimits, ASilentConnectionNeverDelaysARealRequest) {
+  for (const std::size_t cap : {std::size_t{64}, std::size_t{2}}) {
+    PageServer server("page", 0, PageServerLimits{60'000ms, cap, 60'000ms});
+    std::thread serving([&server] { server.Serve(); });  // until Stop()
+    const int silent1 = Connect(server.port());
+    const int silent2 = Connect(server.port());
+    std::this_thread::sleep_for(50ms);  // both accepted, in the server's places
+    const int asking = Connect(server.port());
+    const std::string request = "GET / HTTP/1.0\r\n\r\n";
+    ASSERT_EQ(send(asking, request.data(), request.size(), 0),
+              static_cast<ssize_t>(request.size()));
+    const std::string reply = ReadAll(asking, 20'000ms);  // generous: not a speed test
+    EXPECT_EQ(reply.rfind("HTTP/1.0 200 OK", 0), 0u) << "cap " << cap << ": " << reply;
+    EXPECT_NE(reply.find("page<closed>"), std::string::npos) << reply;
+    // Answered while the newer silent connection is still open (no timeout was waited
+    // for); with two places the older one made room.
+    pollfd p{silent2, POLLIN, 0};
+    EXPECT_EQ(poll(&p, 1, 0), 0) << "cap " << cap << ": the silent connection was closed";
+    if (cap == 2) EXPECT_EQ(ReadAll(silent1, 2000ms), "<closed>");
+    server.Stop();
+    serving.join();
+    for (int fd : {silent1, silent2, asking}) close(fd);
+  }
+}
+
+TEST(PageServerLimits, AConnectionThatNeverAsksIsClosedSoon) {
+  // The request timeout, not the (long) idle one, closes a connection that asks nothing.
+  PageServer server("page", 0, PageServerLimits{60'000ms, 64, 200ms});
+  std::thread serving([&server] { server.Serve(); });
+  const int silent = Connect(server.port());
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(ReadAll(silent, 20'000ms), "<closed>");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 20'000ms);
+  server.Stop();
+  serving.join();
+  close(silent);
 }
 
 // With its file descriptors used up by idle connections, accept() fails (EMFILE) while
