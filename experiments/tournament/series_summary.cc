@@ -1,9 +1,11 @@
 #include "experiments/tournament/series_summary.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
 #include "experiments/metrics/team_metrics.h"
+#include "experiments/tournament/standings.h"
 
 namespace pitchlab {
 namespace {
@@ -89,13 +91,20 @@ namespace pitchlab {
 std::string SeriesTable(const SeriesSummary& s, const std::string& a_label,
                         const std::string& b_label) {
   std::string out;
-  out += fmt::format("{:<32} {:>20} {:>20}\n", "statistic (per game)",
-                     a_label.substr(0, 20), b_label.substr(0, 20));
+  // The two labels in 20 columns, shortened in the middle (the tail tells two libraries
+  // of one folder apart); whole, and the columns wider, when shortening made them alike.
+  const std::vector<std::string> labels = DistinctLabels({a_label, b_label}, 20);
+  const std::size_t width =
+      std::max<std::size_t>(20, std::max(labels[0].size(), labels[1].size()));
+  out += fmt::format("{:<32} {:>{}} {:>{}}\n", "statistic (per game)", labels[0], width,
+                     labels[1], width);
   auto cell = [](const StatSummary& st) {
     return fmt::format("{:.2f} ± {:.2f}", st.mean, st.sd);
   };
+  // fmt pads by characters, not bytes: "±" is one column, as the labels' are.
   for (std::size_t i = 0; i < s.a.size() && i < s.b.size(); ++i) {
-    out += fmt::format("{:<32} {:>21} {:>21}\n", s.a[i].name, cell(s.a[i]), cell(s.b[i]));
+    out += fmt::format("{:<32} {:>{}} {:>{}}\n", s.a[i].name, cell(s.a[i]), width,
+                       cell(s.b[i]), width);
   }
   out += fmt::format(
       "{} games: {} won {}, drew {}, lost {}; goal difference {:.2f} ± {:.2f}\n", s.games,

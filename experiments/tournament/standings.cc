@@ -13,6 +13,40 @@ std::string ShortName(const std::string& name, std::size_t max_chars) {
   return name.substr(0, max_chars - 1) + "~";
 }
 
+std::string MiddleShortName(const std::string& name, std::size_t max_chars) {
+  max_chars = std::max<std::size_t>(max_chars, 5);
+  if (name.size() <= max_chars) return name;
+  auto continuation = [&](std::size_t i) {
+    return i < name.size() && (static_cast<unsigned char>(name[i]) & 0xC0) == 0x80;
+  };
+  std::size_t head = (max_chars - 1) / 3;
+  std::size_t tail_from = name.size() - (max_chars - 1 - head);
+  while (head > 0 && continuation(head)) --head;  // whole characters only
+  while (tail_from < name.size() && continuation(tail_from)) ++tail_from;
+  return name.substr(0, head) + "~" + name.substr(tail_from);
+}
+
+std::vector<std::string> DistinctLabels(const std::vector<std::string>& names,
+                                        std::size_t max_chars) {
+  std::vector<std::string> labels;
+  for (const std::string& n : names) labels.push_back(MiddleShortName(n, max_chars));
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      for (std::size_t j = 0; j < names.size(); ++j) {
+        if (i == j || labels[i] != labels[j] || names[i] == names[j]) continue;
+        for (const std::size_t k : {i, j}) {
+          if (labels[k] != names[k]) {
+            labels[k] = names[k];
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+  return labels;
+}
+
 std::string EncounterStatus(const EncounterTally& t) {
   const stats::Trinomial& g = t.games();
   if (g.Games() == 0) return "";

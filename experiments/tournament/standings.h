@@ -30,4 +30,15 @@ std::string StandingsText(const std::vector<std::string>& entrants,
 // `name` cut to at most `max_chars` characters, ending in '~' when cut.
 std::string ShortName(const std::string& name, std::size_t max_chars);
 
+// `name` in at most `max_chars` bytes (at least 5), cut in the middle when longer: its
+// head, '~', and its tail, which is what tells two libraries of one folder apart
+// ("plugin(lib=/home/~/team_b.so)"); never inside a UTF-8 character.
+std::string MiddleShortName(const std::string& name, std::size_t max_chars);
+
+// Labels of `names` for a table column of `max_chars`: each MiddleShortName, except
+// that names whose shortened labels would look alike are given whole (the column
+// widens), so two different entrants never look the same.
+std::vector<std::string> DistinctLabels(const std::vector<std::string>& names,
+                                        std::size_t max_chars);
+
 }  // namespace pitchlab

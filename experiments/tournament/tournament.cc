@@ -216,14 +216,23 @@ std::string TournamentTable(const TournamentResult& r) {
   std::stable_sort(ratings.begin(), ratings.end(), [](const auto* a, const auto* b) {
     return (*a)["elo"].template get<double>() > (*b)["elo"].template get<double>();
   });
-  int rank = 1;
+  // Each entrant by its name= (else its spec), shortened in the middle to 40 columns
+  // unless that would make two look alike (the column widens instead).
+  std::vector<std::string> names;
   for (const auto* j : ratings) {
+    names.push_back(j->value("name", (*j)["spec"].get<std::string>()));
+  }
+  const std::vector<std::string> labels = DistinctLabels(names, 40);
+  std::size_t width = 40;
+  for (const std::string& l : labels) width = std::max(width, l.size());
+  int rank = 1;
+  for (std::size_t k = 0; k < ratings.size(); ++k) {
+    const auto* j = ratings[k];
     const double elo = (*j)["elo"].get<double>();
-    out +=
-        fmt::format("  {:>2}. {:<40} {:>8.1f}  [{:.1f}, {:.1f}]  {:g}/{} points\n",
-                    rank++, (*j)["spec"].get<std::string>().substr(0, 40), elo,
-                    (*j)["elo_ci95"][0].get<double>(), (*j)["elo_ci95"][1].get<double>(),
-                    (*j)["points"].get<double>(), (*j)["games"].get<std::int64_t>());
+    out += fmt::format("  {:>2}. {:<{}} {:>8.1f}  [{:.1f}, {:.1f}]  {:g}/{} points\n",
+                       rank++, labels[k], width, elo, (*j)["elo_ci95"][0].get<double>(),
+                       (*j)["elo_ci95"][1].get<double>(), (*j)["points"].get<double>(),
+                       (*j)["games"].get<std::int64_t>());
   }
   if (!r.forfeits.empty()) out += "\n" + r.forfeits.Text(r.entrants);
   return out;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/cli_runner.h"
 #include "tests/test_dir.h"
@@ -59,6 +60,38 @@ TEST(KindCommands, AgainstWithAnEmptyItemIsRefused) {
   EXPECT_EQ(r.exit_code, 1) << r.out;
   EXPECT_HAS(r.out, "--against: 'idle;;wall' has an empty item, item 2");
   EXPECT_FALSE(std::filesystem::exists(dir / "t" / "games.jsonl"));
+}
+
+// The console's tables show each entrant by its name= and never cut two entrants'
+// specs into the same text.
+TEST(KindCommands, ConsoleTablesShowNamesAndDistinctLabels) {
+  const std::filesystem::path dir = testing::FreshTestDir("kind_commands_labels");
+  const std::string a = "chaser(name=fast_one,max_speed=1.5)";
+  const std::string b =
+      "chaser(keeper_line=0.05,keeper_reach=0.17,position_gain=3,heading_gain=11)";
+  const std::string c =
+      "chaser(keeper_line=0.05,keeper_reach=0.17,position_gain=3,heading_gain=13)";
+  const auto t =
+      RunPitchlab("tournament --entrants '" + a + ";" + b + ";" + c +
+                  "' --pairs 1 --minutes 0.02 --quiet --out " + (dir / "t").string());
+  ASSERT_EQ(t.exit_code, 0) << t.out;
+  const std::string standings = t.out.substr(t.out.find("Standings"));
+  EXPECT_HAS(standings, ". fast_one ");
+  EXPECT_EQ(standings.find(a), std::string::npos) << standings;
+  // b and c differ only at the end: their standings lines' labels must differ.
+  std::vector<std::string> labels;
+  std::istringstream lines(standings);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find(". chaser(") == 4)         // "   2. chaser(...": a standings row
+      labels.push_back(line.substr(6, 40));  // the label, not the rank
+  }
+  ASSERT_EQ(labels.size(), 2u) << standings;
+  EXPECT_NE(labels[0], labels[1]) << standings;
+  const auto m = RunPitchlab("match --home '" + a + "' --away '" + b +
+                             "' --games 2 --minutes 0.02 --quiet");
+  ASSERT_EQ(m.exit_code, 0) << m.out;
+  const std::string header = m.out.substr(m.out.find("statistic (per game)"));
+  EXPECT_HAS(header.substr(0, header.find('\n')), "fast_one");
 }
 
 TEST(KindCommands, ANegativeOrHugeSeedIsRefusedByEveryCommand) {

@@ -7,6 +7,7 @@
 #include "experiments/metrics/team_metrics.h"
 #include "experiments/paper/paper_tables.h"
 #include "experiments/tournament/series_summary.h"
+#include "strategies/core/display_name.h"
 
 namespace pitchlab {
 namespace {
@@ -32,7 +33,7 @@ std::string SeriesConsoleText(const SeriesConsole& c) {
       "{} vs {}: {} game(s) of {} min, seed {} (side-swapped pairs: {} at home in even "
       "games)\n",
       s.home, s.away, games, c.run.minutes, c.run.seed, s.home);
-  out += SeriesTable(Summarize(c.games.stats), s.home, s.away);
+  out += SeriesTable(Summarize(c.games.stats), DisplayName(s.home), DisplayName(s.away));
   if (const auto paper = Paper(c)) {
     out += fmt::format(
                "\nThe paper's Tables 2-4 (10 games of 5 min) beside ours ({} games):\n",

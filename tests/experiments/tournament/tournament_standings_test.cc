@@ -1,6 +1,7 @@
 // The standings text of progress lines, on scripted tallies.
 #include <gtest/gtest.h>
 
+#include "experiments/tournament/series_summary.h"
 #include "experiments/tournament/standings.h"
 
 namespace pitchlab {
@@ -80,6 +81,61 @@ TEST(Standings, ManyEntrantsStayWithinTheLimit) {
   // Entrant 0 won all its 11 games; it leads.
   EXPECT_EQ(text.rfind("top: principle(k1=0.05) 11/11", 0), 0u) << text;
   EXPECT_NE(text.find("more"), std::string::npos) << text;
+}
+
+TEST(TableLabels, CutInTheMiddleSoThatTwoLibrariesOfOneFolderDiffer) {
+  const std::string a = "plugin(lib=/home/someone/teams/build/release/team_a.so)";
+  const std::string b = "plugin(lib=/home/someone/teams/build/release/team_b.so)";
+  // Cut at the end (the old way) the two look the same; in the middle they do not.
+  EXPECT_EQ(a.substr(0, 40), b.substr(0, 40));
+  const std::string sa = MiddleShortName(a, 20), sb = MiddleShortName(b, 20);
+  EXPECT_EQ(sa.size(), 20u);
+  EXPECT_NE(sa, sb);
+  EXPECT_EQ(sa, "plugin~se/team_a.so)");
+  EXPECT_EQ(MiddleShortName("chaser", 20), "chaser");
+  // Never inside a UTF-8 character (each "é" is two bytes).
+  const std::string accents = "ééééééééééééééééééééé";
+  const std::string cut = MiddleShortName(accents, 10);
+  EXPECT_LE(cut.size(), 10u);
+  EXPECT_EQ(cut.size() % 2, 1u) << cut;  // whole characters and the '~'
+
+  // Labels that a cut would make alike are given whole.
+  const std::string c = "principle(k1=0.8,possession_distance=0.09,swap_margin=0.0601)";
+  const std::string d = "principle(k1=0.9,possession_distance=0.09,swap_margin=0.0601)";
+  ASSERT_EQ(MiddleShortName(c, 20), MiddleShortName(d, 20));
+  const std::vector<std::string> labels = DistinctLabels({c, d, "wall", a}, 20);
+  EXPECT_EQ(labels[0], c);
+  EXPECT_EQ(labels[1], d);
+  EXPECT_EQ(labels[2], "wall");
+  EXPECT_EQ(labels[3], MiddleShortName(a, 20));  // distinct already: stays short
+}
+
+TEST(TableLabels, SeriesTableShowsDistinctLabelsInAlignedColumns) {
+  SeriesSummary s;
+  s.games = 2;
+  s.a = {{"goals", 1.0, 0.5}};
+  s.b = {{"goals", 2.0, 0.25}};
+  const std::string a = "plugin(lib=/home/someone/teams/build/release/team_a.so)";
+  const std::string b = "plugin(lib=/home/someone/teams/build/release/team_b.so)";
+  const std::string text = SeriesTable(s, a, b);
+  EXPECT_NE(text.find(MiddleShortName(a, 20)), std::string::npos) << text;
+  EXPECT_NE(text.find(MiddleShortName(b, 20)), std::string::npos) << text;
+  // Header and rows end in the same column (fmt pads "±" as one character).
+  const std::string header = text.substr(0, text.find('\n'));
+  const std::string row = text.substr(
+      header.size() + 1, text.find('\n', header.size() + 1) - header.size() - 1);
+  auto columns = [](const std::string& line) {
+    std::size_t n = 0;
+    for (const char ch : line) n += (static_cast<unsigned char>(ch) & 0xC0) != 0x80;
+    return n;
+  };
+  EXPECT_EQ(columns(header), columns(row)) << text;
+  // Two specs that a cut makes alike widen the columns instead.
+  const std::string c = "principle(k1=0.8,possession_distance=0.09,swap_margin=0.0601)";
+  const std::string d = "principle(k1=0.9,possession_distance=0.09,swap_margin=0.0601)";
+  const std::string wide = SeriesTable(s, c, d);
+  EXPECT_NE(wide.find(c), std::string::npos) << wide;
+  EXPECT_NE(wide.find(d), std::string::npos) << wide;
 }
 
 }  // namespace
