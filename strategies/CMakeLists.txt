@@ -30,9 +30,14 @@ add_library(pitchlab_sdk STATIC
             ${PROJECT_SOURCE_DIR}/engine/field_geometry.cc)
 set_target_properties(pitchlab_sdk PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME sdk)
 target_compile_features(pitchlab_sdk PUBLIC cxx_std_20)
+# Installed, the headers are PREFIX/include/pitchlab/<path in the tree>: a team includes
+# <pitchlab/strategies/foreign/plugin/plugin_sdk.h> (PREFIX/include, as the header says),
+# and the SDK's headers include each other by their path in the tree (PREFIX/include/
+# pitchlab), as in the build tree.
 target_include_directories(pitchlab_sdk PUBLIC
                            $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                           $<INSTALL_INTERFACE:include/pitchlab>)
+                           $<INSTALL_INTERFACE:include/pitchlab>
+                           $<INSTALL_INTERFACE:include>)
 # Statics of inline functions and templates stay private to each copy of a team
 # library loaded into one process (isolate=none; strategies/foreign/simurosot/README.md).
 target_compile_options(pitchlab_sdk INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-fno-gnu-unique>)

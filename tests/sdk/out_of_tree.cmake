@@ -1,6 +1,7 @@
 # The SDK end to end, as a user would use it (tests/CMakeLists.txt, sdk_out_of_tree):
 #   cmake --install BUILD_DIR --prefix WORK_DIR/prefix
 #   cmake -S EXAMPLE_DIR -B WORK_DIR/build -DCMAKE_PREFIX_PATH=WORK_DIR/prefix; build
+#   a file with the header's documented #include <pitchlab/...> compiles against it
 #   prefix/bin/pitchlab strategies --lib keeper_striker.so | check | match | tune
 # Each step must succeed and say what it should; any failure fails the test with the
 # step's output.
@@ -25,6 +26,22 @@ step("install" "" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 step("configure the example" "" ${CMAKE_COMMAND} -S ${EXAMPLE_DIR} -B ${build} -G ${GENERATOR}
      -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix})
 step("build the example" "" ${CMAKE_COMMAND} --build ${build})
+# The include the SDK header documents, <pitchlab/strategies/foreign/plugin/plugin_sdk.h>,
+# compiles against the installed package (the example includes it by its path in the
+# tree, which the build tree has too).
+set(include_check ${WORK_DIR}/include_check)
+file(WRITE ${include_check}/CMakeLists.txt
+     "cmake_minimum_required(VERSION 3.25)\nproject(include_check LANGUAGES CXX)\n"
+     "find_package(pitchlab 0.1 REQUIRED)\n"
+     "add_library(include_check OBJECT team.cc)\n"
+     "target_link_libraries(include_check PRIVATE pitchlab::sdk)\n")
+file(WRITE ${include_check}/team.cc
+     "#include <pitchlab/strategies/foreign/plugin/plugin_sdk.h>\n"
+     "const pitchlab::ParamTable& Table() { static const pitchlab::ParamTable t; return t; }\n")
+step("configure the documented include" "" ${CMAKE_COMMAND} -S ${include_check}
+     -B ${include_check}/build -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release
+     -DCMAKE_PREFIX_PATH=${prefix})
+step("compile the documented include" "" ${CMAKE_COMMAND} --build ${include_check}/build)
 set(lib ${build}/keeper_striker.so)
 set(pitchlab ${prefix}/bin/pitchlab)
 step("strategies --lib" "approach +double .* yes" ${pitchlab} strategies --lib ${lib})

@@ -1,9 +1,12 @@
-// Writing a team outside pitchlab: one class deriving from Strategy (strategies/
-// strategy.h), its parameters declared in a ParamTable (strategies/core/params.h) exactly
-// as the built-in teams declare theirs, and one line that exports it:
+// Writing a team outside pitchlab: one class deriving from Strategy
+// (strategies/core/strategy.h), its parameters declared in a ParamTable
+// (strategies/core/params.h) exactly as the built-in teams declare theirs, and one line
+// that exports it:
 //
-//   #include <pitchlab/strategies/foreign/plugin/plugin_sdk.h>     (installed:
-//   find_package(pitchlab))
+//   #include <pitchlab/strategies/foreign/plugin/plugin_sdk.h>
+//
+// (installed: find_package(pitchlab) and pitchlab::sdk give PREFIX/include; the form
+// "strategies/foreign/plugin/plugin_sdk.h" works too, installed and in the tree)
 //
 //   const pitchlab::ParamTable& MyParams() {
 //     static const pitchlab::ParamTable t =
