@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/text_file.h"
 #include "experiments/kinds/experiment_runner.h"
 #include "experiments/kinds/kind_of.h"
 #include "experiments/run/game_run.h"
@@ -115,6 +116,31 @@ TEST(KindRegistry, EveryKindResolvesToItsTablesKeys) {
   EXPECT_EQ(FindKind("nosuch"), nullptr);
   // A second kind of one name is a programming error.
   EXPECT_THROW(RegisterKind(std::make_unique<EchoKind>()), std::logic_error);
+}
+
+// Every list of the kinds in the docs names every registered kind (sprt was missing
+// from some). The help texts and docs/config.md are made from the registry itself.
+TEST(KindRegistry, EveryDocumentedListOfKindsNamesEveryKind) {
+  const std::pair<const char*, const char*> lists[] = {
+      {"README.md", "kinds/<kind>/"},
+      {"experiments/README.md", "| `kind` |"},
+      {"docs/commands.md", "Runs one experiment config (TOML; kinds"},
+      {"docs/architecture.md", " ← kinds ← kinds/"},
+      {"docs/config.md", "| `kind` |"}};
+  for (const auto& [file, marker] : lists) {
+    const std::string text =
+        ReadTextFile(std::string(PITCHLAB_SOURCE_DIR) + "/" + file, "doc");
+    const std::size_t at = text.find(marker);
+    ASSERT_NE(at, std::string::npos) << file << " has no line with '" << marker << "'";
+    const std::size_t begin = text.rfind('\n', at) + 1;
+    const std::string line = text.substr(begin, text.find('\n', at) - begin);
+    for (const std::string& kind : KindNames()) {
+      if (kind.rfind("test_", 0) == 0) continue;  // kinds of the tests
+      EXPECT_NE(line.find(kind), std::string::npos)
+          << file << ": the list of kinds misses '" << kind << "':\n"
+          << line;
+    }
+  }
 }
 
 }  // namespace
