@@ -31,8 +31,8 @@ std::string StandingsText(const std::vector<std::string>& entrants,
 std::string ShortName(const std::string& name, std::size_t max_chars);
 
 // `name` in at most `max_chars` bytes (at least 5), cut in the middle when longer: its
-// head, '~', and its tail, which is what tells two libraries of one folder apart
-// ("plugin(lib=/home/~/team_b.so)"); never inside a UTF-8 character.
+// head, '~', and its tail, which is what tells two libraries of one folder apart (their
+// file names end the spec); never inside a UTF-8 character.
 std::string MiddleShortName(const std::string& name, std::size_t max_chars);
 
 // Labels of `names` for a table column of `max_chars`: each MiddleShortName, except
