@@ -106,7 +106,9 @@ TEST(PageServerLimits, ASilentConnectionNeverDelaysARealRequest) {
     // for); with two places the older one made room.
     pollfd p{silent2, POLLIN, 0};
     EXPECT_EQ(poll(&p, 1, 0), 0) << "cap " << cap << ": the silent connection was closed";
-    if (cap == 2) EXPECT_EQ(ReadAll(silent1, 2000ms), "<closed>");
+    if (cap == 2) {
+      EXPECT_EQ(ReadAll(silent1, 2000ms), "<closed>");
+    }
     server.Stop();
     serving.join();
     for (int fd : {silent1, silent2, asking}) close(fd);
