@@ -9,6 +9,8 @@ packages=(
   build-essential cmake ninja-build git
   libbox2d-dev libeigen3-dev libnlopt-cxx-dev libtbb-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev libtomlplusplus-dev
+  # zlib: compressed game streams (games.jsonl.gz, experiments/run/stream/).
+  zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   # The format check (ctest format_check: every C and C++ file as .clang-format says).
   clang-format

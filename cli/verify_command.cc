@@ -1,8 +1,10 @@
 // `pitchlab verify DIR [--games K] [--seed N]`: checks a run's folder as fishtest checks
 // its workers (experiments/run/stream/stream_verify.h): every line of DIR/games.jsonl
-// (checksum, fields, job order), the manifest's game count, and K games chosen from the
-// run's seed played again, each of which must reproduce its line exactly. Exit 1 on
-// any problem.
+// (or games.jsonl.gz: checksum, fields, job order), every game against the schedule the
+// header defines (its teams and seed; none beyond it, none missing), the manifest's
+// game count, and K games chosen from the run's seed played again, each of which must
+// reproduce its line exactly. Every problem is listed (the first kMaxListed of them, and
+// how many there are); exit 1 on any.
 #include <fmt/format.h>
 
 #include <iostream>
@@ -12,10 +14,14 @@
 #include "base/parse_number.h"
 #include "cli/commands.h"
 #include "cli/shared_flags.h"
+#include "experiments/kinds/kind.h"
 #include "experiments/run/stream/folder_verify.h"
 
 namespace pitchlab {
 namespace {
+
+// The most problems printed one by one; the rest are counted.
+constexpr std::size_t kMaxListed = 20;
 
 struct VerifyCommandOptions {
   std::string dir;
@@ -29,11 +35,21 @@ int RunVerify(const VerifyCommandOptions& o) {
   options.games = o.games;
   options.threads = o.threads;
   if (!o.seed.empty()) options.seed = ParseUint64OrThrow(o.seed, "--seed");
+  options.schedule_of = StreamScheduleOfAnyKind;
   const FolderVerification v = VerifyRunFolder(o.dir, options);
   const VerifyReport& report = v.report;
   const std::string& stream = v.stream;
   std::cout << fmt::format("{}: {} games, every line's checksum and fields checked\n",
                            stream, report.games);
+  std::cout << (report.schedule_checked
+                    ? fmt::format(
+                          "schedule: every game's job, teams and seed checked "
+                          "against the header's schedule of {}{} games{}\n",
+                          report.schedule_may_end_early ? "up to " : "",
+                          report.schedule_games,
+                          report.schedule_may_end_early ? " (the run may end early)" : "")
+                    : std::string("schedule: none to check (the run's games depend on "
+                                  "its results, as a tuning run's)\n"));
   std::cout << fmt::format(
       "played again: {} game(s) chosen with seed {}{}\n", report.replayed.size(),
       report.seed, report.replayed.empty() ? "" : " (jobs " + [&] {
@@ -49,7 +65,12 @@ int RunVerify(const VerifyCommandOptions& o) {
         report.replays_checked);
   }
   for (const std::string& n : report.notes) std::cout << "note: " << n << "\n";
-  for (const std::string& p : report.problems) std::cout << "problem: " << p << "\n";
+  for (std::size_t i = 0; i < report.problems.size() && i < kMaxListed; ++i)
+    std::cout << "problem: " << report.problems[i] << "\n";
+  if (report.problems.size() > kMaxListed) {
+    std::cout << fmt::format("... and {} more problem(s), not listed\n",
+                             report.problems.size() - kMaxListed);
+  }
   if (!report.ok()) {
     std::cout << fmt::format("FAILED: {} problem(s)\n", report.problems.size());
     return 1;
@@ -65,9 +86,10 @@ CommandRunner AddVerifyCommand(CLI::App& app) {
   auto o = std::make_shared<VerifyCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "verify",
-      "Verify a run's folder: check every line of its games.jsonl (checksums, fields, "
-      "order) and play K of its games again (chosen from the run's seed); each must "
-      "reproduce its line. Exit 1 on any problem");
+      "Verify a run's folder: check every line of its games.jsonl or games.jsonl.gz "
+      "(checksums, fields, order, each game's teams and seed against the run's "
+      "schedule) and play K of its games again (chosen from the run's seed); each must "
+      "reproduce its line. Lists every problem; exit 1 on any");
   cmd->add_option("dir", o->dir, "The run's output folder (or its games.jsonl)")
       ->required();
   cmd->add_option("--games", o->games, "Games to play again (all when the run has fewer)")

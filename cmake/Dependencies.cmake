@@ -17,6 +17,7 @@ pitchlab_require(nlohmann_json nlohmann-json3-dev) # JSON output, replays' JSONL
 pitchlab_require(CLI11 libcli11-dev)              # the pitchlab command line
 pitchlab_require(fmt libfmt-dev)                  # formatted tables and messages
 pitchlab_require(tomlplusplus libtomlplusplus-dev) # experiment configs, parameter files
+pitchlab_require(ZLIB zlib1g-dev)                 # compressed game streams (games.jsonl.gz)
 
 # Open MPI (Debian 'libopenmpi-dev', 'openmpi-bin'), optional: `mpirun -np N pitchlab ...`
 # spreads a run's games over ranks (experiments/run/mpi/). On when found; without it the

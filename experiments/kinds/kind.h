@@ -16,6 +16,7 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -24,6 +25,7 @@
 #include "base/toml_section.h"
 #include "experiments/config/key_table.h"
 #include "experiments/run/run_context.h"
+#include "experiments/run/stream/stream_schedule.h"
 
 namespace pitchlab {
 
@@ -117,6 +119,14 @@ class Kind {
                                            std::uint64_t seed) const;
   // Its shortcut command, if it has one.
   virtual const KindShortcut* shortcut() const { return nullptr; }
+  // The schedule a game stream's header "run" defines, when it is a header this kind
+  // writes (`pitchlab verify` checks every line against it: stream_schedule.h);
+  // nullopt for another kind's, and for a kind whose games depend on their results.
+  virtual std::optional<StreamSchedule> StreamScheduleOf(
+      const nlohmann::ordered_json& run, const nlohmann::ordered_json* first_game) const {
+    (void)run, (void)first_game;
+    return std::nullopt;
+  }
   // `pitchlab run --seeds`: the numbers of a run's summary (its part of summary.json) a
   // reader compares across seeds, and their table in seeds.md (by default a row per seed
   // linking its folder: seeds_tables.h has the shared forms).
@@ -130,6 +140,10 @@ class Kind {
 bool RegisterKind(std::unique_ptr<Kind> kind);
 // The kind `name`, or null.
 const Kind* FindKind(std::string_view name);
+// The schedule of a game stream's header, from the kind that wrote it (nullopt: none
+// says it is its, or the run has no fixed schedule): Kind::StreamScheduleOf of each.
+std::optional<StreamSchedule> StreamScheduleOfAnyKind(
+    const nlohmann::ordered_json& run, const nlohmann::ordered_json* first_game);
 // Every kind, by name.
 std::vector<const Kind*> Kinds();
 std::vector<std::string> KindNames();

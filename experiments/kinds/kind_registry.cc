@@ -44,6 +44,15 @@ const Kind* FindKind(std::string_view name) {
   return it == Registry().end() ? nullptr : it->second.get();
 }
 
+std::optional<StreamSchedule> StreamScheduleOfAnyKind(
+    const nlohmann::ordered_json& run, const nlohmann::ordered_json* first_game) {
+  for (const auto& [name, kind] : Registry()) {
+    if (std::optional<StreamSchedule> s = kind->StreamScheduleOf(run, first_game))
+      return s;
+  }
+  return std::nullopt;
+}
+
 std::vector<const Kind*> Kinds() {
   std::vector<const Kind*> out;
   for (const auto& [name, kind] : Registry()) out.push_back(kind.get());

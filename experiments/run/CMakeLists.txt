@@ -3,4 +3,4 @@
 # and progress.
 pitchlab_layer(pitchlab_run DIRS experiments/run experiments/run/stream experiments/run/replays
                LAYERS pitchlab_strategies pitchlab_metrics pitchlab_engine pitchlab_base
-               LIBS TBB::tbb fmt::fmt nlohmann_json::nlohmann_json)
+               LIBS TBB::tbb fmt::fmt nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -63,6 +63,15 @@ class SeriesKind final : public KindOf<SeriesSection> {
     return "one home spec against one away spec, `pairs` side-swapped pairs: every "
            "statistic with its interval, the paper's tables beside ours on request";
   }
+  // The header RunSection writes: its two entrants, its pairs, or its first "games".
+  std::optional<StreamSchedule> StreamScheduleOf(
+      const nlohmann::ordered_json& run, const nlohmann::ordered_json*) const override {
+    if (!run.is_object() || run.value("kind", "") != "series") return std::nullopt;
+    StreamSchedule s = StreamScheduleBase(run);
+    s.encounters = RoundRobin(2);
+    if (run.contains("games")) s.games = run.at("games").get<std::int64_t>();
+    return s;
+  }
   nlohmann::ordered_json SeedsHeadline(const nlohmann::ordered_json& s) const override {
     return EncounterHeadline(s.value("all", nlohmann::ordered_json::object()));
   }

@@ -88,6 +88,22 @@ class SprtKind final : public KindOf<SprtSection> {
     return "an SPRT of a candidate against a baseline on side-swapped pairs, as fishtest "
            "runs it: pairs until the log-likelihood ratio crosses a bound (or `pairs`)";
   }
+  // The header RunSection writes: one encounter of `max_pairs` pairs, ended early when
+  // the test decided. The header holds the two teams' resolved specs only; the lines
+  // name them as the run was given them, so their names are the first line's.
+  std::optional<StreamSchedule> StreamScheduleOf(
+      const nlohmann::ordered_json& run,
+      const nlohmann::ordered_json* first_game) const override {
+    if (!run.is_object() || run.value("kind", "") != "sprt" || first_game == nullptr)
+      return std::nullopt;
+    StreamSchedule s = StreamScheduleBase(run, "max_pairs", /*with_entrants=*/false);
+    const bool swapped = first_game->at("side") == 1;
+    s.entrants = {first_game->at(swapped ? "away" : "home").get<std::string>(),
+                  first_game->at(swapped ? "home" : "away").get<std::string>()};
+    s.encounters = RoundRobin(2);
+    s.may_end_early = true;
+    return s;
+  }
   nlohmann::ordered_json SeedsHeadline(const nlohmann::ordered_json& s) const override {
     nlohmann::ordered_json h = EncounterHeadline(s);
     if (s.contains("sprt")) h["result"] = s["sprt"].value("result", std::string());

@@ -63,6 +63,23 @@ class SweepKind final : public KindOf<SweepSection> {
     return "every point of a grid or Latin hypercube over a strategy's parameters and "
            "match conditions against opponents: points.csv, curves and heatmaps";
   }
+  // The header SweepHeader writes: the points (each a candidate) then the opponents
+  // (whose resolved texts follow the base's), a gauntlet.
+  std::optional<StreamSchedule> StreamScheduleOf(
+      const nlohmann::ordered_json& run, const nlohmann::ordered_json*) const override {
+    if (!run.is_object() || run.value("kind", "") != "sweep") return std::nullopt;
+    StreamSchedule s = StreamScheduleBase(run);
+    if (!run.contains("resolved") || !run.at("resolved").is_array() ||
+        run.at("resolved").size() < 2 ||
+        run.at("resolved").size() - 1 >= s.entrants.size()) {
+      throw std::runtime_error(
+          "'run.resolved' does not hold the base and the opponents of 'run.entrants'");
+    }
+    const int n = static_cast<int>(s.entrants.size());
+    const int opponents = static_cast<int>(run.at("resolved").size()) - 1;
+    s.encounters = Gauntlet(n, n - opponents);
+    return s;
+  }
   nlohmann::ordered_json SeedsJson(const KindSection& s,
                                    std::uint64_t seed) const override {
     nlohmann::ordered_json j = Kind::SeedsJson(s, seed);

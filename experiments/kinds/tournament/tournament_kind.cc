@@ -42,6 +42,18 @@ class TournamentKind final : public KindOf<TournamentDef> {
     return "a round robin (or gauntlet) between strategy specs: crosstable, Elo with "
            "intervals, ratings";
   }
+  // The header RunTournament writes (experiments/tournament/tournament.cc): a round
+  // robin, or a gauntlet of its first "candidates".
+  std::optional<StreamSchedule> StreamScheduleOf(
+      const nlohmann::ordered_json& run, const nlohmann::ordered_json*) const override {
+    const std::string kind = run.is_object() ? run.value("kind", "") : "";
+    if (kind != "round_robin" && kind != "gauntlet") return std::nullopt;
+    StreamSchedule s = StreamScheduleBase(run);
+    const int n = static_cast<int>(s.entrants.size());
+    s.encounters =
+        kind == "gauntlet" ? Gauntlet(n, run.value("candidates", 0)) : RoundRobin(n);
+    return s;
+  }
   // Every entrant's rating per seed: a row per entrant, a column per seed.
   nlohmann::ordered_json SeedsHeadline(const nlohmann::ordered_json& s) const override {
     nlohmann::ordered_json h = nlohmann::ordered_json::object();

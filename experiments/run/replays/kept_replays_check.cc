@@ -49,6 +49,12 @@ KeptReplaysReport CheckKeptReplays(const std::string& dir,
       report.problems.push_back(fmt::format("{}: the stream has no game {}", path, job));
       continue;
     }
+    if (hashes[static_cast<std::size_t>(job)].empty()) {
+      // Its game has no good line (a bad one, reported as such): nothing to match.
+      report.problems.push_back(
+          fmt::format("{}: game {} has no good line in the stream to match", path, job));
+      continue;
+    }
     try {
       const Replay replay = ReadReplay(path);
       const std::string hash = fmt::format("{:016x}", replay.match_hash);

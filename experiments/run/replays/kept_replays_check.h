@@ -15,8 +15,8 @@ struct KeptReplaysReport {
 };
 
 // Checks every job-N.pitchreplay in `dir` (nothing when `dir` does not exist);
-// `hashes[N]` is game N's "hash" from the stream (16 hex digits). Other files in the
-// folder are ignored.
+// `hashes[N]` is game N's "hash" from the stream (16 hex digits; "" when the stream has
+// no good line of game N). Other files in the folder are ignored.
 KeptReplaysReport CheckKeptReplays(const std::string& dir,
                                    const std::vector<std::string>& hashes);
 

@@ -23,6 +23,9 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+// The kept replays are matched to the games of job numbers below this.
+constexpr std::int64_t kMaxHashedJobs = std::int64_t{1} << 26;
+
 // The definitions the header names for the specs its lines use: a line names a team as
 // the run named it (e.g. "principle(params=best.toml)"), the header also holds what
 // that resolved to when the run was made, which is what must be played again (the
@@ -116,10 +119,10 @@ bool TimedOut(const Json& line) {
              std::string::npos;
 }
 
-// Every record checked; the lines of the jobs in `chosen` collected.
+// The good lines that are the `chosen`-th good lines of the stream (ascending).
 std::vector<Json> ReadChosen(const std::string& path,
                              const std::vector<std::int64_t>& chosen) {
-  StreamReader reader(path);
+  StreamReader reader(path, /*to_the_end=*/true);
   std::vector<Json> lines;
   Json game;
   std::size_t next = 0;
@@ -154,16 +157,72 @@ std::vector<std::int64_t> ChooseGames(std::int64_t n, std::int64_t count,
 
 VerifyReport VerifyStream(const std::string& path, const VerifyOptions& options) {
   VerifyReport report;
-  StreamReader reader(path);
+  StreamReader reader(path, /*to_the_end=*/true);
   if (!reader.has_header()) {
     throw std::runtime_error("'" + path +
                              "' has no complete header line: nothing to verify");
   }
+  // Every line read, every bad one reported; the good ones against the schedule.
+  std::optional<Schedule> schedule;
+  std::int64_t schedule_games = 0;
+  bool may_end_early = false;
+  bool asked = false;
+  std::int64_t last_job = -1;
   Json game;
-  std::vector<std::string> hashes;  // of every good line, for the kept replays
-  while (reader.Next(&game)) hashes.push_back(game.at("hash").get<std::string>());
+  std::vector<std::string> hashes;  // by job number, for the kept replays
+  std::size_t reader_problems = 0;  // those of reader.problems() moved to the report
+  auto take_reader_problems = [&] {
+    for (; reader_problems < reader.problems().size(); ++reader_problems)
+      report.problems.push_back(reader.problems()[reader_problems]);
+  };
+  while (reader.Next(&game)) {
+    take_reader_problems();  // in file order: those of the lines before this one
+    const std::int64_t job = game.at("job").get<std::int64_t>();
+    if (job < kMaxHashedJobs) {  // a job number far beyond any run's: reported below
+      if (job >= static_cast<std::int64_t>(hashes.size()))
+        hashes.resize(static_cast<std::size_t>(job) + 1);
+      hashes[static_cast<std::size_t>(job)] = game.at("hash").get<std::string>();
+    }
+    if (!asked && options.schedule_of) {
+      asked = true;
+      try {
+        if (const std::optional<StreamSchedule> s =
+                options.schedule_of(reader.header().at("run"), &game)) {
+          schedule.emplace(s->Build());
+          schedule_games = s->size();
+          may_end_early = s->may_end_early;
+        }
+      } catch (const std::exception& e) {
+        report.problems.push_back(
+            path + ":1: the header does not define a schedule: " + std::string(e.what()));
+      }
+    }
+    last_job = std::max(last_job, job);
+    if (schedule) {
+      if (const std::string d = ScheduleDifference(*schedule, schedule_games, game);
+          !d.empty()) {
+        report.problems.push_back(fmt::format("{}:{}: {}", path, reader.line(), d));
+      }
+    }
+  }
+  take_reader_problems();
   report.games = reader.games();
-  if (!reader.problem().empty()) report.problems.push_back(reader.problem());
+  if (schedule) {
+    report.schedule_checked = true;
+    report.schedule_games = schedule_games;
+    report.schedule_may_end_early = may_end_early;
+    if (last_job + 1 < schedule_games && !may_end_early) {
+      const std::string missing = fmt::format(
+          "{}: the run's schedule has {} games; the stream ends at game {} (games {} to "
+          "{} are missing)",
+          path, schedule_games, last_job, last_job + 1, schedule_games - 1);
+      if (options.finished) {
+        report.problems.push_back(missing);
+      } else {
+        report.notes.push_back(missing + ": an unfinished run (no manifest)");
+      }
+    }
+  }
   if (!options.replay_dir.empty()) {
     KeptReplaysReport kept = CheckKeptReplays(options.replay_dir, hashes);
     report.replays_checked = kept.checked;

@@ -1,5 +1,8 @@
 // Verifying a run from its game stream, as fishtest verifies its workers: every record
-// is checked (checksum, fields, job numbers: stream_reader.h), and K games chosen from
+// is checked (checksum, fields, job numbers: stream_reader.h, read to the end so that
+// every bad line is reported), every game line against the schedule its header defines
+// (stream_schedule.h: the game of its job number, with that game's teams and seed; no
+// game beyond the schedule, none missing from a finished run), and K games chosen from
 // the run's seed are played again from their own lines (the teams' specs, the seed, the
 // run's match config from the header) and must give the same line: hash, score and
 // every statistic. `pitchlab verify DIR` runs it.
@@ -9,6 +12,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "experiments/run/stream/stream_schedule.h"
 
 namespace pitchlab {
 
@@ -22,13 +27,22 @@ struct VerifyOptions {
   // The folder the run read its specs' relative paths from (a lib= file; its config's
   // folder, the manifest's "specs_folder"); "" = the current directory.
   std::string specs_dir;
+  // The schedule the header defines (null, or nullopt from it: a run without a fixed
+  // schedule, such as a tuning run's: only the lines themselves are checked).
+  StreamScheduleOf schedule_of;
+  // The run is finished (its folder has a manifest): every game of its schedule must be
+  // in the stream, unless the run may end early.
+  bool finished = false;
 };
 
 struct VerifyReport {
-  std::int64_t games = 0;              // good game lines in the stream
-  std::uint64_t seed = 0;              // the seed the games were chosen with
-  std::vector<std::int64_t> replayed;  // job numbers played again, ascending
-  std::int64_t replays_checked = 0;    // kept replay files read and matched
+  std::int64_t games = 0;               // good game lines in the stream
+  std::uint64_t seed = 0;               // the seed the games were chosen with
+  std::vector<std::int64_t> replayed;   // job numbers played again, ascending
+  std::int64_t replays_checked = 0;     // kept replay files read and matched
+  bool schedule_checked = false;        // every line checked against the schedule
+  std::int64_t schedule_games = 0;      // the games of the schedule (when checked)
+  bool schedule_may_end_early = false;  // an SPRT's: its stream may be a prefix
   std::vector<std::string> problems;  // each damaged record or mismatch, "FILE:LINE: ..."
   std::vector<std::string> notes;     // differences not counted (time-out forfeits)
   bool ok() const { return problems.empty(); }
