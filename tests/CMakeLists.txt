@@ -158,14 +158,17 @@ set_tests_properties(sdk_out_of_tree PROPERTIES TIMEOUT 120 LABELS sdk)
 add_subdirectory(fuzz)
 add_subdirectory(experiments/run/mpi)
 
-# Every committed result whose games are committed is verified as fishtest verifies its
-# workers: every line's checksum and fields, and 2 games (chosen from the run's seed)
-# played again (`pitchlab verify`). A stream written before checksums is refused by
-# verify ("predates checksums"); such a test is reported as skipped until the result
-# is regenerated.
-file(GLOB result_streams CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/results/*/games.jsonl)
-foreach(stream IN LISTS result_streams)
-  get_filename_component(result_dir ${stream} DIRECTORY)
+# Every committed result (every results/*/ with a manifest) is verified as fishtest
+# verifies its workers: every line's checksum and fields, every game's teams and seed
+# against the run's schedule, and 2 games (chosen from the run's seed) played again
+# (`pitchlab verify`, bounded by --games: a full replay of the largest takes minutes).
+# Its games are its games.jsonl, or the games.jsonl.gz of one too large to commit plain
+# (`pitchlab compress`); a folder with neither fails, saying so. A stream written before
+# checksums is refused by verify ("predates checksums"); such a test is reported as
+# skipped until the result is regenerated.
+file(GLOB result_manifests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/results/*/manifest.json)
+foreach(manifest IN LISTS result_manifests)
+  get_filename_component(result_dir ${manifest} DIRECTORY)
   get_filename_component(result_name ${result_dir} NAME)
   add_test(NAME verify_results_${result_name}
            COMMAND pitchlab verify ${result_dir} --games 2 --threads 2)

@@ -157,7 +157,8 @@ def _column(values, pd):
 
 
 def read_games(path, strict=True):
-    """games.jsonl (or a run folder holding it) as a pandas DataFrame: one row per game,
+    """games.jsonl (or games.jsonl.gz, or a run folder holding either: the plain one
+    when both are there) as a pandas DataFrame: one row per game,
     the header left out (in df.attrs["header"]), statistics flattened ("home.goals",
     "away.fouls.goalkeeper_charge"), the score as score.home / score.away, seeds as exact
     uint64. Every line's checksum is checked by the C++ reader; a bad record raises
@@ -169,7 +170,10 @@ def read_games(path, strict=True):
                           "python3-pandas)") from None
     path = os.fspath(path)
     if os.path.isdir(path):
-        path = os.path.join(path, "games.jsonl")
+        plain = os.path.join(path, "games.jsonl")
+        compressed = plain + ".gz"
+        path = compressed if not os.path.exists(plain) and os.path.exists(compressed) \
+            else plain
     header, lines, problem = _core.read_stream(path)
     if problem and strict:
         raise ValueError(problem + " (read_games(..., strict=False) loads the good lines "

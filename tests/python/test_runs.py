@@ -55,6 +55,21 @@ def test_read_games_flat_exact_and_checked(tmp_path, source_dir):
     assert len(partial) == 2 and partial.attrs["problem"]
 
 
+def test_read_games_of_a_compressed_stream(tmp_path, source_dir):
+    # A committed result too large to commit plain keeps games.jsonl.gz (`pitchlab
+    # compress`): read_games reads it, file or folder, as the plain stream.
+    import gzip
+    src = source_dir / "results" / "paper_replication" / "games.jsonl"
+    folder = tmp_path / "run"
+    folder.mkdir()
+    (folder / "games.jsonl.gz").write_bytes(gzip.compress(src.read_bytes()))
+    plain = pitchlab.read_games(src)
+    for path in [folder, folder / "games.jsonl.gz"]:
+        df = pitchlab.read_games(path)
+        assert df.attrs["header"] == plain.attrs["header"]
+        assert df.equals(plain)
+
+
 def test_tune_from_python(tmp_path):
     r = pitchlab.tune(strategy="chaser", params=["keeper_line"], opponents=["idle"],
                       pairs=1, minutes=0.01, out=str(tmp_path / "tune"), threads=2,

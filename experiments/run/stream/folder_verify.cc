@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "base/text_file.h"
+#include "experiments/run/stream/stream_gzip.h"
 
 namespace pitchlab {
 namespace {
@@ -49,8 +50,29 @@ void CheckManifest(const std::string& dir, VerifyReport* report) {
       g["played"].get<std::int64_t>() + g["resumed"].get<std::int64_t>();
   if (total != report->games) {
     report->problems.push_back(
-        fmt::format("{}: says the run has {} games, games.jsonl holds {}", path, total,
-                    report->games));
+        fmt::format("{}: says the run has {} games, its stream holds {} good lines", path,
+                    total, report->games));
+  }
+}
+
+// A folder holding both forms of its stream: the compressed one must be the plain one's
+// (else it is stale: compressed before the run was resumed or extended).
+void CheckCompressedCopy(const std::string& dir, VerifyReport* report) {
+  const std::string gz = dir + "/" + kCompressedStreamFile;
+  const std::string plain = dir + "/" + kStreamFile;
+  std::error_code ec;
+  if (!std::filesystem::exists(gz, ec) || !std::filesystem::exists(plain, ec)) return;
+  std::string unpacked;
+  try {
+    unpacked = GunzipFile(gz);
+  } catch (const std::runtime_error& e) {
+    report->problems.push_back(e.what());
+    return;
+  }
+  if (unpacked != ReadTextFile(plain, "game stream", unpacked.size() + 1)) {
+    report->problems.push_back(fmt::format(
+        "{}: is not {} compressed (a stale copy: run `pitchlab compress {}` again)", gz,
+        kStreamFile, dir));
   }
 }
 
@@ -61,20 +83,24 @@ FolderVerification VerifyRunFolder(const std::string& target, VerifyOptions opti
   const std::string dir =
       is_dir ? target : std::filesystem::path(target).parent_path().string();
   FolderVerification v;
-  v.stream = is_dir ? target + "/games.jsonl" : target;
+  v.stream = is_dir ? FolderStreamPath(target) : target;
   if (!std::filesystem::exists(v.stream)) {
     throw std::runtime_error(
-        "'" + target +
-        "' has no games.jsonl: nothing to verify (a run's folder keeps its games "
-        "there; a folder whose games were not kept, such as a committed tuning run's, "
-        "can only be checked by running its config again)");
+        "'" + target + "' has no " + kStreamFile + " (nor " + kCompressedStreamFile +
+        "): nothing to verify (a run's folder keeps its games there; a committed "
+        "result keeps them compressed: `pitchlab compress DIR` writes " +
+        kCompressedStreamFile + " from " + kStreamFile + ")");
   }
   if (is_dir) {
     options.replay_dir = target + "/replays";
     options.specs_dir = SpecsFolder(target);
+    options.finished = std::filesystem::exists(target + "/manifest.json");
   }
   v.report = VerifyStream(v.stream, options);
-  if (is_dir) CheckManifest(dir, &v.report);
+  if (is_dir) {
+    CheckManifest(dir, &v.report);
+    CheckCompressedCopy(dir, &v.report);
+  }
   return v;
 }
 

@@ -13,6 +13,7 @@
 
 #include "base/text_file.h"
 #include "experiments/metrics/team_stats_json.h"
+#include "experiments/run/stream/stream_gzip.h"
 #include "experiments/run/stream/stream_record.h"
 #include "strategies/core/spec.h"
 
@@ -124,6 +125,13 @@ GameStream::GameStream(std::string path, const nlohmann::ordered_json& run,
   const nlohmann::ordered_json header = Header(run);
   const std::string header_line = SealRecord(header) + "\n";
   struct stat st {};
+  // Only the compressed form (a committed result's, stream_gzip.h): the run resumes
+  // from its games, appended to a plain copy (the compressed file is left as it is).
+  const std::string compressed = path_ + ".gz";
+  if (lstat(path_.c_str(), &st) != 0 && lstat(compressed.c_str(), &st) == 0) {
+    WriteFileAtomically(path_, GunzipFile(compressed));
+    from_compressed_ = compressed;
+  }
   if (lstat(path_.c_str(), &st) != 0 || HoldsOnlyStartOf(path_, header_line)) {
     WriteFileAtomically(path_, header_line);  // the file holds its header or nothing
     fd_ = OpenRegularForAppend(path_);
@@ -157,6 +165,12 @@ std::string GameStream::KeepCutOff(std::int64_t offset, std::int64_t line) const
 // Checks the header and the game lines; cuts the file at the first bad one.
 void GameStream::Resume(const nlohmann::ordered_json& header) {
   StreamReader reader(path_);
+  if (reader.compressed()) {
+    throw std::runtime_error(fmt::format(
+        "'{}' is gzip-compressed; a run appends to a plain stream. Name it '{}.gz' (a "
+        "run then resumes from a plain copy), or decompress it",
+        path_, path_));
+  }
   if (!reader.has_header()) {
     throw std::runtime_error(fmt::format(
         "'{}' is empty or cut inside its first line, and that is not the start of this "

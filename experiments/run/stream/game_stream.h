@@ -28,6 +28,15 @@
 // then left untouched. A file holding nothing but the start of this run's header (a
 // disk full while creating it) is started over.
 //
+// A folder that holds only the compressed stream, PATH.gz (a committed result's:
+// stream_gzip.h), is resumed from it: its content is written to PATH first (the .gz is
+// left as it is) and read back as above. A compressed file at PATH itself is refused.
+//
+// Games beyond the run: a stream holding more games than the run asks for (a
+// well-sealed line after its schedule's last game: another run's data) is refused
+// (GameRun::CheckNoGamesBeyond), as fastchess and fishtest refuse to resume onto
+// foreign data; the file is left untouched.
+//
 // Extending a run: a header that differs only in `growable` keys of "run" (the pairs of
 // a pair-major schedule, whose earlier games keep their job numbers and seeds) that
 // have grown is the same run made larger. Its game lines are kept, its header line is
@@ -78,6 +87,10 @@ class GameStream {
 
   // Games already in the file when it was opened (the good ones).
   std::int64_t existing_games() const { return existing_; }
+  // Of those, the ones ReadExisting has returned.
+  std::int64_t read_games() const { return read_; }
+  // The compressed stream the file was written from when it was opened ("" if none).
+  const std::string& from_compressed() const { return from_compressed_; }
   // What was cut off the end of the file when it was opened, "" when nothing was.
   const std::string& recovery() const { return recovery_; }
   // What the run was extended from ("pairs 2 -> 4", "entrants 3 -> 4"), "" when it was
@@ -124,6 +137,7 @@ class GameStream {
   std::int64_t last_offset_ = 0;  // where the line ReadExisting returned last starts
   std::string recovery_;
   std::string extended_;
+  std::string from_compressed_;
   std::vector<std::string> growable_;
   std::vector<std::string> appendable_;
   std::function<void()> before_start_over_;
