@@ -79,6 +79,10 @@ GameRun::GameRun(const nlohmann::ordered_json& header, GameRunOptions options)
   if (!stream_->recovery().empty()) {
     std::cerr << "pitchlab: warning: " << stream_->recovery() << "\n";
   }
+  if (!stream_->from_compressed().empty()) {
+    std::cerr << "pitchlab: resuming from '" << stream_->from_compressed()
+              << "' (its games written to '" << stream_->path() << "')\n";
+  }
   // Teams that run foreign code work in folders of their own under OUT/scratch while
   // this run plays (strategies/foreign/scratch_dir.h).
   previous_scratch_root_ = SetScratchRoot(options_.out_dir + "/scratch");
@@ -90,6 +94,15 @@ GameRun::~GameRun() {
   SetScratchRoot(previous_scratch_root_);
   std::error_code ec;
   std::filesystem::remove(options_.out_dir + "/scratch", ec);  // only when empty
+}
+
+void GameRun::CheckNoGamesBeyond(std::int64_t games_of_run) const {
+  if (stream_ == nullptr || stream_->existing_games() <= games_of_run) return;
+  throw std::runtime_error(fmt::format(
+      "{}:{}: the stream holds {} games, but this run has {}: the lines from here on are "
+      "games the run does not ask for (another run's); refusing to resume onto them. "
+      "Use another --out folder, or delete the file to start over",
+      stream_->path(), games_of_run + 2, stream_->existing_games(), games_of_run));
 }
 
 // The stream's lines are checked already (stream_reader.h); this checks that the game
@@ -291,10 +304,12 @@ GamesPlayed PlaySchedule(const Schedule& schedule, const nlohmann::ordered_json&
                          const std::string& label, const GameSink& sink,
                          const Progress::StatusFn& status) {
   GameRun run(header, options);
+  run.CheckNoGamesBeyond(schedule.size());  // before any game
   Progress bar(label, schedule.size() - std::min(run.stored(), schedule.size()),
                progress);
   run.ShowProgress(&bar, status);
   run.Play(schedule, sink);
+  run.CheckNoGamesBeyond(run.games());  // a run that stopped early (an SPRT decided)
   bar.Finish(status ? status() : std::string());
   return {run.played(), run.resumed(), run.replays_selected()};
 }

@@ -78,6 +78,10 @@ class GameRun {
     std::int64_t first, last;
   };
   bool Play(const std::vector<Part>& parts, const GameSink& sink);
+  // Throws std::runtime_error when the stream holds games the run did not ask for (a
+  // line after the last game the run took or played: another run's): call when the
+  // run has played its last game. The stream is left untouched.
+  void CheckNoGamesBeyond(std::int64_t games_of_run) const;
   // Tells `progress` of every game played from now on (not of resumed ones), with
   // `status` as its status text when given.
   void ShowProgress(Progress* progress, Progress::StatusFn status = {}) {

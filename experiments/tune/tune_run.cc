@@ -574,6 +574,7 @@ TuneResult RunTune(const TuneDef& def, const RunContext& ctx) {
   GameRun run(loop.Header(), ctx.RunnerOptions({"budget_games"}));
   run.ShowProgress(&progress);
   TuneResult r = loop.Run(&run, &progress);
+  run.CheckNoGamesBeyond(run.games());  // its stream holds no game it did not ask for
   progress.Finish();
   return r;
 }

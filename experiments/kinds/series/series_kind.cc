@@ -189,6 +189,7 @@ KindOutput SeriesKind::RunSection(const SeriesSection& s, const RunContext& c) c
   SeriesGames console;  // the console report's per-game view
   KindOutput out;
   GameRun game_run(run, c.RunnerOptions({"pairs", "games"}));
+  game_run.CheckNoGamesBeyond(games);  // before any game
   Progress progress("series", games - std::min(game_run.stored(), games),
                     c.progress && games > 1);
   game_run.ShowProgress(&progress);
