@@ -1,6 +1,7 @@
 // `pitchlab verify DIR` (experiments/run/stream/stream_verify.h): every record checked, K
 // games chosen from the run's seed played again and compared with their lines, kept
 // replays read and matched to their games' hashes; anything wrong is named and exits 1.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "base/text_file.h"
+#include "experiments/run/stream/stream_gzip.h"
 #include "experiments/run/stream/stream_record.h"
 #include "experiments/run/stream/stream_verify.h"
 #include "tests/cli_runner.h"
@@ -38,14 +40,47 @@ class VerifyCommand : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = testing::FreshTestDir("verify_command");
-    const auto r = testing::RunPitchlab(
-        "match --home chaser --away wall --games 6 --minutes 0.05 --seed 3 --quiet "
-        "--keep-replays first:2 --out " +
-        Out() + " --replay-dir " + Out() + "/replays");
+    const auto r = testing::RunPitchlab(Match());
     ASSERT_EQ(r.exit_code, 0) << r.out;
   }
   std::string Out() const { return (dir_ / "out").string(); }
   std::string Stream() const { return Out() + "/games.jsonl"; }
+  // The stream's lines, the header first.
+  std::vector<std::string> Lines() const { return LinesOf(Stream()); }
+  static std::vector<std::string> LinesOf(const std::string& path) {
+    std::istringstream in(ReadTextFile(path, "stream"));
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  }
+  void Write(const std::vector<std::string>& lines) const {
+    std::string text;
+    for (const std::string& l : lines) text += l + "\n";
+    WriteFileAtomically(Stream(), text);
+  }
+  // A line with one field changed, resealed so that its checksum holds.
+  static std::string Changed(const std::string& line, const std::string& key,
+                             const nlohmann::ordered_json& value) {
+    nlohmann::ordered_json game;
+    EXPECT_EQ(OpenRecord(line, &game), "");
+    game[key] = value;
+    return SealRecord(game);
+  }
+  // The same match with other games: `args` in place of "--games 6 --seed 3".
+  std::vector<std::string> OtherRun(const std::string& name,
+                                    const std::string& args) const {
+    const std::string out = (dir_ / name).string();
+    const auto r =
+        testing::RunPitchlab("match --home chaser --away wall --minutes 0.05 --quiet " +
+                             args + " --out " + out);
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    return LinesOf(out + "/games.jsonl");
+  }
+  std::string Match() const {
+    return "match --home chaser --away wall --games 6 --minutes 0.05 --seed 3 --quiet "
+           "--keep-replays first:2 --out " +
+           Out() + " --replay-dir " + Out() + "/replays";
+  }
   testing::CliResult Verify(const std::string& args) const {
     return testing::RunPitchlab("verify " + args, /*merge_stderr=*/true);
   }
@@ -108,6 +143,242 @@ TEST_F(VerifyCommand, ADamagedLineIsNamedAndWhatCannotBeVerifiedIsAnError) {
   r = Verify((dir_ / "nothing").string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(Contains(r.out, "no games.jsonl")) << r.out;
+}
+
+TEST_F(VerifyCommand, EveryGameIsCheckedAgainstTheSchedule) {
+  auto r = Verify(Out() + " --games 0");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(Contains(r.out, "against the header's schedule of 6 games")) << r.out;
+  // Game 2's line taken from the same match played with another seed: a good line,
+  // well sealed, of the right job, but not this run's game.
+  std::vector<std::string> lines = Lines();
+  lines[3] = OtherRun("seed4", "--games 6 --seed 4")[3];
+  Write(lines);
+  r = Verify(Out() + " --games 0");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(Contains(r.out, "games.jsonl:4: field 'seed' is ")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "a game of another run or seed")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "FAILED: 1 problem(s)")) << r.out;
+}
+
+TEST_F(VerifyCommand, ALineBeyondTheScheduleIsNotTheRunsGame) {
+  // Game 6 of the same match made longer: a well-sealed line, beyond this run's 6.
+  std::vector<std::string> lines = Lines();
+  lines.push_back(OtherRun("longer", "--games 8 --seed 3")[7]);
+  Write(lines);
+  const auto r = Verify(Out() + " --games 0");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(Contains(r.out,
+                       "games.jsonl:8: game 6 is not in the run's schedule: the "
+                       "header defines 6 games"))
+      << r.out;
+  EXPECT_TRUE(Contains(r.out, "says the run has 6 games, its stream holds 7")) << r.out;
+}
+
+TEST_F(VerifyCommand, EveryBadLineIsReportedNotOnlyTheFirst) {
+  std::vector<std::string> lines = Lines();
+  lines[2][lines[2].find("\"score\"") + 9] ^= 1;  // game 1: its checksum fails
+  lines[4] = Changed(lines[4], "home", "idle");   // game 3: another team
+  lines.insert(lines.begin() + 6, lines[5]);      // game 4 twice
+  Write(lines);
+  const auto r = Verify(Out() + " --games 0");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(Contains(r.out, "games.jsonl:3: bad checksum")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "games.jsonl:5: field 'home' is \"idle\"")) << r.out;
+  EXPECT_TRUE(Contains(r.out,
+                       "games.jsonl:7: field 'job' is 4, but the lines before "
+                       "reached job 4 already: a duplicated or misplaced line"))
+      << r.out;
+  // Game 5, after the duplicate, is good: the job numbers are followed on.
+  EXPECT_FALSE(Contains(r.out, "games.jsonl:8:")) << r.out;
+  // Game 1's kept replay has no good line to match; the manifest counts 6 games.
+  EXPECT_TRUE(Contains(r.out, "job-1.pitchreplay: game 1 has no good line in the stream"))
+      << r.out;
+  EXPECT_TRUE(Contains(r.out, "FAILED: 5 problem(s)")) << r.out;
+}
+
+TEST_F(VerifyCommand, AMissingLineIsNamedAndManyProblemsAreCounted) {
+  std::vector<std::string> lines = Lines();
+  lines.erase(lines.begin() + 3);  // game 2
+  for (int i = 0; i < 30; ++i) lines.push_back("not a record");
+  Write(lines);
+  const auto r = Verify(Out() + " --games 0");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(Contains(r.out,
+                       "games.jsonl:4: field 'job' is 3, expected 2: game 2 is "
+                       "missing"))
+      << r.out;
+  EXPECT_TRUE(Contains(r.out, "games.jsonl:8: not JSON")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "FAILED: 32 problem(s)")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "... and 12 more problem(s), not listed")) << r.out;
+}
+
+TEST_F(VerifyCommand, ACompressedStreamVerifiesAsThePlainOne) {
+  const std::string plain = ReadTextFile(Stream(), "stream");
+  auto r = testing::RunPitchlab("compress " + Out(), /*merge_stderr=*/true);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(Contains(r.out, "games.jsonl.gz: 6 games")) << r.out;
+  const std::string gz = Out() + "/games.jsonl.gz";
+  EXPECT_EQ(GunzipFile(gz), plain);
+  // Byte-reproducible: no name, time 0 in its header; the same bytes when written again.
+  const std::string bytes = ReadTextFile(gz, "gz");
+  ASSERT_GT(bytes.size(), 10u);
+  EXPECT_EQ(bytes.substr(0, 3), std::string("\x1f\x8b\x08", 3));
+  EXPECT_EQ(bytes.substr(3, 5), std::string(5, '\0'));  // no flags (no name), time 0
+  ASSERT_EQ(testing::RunPitchlab("compress " + Out()).exit_code, 0);
+  EXPECT_EQ(ReadTextFile(gz, "gz"), bytes);
+  // Both forms there: they must agree.
+  const std::string with_both = Verify(Out() + " --games 3").out;
+  EXPECT_TRUE(Contains(with_both, "OK")) << with_both;
+  // Only the compressed one: the same report, of games.jsonl.gz.
+  fs::remove(Stream());
+  r = Verify(Out() + " --games 3");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(Contains(r.out, "games.jsonl.gz: 6 games")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "played again: 3 game(s) chosen with seed 3")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "kept replays: 2 read")) << r.out;
+  // A damaged compressed file is refused, naming it.
+  WriteFileAtomically(gz, bytes.substr(0, bytes.size() / 2));
+  r = Verify(Out());
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(Contains(r.out, "games.jsonl.gz")) << r.out;
+}
+
+TEST_F(VerifyCommand, AStaleCompressedCopyAndADamagedStreamAreNotCompressedAway) {
+  ASSERT_EQ(testing::RunPitchlab("compress " + Out()).exit_code, 0);
+  std::vector<std::string> lines = Lines();
+  lines.pop_back();  // the plain stream changed after it was compressed
+  Write(lines);
+  auto r = Verify(Out() + " --games 0");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(Contains(r.out, "games.jsonl.gz: is not games.jsonl compressed")) << r.out;
+  const std::string gz = ReadTextFile(Out() + "/games.jsonl.gz", "gz");
+  lines[2] = "damaged";
+  Write(lines);
+  r = testing::RunPitchlab("compress " + Out(), /*merge_stderr=*/true);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(Contains(r.out, "games.jsonl:3: not JSON")) << r.out;
+  EXPECT_EQ(ReadTextFile(Out() + "/games.jsonl.gz", "gz"), gz);  // left as it was
+}
+
+TEST_F(VerifyCommand, ARunResumesFromItsCompressedStream) {
+  const std::string plain = ReadTextFile(Stream(), "stream");
+  ASSERT_EQ(testing::RunPitchlab("compress " + Out()).exit_code, 0);
+  fs::remove(Stream());
+  const auto r = testing::RunPitchlab(Match(), /*merge_stderr=*/true);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(Contains(r.out, "resuming from")) << r.out;
+  EXPECT_EQ(ReadTextFile(Stream(), "stream"), plain);  // every game taken, none played
+  EXPECT_TRUE(
+      Contains(ReadTextFile(Out() + "/manifest.json", "manifest"), "\"played\": 0"));
+}
+
+TEST_F(VerifyCommand, AResumeRefusesGamesBeyondItsSchedule) {
+  std::vector<std::string> lines = Lines();
+  lines.push_back(OtherRun("longer", "--games 8 --seed 3")[7]);  // a 7th, well sealed
+  Write(lines);
+  const std::string before = ReadTextFile(Stream(), "stream");
+  const auto r = testing::RunPitchlab(Match(), /*merge_stderr=*/true);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(
+      Contains(r.out, "games.jsonl:8: the stream holds 7 games, but this run has 6"))
+      << r.out;
+  EXPECT_TRUE(Contains(r.out, "refusing to resume onto them")) << r.out;
+  EXPECT_EQ(ReadTextFile(Stream(), "stream"), before);  // untouched
+}
+
+TEST_F(VerifyCommand, AnSprtResumeRefusesGamesAfterItsDecision) {
+  const std::string out = (dir_ / "sprt").string();
+  const std::string test =
+      "test --candidate chaser --baseline idle --elo0 0 --elo1 400 --minutes 0.05 "
+      "--max-pairs 50 --seed 1 --quiet --out " +
+      out;
+  ASSERT_EQ(testing::RunPitchlab(test).exit_code, 0);
+  std::vector<std::string> lines = LinesOf(out + "/games.jsonl");
+  const std::int64_t decided = static_cast<std::int64_t>(lines.size()) - 1;
+  ASSERT_LT(decided, 100) << "the test should decide before its last pair";
+  auto r = Verify(out + " --games 0");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  // A line of the same schedule after the decision: another run's game.
+  std::string text = ReadTextFile(out + "/games.jsonl", "stream");
+  text += Changed(lines.back(), "job", decided) + "\n";
+  WriteFileAtomically(out + "/games.jsonl", text);
+  r = testing::RunPitchlab(test, /*merge_stderr=*/true);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(
+      Contains(r.out, fmt::format("the stream holds {} games, but this run has {}",
+                                  decided + 1, decided)))
+      << r.out;
+}
+
+TEST_F(VerifyCommand, ATuningRunsResumeRefusesGamesAfterItsLast) {
+  const std::string out = (dir_ / "tune").string();
+  const std::string tune =
+      "tune --strategy chaser --tune keeper_line --against idle --minutes 0.01 "
+      "--budget-games 64 --validation-pairs 2 --quiet --threads 2 --out " +
+      out;
+  ASSERT_EQ(testing::RunPitchlab(tune).exit_code, 0);
+  auto r = Verify(out + " --games 1");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(Contains(r.out, "schedule: none to check")) << r.out;
+  std::vector<std::string> lines = LinesOf(out + "/games.jsonl");
+  const auto games = static_cast<std::int64_t>(lines.size()) - 1;
+  std::string text = ReadTextFile(out + "/games.jsonl", "stream");
+  text += Changed(lines.back(), "job", games) + "\n";
+  WriteFileAtomically(out + "/games.jsonl", text);
+  r = testing::RunPitchlab(tune, /*merge_stderr=*/true);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(Contains(
+      r.out,
+      fmt::format("the stream holds {} games, but this run has {}", games + 1, games)))
+      << r.out;
+  EXPECT_EQ(ReadTextFile(out + "/games.jsonl", "stream"), text);  // untouched
+}
+
+TEST_F(VerifyCommand, TournamentsAndSweepsAreCheckedAgainstTheirSchedules) {
+  const std::string gauntlet = (dir_ / "gauntlet").string();
+  ASSERT_EQ(testing::RunPitchlab("tournament --entrants 'chaser;wall;idle' --pairs 1 "
+                                 "--minutes 0.05 --quiet --gauntlet --out " +
+                                 gauntlet)
+                .exit_code,
+            0);
+  auto r = Verify(gauntlet + " --games 1");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(Contains(r.out, "schedule of 4 games")) << r.out;
+  const std::string robin = (dir_ / "robin").string();
+  ASSERT_EQ(testing::RunPitchlab("tournament --entrants 'chaser;wall;idle' --pairs 1 "
+                                 "--minutes 0.05 --quiet --out " +
+                                 robin)
+                .exit_code,
+            0);
+  r = Verify(robin + " --games 1");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(Contains(r.out, "schedule of 6 games")) << r.out;
+  // The round robin's game 4 (wall against idle) as the gauntlet's game 2.
+  std::vector<std::string> lines = LinesOf(gauntlet + "/games.jsonl");
+  lines[3] = Changed(LinesOf(robin + "/games.jsonl")[5], "job", 2);
+  std::string text;
+  for (const std::string& l : lines) text += l + "\n";
+  WriteFileAtomically(gauntlet + "/games.jsonl", text);
+  r = Verify(gauntlet + " --games 0");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(Contains(r.out,
+                       "games.jsonl:4: field 'encounter' is 2, the run's schedule "
+                       "has 1"))
+      << r.out;
+
+  const std::string sweep = (dir_ / "sweep").string();
+  WriteFileAtomically((dir_ / "sweep.toml").string(),
+                      "kind = \"sweep\"\npairs = 1\nminutes = 0.05\n[sweep]\n"
+                      "strategy = \"principle\"\nopponents = [\"wall\", \"idle\"]\n"
+                      "[[sweep.params]]\nname = \"k1\"\nvalues = [0.25, 0.75]\n");
+  ASSERT_EQ(testing::RunPitchlab("run " + (dir_ / "sweep.toml").string() +
+                                 " --quiet --out " + sweep)
+                .exit_code,
+            0);
+  r = Verify(sweep + " --games 1");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(Contains(r.out, "schedule of 8 games")) << r.out;
 }
 
 }  // namespace
