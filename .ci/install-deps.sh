@@ -33,6 +33,8 @@ main_packages=(
   build-essential cmake ninja-build git
   libbox2d-dev libeigen3-dev libnlopt-cxx-dev libtbb-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev libtomlplusplus-dev
+  # zlib: compressed game streams (games.jsonl.gz, experiments/run/stream/).
+  zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   # rsvg-convert: the PNG beside every SVG plot of a run (experiments/report/png_export.h).
   librsvg2-bin

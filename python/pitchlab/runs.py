@@ -163,7 +163,8 @@ def _column(name, values, pd):
 
 
 def read_games(path, strict=True):
-    """games.jsonl (or a run folder holding it) as a pandas DataFrame: one row per game,
+    """games.jsonl (or games.jsonl.gz, or a run folder holding either: the plain one
+    when both are there) as a pandas DataFrame: one row per game,
     the header left out (in df.attrs["header"]), statistics flattened ("home.goals",
     "away.fouls.goalkeeper_charge"), the score as score.home / score.away, seeds always
     as exact uint64 (whatever their values, so that frames of two runs concatenate
@@ -176,7 +177,10 @@ def read_games(path, strict=True):
                           "python3-pandas)") from None
     path = os.fspath(path)
     if os.path.isdir(path):
-        path = os.path.join(path, "games.jsonl")
+        plain = os.path.join(path, "games.jsonl")
+        compressed = plain + ".gz"
+        path = compressed if not os.path.exists(plain) and os.path.exists(compressed) \
+            else plain
     header, lines, problem = _core.read_stream(path)
     if problem and strict:
         raise ValueError(problem + " (read_games(..., strict=False) loads the good lines "
