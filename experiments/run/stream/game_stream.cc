@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -98,6 +99,103 @@ std::string FirstDifference(const nlohmann::ordered_json& a,
 
 namespace {
 
+// Every key path where `a` and `b` differ, in `a`'s order then `b`'s new keys; arrays
+// element by element (a missing element is a null side), so each entry is a leaf.
+void AllDiffs(const nlohmann::ordered_json& a, const nlohmann::ordered_json& b,
+              const std::string& prefix, std::vector<Difference>* out) {
+  const auto child = [&](const std::string& key) {
+    return prefix.empty() ? key : prefix + "." + key;
+  };
+  if (a.is_object() && b.is_object()) {
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      if (!b.contains(it.key())) {
+        out->push_back({child(it.key()), &it.value(), nullptr});
+      } else {
+        AllDiffs(it.value(), b.at(it.key()), child(it.key()), out);
+      }
+    }
+    for (auto it = b.begin(); it != b.end(); ++it) {
+      if (!a.contains(it.key())) out->push_back({child(it.key()), nullptr, &it.value()});
+    }
+    return;
+  }
+  if (a.is_array() && b.is_array()) {
+    for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
+      const std::string at = fmt::format("{}[{}]", prefix, i);
+      if (i >= a.size()) {
+        out->push_back({at, nullptr, &b[i]});
+      } else if (i >= b.size()) {
+        out->push_back({at, &a[i], nullptr});
+      } else {
+        AllDiffs(a[i], b[i], at, out);
+      }
+    }
+    return;
+  }
+  if (a != b) out->push_back({prefix.empty() ? "(top level)" : prefix, &a, &b});
+}
+
+std::string ValueText(const nlohmann::ordered_json* v) {
+  return v == nullptr ? "(none)" : v->dump();
+}
+
+}  // namespace
+
+std::string GameStream::DifferentRunMessage(const nlohmann::ordered_json& was,
+                                            const nlohmann::ordered_json& now) const {
+  std::vector<Difference> diffs;
+  AllDiffs(was, now, "", &diffs);
+  std::string list;
+  std::vector<std::string> hinted;  // the appendable lists whose rule was said
+  for (const Difference& d : diffs) {
+    std::string item;
+    const std::string spec =
+        d.a != nullptr && d.b != nullptr && d.a->is_string() && d.b->is_string()
+            ? SpecDifference(d.a->get<std::string>(), d.b->get<std::string>())
+            : "";
+    if (!spec.empty()) {
+      item = fmt::format("'{}': {}", d.path, spec.substr(2));  // "; it was ..."
+    } else {
+      item = fmt::format("'{}': {} in the folder, {} in this run", d.path, ValueText(d.a),
+                         ValueText(d.b));
+    }
+    for (const std::string& key : growable_) {
+      if (d.path != "run." + key || d.a == nullptr || d.b == nullptr ||
+          !d.a->is_number_integer() || !d.b->is_number_integer()) {
+        continue;
+      }
+      item +=
+          d.a->get<std::int64_t>() < d.b->get<std::int64_t>()
+              ? fmt::format(" (a larger '{}' alone would extend the stored run)", key)
+              : fmt::format(" (a run is extended with more {}, never cut to fewer)", key);
+    }
+    if (d.path.ends_with("match.half_duration")) {
+      item += " (seconds per half: minutes M make M * 30)";
+    }
+    for (const std::string& key : appendable_) {
+      const std::string base = "run." + key;
+      if ((d.path == base || d.path.starts_with(base + "[")) &&
+          std::find(hinted.begin(), hinted.end(), key) == hinted.end()) {
+        hinted.push_back(key);
+        item += fmt::format(
+            " (a run is extended with {0} added at the end of its list; the stored "
+            "run's {0} must stay first, unchanged and in order)",
+            key);
+      }
+    }
+    list += (list.empty() ? "" : "; ") + item;
+  }
+  return fmt::format(
+      "'{}' holds games of a different run, and this run will not mix them with its "
+      "own. {} {} (the folder's run, then this one): {}. Give this run a folder of its "
+      "own with --out DIR (--pairs, --minutes, --set and --match make another run, so "
+      "a quick look needs its own folder), or delete '{}' to start this run over here",
+      path_, diffs.size(), diffs.size() == 1 ? "key differs" : "keys differ", list,
+      path_);
+}
+
+namespace {
+
 // True when `path` is a regular file holding no complete line, only the start of
 // `header_line`: the header write of this run was cut short (a disk full), so nothing
 // of value is in it.
@@ -168,35 +266,8 @@ void GameStream::Resume(const nlohmann::ordered_json& header) {
   bool appended = false;
   std::string grew;
   const bool extends = Extends(reader.header(), header, &grew, &appended);
-  const Difference diff = FirstDiff(reader.header(), header, "");
-  if (!diff.path.empty() && !extends) {
-    const bool specs = diff.a != nullptr && diff.b != nullptr && diff.a->is_string() &&
-                       diff.b->is_string();
-    std::string hint;
-    for (const std::string& key : growable_) {
-      if (diff.path == "run." + key) {
-        hint = fmt::format(
-            " (a run is extended with more {0}, never cut to fewer: it has "
-            "{1}, this run asks for {2})",
-            key, diff.a->dump(), diff.b->dump());
-      }
-    }
-    for (const std::string& key : appendable_) {
-      if (diff.path.starts_with("run." + key)) {
-        hint = fmt::format(
-            " (a run is extended with {0} added at the end of its list; the "
-            "stored run's {0} must stay first, unchanged and in order)",
-            key);
-      }
-    }
-    throw std::runtime_error(fmt::format(
-        "'{}' holds games of a different run ('{}' differs from this run's{}{}); "
-        "refusing "
-        "to mix them. Use another --out folder, or delete the file to start over",
-        path_, diff.path,
-        specs ? SpecDifference(diff.a->get<std::string>(), diff.b->get<std::string>())
-              : "",
-        hint));
+  if (!extends && !FirstDiff(reader.header(), header, "").path.empty()) {
+    throw std::runtime_error(DifferentRunMessage(reader.header(), header));
   }
   nlohmann::ordered_json game;
   while (reader.Next(&game)) ++existing_;

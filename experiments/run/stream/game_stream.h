@@ -23,10 +23,11 @@
 // the rest are played again"); what was cut off is first copied to
 // games.jsonl.cut-at-line-N (nothing once written is lost), unless it is only a torn
 // last line (a kill mid-write, the usual case). A header that differs is refused with a
-// message naming the first key that differs (and, for two specs, the parameter or the
-// library file that changed), and so is a version-1 stream (no checksums); the file is
-// then left untouched. A file holding nothing but the start of this run's header (a
-// disk full while creating it) is started over.
+// message naming every key that differs with both values (for two specs, the parameter
+// or the library file that changed), saying which growth alone would extend the run and
+// what to do (another --out, or delete the file), and so is a version-1 stream (no
+// checksums); the file is then left untouched. A file holding nothing but the start of
+// this run's header (a disk full while creating it) is started over.
 //
 // Extending a run: a header that differs only in `growable` keys of "run" (the pairs of
 // a pair-major schedule, whose earlier games keep their job numbers and seeds) that
@@ -62,7 +63,7 @@ class GameStream {
  public:
   // Opens or creates `path` (its folder must exist; the caller holds its lock): a new
   // file gets the header line (written atomically); an existing one must have this
-  // header (else std::runtime_error naming the first key that differs), its games are
+  // header (else std::runtime_error naming every key that differs), its games are
   // checked, its bad end is cut off, and its games are read back in order by
   // ReadExisting.
   // `before_start_over` runs when a run extended with entrants has moved its games to the
@@ -116,6 +117,10 @@ class GameStream {
                              const nlohmann::ordered_json& was_header,
                              std::int64_t good_bytes, const std::string& side_file);
   std::string KeepCutOff(std::int64_t offset, std::int64_t line) const;
+  // The refusal of a stream whose header `was` is not `now` (nor `now` made smaller):
+  // every key that differs with both values, how a run could be extended, what to do.
+  std::string DifferentRunMessage(const nlohmann::ordered_json& was,
+                                  const nlohmann::ordered_json& now) const;
 
   std::string path_;
   int fd_ = -1;

@@ -183,7 +183,9 @@ TEST_F(RunExtendTest, AnEntrantInsertedBeforeTheStoredOnesIsRefused) {
   const auto r =
       testing::RunPitchlab("run " + other + " --quiet --out " + out.string(), true);
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.out.find("'run.entrants' differs"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("'run.entrants[0]': it was strategy 'chaser', now 'random'"),
+            std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("added at the end of its list"), std::string::npos) << r.out;
   EXPECT_EQ(Read(out / "games.jsonl"), before);
   EXPECT_FALSE(fs::exists(out / "games.jsonl.extending"));
@@ -250,9 +252,8 @@ TEST_F(RunExtendTest, SmallerRerunIsRefusedAndLeavesTheStream) {
   const auto r = testing::RunPitchlab(
       "run " + cfg + " --quiet --pairs 1 --out " + out.string(), true);
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.out.find("'run.pairs' differs"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("extended with more pairs, never cut to fewer: it has 2, this run "
-                       "asks for 1"),
+  EXPECT_NE(r.out.find("'run.pairs': 2 in the folder, 1 in this run (a run is extended "
+                       "with more pairs, never cut to fewer)"),
             std::string::npos)
       << r.out;
   EXPECT_EQ(Read(out / "games.jsonl"), before);
