@@ -80,7 +80,14 @@ GameRun::GameRun(const nlohmann::ordered_json& header, GameRunOptions options)
     std::cerr << "pitchlab: warning: " << stream_->recovery() << "\n";
   }
   // Teams that run foreign code work in folders of their own under OUT/scratch while
-  // this run plays (strategies/foreign/scratch_dir.h).
+  // this run plays (strategies/foreign/scratch_dir.h). What a killed run's teams left
+  // there is nobody's now (this run holds the folder's lock) and goes first; a link
+  // named scratch goes itself, never what it points to.
+  std::filesystem::remove_all(options_.out_dir + "/scratch", ec);
+  if (ec) {
+    std::cerr << "pitchlab: warning: cannot remove the scratch folder left in '"
+              << options_.out_dir << "/scratch': " << ec.message() << "\n";
+  }
   previous_scratch_root_ = SetScratchRoot(options_.out_dir + "/scratch");
   owns_scratch_root_ = true;
 }

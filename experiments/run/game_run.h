@@ -17,7 +17,8 @@
 // same folder is refused, and lines cut off a damaged stream are reported on stderr;
 // while it plays, teams that run foreign code (SimuroSot libraries) get their scratch
 // folders under OUT/scratch, each removed when its team is done
-// (strategies/foreign/scratch_dir.h).
+// (strategies/foreign/scratch_dir.h); what a killed run left in OUT/scratch is removed
+// when the next run opens the folder.
 #pragma once
 
 #include <cstdint>
