@@ -8,6 +8,7 @@
 
 #include "base/text_file.h"
 #include "cli/commands.h"
+#include "cli/shared_flags.h"
 #include "experiments/run/mpi/cluster.h"
 
 namespace pitchlab {
@@ -27,6 +28,10 @@ std::vector<Registered>& Registry() {
 std::string& InvocationText() {
   static std::string text;
   return text;
+}
+std::vector<std::string>& InvocationArgs() {
+  static std::vector<std::string> args;
+  return args;
 }
 
 // POSIX shell quoting: bare when safe, else in single quotes.
@@ -104,8 +109,34 @@ const std::string& Invocation() { return InvocationText(); }
 
 void SetInvocation(int argc, char** argv) {
   std::string text = "pitchlab";
-  for (int i = 1; i < argc; ++i) text += " " + ShellWord(argv[i]);
+  InvocationArgs().clear();
+  for (int i = 1; i < argc; ++i) {
+    text += " " + ShellWord(argv[i]);
+    InvocationArgs().push_back(argv[i]);
+  }
   InvocationText() = text;
+}
+
+std::string ResultInvocation() {
+  std::string text = "pitchlab";
+  const std::vector<std::string>& args = InvocationArgs();
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    bool dropped = false;
+    for (const NoResultFlag& f : kNoResultFlags) {
+      const std::string name = f.name;
+      if (args[i] == name) {
+        if (f.takes_value) ++i;  // "--out DIR"
+        dropped = true;
+        break;
+      }
+      if (args[i].starts_with(name + "=")) {  // "--out=DIR"
+        dropped = true;
+        break;
+      }
+    }
+    if (!dropped) text += " " + ShellWord(args[i]);
+  }
+  return text;
 }
 
 // Under mpirun or srun (experiments/run/mpi/cluster.h) rank 0 runs the command and the

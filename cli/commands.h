@@ -23,9 +23,14 @@ bool RegisterCommand(const char* name, int rank, CommandAdder add);
 void AddKindCommands(CLI::App& app,
                      std::vector<std::pair<CLI::App*, CommandRunner>>* commands);
 
-// The command line pitchlab was started with, shell-quoted (for manifests).
+// The command line pitchlab was started with, every argument as given, shell-quoted
+// (for manifests: it runs again as it is).
 const std::string& Invocation();
 void SetInvocation(int argc, char** argv);
+// The same without the flags that change no result (kNoResultFlags, shared_flags.h:
+// --out, --threads, --replay-dir, --quiet, --json), each with its value: what a
+// summary quotes, the same for two runs that differ only in where and how they ran.
+std::string ResultInvocation();
 
 #define PITCHLAB_REGISTER_COMMAND(name, rank, adder)      \
   [[maybe_unused]] static const bool kCommandRegistered = \

@@ -129,6 +129,7 @@ int RunKindCommand(const KindCommand& c) {
   ExperimentConfig config =
       MakeExperimentConfig(std::move(root), sc.config_name, "pitchlab " + sc.command, o);
   config.command = Invocation();
+  config.result_command = ResultInvocation();
   RunOptions options;
   options.out_dir = !c.out.empty() ? c.out : sc.default_out ? sc.default_out(config) : "";
   options.replay_dir = c.replay_dir;

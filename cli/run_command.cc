@@ -57,6 +57,7 @@ int RunSeeds(const RunCommandOptions& o, const ConfigOverrides& base) {
     ConfigOverrides overrides = base;
     overrides.set.push_back("seed=" + seed);
     configs.push_back(LoadExperimentConfig(o.config, overrides));
+    configs.back().command = Invocation();
   }
   const std::string out = o.out.empty() ? "results/" + configs.front().name : o.out;
   std::vector<SeedRun> runs;
@@ -118,7 +119,8 @@ int RunRunCommand(const RunCommandOptions& o) {
   if (!o.seed.empty()) overrides.set.push_back("seed=" + o.seed);
   if (!o.seeds.empty()) return RunSeeds(o, overrides);
   // Everything is validated here, before any game.
-  const ExperimentConfig config = LoadExperimentConfig(o.config, overrides);
+  ExperimentConfig config = LoadExperimentConfig(o.config, overrides);
+  config.command = Invocation();  // the manifest's: every flag as given
   if (o.dry_run) {
     const nlohmann::ordered_json resolved = ResolvedConfigJson(config);
     nlohmann::ordered_json j = {{"config_hash", ConfigHash(resolved)},

@@ -21,6 +21,18 @@
 
 namespace pitchlab {
 
+// The flags that change no result, only where a run writes, how fast it runs and what
+// it prints (ResultInvocation, commands.h, leaves them out of what summaries quote).
+struct NoResultFlag {
+  const char* name;
+  bool takes_value;
+};
+inline constexpr NoResultFlag kNoResultFlags[] = {{"--out", true},
+                                                  {"--threads", true},
+                                                  {"--replay-dir", true},
+                                                  {"--quiet", false},
+                                                  {"--json", false}};
+
 // The largest run seed: a config's seed is a TOML integer.
 inline constexpr std::uint64_t kMaxRunSeed = (std::uint64_t{1} << 63) - 1;
 

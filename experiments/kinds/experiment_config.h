@@ -48,8 +48,14 @@ struct ExperimentConfig {
   // directory). --set values replace keys of the file, so theirs too. In no record:
   // specs keep their paths as written (base/paths.h).
   std::string base_dir;
-  std::string name;     // its stem: the default output folder is results/NAME
-  std::string command;  // the command line that made it, when a command did
+  std::string name;  // its stem: the default output folder is results/NAME
+  // The command line that ran it, every argument as given and shell-quoted (the
+  // manifest's "command"; "" when no command line did: the manifest then names the
+  // config file). `result_command` is the same without the flags that change no result
+  // (--out, --threads, --quiet, --json, --replay-dir): what summary.md quotes for a run
+  // made from flags, so two runs that differ only in those write the same summary.
+  std::string command;
+  std::string result_command;
   const Kind* kind = nullptr;
   std::string title;
   std::uint64_t seed = 1;

@@ -1,15 +1,19 @@
 #include "experiments/kinds/experiment_runner.h"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "base/folder_lock.h"
 #include "base/text_file.h"
+#include "engine/match_config_fields.h"
 #include "experiments/kinds/games_csv.h"
 #include "experiments/report/manifest.h"
 #include "experiments/report/png_export.h"
@@ -28,10 +32,13 @@ void Summarize(const ExperimentConfig& config, const std::string& config_hash,
   r->summary["config_hash"] = config_hash;
   r->summary[kind] = k.summary;
   r->markdown = "# " + (config.title.empty() ? config.name : config.title) + "\n\n";
-  r->markdown += fmt::format("{} (kind {}, hash {}). Provenance in manifest.json.\n\n",
-                             config.path.empty() ? "Command `" + config.command + "`"
-                                                 : "Config `" + config.path + "`",
-                             kind, config_hash);
+  const std::string& command =
+      config.result_command.empty() ? config.command : config.result_command;
+  r->markdown += fmt::format(
+      "{} (kind {}, hash {}). Provenance in manifest.json.\n\n",
+      config.path.empty() ? "Command `" + command + "`" : "Config `" + config.path + "`",
+      kind, config_hash);
+  r->markdown += MatchConditionsMarkdown(config.match);
   r->markdown += k.markdown;
 }
 
@@ -66,7 +73,9 @@ ManifestInput Manifest(const ExperimentConfig& config, const RunOptions& options
   m.files = r.files;
   m.specs_dir = config.path.empty() ? "" : config.base_dir;
   m.out_dir = options.out_dir;
-  m.command = config.path.empty()
+  // The command line as given when one ran it; else (a config run from Python or a
+  // test) the command that runs the same config into the same folder.
+  m.command = !config.command.empty()
                   ? config.command
                   : fmt::format("pitchlab run {} --out {} --threads {}", config.path,
                                 options.out_dir, options.threads);
@@ -99,7 +108,116 @@ void WritePngs(const std::string& dir,
   }
 }
 
+// A replay folder the run could not make (or write into) is refused before anything is
+// written, not at the first replay.
+void CheckReplayFolder(const ReplaySelection& keep, const std::string& dir) {
+  const std::string what = "keep_replays '" + keep.text() + "'";
+  if (dir.empty()) {
+    throw std::invalid_argument(what + " needs a folder for the replays (give one)");
+  }
+  // The folder itself, or the nearest of its parents that exists.
+  std::error_code ec;
+  const std::filesystem::path folder = std::filesystem::path(dir).lexically_normal();
+  std::filesystem::path p = folder;
+  while (!p.empty() && !std::filesystem::exists(p, ec) && p != p.parent_path()) {
+    p = p.parent_path();
+  }
+  if (p.empty()) p = ".";
+  const std::string where =
+      p == folder ? "it" : "'" + p.string() + "', where it would be made,";
+  if (!std::filesystem::is_directory(p, ec)) {
+    throw std::invalid_argument(what + ": no replay folder '" + dir +
+                                "' can be made: " + where + " is not a folder");
+  }
+  if (access(p.c_str(), W_OK | X_OK) != 0) {
+    throw std::invalid_argument(what + ": no replay can be written into '" + dir +
+                                "': " + where + " is not writable");
+  }
+}
+
+// The folders `dir` names that do not exist yet, outermost first (what
+// create_directories(dir) is about to make).
+std::vector<std::string> MissingFolders(const std::string& dir) {
+  std::vector<std::string> missing;
+  std::error_code ec;
+  for (std::filesystem::path p = std::filesystem::path(dir).lexically_normal();
+       !p.empty() && !std::filesystem::exists(p, ec); p = p.parent_path()) {
+    missing.insert(missing.begin(), p.string());
+    if (p == p.parent_path()) break;
+  }
+  return missing;
+}
+
+// After a run that ended in an error before its first game: what it made is removed, so
+// a refused run leaves no trace. `stream_was_there`: games.jsonl existed before the run
+// (then it is never touched). The replay and scratch folders go when empty; the folders
+// the run created go after the lock (RemoveEmptyFolders).
+void RemoveWhatARefusedRunMade(const std::string& dir, bool stream_was_there) {
+  std::error_code ec;
+  const std::string stream = dir + "/games.jsonl";
+  if (!stream_was_there && std::filesystem::is_regular_file(stream, ec)) {
+    // Only its header (or the start of it): no game was recorded.
+    std::ifstream in(stream, std::ios::binary);
+    std::string header;
+    std::getline(in, header);
+    if (in.peek() == std::ifstream::traits_type::eof()) {
+      in.close();
+      std::filesystem::remove(stream, ec);
+    }
+  }
+  for (const char* sub : {"/replays", "/scratch"}) {
+    if (std::filesystem::is_directory(dir + sub, ec) &&
+        std::filesystem::is_empty(dir + sub, ec)) {
+      std::filesystem::remove(dir + sub, ec);
+    }
+  }
+}
+
+// The folders of `made` that are empty, innermost first (the lock released).
+void RemoveEmptyFolders(const std::vector<std::string>& made) {
+  std::error_code ec;
+  for (auto it = made.rbegin(); it != made.rend(); ++it) {
+    if (!std::filesystem::is_directory(*it, ec) || !std::filesystem::is_empty(*it, ec))
+      return;
+    std::filesystem::remove(*it, ec);
+  }
+}
+
 }  // namespace
+
+std::string MatchConditionsMarkdown(const MatchConfig& match) {
+  MatchConfig defaults;
+  const MatchField& preset = MatchFieldOrThrow("field");
+  const auto text = [](const MatchField& f, const MatchConfig& c) {
+    return FormatMatchField(f, GetMatchField(c, f));
+  };
+  const auto with_unit = [](const MatchField& f, const std::string& value) {
+    return f.unit.empty() ? value : value + " " + f.unit;
+  };
+  std::vector<std::string> items;
+  const std::string field_name = text(preset, match);
+  const bool other_field = field_name != text(preset, defaults);
+  if (other_field) {
+    items.push_back(
+        fmt::format("`field` = {} (default {})", field_name, text(preset, defaults)));
+    // The field.* values are those of the preset, unless given too.
+    SetMatchField(defaults, preset, MatchFieldValue(field_name));
+  }
+  for (const MatchField& f : MatchFields()) {
+    // The preset is said above; the match length is the run's minutes.
+    if (&f == &preset || f.key == "half_duration") continue;
+    const std::string now = text(f, match), was = text(f, defaults);
+    if (now == was) continue;
+    const bool of_preset = other_field && f.group() == "field";
+    items.push_back(fmt::format("`{}` = {} ({} {})", f.key, with_unit(f, now),
+                                of_preset ? "the " + field_name + " preset's" : "default",
+                                with_unit(f, was)));
+  }
+  if (items.empty()) return "";
+  std::string out = "Match conditions other than the defaults (`pitchlab conditions`): ";
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
+  return out + ".\n\n";
+}
 
 RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& options) {
   // Wall time is measured for the manifest only; it never reaches a result.
@@ -107,12 +225,14 @@ RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   const nlohmann::ordered_json resolved = ResolvedConfigJson(config);
   RunContext ctx = config.Context(options.out_dir, options.threads, options.progress);
   ctx.replay_dir = options.replay_dir;
+  if (!config.keep_replays.SelectsNothing()) {
+    CheckReplayFolder(config.keep_replays,
+                      !options.replay_dir.empty() ? options.replay_dir
+                      : options.out_dir.empty()   ? ""
+                                                  : options.out_dir + "/replays");
+  }
   if (options.out_dir.empty()) {
     // Nothing written: the kind's outputs are only returned.
-    if (!config.keep_replays.SelectsNothing() && options.replay_dir.empty()) {
-      throw std::invalid_argument("keep_replays '" + config.keep_replays.text() +
-                                  "' needs a folder for the replays (give one)");
-    }
     const KindOutput k = config.kind->Run(*config.section, ctx);
     RunOutcome r;
     r.games_played = k.games_played;
@@ -124,11 +244,25 @@ RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& optio
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
   }
-  std::filesystem::create_directories(options.out_dir);
-  // One run per folder at a time; what a killed run left half-written goes.
-  const FolderLock lock(options.out_dir);
-  RemoveStaleTempFiles(options.out_dir);
-  const KindOutput k = config.kind->Run(*config.section, ctx);
+  // Every check that can refuse the run was made when the config was read (the kinds'
+  // Read and Check, kind_of.h) and by ResolvedConfigJson above: nothing is written
+  // before this point. Should a kind's run still end in an error before its first game
+  // (a replay folder that cannot be made), what it made here goes again.
+  const std::vector<std::string> made = MissingFolders(options.out_dir);
+  const bool stream_was_there = std::filesystem::exists(options.out_dir + "/games.jsonl");
+  std::optional<FolderLock> lock;  // one run per folder at a time
+  KindOutput k;
+  try {
+    std::filesystem::create_directories(options.out_dir);
+    lock.emplace(options.out_dir);
+    RemoveStaleTempFiles(options.out_dir);  // what a killed run left half-written
+    k = config.kind->Run(*config.section, ctx);
+  } catch (...) {
+    if (lock) RemoveWhatARefusedRunMade(options.out_dir, stream_was_there);
+    lock.reset();  // its file goes with it
+    RemoveEmptyFolders(made);
+    throw;
+  }
 
   RunOutcome r;
   r.out_dir = options.out_dir;

@@ -45,7 +45,18 @@ struct RunOutcome {
 };
 
 // Runs `config` into options.out_dir (created). Throws std::invalid_argument for a bad
-// config or a checkpoint of another run, std::runtime_error for I/O errors.
+// config or a checkpoint of another run, std::runtime_error for I/O errors. Everything
+// that can refuse a run is checked before anything is written: when the config is read
+// (a kind's Read and Check, kind_of.h; its Resolved). A run that still ends in an error
+// before its first game is recorded leaves nothing it made: no games.jsonl header, no
+// empty replays/ or scratch/, no folder it created (a folder that held anything stays).
 RunOutcome RunExperiment(const ExperimentConfig& config, const RunOptions& options);
+
+// summary.md's sentence on the match conditions that are not at their defaults
+// ("Match conditions other than the defaults (`pitchlab conditions`): `camera.
+// position_noise` = 0.002 m (default 0 m)."; with a field preset, field.* keys are
+// compared with the preset's values), and "" when every one is (the match length is
+// the run's minutes, which the kinds state).
+std::string MatchConditionsMarkdown(const MatchConfig& match);
 
 }  // namespace pitchlab

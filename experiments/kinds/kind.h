@@ -108,6 +108,9 @@ class Kind {
                                           const ExperimentConfig& c) const = 0;
   // The strategy specs it names, in order (each resolved in the resolved config).
   virtual std::vector<std::string> Specs(const KindSection& s) const = 0;
+  // Runs it. Every check that can refuse the run belongs in Read (KindOf::Check), which
+  // comes before anything is written; should Run still throw before its first game is
+  // recorded, the runner removes what the run made (experiment_runner.h).
   virtual KindOutput Run(const KindSection& s, const RunContext& ctx) const = 0;
 
   // Whether `keep_replays` applies to its runs.

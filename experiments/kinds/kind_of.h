@@ -53,7 +53,10 @@ class KindOf : public Kind {
   }
   virtual const KeyTable<S>& keys() const = 0;
   // Checks across keys, and values derived from the shared keys (r.config); throws
-  // std::invalid_argument starting with a key's s.At(...).
+  // std::invalid_argument starting with a key's s.At(...). Validate before writing:
+  // this is the place for every check that can refuse the run (an optimizer's name and
+  // options, a budget too small to pay for anything), since it runs when the config is
+  // read, before anything is written (and for --dry-run); RunSection should not refuse.
   virtual void Check(const TomlSection& s, const SectionReading& r, S& section) const {
     (void)s, (void)r, (void)section;
   }
