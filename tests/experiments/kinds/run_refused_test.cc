@@ -58,8 +58,8 @@ class RefusingKind final : public Kind {
     if (games_ > 0) {
       auto match = std::make_shared<MatchConfig>();
       match->half_duration = 1.5;
-      const Schedule schedule(MakeEntrants({"chaser", "wall"}), {{0, 1}}, games_, 1,
-                              match);
+      const Schedule schedule(MakeEntrants({"chaser", "wall"}), {{0, 1, nullptr}}, games_,
+                              1, match);
       run.Play(schedule, 0, games_,
                [](const Job&, const nlohmann::ordered_json&) { return true; });
     }
