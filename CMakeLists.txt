@@ -44,9 +44,7 @@ add_subdirectory(optimizer)
 add_subdirectory(experiments)
 add_subdirectory(viewer)
 add_subdirectory(cli)
-if(PITCHLAB_PYTHON)
-  add_subdirectory(python)
-endif()
+add_subdirectory(python)  # declares its layer even where the module is not built
 
 if(PITCHLAB_BUILD_TESTS)
   enable_testing()

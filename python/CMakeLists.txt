@@ -4,10 +4,15 @@
 #   python/pitchlab/     the package's pure-Python part
 # In the build tree the package is <build>/python/pitchlab (PYTHONPATH=<build>/python);
 # `cmake --install` puts it in PITCHLAB_PYTHON_INSTALL_DIR under the prefix.
-pitchlab_layer(pitchlab_python DIRS python
-               LAYERS pitchlab_experiment_kinds pitchlab_run pitchlab_strategies pitchlab_engine
-                      pitchlab_base
-               LIBS TBB::tbb)
+set(python_layers pitchlab_experiment_kinds pitchlab_run pitchlab_strategies pitchlab_engine
+                  pitchlab_base)
+if(NOT PITCHLAB_PYTHON)
+  # Not built in this tree (cmake/Python.cmake says why; the sanitizer preset turns it
+  # off), but its code keeps its layer: the include test still covers python/.
+  pitchlab_layer_check(pitchlab_python DIRS python LAYERS ${python_layers})
+  return()
+endif()
+pitchlab_layer(pitchlab_python DIRS python LAYERS ${python_layers} LIBS TBB::tbb)
 
 file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cc)
 pybind11_add_module(_pitchlab MODULE NO_EXTRAS ${binding_sources})
