@@ -84,8 +84,8 @@ TEST(Standings, ManyEntrantsStayWithinTheLimit) {
 }
 
 TEST(TableLabels, CutInTheMiddleSoThatTwoLibrariesOfOneFolderDiffer) {
-  const std::string a = "plugin(lib=/home/someone/teams/build/release/team_a.so)";
-  const std::string b = "plugin(lib=/home/someone/teams/build/release/team_b.so)";
+  const std::string a = "plugin(lib=../club/teams/build/release/team_a.so)";
+  const std::string b = "plugin(lib=../club/teams/build/release/team_b.so)";
   // Cut at the end (the old way) the two look the same; in the middle they do not.
   EXPECT_EQ(a.substr(0, 40), b.substr(0, 40));
   const std::string sa = MiddleShortName(a, 20), sb = MiddleShortName(b, 20);
@@ -115,8 +115,8 @@ TEST(TableLabels, SeriesTableShowsDistinctLabelsInAlignedColumns) {
   s.games = 2;
   s.a = {{"goals", 1.0, 0.5}};
   s.b = {{"goals", 2.0, 0.25}};
-  const std::string a = "plugin(lib=/home/someone/teams/build/release/team_a.so)";
-  const std::string b = "plugin(lib=/home/someone/teams/build/release/team_b.so)";
+  const std::string a = "plugin(lib=../club/teams/build/release/team_a.so)";
+  const std::string b = "plugin(lib=../club/teams/build/release/team_b.so)";
   const std::string text = SeriesTable(s, a, b);
   EXPECT_NE(text.find(MiddleShortName(a, 20)), std::string::npos) << text;
   EXPECT_NE(text.find(MiddleShortName(b, 20)), std::string::npos) << text;
