@@ -1,5 +1,7 @@
-// `pitchlab scenario FILE.toml [--json] [--replay FILE]`: plays a scripted situation
-// (experiments/scripted/scenario_file.h; experiments/README.md, "Scenarios") with a
+// `pitchlab scenario FILE.toml [--json] [--replay FILE] [--match KEY=VALUE]...`: plays
+// a scripted situation (experiments/scripted/scenario_file.h; experiments/README.md,
+// "Scenarios") under its match conditions (the file's [match], the flags over it; the
+// ones off their defaults are printed, and in --json as "conditions") with a
 // referee that remembers nothing from before it, and prints every call the referee
 // makes: tick, time, kind, team, the rule that made it, the restart and whose it is
 // (and a free ball's spot), the score after it, own-goal and disallowed flags. With
@@ -7,6 +9,7 @@
 // {"home", "away"} (as `pitchlab match --json` has them), "ticks", "hash"}.
 // Deterministic: the same file prints the same bytes.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <iostream>
 #include <memory>
@@ -14,6 +17,7 @@
 
 #include "cli/commands.h"
 #include "cli/shared_flags.h"
+#include "engine/match_config_fields.h"
 #include "engine/replay_calls.h"
 #include "experiments/metrics/team_stats_json.h"
 #include "experiments/scripted/scenario_run.h"
@@ -25,7 +29,16 @@ struct ScenarioOptions {
   std::string file;
   std::string replay;
   bool json = false;
+  std::vector<std::string> match;  // --match KEY=VALUE over the file's [match]
 };
+
+// The conditions off their defaults, "key=value" (none: the default conditions).
+std::vector<std::string> Conditions(const ScenarioFile& f) {
+  std::vector<std::string> out;
+  for (const MatchConditionChange& c : ChangedMatchConditions(f.match))
+    out.push_back(c.field->key + "=" + c.value);
+  return out;
+}
 
 const char* StartText(const ScenarioFile& f) {
   if (!f.kickoff_team) return "in play";
@@ -38,6 +51,9 @@ void PrintText(const ScenarioFile& f, const ScenarioOutcome& out,
   std::cout << fmt::format("scenario {}: {} s ({} ticks) from {}, half {}, seed {}\n",
                            f.path, f.seconds, out.replay.ticks.size(), StartText(f),
                            f.half, f.seed);
+  const std::vector<std::string> conditions = Conditions(f);
+  if (!conditions.empty())
+    std::cout << fmt::format("match conditions: {}\n", fmt::join(conditions, ", "));
   std::cout << fmt::format("home: {}\naway: {}\n", h.home_name, h.away_name);
   std::cout << fmt::format("{} call(s)\n", calls.size());
   for (const CallEntry& c : calls) std::cout << "  " << CallText(c) << "\n";
@@ -56,6 +72,12 @@ void PrintJson(const ScenarioFile& f, const ScenarioOutcome& out,
   j["scenario"] = f.path;
   j["seconds"] = f.seconds;
   j["ticks"] = out.replay.ticks.size();
+  // Only when some condition is not the default's: the output of a default scenario
+  // stays what it was.
+  nlohmann::ordered_json conditions = nlohmann::ordered_json::object();
+  for (const MatchConditionChange& c : ChangedMatchConditions(f.match))
+    conditions[c.field->key] = c.value;
+  if (!conditions.empty()) j["conditions"] = conditions;
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const CallEntry& c : calls) list.push_back(CallJson(c));
   j["calls"] = list;
@@ -72,7 +94,7 @@ void PrintJson(const ScenarioFile& f, const ScenarioOutcome& out,
 }
 
 int RunScenarioCommand(const ScenarioOptions& o) {
-  const ScenarioFile f = ReadScenarioFile(o.file);
+  const ScenarioFile f = ReadScenarioFile(o.file, o.match);
   const ScenarioOutcome out = RunScenario(f);
   const std::vector<CallEntry> calls = CallsOf(out.replay.ticks);
   if (!o.replay.empty()) WriteReplay(out.replay, o.replay, WriteTarget::kAlsoDevice);
@@ -98,6 +120,10 @@ CommandRunner AddScenarioCommand(CLI::App& app) {
       ->required();
   AddJsonFlag(cmd, &o->json,
               "Print one JSON object {calls, score, stats, ...} instead of text");
+  AddMatchFlag(cmd, &o->match)
+      ->description(
+          "Play under match condition KEY=VALUE (repeatable; over the file's [match]), "
+          "e.g. --match physics=firasim ('pitchlab conditions' lists them)");
   cmd->add_option("--replay", o->replay,
                   "Write the scenario's replay to this file (read by 'pitchlab replay' "
                   "and 'pitchlab view')");

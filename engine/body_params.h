@@ -6,7 +6,19 @@
 // tests/engine/kinematics_test.cc checks the calibration.
 #pragma once
 
+#include <cstdint>
+#include <string>
+#include <vector>
+
 namespace pitchlab {
+
+// How the motors follow the wheel commands (RobotParams::drive).
+enum class DriveModel : std::uint8_t {
+  kFirstOrder,     // "first_order": first-order lags linear_tau and angular_tau
+  kTorqueLimited,  // "torque_limited": each wheel pushes with at most wheel_force
+};
+// The names by the enum's value (the first is the default).
+const std::vector<std::string>& DriveModelNames();
 
 // A differential-drive robot: a square body with two wheels on a common axle.
 //
@@ -20,6 +32,16 @@ namespace pitchlab {
 // the tyres grip: the lateral velocity is cancelled by an impulse of at most lateral_grip
 // * mass * g * dt, so a robot does not slide freely sideways, yet a strong enough push
 // moves it.
+//
+// drive = torque_limited is the other model (FIRASim's robots: a motor of limited torque
+// per wheel, engine/physics_preset.h): each sub-step asks for the impulse that would
+// reach v* and w* at once (mass * (v* - v) and inertia * (w* - w)), splits it between
+// the two wheels (right = forward / 2 + turn / wheel_track, left = forward / 2 - turn /
+// wheel_track) and scales both down together until neither wheel pushes harder than
+// wheel_force (so the robot keeps its commanded curvature): a robot from rest speeds up
+// at a constant 2 * wheel_force / mass and turns up at wheel_force * wheel_track /
+// inertia until it reaches its command. The traction caps and the sideways grip apply
+// as in the first-order model; linear_tau and angular_tau are not used.
 struct RobotParams {
   double size = 0.075;              // side of the square body (m)
   double mass = 0.45;               // (kg), calibrated (not in the rules)
@@ -32,19 +54,40 @@ struct RobotParams {
   double lateral_grip = 1.0;        // sideways force cap / (mass * g)
   double friction = 0.3;            // Box2D contact friction against robots and walls
   double restitution = 0.0;         // robot-robot and robot-wall bounce
+  DriveModel drive = DriveModel::kFirstOrder;
+  double wheel_force = 2.9;  // torque_limited: most force per wheel (N): torque / radius
+  // Moment of inertia about the vertical axis (kg m^2); 0 = a uniform square body's,
+  // mass * size^2 / 6. Set, it is the Box2D body's too (collisions feel it).
+  double inertia = 0.0;
 
   friend bool operator==(const RobotParams&, const RobotParams&) = default;
 };
 
 // The ball: an orange golf ball rolling on the carpet.
 // Rolling resistance is a constant deceleration (not Box2D's exponential damping), so a
-// ball rolls a distance v^2 / (2 * rolling_deceleration) before it stops.
+// ball rolls a distance v^2 / (2 * rolling_deceleration) before it stops; below
+// stop_speed it stops at once (FIRASim's ball does, below 0.01 m/s).
+//
+// Spin (slide_friction > 0): a rolling ball spins, and a bounce reverses its velocity
+// but not its spin, so until the carpet has brought the two back together the ball
+// slides, and sliding friction (slide_friction * g) slows it much harder than rolling
+// does: the rolling velocity u (the speed at which the ball's bottom would be still)
+// is kept beside v, and while they differ the slip s = v - u is cut by friction, v by
+// slide_friction * g * dt along -s and u by 5/2 of that along +s (a solid sphere:
+// m r^2 / I = 5/2), so the slip closes at 3.5 * slide_friction * g. A ball hit from
+// rest ends rolling at 5/7 of its speed; one bounced straight back from a wall at
+// restitution e ends at (2 - 5e) / 7 of its incoming speed. slide_friction = 0: the
+// ball always rolls (u = v), the model of before.
 struct BallParams {
   double radius = 0.02135;            // (m), diameter 0.0427
   double mass = 0.046;                // (kg)
   double rolling_deceleration = 0.9;  // (m/s^2): a 2 m/s ball stops after ~2.2 m
-  double restitution = 0.6;           // bounce against walls and robots
+  double restitution = 0.6;           // bounce against walls and posts
   double friction = 0.1;              // Box2D contact friction
+  // Bounce against robots: Box2D's mix, the larger of this and robot.restitution.
+  double robot_restitution = 0.6;
+  double stop_speed = 0.0;      // (m/s) below it the ball stops; 0: only at rest
+  double slide_friction = 0.0;  // sliding friction coefficient on the carpet; 0: no spin
 
   friend bool operator==(const BallParams&, const BallParams&) = default;
 };

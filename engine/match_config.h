@@ -6,9 +6,11 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "engine/body_params.h"
 #include "engine/field_geometry.h"
+#include "engine/physics_preset.h"
 #include "engine/referee/referee_config.h"
 #include "engine/stats_config.h"
 
@@ -56,6 +58,9 @@ struct MatchConfig {
   // would play the same game for every seed. 0 turns it off.
   double placement_jitter = 0.005;
   double placement_heading_jitter = 0.05;
+  // The physics preset robot and ball were set from (engine/physics_preset.h); a label:
+  // the values are robot and ball, explicit keys may have changed some of them.
+  std::string physics = kDefaultPhysics;
 
   double Dt() const { return 1.0 / decision_hz; }
   std::int64_t TicksPerHalf() const;

@@ -7,6 +7,7 @@
 #include "base/number_format.h"
 #include "base/parse_number.h"
 #include "base/suggest.h"
+#include "engine/physics_preset.h"
 
 namespace pitchlab {
 namespace {
@@ -63,11 +64,39 @@ MatchField Entry(std::string key, int& (*member)(MatchConfig&), std::string_view
   return f;
 }
 
-MatchField Preset() {
+MatchField FieldPresetEntry() {
   MatchField f;
   f.key = "field";
   f.type = MatchFieldType::kPreset;
   f.help = "field preset: sets every field.* value (explicit field.* keys override it)";
+  f.preset_names = +[] { return FieldPresetNames(); };
+  f.preset_member = +[](MatchConfig& c) -> std::string& { return c.field.name; };
+  f.apply_preset =
+      +[](MatchConfig& c, const std::string& name) { c.field = FieldPreset(name); };
+  return f;
+}
+
+MatchField PhysicsPresetEntry() {
+  MatchField f;
+  f.key = "physics";
+  f.type = MatchFieldType::kPreset;
+  f.help =
+      "physics preset: sets every robot.* and ball.* value (explicit keys override it): "
+      "simurosot_2005 (the 2005 simulator), firasim (FIRA's platform since 2020)";
+  f.preset_names = PhysicsPresetNames;
+  f.preset_member = +[](MatchConfig& c) -> std::string& { return c.physics; };
+  f.apply_preset = +[](MatchConfig& c, const std::string& name) {
+    const PhysicsParams p = PhysicsPreset(name);
+    c.robot = p.robot;
+    c.ball = p.ball;
+    c.physics = name;
+  };
+  f.omit_at_default = true;
+  return f;
+}
+
+MatchField Later(MatchField f) {
+  f.omit_at_default = true;
   return f;
 }
 
@@ -102,7 +131,7 @@ MatchField Choice(std::string key, int (*get)(const MatchConfig&),
 // than the field, ...) is checked across fields by ValidateMatchConfig.
 std::vector<MatchField> FieldEntries() {
   return {
-      Preset(),
+      FieldPresetEntry(),
       // Sensible: every length in (0, 10) m.
       Entry(PITCHLAB_MEMBER(field.length), "(0, 10)", "m", "inside the walls, along x"),
       Entry(PITCHLAB_MEMBER(field.width), "(0, 10)", "m", "inside the walls, along y"),
@@ -154,14 +183,32 @@ std::vector<MatchField> BodyEntries() {
             "contact friction against robots and walls"),
       Entry(PITCHLAB_MEMBER(robot.restitution), "[0, 1]", "",
             "robot-robot and robot-wall bounce"),
+      // The drive and inertia entries came with the physics presets.
+      Later(Choice(PITCHLAB_CHOICE(robot.drive), DriveModelNames(),
+                   "motor model: first_order (linear_tau, angular_tau) or torque_limited "
+                   "(wheel_force)")),
+      Later(Entry(PITCHLAB_MEMBER(robot.wheel_force), "(0, 1000]", "N",
+                  "torque_limited: the most force each wheel pushes with (torque / "
+                  "radius)")),
+      Later(Entry(PITCHLAB_MEMBER(robot.inertia), "[0, 10]", "kg m^2",
+                  "moment of inertia about the vertical axis; 0: a uniform square "
+                  "body's")),
       // ball: radius kept; rolling_deceleration had ">= 0"; the rest sensible.
       Entry(PITCHLAB_MEMBER(ball.radius), "(0, 0.1)", "m", "ball radius"),
       Entry(PITCHLAB_MEMBER(ball.mass), "(0, 10]", "kg", "ball mass"),
       Entry(PITCHLAB_MEMBER(ball.rolling_deceleration), "[0, 100]", "m/s^2",
             "constant rolling deceleration on the carpet"),
       Entry(PITCHLAB_MEMBER(ball.restitution), "[0, 1]", "",
-            "bounce against walls and robots"),
+            "bounce against walls and posts"),
       Entry(PITCHLAB_MEMBER(ball.friction), "[0, 10]", "", "contact friction"),
+      // These came with the physics presets.
+      Later(Entry(PITCHLAB_MEMBER(ball.robot_restitution), "[0, 1]", "",
+                  "bounce against robots (the larger of this and robot.restitution)")),
+      Later(Entry(PITCHLAB_MEMBER(ball.stop_speed), "[0, 1]", "m/s",
+                  "a ball slower than this stops at once")),
+      Later(Entry(PITCHLAB_MEMBER(ball.slide_friction), "[0, 10]", "",
+                  "sliding friction on the carpet after a bounce (the ball's spin); 0: "
+                  "no spin")),
   };
 }
 
@@ -230,6 +277,7 @@ std::vector<MatchField> TopLevelEntries() {
             "restart placements move each robot by up to this in x and y"),
       Entry(PITCHLAB_MEMBER(placement_heading_jitter), "[0, 0.5]", "rad",
             "restart placements turn each robot by up to this"),
+      PhysicsPresetEntry(),
   };
 }
 
@@ -269,17 +317,23 @@ std::vector<MatchField> MakeTable() {
   return table;
 }
 
+// The field preset is its group's `name` (nested layouts); the physics preset is a
+// top-level key.
+bool IsFieldPreset(const MatchField& f) {
+  return f.type == MatchFieldType::kPreset && f.key == "field";
+}
+
 }  // namespace
 
 std::string_view MatchField::group() const {
-  if (type == MatchFieldType::kPreset) return "field";
+  if (IsFieldPreset(*this)) return "field";
   const std::size_t dot = key.find('.');
   return dot == std::string::npos ? std::string_view()
                                   : std::string_view(key).substr(0, dot);
 }
 
 std::string_view MatchField::name() const {
-  if (type == MatchFieldType::kPreset) return "name";
+  if (IsFieldPreset(*this)) return "name";
   const std::size_t dot = key.find('.');
   return dot == std::string::npos ? std::string_view(key)
                                   : std::string_view(key).substr(dot + 1);
@@ -293,7 +347,7 @@ bool MatchField::InRange(double v) const {
 }
 
 std::vector<std::string> MatchField::Names() const {
-  if (type == MatchFieldType::kPreset) return FieldPresetNames();
+  if (type == MatchFieldType::kPreset) return preset_names();
   return choices;
 }
 
@@ -320,6 +374,47 @@ std::string MatchField::Allowed() const {
 const std::vector<MatchField>& MatchFields() {
   static const std::vector<MatchField> table = MakeTable();
   return table;
+}
+
+const MatchField* PresetSetting(const MatchField& field) {
+  if (field.type == MatchFieldType::kPreset) return nullptr;
+  const std::string_view g = field.group();
+  if (g == "field") return FindMatchField("field");
+  if (g == "robot" || g == "ball") return FindMatchField("physics");
+  return nullptr;
+}
+
+std::vector<MatchConditionChange> ChangedMatchConditions(const MatchConfig& config) {
+  const auto text = [](const MatchField& f, const MatchConfig& c) {
+    return FormatMatchField(f, GetMatchField(c, f));
+  };
+  std::vector<MatchConditionChange> out;
+  MatchConfig baseline;  // the defaults, then with the config's presets
+  for (const MatchField& preset : MatchFields()) {
+    if (preset.type != MatchFieldType::kPreset) continue;
+    const std::string name = text(preset, config), was = text(preset, baseline);
+    if (name == was) continue;
+    out.push_back({&preset, name, was, ""});
+    SetMatchField(baseline, preset, MatchFieldValue(name));
+  }
+  const MatchConfig defaults;
+  for (const MatchField& f : MatchFields()) {
+    if (f.type == MatchFieldType::kPreset || f.key == "half_duration") continue;
+    const std::string now = text(f, config), was = text(f, baseline);
+    if (now == was) continue;
+    const MatchField* preset = PresetSetting(f);
+    const bool of_preset =
+        preset != nullptr && text(*preset, config) != text(*preset, defaults);
+    out.push_back({&f, now, was, of_preset ? text(*preset, config) : ""});
+  }
+  return out;
+}
+
+bool OmittedFromJson(const MatchConfig& config, const MatchField& field) {
+  if (!field.omit_at_default) return false;
+  static const MatchConfig defaults;
+  if (config.physics != defaults.physics) return false;  // the preset would set it
+  return GetMatchField(config, field) == GetMatchField(defaults, field);
 }
 
 std::vector<std::string> MatchFieldKeys() {

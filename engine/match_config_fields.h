@@ -12,12 +12,18 @@
 // stats.stalemates; engine/stats_config.h) are choices: one of a list of names, set and
 // written by name.
 //
-// The other entry that is not a number is `field`, the field preset (FieldPresetNames()):
-// setting it replaces the whole FieldGeometry by FieldPreset(name), so wherever several
-// settings are applied together (ApplyMatchSettings) the preset goes first and explicit
-// `field.*` keys override it, whatever their order. In nested layouts (JSON, TOML
-// tables) the preset is the field group's `name`, so `field.name` is accepted as its
-// key too.
+// The other entries that are not numbers are the presets: `field`, the field preset
+// (FieldPresetNames()), and `physics`, the robots' and ball's (engine/physics_preset.h).
+// Setting one replaces the groups it sets (FieldGeometry; RobotParams and BallParams)
+// by the preset's, so wherever several settings are applied together
+// (ApplyMatchSettings) the presets go first and explicit `field.*`, `robot.*` and
+// `ball.*` keys override them, whatever their order. In nested layouts (JSON, TOML
+// tables) the field preset is the field group's `name`, so `field.name` is accepted as
+// its key too; `physics` is a top-level key.
+//
+// Entries declared after results were first committed (`omit_at_default`) are left out
+// of MatchConfigJson while they and the physics preset are at their defaults, so a
+// config that does not use them keeps its hash and a stream its header.
 #pragma once
 
 #include <string>
@@ -32,7 +38,7 @@ namespace pitchlab {
 enum class MatchFieldType {
   kNumber,   // a double
   kInteger,  // an int
-  kPreset,   // the field preset's name
+  kPreset,   // a preset's name (field, physics)
   kChoice,   // one of `choices` by name (an enum member: its index in `choices`)
 };
 
@@ -51,22 +57,28 @@ struct MatchField {
   int (*get_choice)(const MatchConfig&) = nullptr;
   void (*set_choice)(MatchConfig&, int) = nullptr;
   const void* (*choice_member)(const MatchConfig&) = nullptr;
+  // kPreset: the names, the member holding the name, and setting it (which replaces the
+  // groups the preset sets).
+  std::vector<std::string> (*preset_names)() = nullptr;
+  std::string& (*preset_member)(MatchConfig&) = nullptr;
+  void (*apply_preset)(MatchConfig&, const std::string& name) = nullptr;
+  // Declared later than the first committed results: see the header comment.
+  bool omit_at_default = false;
 
   bool IsNumber() const {
     return type == MatchFieldType::kNumber || type == MatchFieldType::kInteger;
   }
-  // A value given by name: the preset or a choice.
+  // A value given by name: a preset or a choice.
   bool IsNamed() const { return !IsNumber(); }
-  // The allowed names of a named entry (the presets, or `choices`).
+  // The allowed names of a named entry (the preset's, or `choices`).
   std::vector<std::string> Names() const;
   // The group: "field", "robot", "ball", "referee", "camera", "stats", or "" for a
-  // top-level key
-  // (the preset's group is "field").
+  // top-level key (the field preset's group is "field"; `physics` is top-level).
   std::string_view group() const;
-  // The key within its group: "goal_width"; "name" for the preset.
+  // The key within its group: "goal_width"; "name" for the field preset.
   std::string_view name() const;
   bool InRange(double value) const;
-  // "[0, 0.1]", "(0, 0.05]"; for the preset "mirosot, vsss", for a choice its names.
+  // "[0, 0.1]", "(0, 0.05]"; for a preset "mirosot, vsss", for a choice its names.
   std::string Range() const;
   // "a number in [0, 0.1] (m)", "an integer in [0, 60] (ticks)", "one of mirosot, vsss".
   std::string Allowed() const;
@@ -77,7 +89,24 @@ struct MatchField {
 // MatchConfigJson and of `pitchlab conditions`).
 const std::vector<MatchField>& MatchFields();
 std::vector<std::string> MatchFieldKeys();
-// The entry of `key` ("field.name" finds the preset), or nullptr.
+// A condition off its default: the presets first (against the default preset), then
+// every other entry against what its preset set (the default, or the preset's value
+// when that preset is not the default). half_duration is left out (the match length is
+// the run's minutes).
+struct MatchConditionChange {
+  const MatchField* field = nullptr;
+  std::string value;     // as text (FormatMatchField)
+  std::string baseline;  // what it would be without this setting
+  std::string preset;    // "" when the baseline is the default, else the preset's name
+};
+std::vector<MatchConditionChange> ChangedMatchConditions(const MatchConfig& config);
+
+// The preset entry whose preset sets `field`'s value ("field" for field.*, "physics"
+// for robot.* and ball.*), or nullptr.
+const MatchField* PresetSetting(const MatchField& field);
+// Whether MatchConfigJson leaves `field` out of `config` (see omit_at_default above).
+bool OmittedFromJson(const MatchConfig& config, const MatchField& field);
+// The entry of `key` ("field.name" finds the field preset), or nullptr.
 const MatchField* FindMatchField(std::string_view key);
 // The entry of `key`; throws std::invalid_argument for an unknown key: "unknown match
 // condition 'KEY'; " + UnknownMatchFieldHint(key).
@@ -92,7 +121,7 @@ using MatchFieldValue = std::variant<double, std::string>;
 
 MatchFieldValue GetMatchField(const MatchConfig& config, const MatchField& field);
 // Checks `value` against the entry (type, an integer's integrality, the range, the
-// preset's name) and sets it: the preset replaces config.field. Throws
+// preset's name) and sets it: a preset replaces the groups it sets. Throws
 // std::invalid_argument "match condition 'KEY' must be ALLOWED, got VALUE".
 void SetMatchField(MatchConfig& config, const MatchField& field,
                    const MatchFieldValue& value);
@@ -101,7 +130,7 @@ void SetMatchField(MatchConfig& config, const MatchField& field,
 MatchFieldValue ParseMatchField(const MatchField& field, std::string_view text);
 // SetMatchField(config, MatchFieldOrThrow(key), ParseMatchField(..., text)).
 void SetMatchField(MatchConfig& config, std::string_view key, std::string_view text);
-// The value as text: shortest round-trip decimal, an integer, or the preset's name.
+// The value as text: shortest round-trip decimal, an integer, or the name.
 std::string FormatMatchField(const MatchField& field, const MatchFieldValue& value);
 
 struct MatchSetting {
@@ -109,7 +138,7 @@ struct MatchSetting {
   MatchFieldValue value;
 };
 // Applies `settings` (each already checked against its entry, or checked here): the
-// preset first, then the others in order, so explicit field.* keys override the preset.
+// presets first, then the others in order, so explicit keys override the presets.
 void ApplyMatchSettings(MatchConfig& config, const std::vector<MatchSetting>& settings);
 // "KEY=VALUE" (e.g. "camera.position_noise=0.002") as a checked setting. Throws
 // std::invalid_argument when there is no '=', the key is unknown or the value invalid.

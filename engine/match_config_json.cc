@@ -24,10 +24,12 @@ ordered_json ValueJson(const MatchConfig& c, const MatchField& f) {
   return nullptr;
 }
 
-// Entries of `group` ("" = the top-level keys) into `out`, in table order.
+// Entries of `group` ("" = the top-level keys) into `out`, in table order, but those
+// left out at their defaults (match_config_fields.h).
 void AppendGroup(const MatchConfig& c, std::string_view group, ordered_json& out) {
   for (const MatchField& f : MatchFields()) {
-    if (f.group() == group) out[std::string(f.name())] = ValueJson(c, f);
+    if (f.group() == group && !OmittedFromJson(c, f))
+      out[std::string(f.name())] = ValueJson(c, f);
   }
 }
 
@@ -73,7 +75,7 @@ ordered_json MatchConfigJsonObject(const MatchConfig& c) {
   for (const MatchField& f : MatchFields()) {
     const std::string group(f.group());
     if (group.empty()) {
-      j[f.key] = ValueJson(c, f);
+      if (!OmittedFromJson(c, f)) j[f.key] = ValueJson(c, f);
     } else if (!j.contains(group)) {
       ordered_json g = ordered_json::object();
       AppendGroup(c, group, g);

@@ -29,7 +29,7 @@ MatchFieldValue GetMatchField(const MatchConfig& config, const MatchField& f) {
     case MatchFieldType::kInteger:
       return static_cast<double>(f.integer(c));
     case MatchFieldType::kPreset:
-      return config.field.name;
+      return f.preset_member(c);
     case MatchFieldType::kChoice:
       return f.choices.at(static_cast<std::size_t>(f.get_choice(config)));
   }
@@ -41,11 +41,11 @@ void SetMatchField(MatchConfig& config, const MatchField& f,
   if (f.type == MatchFieldType::kPreset) {
     const std::string* name = std::get_if<std::string>(&value);
     if (name == nullptr) Fail(f, "the number " + FormatDouble(std::get<double>(value)));
-    const std::vector<std::string> names = FieldPresetNames();
+    const std::vector<std::string> names = f.Names();
     bool known = false;
     for (const std::string& n : names) known = known || n == *name;
     if (!known) Fail(f, Quote(*name) + SuggestionSuffix(*name, names));
-    config.field = FieldPreset(*name);
+    f.apply_preset(config, *name);
     return;
   }
   if (f.type == MatchFieldType::kChoice) {

@@ -41,6 +41,21 @@ void AddBox(b2Body* body, double x0, double y0, double x1, double y1,
   body->CreateFixture(&d);
 }
 
+// Ball-robot contacts get `restitution` (BallParams::robot_restitution).
+class BallRobotBounce : public b2ContactListener {
+ public:
+  explicit BallRobotBounce(float restitution) : restitution_(restitution) {}
+  void PreSolve(b2Contact* contact, const b2Manifold*) override {
+    const std::uintptr_t a = contact->GetFixtureA()->GetBody()->GetUserData().pointer;
+    const std::uintptr_t b = contact->GetFixtureB()->GetBody()->GetUserData().pointer;
+    if ((a == kTagBall && b >= 2) || (b == kTagBall && a >= 2))
+      contact->SetRestitution(restitution_);
+  }
+
+ private:
+  float restitution_;
+};
+
 double PointSegmentDistance(Vec2 p, const WallSegment& s) {
   const Vec2 ab = s.b - s.a;
   const double len2 = ab.SquaredNorm();
@@ -107,7 +122,7 @@ PhysicsWorld::PhysicsWorld(const MatchConfig& config)
 
   const RobotParams& rp = config.robot;
   const double half = 0.5 * rp.size;
-  robot_inertia_ = rp.mass * rp.size * rp.size / 6.0;
+  robot_inertia_ = rp.inertia > 0.0 ? rp.inertia : rp.mass * rp.size * rp.size / 6.0;
   robot_bound_radius_ = half * std::sqrt(2.0);
   b2PolygonShape robot_shape;
   robot_shape.SetAsBox(U(half), U(half));
@@ -125,6 +140,12 @@ PhysicsWorld::PhysicsWorld(const MatchConfig& config)
       bd.position = b2Vec2(U((t == 0 ? -0.2 : 0.2) * (r + 1)), 0.0f);
       robots_[t][r] = world_->CreateBody(&bd);
       robots_[t][r]->CreateFixture(&robot_fixture);
+      if (rp.inertia > 0.0) {  // the body's own, not the uniform square's
+        b2MassData md;
+        robots_[t][r]->GetMassData(&md);
+        md.I = static_cast<float>(rp.inertia * kUnitsPerMeter * kUnitsPerMeter);
+        robots_[t][r]->SetMassData(&md);
+      }
     }
   }
 
@@ -144,6 +165,13 @@ PhysicsWorld::PhysicsWorld(const MatchConfig& config)
   ball_def.userData.pointer = kTagBall;
   ball_ = world_->CreateBody(&ball_def);
   ball_->CreateFixture(&ball_fixture);
+  // Box2D mixes restitutions by max: ball-robot contacts get theirs from the listener
+  // when it is not the walls' (at the defaults both are 0.6, and no listener runs).
+  if (bp.robot_restitution != bp.restitution) {
+    ball_robot_bounce_ = std::make_unique<BallRobotBounce>(
+        static_cast<float>(std::max(bp.robot_restitution, rp.restitution)));
+    world_->SetContactListener(ball_robot_bounce_.get());
+  }
 }
 
 PhysicsWorld::~PhysicsWorld() = default;
@@ -162,6 +190,7 @@ void PhysicsWorld::SetState(const WorldState& s) {
   ball_->SetTransform(ToB2(s.ball.pos), 0.0f);
   ball_->SetLinearVelocity(ToB2(s.ball.vel));
   ball_->SetAwake(true);
+  ball_roll_ = s.ball.vel;  // a placed ball rolls (no slip)
 }
 
 void PhysicsWorld::ReadState(WorldState& s) const {
@@ -190,6 +219,8 @@ void PhysicsWorld::ApplyDrive(
   const double max_lateral = rp.lateral_grip * m * kGravity * h;  // (N s)
   const double max_turn =
       rp.turn_traction * m * kGravity * 0.5 * rp.wheel_track * h;  // (N m s)
+  const bool torque_limited = rp.drive == DriveModel::kTorqueLimited;
+  const double max_wheel = rp.wheel_force * h;  // (N s) per wheel, torque_limited
   for (int t = 0; t < kTeams; ++t) {
     for (int r = 0; r < kRobotsPerTeam; ++r) {
       b2Body* body = robots_[t][r];
@@ -204,17 +235,31 @@ void PhysicsWorld::ApplyDrive(
       const double v_fwd = v.Dot(fwd), v_lat = v.Dot(left);
       const double v_cmd = 0.5 * (w.left + w.right);
       const double w_cmd = (w.right - w.left) / rp.wheel_track;
-      const double j_fwd =
-          std::clamp(m * (v_cmd - v_fwd) * lin_gain, -max_drive, max_drive);
+      const double omega = body->GetAngularVelocity();
+      // The impulses the motors give this sub-step (RobotParams: Drive model).
+      double j_fwd_motor = m * (v_cmd - v_fwd) * lin_gain;
+      double j_ang_motor = robot_inertia_ * (w_cmd - omega) * ang_gain;
+      if (torque_limited) {
+        // What reaches the command at once, split between the wheels and scaled down
+        // together until neither pushes harder than its motor can.
+        j_fwd_motor = m * (v_cmd - v_fwd);
+        j_ang_motor = robot_inertia_ * (w_cmd - omega);
+        const double right = 0.5 * j_fwd_motor + j_ang_motor / rp.wheel_track;
+        const double left = 0.5 * j_fwd_motor - j_ang_motor / rp.wheel_track;
+        const double peak = std::max(std::abs(right), std::abs(left));
+        if (peak > max_wheel) {
+          j_fwd_motor *= max_wheel / peak;
+          j_ang_motor *= max_wheel / peak;
+        }
+      }
+      const double j_fwd = std::clamp(j_fwd_motor, -max_drive, max_drive);
       const double j_lat = std::clamp(-m * v_lat, -max_lateral, max_lateral);
       const Vec2 impulse = fwd * j_fwd + left * j_lat;  // (kg m/s)
       // A robot told to stand still is not woken by its braking impulses (applied while
       // it is awake), so it can fall asleep once at rest (the header: Sleeping).
       const bool wake = w.left != 0.0 || w.right != 0.0;
       body->ApplyLinearImpulseToCenter(ToB2(impulse), wake);
-      const double omega = body->GetAngularVelocity();
-      const double j_ang =
-          std::clamp(robot_inertia_ * (w_cmd - omega) * ang_gain, -max_turn, max_turn);
+      const double j_ang = std::clamp(j_ang_motor, -max_turn, max_turn);
       // Angular impulse in Box2D units: kg unit^2 / s.
       body->ApplyAngularImpulse(
           static_cast<float>(j_ang * kUnitsPerMeter * kUnitsPerMeter), wake);
@@ -223,11 +268,33 @@ void PhysicsWorld::ApplyDrive(
 }
 
 void PhysicsWorld::ApplyRollingResistance(double h) {
+  const BallParams& bp = config_.ball;
   const Vec2 v = FromB2(ball_->GetLinearVelocity());
-  const double speed = v.Norm();
+  if (bp.slide_friction > 0.0) {
+    // Spin (BallParams): while the ball slides, friction closes the slip; no rolling
+    // resistance then (sliding friction is far the larger).
+    const Vec2 slip = v - ball_roll_;
+    const double slip_speed = slip.Norm();
+    const double dv = bp.slide_friction * kGravity * h;
+    if (slip_speed > 1e-9) {
+      if (slip_speed <= 3.5 * dv) {  // rolls again within this sub-step
+        ball_roll_ = v - slip * (1.0 / 3.5);
+      } else {
+        const Vec2 dir = slip * (1.0 / slip_speed);
+        ball_roll_ = ball_roll_ + dir * (2.5 * dv);
+        ball_->SetLinearVelocity(ToB2(v - dir * dv));
+        return;
+      }
+    }
+  }
+  const Vec2 rolling = bp.slide_friction > 0.0 ? ball_roll_ : v;
+  const double speed = rolling.Norm();
   if (speed <= 0.0) return;
-  const double new_speed = std::max(0.0, speed - config_.ball.rolling_deceleration * h);
-  ball_->SetLinearVelocity(ToB2(v * (new_speed / speed)));
+  double new_speed = std::max(0.0, speed - bp.rolling_deceleration * h);
+  if (new_speed < bp.stop_speed) new_speed = 0.0;
+  const Vec2 after = rolling * (new_speed / speed);
+  ball_roll_ = after;
+  ball_->SetLinearVelocity(ToB2(after));
 }
 
 // The longest sub-step (<= h_nominal) in which no approaching pair closes by more than

@@ -35,6 +35,7 @@
 
 class b2World;
 class b2Body;
+class b2ContactListener;
 
 namespace pitchlab {
 
@@ -85,10 +86,16 @@ class PhysicsWorld {
 
   MatchConfig config_;
   std::unique_ptr<b2World> world_;
+  // Sets ball-robot contacts' restitution when it is not the ball's against the walls
+  // (BallParams::robot_restitution); null: Box2D's own mix.
+  std::unique_ptr<b2ContactListener> ball_robot_bounce_;
   std::array<std::array<b2Body*, kRobotsPerTeam>, kTeams> robots_{};
   b2Body* ball_ = nullptr;
   std::vector<WallSegment> walls_;
-  double robot_inertia_ = 0.0;       // (kg m^2)
+  double robot_inertia_ = 0.0;  // (kg m^2)
+  // The ball's rolling velocity (m/s): its velocity while it rolls, its spin's when it
+  // slides (BallParams::slide_friction > 0; otherwise unused).
+  Vec2 ball_roll_;
   double robot_bound_radius_ = 0.0;  // half diagonal (m)
 };
 

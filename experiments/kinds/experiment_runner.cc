@@ -191,32 +191,20 @@ void RemoveEmptyFolders(const std::vector<std::string>& made) {
 }  // namespace
 
 std::string MatchConditionsMarkdown(const MatchConfig& match) {
-  MatchConfig defaults;
-  const MatchField& preset = MatchFieldOrThrow("field");
-  const auto text = [](const MatchField& f, const MatchConfig& c) {
-    return FormatMatchField(f, GetMatchField(c, f));
-  };
   const auto with_unit = [](const MatchField& f, const std::string& value) {
     return f.unit.empty() ? value : value + " " + f.unit;
   };
   std::vector<std::string> items;
-  const std::string field_name = text(preset, match);
-  const bool other_field = field_name != text(preset, defaults);
-  if (other_field) {
+  for (const MatchConditionChange& c : ChangedMatchConditions(match)) {
+    const MatchField& f = *c.field;
+    if (f.type == MatchFieldType::kPreset) {
+      items.push_back(fmt::format("`{}` = {} (default {})", f.key, c.value, c.baseline));
+      continue;
+    }
     items.push_back(
-        fmt::format("`field` = {} (default {})", field_name, text(preset, defaults)));
-    // The field.* values are those of the preset, unless given too.
-    SetMatchField(defaults, preset, MatchFieldValue(field_name));
-  }
-  for (const MatchField& f : MatchFields()) {
-    // The preset is said above; the match length is the run's minutes.
-    if (&f == &preset || f.key == "half_duration") continue;
-    const std::string now = text(f, match), was = text(f, defaults);
-    if (now == was) continue;
-    const bool of_preset = other_field && f.group() == "field";
-    items.push_back(fmt::format("`{}` = {} ({} {})", f.key, with_unit(f, now),
-                                of_preset ? "the " + field_name + " preset's" : "default",
-                                with_unit(f, was)));
+        fmt::format("`{}` = {} ({} {})", f.key, with_unit(f, c.value),
+                    c.preset.empty() ? "default" : "the " + c.preset + " preset's",
+                    with_unit(f, c.baseline)));
   }
   if (items.empty()) return "";
   std::string out = "Match conditions other than the defaults (`pitchlab conditions`): ";

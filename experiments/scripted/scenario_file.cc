@@ -13,6 +13,7 @@
 #include "base/text_file.h"
 #include "base/toml_section.h"
 #include "engine/match_config.h"
+#include "experiments/config/match_section.h"
 
 namespace pitchlab {
 namespace {
@@ -141,14 +142,18 @@ void CheckDrivers(const TomlSection& top, int team, const ScenarioTeam& t) {
 
 }  // namespace
 
-ScenarioFile ParseScenarioFile(const std::string& text, const std::string& path) {
+ScenarioFile ParseScenarioFile(const std::string& text, const std::string& path,
+                               const std::vector<std::string>& match_flags) {
   const toml::table root = ParseTomlOrThrow(text, path);
   const TomlSection top(path, root, "");
   top.CheckNoUnknownKeys({"seconds", "kickoff", "seed", "half", "home_spec", "away_spec",
-                          "ball", "home", "away"});
-  const MatchConfig match;  // the scenario plays the default match conditions
+                          "ball", "home", "away", "match"});
   ScenarioFile f;
   f.path = path;
+  // The [match] table and the flags over it, as a run's (one half of the default match
+  // at most: the scenario's seconds are its length).
+  f.match = ReadMatchSection(top, match_flags, kMaxScenarioSeconds / 30.0).match;
+  const MatchConfig& match = f.match;
   if (!top.Has("seconds")) {
     throw std::invalid_argument(top.Where("seconds") +
                                 ": missing required key 'seconds' "
@@ -212,9 +217,10 @@ ScenarioFile ParseScenarioFile(const std::string& text, const std::string& path)
   return f;
 }
 
-ScenarioFile ReadScenarioFile(const std::string& path) {
+ScenarioFile ReadScenarioFile(const std::string& path,
+                              const std::vector<std::string>& match_flags) {
   return ParseScenarioFile(ReadTextFile(path, "scenario file", kMaxScenarioFileBytes),
-                           path);
+                           path, match_flags);
 }
 
 }  // namespace pitchlab

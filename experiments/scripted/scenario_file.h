@@ -10,6 +10,9 @@
 //   half = 1               # optional, 1 or 2 (sides change: home attacks -x in half 2)
 //   home_spec = "chaser"   # optional: a strategy spec for home robots without wheels
 //   away_spec = "idle"     # optional: the same for away
+//   [match]                # optional: match conditions, as a run config's [match]
+//   physics = "firasim"    #   (experiments/config/match_section.h); `pitchlab scenario
+//                          #   --match KEY=VALUE` sets them over the file's
 //   [ball]
 //   pos = [0.0, 0.0]       # (m), origin at the field centre, home attacks +x in half 1
 //   vel = [0.5, 0.0]       # (m/s), optional
@@ -28,7 +31,9 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "engine/match_config.h"
 #include "engine/team.h"
 #include "engine/world_state.h"
 #include "strategies/core/registry.h"
@@ -57,14 +62,18 @@ struct ScenarioFile {
   int half = 1;                     // 1 or 2
   Vec2 ball_pos, ball_vel;          // (m), (m/s)
   std::array<ScenarioTeam, kTeams> teams;
+  MatchConfig match;  // the conditions it plays under (half_duration: one half, 300 s)
 };
 
 // The most match time a scenario may play: one half of the default match (s).
 inline constexpr double kMaxScenarioSeconds = 300.0;
 
-// Reads and validates `path` (specs resolved relative to its folder).
-ScenarioFile ReadScenarioFile(const std::string& path);
+// Reads and validates `path` (specs resolved relative to its folder), with
+// `match_flags` ("KEY=VALUE", the command line's --match) over its [match] table.
+ScenarioFile ReadScenarioFile(const std::string& path,
+                              const std::vector<std::string>& match_flags = {});
 // The same on `text`; `path` names the file in messages and is the specs' base.
-ScenarioFile ParseScenarioFile(const std::string& text, const std::string& path);
+ScenarioFile ParseScenarioFile(const std::string& text, const std::string& path,
+                               const std::vector<std::string>& match_flags = {});
 
 }  // namespace pitchlab

@@ -36,7 +36,7 @@ ScriptedStart ScenarioStart(const ScenarioFile& f) {
 }
 
 Job ScenarioJob(const ScenarioFile& f) {
-  const auto config = std::make_shared<const MatchConfig>();
+  const auto config = std::make_shared<const MatchConfig>(f.match);
   const Schedule schedule(
       {ScenarioEntrant(f.teams[kHome]), ScenarioEntrant(f.teams[kAway])}, RoundRobin(2),
       1, f.seed, config);

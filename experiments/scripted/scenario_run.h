@@ -1,5 +1,5 @@
 // Plays a scenario file (experiments/scripted/scenario_file.h) through the one runner
-// (experiments/run/batch_runner.h) under the default match conditions: its two teams
+// (experiments/run/batch_runner.h) under the file's match conditions: its two teams
 // (held wheels over the spec's strategy) are the entrants of a two-entrant schedule,
 // and its one game is that schedule's job 0 with the file's scripted start (Match::
 // StartFrom: a referee that remembers nothing) and `seconds` of match time as its

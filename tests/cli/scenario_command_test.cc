@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "base/text_file.h"
 #include "engine/replay_calls.h"
 #include "experiments/scripted/scenario_run.h"
 #include "tests/cli_runner.h"
@@ -209,6 +210,44 @@ TEST(ScenarioCommand, ABadFileFailsNamingFileLineAndKey) {
   EXPECT_TRUE(Contains(r.out, path + ":2:")) << r.out;
   EXPECT_TRUE(Contains(r.out, "kickoff")) << r.out;
   EXPECT_TRUE(Contains(r.out, "none")) << r.out;
+}
+
+// A scenario plays under its file's [match] table and the --match flags over it; the
+// conditions off their defaults are printed, and a default scenario's output is what it
+// always was (no "conditions").
+TEST(ScenarioCommand, PlaysUnderTheFilesMatchTableAndTheMatchFlags) {
+  const auto dir = FreshTestDir("scenario_command_match");
+  const auto json = [](const std::string& args) {
+    const auto r = RunPitchlab("scenario " + args + " --json");
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    return nlohmann::json::parse(r.out);
+  };
+  const auto plain = json(Example("keeper_push"));
+  EXPECT_FALSE(plain.contains("conditions"));
+  const auto flagged = json(Example("keeper_push") + " --match physics=firasim");
+  EXPECT_EQ(flagged.at("conditions"), nlohmann::json({{"physics", "firasim"}}));
+  EXPECT_NE(flagged["hash"], plain["hash"]);  // other robots, another game
+
+  // The same conditions from the file's [match] table.
+  std::string text = ReadTextFile(Example("keeper_push"), "scenario file", 1 << 20);
+  const std::string with_table =
+      WriteConfig(dir, "firasim", text + "\n[match]\nphysics = \"firasim\"\n");
+  EXPECT_EQ(json(with_table)["hash"], flagged["hash"]);
+  // The flag over the table: back to the default physics, the default game.
+  const auto back = json(with_table + " --match physics=simurosot_2005");
+  EXPECT_FALSE(back.contains("conditions"));
+  EXPECT_EQ(back["hash"], plain["hash"]);
+  // The text output names them.
+  EXPECT_TRUE(Contains(RunPitchlab("scenario " + with_table).out,
+                       "match conditions: physics=firasim"));
+
+  // A bad condition in the table names the file, line and the allowed presets.
+  const std::string bad =
+      WriteConfig(dir, "bad_physics", text + "\n[match]\nphysics = \"firasm\"\n");
+  const auto r = RunPitchlab("scenario " + bad, true);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(Contains(r.out, bad + ":")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "simurosot_2005, firasim")) << r.out;
 }
 
 }  // namespace

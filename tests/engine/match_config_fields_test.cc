@@ -45,8 +45,8 @@ std::pair<const char*, std::size_t> Member(MatchConfig& c, const MatchField& f) 
     case MatchFieldType::kInteger:
       return {reinterpret_cast<const char*>(&f.integer(c)), sizeof(int)};
     case MatchFieldType::kPreset:
-      return {reinterpret_cast<const char*>(&c.field.name), sizeof(std::string)};
-    case MatchFieldType::kChoice:  // an enum of one byte (engine/stats_config.h)
+      return {reinterpret_cast<const char*>(&f.preset_member(c)), sizeof(std::string)};
+    case MatchFieldType::kChoice:  // an enum of one byte (stats_config.h, body_params.h)
       return {static_cast<const char*>(f.choice_member(c)), 1};
   }
   return {nullptr, 0};
@@ -102,6 +102,7 @@ MatchConfig EveryFieldChanged() {
   MatchConfig c;
   SetMatchField(c, "field", "vsss");
   c.field.name = "vsss";
+  SetMatchField(c, "physics", "firasim");
   for (const MatchField& f : MatchFields()) {
     if (f.type == MatchFieldType::kChoice) {  // the next name after the default's
       SetMatchField(c, f, f.choices.at(1));
@@ -271,6 +272,41 @@ TEST(MatchConfigFields, SettingsApplyThePresetFirst) {
   EXPECT_TRUE(
       Throws([] { ParseMatchAssignment("camera.position_noise"); }, {"KEY=VALUE"}));
   EXPECT_TRUE(Throws([] { ParseMatchAssignment("substeps=0"); }, {"[1, 64]"}));
+}
+
+// The physics preset sets robot.* and ball.*; explicit keys override it whatever their
+// order; the keys that came with it are left out of the JSON only while they and the
+// preset are at their defaults, so every config round-trips.
+TEST(MatchConfigFields, PhysicsPresetSetsTheBodiesAndExplicitKeysOverrideIt) {
+  MatchConfig c;
+  ApplyMatchSettings(
+      c, {ParseMatchAssignment("robot.mass=3"), ParseMatchAssignment("physics=firasim")});
+  EXPECT_EQ(c.physics, "firasim");
+  EXPECT_EQ(c.robot.mass, 3.0);  // explicit, though given before the preset
+  EXPECT_EQ(c.robot.drive, DriveModel::kTorqueLimited);
+  EXPECT_EQ(c.ball.restitution, PhysicsPreset("firasim").ball.restitution);
+  EXPECT_TRUE(c.field == MatchConfig{}.field);  // the field is not the preset's
+  EXPECT_TRUE(Throws([&] { SetMatchField(c, "physics", "firasm"); },
+                     {"one of simurosot_2005, firasim, got 'firasm'"}));
+
+  const std::string defaults = MatchConfigJson(MatchConfig{});
+  for (const char* later : {"physics", "drive", "wheel_force", "inertia",
+                            "robot_restitution", "stop_speed", "slide_friction"}) {
+    EXPECT_EQ(defaults.find(std::string("\"") + later + "\""), std::string::npos)
+        << later << " in " << defaults;
+  }
+  const std::string firasim = MatchConfigJson(c);
+  EXPECT_NE(firasim.find("\"physics\":\"firasim\""), std::string::npos) << firasim;
+  EXPECT_TRUE(MatchConfigFromJson(firasim) == c);
+  // A key of the preset's set back to the default value is still written, or reading
+  // the JSON back would give the preset's.
+  c.robot.drive = DriveModel::kFirstOrder;
+  EXPECT_TRUE(MatchConfigFromJson(MatchConfigJson(c)) == c) << MatchConfigJson(c);
+  // Under the default preset, a later key off its default is written too.
+  MatchConfig spin;
+  spin.ball.slide_friction = 0.2;
+  EXPECT_NE(MatchConfigJson(spin).find("\"slide_friction\":0.2"), std::string::npos);
+  EXPECT_TRUE(MatchConfigFromJson(MatchConfigJson(spin)) == spin);
 }
 
 }  // namespace
