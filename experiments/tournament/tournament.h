@@ -27,6 +27,10 @@ struct TournamentDef {
   bool gauntlet = false;
   int candidates = 1;  // gauntlet: the first `candidates` entrants
   std::string anchor;  // entrant whose rating is 0 ("" = the last entrant)
+  // A tournament run's folder (relative to the config's) whose standings the report
+  // sets beside these (experiments/kinds/tournament/standings_compare.h); "" = none.
+  // Reporting only: no game depends on it.
+  std::string compare_with;
 };
 
 struct TournamentResult {

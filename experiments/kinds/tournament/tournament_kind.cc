@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "base/suggest.h"
 #include "experiments/kinds/kind_of.h"
 #include "experiments/kinds/seeds_tables.h"
+#include "experiments/kinds/tournament/standings_compare.h"
 #include "experiments/plot/interval_chart.h"
 #include "experiments/report/markdown.h"
 #include "experiments/tournament/tournament.h"
@@ -124,6 +126,11 @@ class TournamentKind final : public KindOf<TournamentDef> {
             return nlohmann::ordered_json(
                 t.anchor.empty() && !t.entrants.empty() ? t.entrants.back() : t.anchor);
           });
+      k.String("compare_with", &TournamentDef::compare_with, "",
+               "a tournament run's folder (relative to this file's) with the same "
+               "entrants and anchor, played under other conditions: the report sets "
+               "its standings beside these (\"\" = none)")
+          .Omit([](const TournamentDef& t) { return t.compare_with.empty(); });
       return k;
     }();
     return t;
@@ -157,6 +164,18 @@ class TournamentKind final : public KindOf<TournamentDef> {
                                   JoinNames(t.entrants) + "); got '" + t.anchor + "'" +
                                   SuggestionSuffix(t.anchor, t.entrants));
     }
+    if (!t.compare_with.empty()) {  // refused before anything is written
+      try {
+        CheckComparable(
+            ReadOtherStandings(OtherDir(t, r.config.base_dir), t.compare_with),
+            t.entrants, t.anchor.empty() ? t.entrants.back() : t.anchor);
+      } catch (const std::exception& e) {
+        throw std::invalid_argument(s.At("compare_with") + e.what());
+      }
+    }
+  }
+  static std::string OtherDir(const TournamentDef& t, const std::string& base_dir) {
+    return (std::filesystem::path(base_dir) / t.compare_with).lexically_normal().string();
   }
   std::vector<std::string> SpecsOf(const TournamentDef& t) const override {
     return t.entrants;
@@ -249,6 +268,13 @@ KindOutput TournamentKind::RunSection(const TournamentDef& def,
   md += MarkdownTable({"a", "b", "W-D-L", "score", "Elo", "goal diff / game"}, enc_rows);
   md += "\nCrosstable: crosstable.csv.\n";
   md += ForfeitsMarkdown(r);
+  if (!def.compare_with.empty()) {
+    const StandingsComparison cmp =
+        CompareStandings(r.summary, c.match,
+                         ReadOtherStandings(OtherDir(def, c.base_dir), def.compare_with));
+    out.files.emplace_back("comparison.json", cmp.json.dump(2) + "\n");
+    md += "\n" + cmp.markdown;
+  }
   return out;
 }
 
