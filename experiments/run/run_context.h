@@ -33,6 +33,10 @@ struct RunContext {
   bool progress = true;    // a progress line on stderr (quiet when not a terminal)
   ReplaySelection keep_replays;
 
+  // Where the kept replays go.
+  std::string ReplayFolder() const {
+    return !replay_dir.empty() ? replay_dir : out_dir + "/replays";
+  }
   // The runner's options for this run, with the stream header's keys that may grow
   // (growable) or gain entries at their end (appendable) on a rerun (game_run.h).
   GameRunOptions RunnerOptions(std::vector<std::string> growable = {},

@@ -186,6 +186,14 @@ std::string CrosstableCsv(const TournamentResult& r) {
   return out;
 }
 
+std::string AnchorName(const nlohmann::ordered_json& summary) {
+  const std::string anchor = summary.value("anchor", std::string());
+  for (const auto& r : summary.value("ratings", nlohmann::ordered_json::array())) {
+    if (r.value("spec", std::string()) == anchor) return r.value("name", anchor);
+  }
+  return anchor;
+}
+
 std::string TournamentTable(const TournamentResult& r) {
   const int n = static_cast<int>(r.entrants.size());
   std::string out = "Crosstable (W-D-L of the row entrant; points)\n";
@@ -209,8 +217,8 @@ std::string TournamentTable(const TournamentResult& r) {
     }
     out += "\n";
   }
-  out += "\nStandings (maximum-likelihood Elo, anchored on " +
-         r.summary.value("anchor", std::string()) + " = 0)\n";
+  out += "\nStandings (maximum-likelihood Elo, anchored on " + AnchorName(r.summary) +
+         " = 0)\n";
   std::vector<const nlohmann::ordered_json*> ratings;
   for (const auto& j : r.summary["ratings"]) ratings.push_back(&j);
   std::stable_sort(ratings.begin(), ratings.end(), [](const auto* a, const auto* b) {

@@ -54,6 +54,8 @@ struct TournamentResult {
 // without an output folder) before any game.
 TournamentResult RunTournament(const TournamentDef& def, const RunContext& run);
 
+// The anchor as tables show it: its name= when it has one, else its spec.
+std::string AnchorName(const nlohmann::ordered_json& summary);
 // The standings and crosstable as text, then the forfeits (if any).
 std::string TournamentTable(const TournamentResult& r);
 // The crosstable as CSV, one row per entrant and opponent it met, numeric columns:

@@ -94,6 +94,22 @@ TEST(KindCommands, ConsoleTablesShowNamesAndDistinctLabels) {
   EXPECT_HAS(header.substr(0, header.find('\n')), "fast_one");
 }
 
+// A named anchor is shown by its name where the standings say what they are anchored on
+// (the console, summary.md's heading and the ratings plot said its spec).
+TEST(KindCommands, TheAnchorIsShownByItsName) {
+  const std::filesystem::path dir = testing::FreshTestDir("kind_commands_anchor");
+  const auto t = RunPitchlab(
+      "tournament --entrants 'wall;chaser(name=fast_one,max_speed=1.5)' --pairs 1 "
+      "--minutes 0.02 --quiet --out " +
+      (dir / "t").string());
+  ASSERT_EQ(t.exit_code, 0) << t.out;
+  EXPECT_HAS(t.out, "anchored on fast_one = 0");
+  std::ifstream md(dir / "t" / "summary.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_HAS(text, "anchored on `fast_one` = 0");
+  EXPECT_EQ(text.find("anchored on `chaser("), std::string::npos) << text;
+}
+
 TEST(KindCommands, ANegativeOrHugeSeedIsRefusedByEveryCommand) {
   for (const std::string cmd :
        {"match --home chaser --away idle", "tournament --entrants 'chaser;idle'",

@@ -149,5 +149,24 @@ TEST(RunProvenance, AScratchFolderAKilledRunLeftIsGoneAfterTheNextRun) {
   }
 }
 
+// The physics preset is stated like the field preset: the preset against the default,
+// an explicit key against the preset's value. And a tournament's console names the
+// replay folder it was given (it said OUT/replays whatever --replay-dir was).
+TEST(RunProvenance, SummariesStateThePhysicsPresetAndTheConsoleTheReplayFolder) {
+  const fs::path dir = testing::FreshTestDir("run_provenance_physics");
+  const auto r = RunPitchlab(
+      "tournament --entrants 'chaser;wall' --pairs 1 --minutes 0.05 --match "
+      "physics=firasim --match robot.mass=3 --keep-replays all --out " +
+      (dir / "out").string() + " --replay-dir " + (dir / "kept").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(Contains(r.out, "in " + (dir / "kept").string() + "/job-<index>")) << r.out;
+  EXPECT_FALSE(Contains(r.out, (dir / "out").string() + "/replays")) << r.out;
+  EXPECT_TRUE(
+      Contains(Read(dir / "out" / "summary.md"),
+               "`physics` = firasim (default simurosot_2005), `robot.mass` = 3 kg "
+               "(the firasim preset's 4.36 kg)"))
+      << Read(dir / "out" / "summary.md");
+}
+
 }  // namespace
 }  // namespace pitchlab

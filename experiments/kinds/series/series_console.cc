@@ -20,10 +20,6 @@ std::optional<std::vector<PaperRow>> Paper(const SeriesConsole& c) {
   return PaperRowsOfGames(c.games.stats);
 }
 
-std::string ReplayDir(const RunContext& run) {
-  return !run.replay_dir.empty() ? run.replay_dir : run.out_dir + "/replays";
-}
-
 }  // namespace
 
 std::string SeriesConsoleText(const SeriesConsole& c) {
@@ -55,7 +51,7 @@ std::string SeriesConsoleText(const SeriesConsole& c) {
     out += fmt::format(
         "replays of {} game(s) selected by '{}' written to {}/job-<game index from "
         "0>.pitchreplay\n",
-        c.replays_selected, c.run.keep_replays.text(), ReplayDir(c.run));
+        c.replays_selected, c.run.keep_replays.text(), c.run.ReplayFolder());
   }
   return out;
 }

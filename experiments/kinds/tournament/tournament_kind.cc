@@ -195,8 +195,8 @@ KindOutput TournamentKind::RunSection(const TournamentDef& def,
   out.text = TournamentTable(r);
   if (r.replays_kept > 0) {
     out.text += fmt::format(
-        "replays: {} game(s) selected by '{}', in {}/replays/job-<index>.pitchreplay\n",
-        r.replays_kept, c.keep_replays.text(), c.out_dir);
+        "replays: {} game(s) selected by '{}', in {}/job-<index>.pitchreplay\n",
+        r.replays_kept, c.keep_replays.text(), c.ReplayFolder());
   }
 
   // Ratings, best first (stable: ties keep the entrants' order).
@@ -207,7 +207,7 @@ KindOutput TournamentKind::RunSection(const TournamentDef& def,
   });
   IntervalChart chart;
   chart.title = "Ratings (Elo, 95% interval; anchor = 0)";
-  chart.value_label = "Elo relative to " + r.summary["anchor"].get<std::string>();
+  chart.value_label = "Elo relative to " + AnchorName(r.summary);
   chart.reference = 0.0;
   std::vector<std::vector<std::string>> rows;
   int rank = 1;
@@ -234,8 +234,8 @@ KindOutput TournamentKind::RunSection(const TournamentDef& def,
       "{} with {} entrants, {} pairs per encounter of {:g}-minute games, seed {}.\n\n",
       def.gauntlet ? "Gauntlet" : "Round robin", def.entrants.size(), c.pairs, c.minutes,
       c.seed);
-  md += "## Ratings (maximum-likelihood Elo, anchored on `" +
-        r.summary["anchor"].get<std::string>() + "` = 0)\n\n";
+  md += "## Ratings (maximum-likelihood Elo, anchored on `" + AnchorName(r.summary) +
+        "` = 0)\n\n";
   md += MarkdownTable({"rank", "entrant", "Elo [95% CI]", "points", "games"}, rows);
   std::string legend;
   for (const auto& j : ratings) {
