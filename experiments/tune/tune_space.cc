@@ -296,7 +296,15 @@ std::vector<std::pair<std::string, std::string>> ParseAssignments(const std::str
           fmt::format("{}: '{}' is not name=value; expected name=value[,name=value...]",
                       option, item));
     }
-    out.emplace_back(Trim(item.substr(0, eq)), Trim(item.substr(eq + 1)));
+    const std::string name = Trim(item.substr(0, eq));
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (out[i].first == name) {  // two values for one name: which one is meant?
+        throw std::invalid_argument(fmt::format(
+            "{}: '{}' is given twice in '{}' (items {} and {}); give each name once",
+            option, name, text, i + 1, out.size() + 1));
+      }
+    }
+    out.emplace_back(name, Trim(item.substr(eq + 1)));
   }
   return out;
 }

@@ -139,6 +139,15 @@ TEST(TuneSpaceTest, CommandLineForms) {
   ASSERT_EQ(a.size(), 2u);
   EXPECT_EQ(a[0].second, "0.05");
   EXPECT_THROW(ParseAssignments("k1", "--start"), std::invalid_argument);
+  // A name given twice is refused naming it (toml++ garbled it: "k1k1").
+  try {
+    ParseAssignments("k1=0.1, k1=0.2", "--start");
+    ADD_FAILURE() << "a name given twice accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "--start: 'k1' is given twice in 'k1=0.1, k1=0.2' (items 1 and 2); give "
+                 "each name once");
+  }
 
   const auto o = ParseOpponents("simurosot_default:3; chaser(speed=1.5);wall:0.5");
   ASSERT_EQ(o.size(), 3u);
