@@ -36,12 +36,19 @@ int RunVerify(const VerifyCommandOptions& o) {
   options.threads = o.threads;
   if (!o.seed.empty()) options.seed = ParseUint64OrThrow(o.seed, "--seed");
   options.schedule_of = StreamScheduleOfAnyKind;
+  options.replay_of = ReplayStreamOfAnyKind;
   const FolderVerification v = VerifyRunFolder(o.dir, options);
   const VerifyReport& report = v.report;
   const std::string& stream = v.stream;
   std::cout << fmt::format("{}: {} games, every line's checksum and fields checked\n",
                            stream, report.games);
-  std::cout << (report.schedule_checked
+  std::cout << (report.schedule_replayed
+                    ? fmt::format(
+                          "schedule: every game's job, teams and seed checked against "
+                          "the schedule the run's loop asks for, fed the stream's own "
+                          "results ({} games)\n",
+                          report.schedule_games)
+                : report.schedule_checked
                     ? fmt::format(
                           "schedule: every game's job, teams and seed checked "
                           "against the header's schedule of {}{} games{}\n",

@@ -25,6 +25,7 @@
 #include "base/toml_section.h"
 #include "experiments/config/key_table.h"
 #include "experiments/run/run_context.h"
+#include "experiments/run/stream/stream_replay.h"
 #include "experiments/run/stream/stream_schedule.h"
 
 namespace pitchlab {
@@ -130,6 +131,16 @@ class Kind {
     (void)run, (void)first_game;
     return std::nullopt;
   }
+  // A kind whose games depend on their results (tune): follows the run its header "run"
+  // defines through the stream at `path`, its loop's every game answered by the
+  // stream's line instead of played (stream_replay.h), so `pitchlab verify` checks every
+  // line against the schedule the run asks for; nullopt for another kind's header.
+  virtual std::optional<StreamReplayReport> ReplayStream(
+      const nlohmann::ordered_json& run, const std::string& path,
+      const StreamReplayOptions& options) const {
+    (void)run, (void)path, (void)options;
+    return std::nullopt;
+  }
   // `pitchlab run --seeds`: the numbers of a run's summary (its part of summary.json) a
   // reader compares across seeds, and their table in seeds.md (by default a row per seed
   // linking its folder: seeds_tables.h has the shared forms).
@@ -147,6 +158,11 @@ const Kind* FindKind(std::string_view name);
 // says it is its, or the run has no fixed schedule): Kind::StreamScheduleOf of each.
 std::optional<StreamSchedule> StreamScheduleOfAnyKind(
     const nlohmann::ordered_json& run, const nlohmann::ordered_json* first_game);
+// The stream followed by the kind that wrote its header (nullopt: none says it is its):
+// Kind::ReplayStream of each.
+std::optional<StreamReplayReport> ReplayStreamOfAnyKind(
+    const nlohmann::ordered_json& run, const std::string& path,
+    const StreamReplayOptions& options);
 // Every kind, by name.
 std::vector<const Kind*> Kinds();
 std::vector<std::string> KindNames();

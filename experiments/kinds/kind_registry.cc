@@ -53,6 +53,16 @@ std::optional<StreamSchedule> StreamScheduleOfAnyKind(
   return std::nullopt;
 }
 
+std::optional<StreamReplayReport> ReplayStreamOfAnyKind(
+    const nlohmann::ordered_json& run, const std::string& path,
+    const StreamReplayOptions& options) {
+  for (const auto& [name, kind] : Registry()) {
+    if (std::optional<StreamReplayReport> r = kind->ReplayStream(run, path, options))
+      return r;
+  }
+  return std::nullopt;
+}
+
 std::vector<const Kind*> Kinds() {
   std::vector<const Kind*> out;
   for (const auto& [name, kind] : Registry()) out.push_back(kind.get());

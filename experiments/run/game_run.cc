@@ -13,12 +13,20 @@
 #include "base/text_file.h"
 #include "experiments/run/batch_runner.h"
 #include "experiments/run/replays/kept_replays.h"
+#include "experiments/run/stream/stream_replay.h"
+#include "experiments/run/stream/stream_schedule.h"
 #include "strategies/foreign/scratch_dir.h"
 
 namespace pitchlab {
 
 GameRun::GameRun(const nlohmann::ordered_json& header, GameRunOptions options)
     : options_(std::move(options)) {
+  if (options_.replay != nullptr &&
+      (!options_.out_dir.empty() || !options_.keep_replays.SelectsNothing())) {
+    throw std::invalid_argument(
+        "GameRun: a replay of a recorded stream writes nothing (no output folder, no "
+        "kept replays)");
+  }
   if (options_.replay_dir.empty() && !options_.out_dir.empty()) {
     options_.replay_dir = options_.out_dir + "/replays";
   }
@@ -113,32 +121,22 @@ void GameRun::CheckNoGamesBeyond(std::int64_t games_of_run) const {
 }
 
 // The stream's lines are checked already (stream_reader.h); this checks that the game
-// is the one the schedule asks for here.
+// is the one the schedule asks for here (stream_schedule.h).
 std::string GameRun::StoredGameDifference(const Job& job,
                                           const nlohmann::ordered_json& game) const {
-  const std::pair<const char*, nlohmann::ordered_json> want[] = {
-      {"encounter", job.encounter}, {"pair", job.pair},        {"side", job.side},
-      {"home", job.home_spec()},    {"away", job.away_spec()}, {"seed", job.seed}};
-  for (const auto& [key, value] : want) {
-    if (game.at(key) != value) return key;
-  }
-  return "";
+  const std::optional<GameFieldDifference> d = DifferenceFromJob(job, game);
+  return d ? d->field : "";
 }
 
 void GameRun::CheckStoredGame(const Job& job, const nlohmann::ordered_json& game) const {
-  const std::pair<const char*, nlohmann::ordered_json> want[] = {
-      {"encounter", job.encounter}, {"pair", job.pair},        {"side", job.side},
-      {"home", job.home_spec()},    {"away", job.away_spec()}, {"seed", job.seed}};
-  for (const auto& [key, value] : want) {
-    if (game.at(key) != value) {
-      throw std::runtime_error(fmt::format(
-          "{}:{}: game {} is not the game this run asks for (field '{}' is {}, this "
-          "run's "
-          "is {}); the file belongs to another run: use another output folder, or delete "
-          "it to start over",
-          stream_->path(), job.index + 2, job.index, key, game.at(key).dump(),
-          value.dump()));
-    }
+  if (const std::optional<GameFieldDifference> d = DifferenceFromJob(job, game)) {
+    throw std::runtime_error(fmt::format(
+        "{}:{}: game {} is not the game this run asks for (field '{}' is {}, this "
+        "run's "
+        "is {}); the file belongs to another run: use another output folder, or delete "
+        "it to start over",
+        stream_->path(), job.index + 2, job.index, d->field, game.at(d->field).dump(),
+        d->wanted.dump()));
   }
 }
 
@@ -206,6 +204,17 @@ bool GameRun::Play(const std::vector<Part>& parts, const GameSink& sink) {
         std::upper_bound(starts.begin(), starts.end(), i) - starts.begin() - 1);
     return parts[p].schedule->At(parts[p].first + i - starts[p]);
   };
+  if (options_.replay != nullptr) {  // each job answered by the recorded stream
+    for (std::int64_t i = 0; i < count; ++i) {
+      Job job = job_at(i);
+      job.index = next_;
+      const nlohmann::ordered_json game = options_.replay->Take(job);
+      ++next_;
+      ++resumed_;
+      if (!sink(job, game)) return false;
+    }
+    return true;
+  }
   bool stopped = false;
   const std::int64_t begin = TakeStored(job_at, count, sink, &stopped);
   if (stopped || begin == count) {

@@ -15,6 +15,8 @@
 // theirs is missing). The stream is the only file a GameRun writes; while it runs, it
 // holds the output folder's lock (base/folder_lock.h), so a second run into the
 // same folder is refused, and lines cut off a damaged stream are reported on stderr;
+// (a GameRun that replays a recorded stream instead of playing, for `pitchlab verify`,
+// writes nothing at all: GameRunOptions::replay);
 // while it plays, teams that run foreign code (SimuroSot libraries) get their scratch
 // folders under OUT/scratch, each removed when its team is done
 // (strategies/foreign/scratch_dir.h); what a killed run left in OUT/scratch is removed
@@ -36,6 +38,7 @@
 namespace pitchlab {
 
 class FolderLock;
+class StreamReplay;
 
 struct GameRunOptions {
   std::string out_dir;     // "" = no stream: nothing written, nothing resumed
@@ -53,6 +56,11 @@ struct GameRunOptions {
   // tournament's entrants and their resolved texts): the stored games are written again
   // in the larger run's order and only the new encounters are played (game_stream.h).
   std::vector<std::string> appendable;
+  // Not null: nothing is played, every job is answered with a recorded stream's line
+  // (`pitchlab verify` of a run whose games decide the next ones: stream_replay.h); then
+  // no output folder and no kept replays (nothing is written), and Play throws
+  // StreamReplayEnded when the stream has no line for a job.
+  StreamReplay* replay = nullptr;
 };
 
 // Called in job order with each game's line (game_stream.h); false stops the run.

@@ -38,7 +38,8 @@ struct RunContext {
   GameRunOptions RunnerOptions(std::vector<std::string> growable = {},
                                std::vector<std::string> appendable = {}) const {
     return {out_dir, replay_dir,          keep_replays,
-            threads, std::move(growable), std::move(appendable)};
+            threads, std::move(growable), std::move(appendable),
+            nullptr};
   }
 };
 

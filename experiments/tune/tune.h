@@ -79,6 +79,7 @@
 #include <vector>
 
 #include "experiments/run/run_context.h"
+#include "experiments/run/stream/stream_replay.h"
 
 namespace pitchlab {
 
@@ -163,6 +164,18 @@ struct TuneResult {
 // std::invalid_argument as RunTune does for a bad definition.
 nlohmann::ordered_json TuneRunJson(const TuneDef& def, const RunContext& run);
 
+// The definition and the games' part of the run a tuning stream's header "run" holds
+// (TuneRunJson's inverse; the rest of the RunContext at its defaults, one thread, no
+// output folder, no progress): the specs are read relative to `base_dir` (the folder
+// the run read them from); TuneRunJson of the result is the header again. Throws
+// std::runtime_error "the header's 'run.KEY' ..." for a key missing or of another type.
+struct TuneRunDef {
+  TuneDef def;
+  RunContext run;
+};
+TuneRunDef TuneRunFromJson(const nlohmann::ordered_json& header_run,
+                           const std::string& base_dir);
+
 // Every check that can refuse the run, and nothing written: the definition's ranges
 // (CheckTuneDef, tune_def.h), the strategy, parameters and opponents resolved, the
 // optimizer made from its name and options, and the budget against the smallest
@@ -178,5 +191,13 @@ void ValidateTuneDef(const TuneDef& def, const RunContext& run);
 // stream's header included), and std::runtime_error for I/O errors or a stream of
 // another run.
 TuneResult RunTune(const TuneDef& def, const RunContext& run);
+
+// Follows the run `def` and `run` define through its recorded stream (`pitchlab verify`,
+// stream_replay.h): the same loop as RunTune's, every game it asks for (search,
+// re-evaluation, validation) answered by `replay` instead of played, so that the games
+// the stream holds are checked against the games the run asks for given their results.
+// Writes nothing. Throws std::invalid_argument as RunTune does for a bad definition.
+StreamReplayReport ReplayTune(const TuneDef& def, const RunContext& run,
+                              StreamReplay* replay);
 
 }  // namespace pitchlab

@@ -7,8 +7,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "base/json_error.h"
 #include "engine/match_config_json.h"
 #include "experiments/stats/sprt.h"
+#include "strategies/core/registry.h"
+#include "strategies/core/spec.h"
 
 namespace pitchlab {
 
@@ -143,6 +146,88 @@ nlohmann::ordered_json TuneRunJson(const TuneDef& d, const RunContext& run,
                {"beta", d.sprt_beta}};
   j["match"] = nlohmann::ordered_json::parse(MatchConfigJson(run.match));
   return j;
+}
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// The header's run.KEY, which must be there.
+const Json& Need(const Json& j, const std::string& key, const std::string& where) {
+  if (!j.is_object() || !j.contains(key))
+    throw std::runtime_error("the header has no '" + where + key + "'");
+  return j.at(key);
+}
+
+// A tuned parameter's start as the spec text that gives that value again (shortest
+// round-trip digits; a bool's true / false).
+std::string StartText(const ParamTable* table, const std::string& name, double v) {
+  const ParamSpec* spec = table != nullptr ? table->Find(name) : nullptr;
+  if (spec != nullptr && spec->type == ParamType::kBool)
+    return v >= 0.5 ? "true" : "false";
+  return fmt::format("{}", v);
+}
+
+}  // namespace
+
+TuneRunDef TuneRunFromJson(const Json& r, const std::string& base_dir) {
+  TuneRunDef out;
+  TuneDef& d = out.def;
+  RunContext& c = out.run;
+  c.base_dir = base_dir;
+  c.threads = 1;
+  c.progress = false;
+  try {
+    d.strategy = Need(r, "strategy", "run.").get<std::string>();
+    const StrategyInfo* info = FindStrategy(ParseSpec(d.strategy).name);
+    const ParamTable* table = info != nullptr ? info->params : nullptr;
+    const Json& dims = Need(r, "tune", "run.");
+    if (!dims.is_array())
+      throw std::runtime_error("the header's 'run.tune' is not a list");
+    for (const Json& dim : dims) {
+      const std::string name = Need(dim, "name", "run.tune[].").get<std::string>();
+      d.tune.push_back({name, Need(dim, "lo", "run.tune[].").get<double>(),
+                        Need(dim, "hi", "run.tune[].").get<double>()});
+      d.start.emplace_back(
+          name, StartText(table, name, Need(dim, "start", "run.tune[].").get<double>()));
+    }
+    for (const auto& [name, value] : Need(r, "fixed", "run.").items())
+      d.fixed.emplace_back(name, value.get<std::string>());
+    for (const Json& o : Need(r, "against", "run.")) {
+      d.opponents.push_back({Need(o, "spec", "run.against[].").get<std::string>(),
+                             Need(o, "weight", "run.against[].").get<double>()});
+    }
+    if (r.contains("hall_of_fame")) {
+      const Json& h = r.at("hall_of_fame");
+      d.hall_of_fame = Need(h, "size", "run.hall_of_fame.").get<std::int64_t>();
+      d.hall_of_fame_weight = Need(h, "weight", "run.hall_of_fame.").get<double>();
+    }
+    d.objective = Need(r, "objective", "run.").get<std::string>();
+    d.algorithm = Need(r, "algorithm", "run.").get<std::string>();
+    for (const auto& [key, value] : Need(r, "algorithm_options", "run.").items())
+      d.algorithm_options[key] = value.get<std::string>();
+    d.population = Need(r, "population", "run.").get<int>();
+    d.step = Need(r, "step", "run.").get<double>();
+    d.budget_games = Need(r, "budget_games", "run.").get<std::int64_t>();
+    c.pairs = Need(r, "pairs_per_candidate", "run.").get<std::int64_t>();
+    d.reeval_pairs = Need(r, "reeval_pairs", "run.").get<std::int64_t>();
+    d.racing = Need(r, "racing", "run.").get<bool>();
+    d.race_round_pairs = Need(r, "race_round_pairs", "run.").get<std::int64_t>();
+    d.race_z = Need(r, "race_z", "run.").get<double>();
+    c.seed = Need(r, "seed", "run.").get<std::uint64_t>();
+    d.validation_pairs = Need(r, "validation_pairs", "run.").get<std::int64_t>();
+    const Json& sprt = Need(r, "sprt", "run.");
+    d.sprt_elo0 = Need(sprt, "elo0", "run.sprt.").get<double>();
+    d.sprt_elo1 = Need(sprt, "elo1", "run.sprt.").get<double>();
+    d.sprt_alpha = Need(sprt, "alpha", "run.sprt.").get<double>();
+    d.sprt_beta = Need(sprt, "beta", "run.sprt.").get<double>();
+    c.match = MatchConfigFromJson(Need(r, "match", "run."));
+    c.minutes = c.match.half_duration / 30.0;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error("the header's 'run' is not a tuning run's: " +
+                             JsonErrorText(e));
+  }
+  return out;
 }
 
 }  // namespace pitchlab

@@ -610,4 +610,21 @@ TuneResult RunTune(const TuneDef& def, const RunContext& ctx) {
   return r;
 }
 
+StreamReplayReport ReplayTune(const TuneDef& def, const RunContext& ctx,
+                              StreamReplay* replay) {
+  CheckTuneDef(def, ctx);
+  TuneLoop loop(def, ctx);
+  loop.Validate();
+  GameRunOptions options;  // no output folder: nothing written
+  options.threads = 1;
+  options.replay = replay;
+  GameRun run(loop.Header(), options);
+  try {
+    loop.Run(&run, nullptr);
+  } catch (const StreamReplayEnded&) {
+    // The stream holds no line for a game the loop asked for: the replay says so.
+  }
+  return replay->Finish();
+}
+
 }  // namespace pitchlab

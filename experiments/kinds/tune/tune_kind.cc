@@ -13,6 +13,8 @@
 #include "experiments/kinds/kind_of.h"
 #include "experiments/kinds/seeds_tables.h"
 #include "experiments/kinds/tune/tune_report.h"
+#include "experiments/run/stream/game_stream.h"
+#include "experiments/run/stream/stream_replay.h"
 #include "experiments/tune/tune_def.h"
 #include "experiments/tune/tune_space.h"
 #include "optimizer/optimizer.h"
@@ -307,6 +309,26 @@ class TuneKind final : public KindOf<TuneDef> {
            "opponents, and validates the result on fresh seeds";
   }
   bool keeps_replays() const override { return false; }
+  // The header RunTune writes (TuneRunJson): its loop fed the stream's own games.
+  std::optional<StreamReplayReport> ReplayStream(
+      const nlohmann::ordered_json& run, const std::string& path,
+      const StreamReplayOptions& options) const override {
+    if (!run.is_object() || run.value("kind", "") != "tune") return std::nullopt;
+    const TuneRunDef t = TuneRunFromJson(run, options.specs_dir);
+    StreamReplay replay(path, options.finished);
+    StreamReplayReport report = ReplayTune(t.def, t.run, &replay);
+    // A definition this build reads otherwise (a spec's defaults changed since): its
+    // loop may ask for other games than the run's did.
+    if (const std::string key = FirstDifference(run, TuneRunJson(t.def, t.run));
+        !key.empty()) {
+      report.notes.push_back(
+          path + ":1: the header's 'run." + key +
+          "' is not what this build makes of the run it defines (a spec or a "
+          "strategy's defaults changed since the run): the games are checked against "
+          "the schedule this build's loop asks for");
+    }
+    return report;
+  }
   nlohmann::ordered_json Resolved(const KindSection& s,
                                   const ExperimentConfig& c) const override {
     // The stream's header: the space with its bounds and start, every opponent resolved.

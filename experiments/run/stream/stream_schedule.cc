@@ -63,21 +63,30 @@ std::string ScheduleDifference(const Schedule& schedule, std::int64_t games,
         "{}); a line beyond them belongs to another run",
         job, games, games - 1);
   }
-  const Job want = schedule.At(job);
+  return DescribeDifferenceFromJob(schedule.At(job), game);
+}
+
+std::optional<GameFieldDifference> DifferenceFromJob(const Job& want,
+                                                     const nlohmann::ordered_json& game) {
   const std::pair<const char*, nlohmann::ordered_json> fields[] = {
       {"encounter", want.encounter}, {"pair", want.pair},        {"side", want.side},
       {"home", want.home_spec()},    {"away", want.away_spec()}, {"seed", want.seed}};
   for (const auto& [key, value] : fields) {
-    if (game.at(key) != value) {
-      return fmt::format(
-          "field '{}' is {}, the run's schedule has {} (game {} is side {} of pair {} of "
-          "{} vs {}, seed {}): a game of another run or seed",
-          key, game.at(key).dump(), value.dump(), job, want.side, want.pair,
-          want.side == 0 ? want.home_spec() : want.away_spec(),
-          want.side == 0 ? want.away_spec() : want.home_spec(), want.seed);
-    }
+    if (game.at(key) != value) return GameFieldDifference{key, value};
   }
-  return "";
+  return std::nullopt;
+}
+
+std::string DescribeDifferenceFromJob(const Job& want,
+                                      const nlohmann::ordered_json& game) {
+  const std::optional<GameFieldDifference> d = DifferenceFromJob(want, game);
+  if (!d) return "";
+  return fmt::format(
+      "field '{}' is {}, the run's schedule has {} (game {} is side {} of pair {} of {} "
+      "vs {}, seed {}): a game of another run or seed",
+      d->field, game.at(d->field).dump(), d->wanted.dump(), want.index, want.side,
+      want.pair, want.side == 0 ? want.home_spec() : want.away_spec(),
+      want.side == 0 ? want.away_spec() : want.home_spec(), want.seed);
 }
 
 }  // namespace pitchlab

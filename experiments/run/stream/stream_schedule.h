@@ -1,7 +1,8 @@
 // The schedule a game stream's header defines (`pitchlab verify` checks every game line
 // against it): which game each job number is, by the seed contract (job.h). Each kind
 // that plays a fixed schedule says how its header reads (Kind::StreamScheduleOf); a
-// tuning run, whose candidates depend on its games, has none.
+// tuning run, whose candidates depend on its games, has no fixed one: its schedule is
+// the one its loop asks for when fed its own recorded games (stream_replay.h).
 #pragma once
 
 #include <cstdint>
@@ -50,5 +51,20 @@ StreamSchedule StreamScheduleBase(const nlohmann::ordered_json& run,
 // "field 'seed' is 1, the schedule's is 2 (the game of pair 0, side 0 of encounter 0)".
 std::string ScheduleDifference(const Schedule& schedule, std::int64_t games,
                                const nlohmann::ordered_json& game);
+
+// The first of the fields that say which game a line is (encounter, pair, side, home,
+// away, seed) where `game` is not the game `want` asks for, with `want`'s value there;
+// nullopt when it is that game. A resume (game_run.h) and verify both compare by it.
+struct GameFieldDifference {
+  std::string field;
+  nlohmann::ordered_json wanted;
+};
+std::optional<GameFieldDifference> DifferenceFromJob(const Job& want,
+                                                     const nlohmann::ordered_json& game);
+// The words verify reports it in: "" when `game` is `want`'s game, else "field 'seed'
+// is 1, the run's schedule has 2 (game 3 is side 1 of pair 0 of wall vs chaser, seed
+// 2): a game of another run or seed".
+std::string DescribeDifferenceFromJob(const Job& want,
+                                      const nlohmann::ordered_json& game);
 
 }  // namespace pitchlab

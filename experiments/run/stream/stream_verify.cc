@@ -223,6 +223,22 @@ VerifyReport VerifyStream(const std::string& path, const VerifyOptions& options)
       }
     }
   }
+  if (!schedule && options.replay_of) {
+    try {
+      if (std::optional<StreamReplayReport> r = options.replay_of(
+              reader.header().at("run"), path, {options.specs_dir, options.finished})) {
+        report.schedule_checked = true;
+        report.schedule_replayed = true;
+        report.schedule_games = r->games;
+        for (std::string& p : r->problems) report.problems.push_back(std::move(p));
+        for (std::string& n : r->notes) report.notes.push_back(std::move(n));
+      }
+    } catch (const std::exception& e) {
+      report.problems.push_back(
+          path +
+          ":1: the header does not define a run to follow: " + std::string(e.what()));
+    }
+  }
   if (!options.replay_dir.empty()) {
     KeptReplaysReport kept = CheckKeptReplays(options.replay_dir, hashes);
     report.replays_checked = kept.checked;
