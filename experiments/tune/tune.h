@@ -15,7 +15,9 @@
 // stream (games.jsonl in out_dir, header = this definition) is the checkpoint, jobs are
 // numbered in the order the loop asks for them, and a rerun feeds games from the stream
 // until it runs out, then plays on. An interrupted run rerun with the same definition
-// therefore ends with byte-identical files.
+// therefore ends with byte-identical files. `pitchlab verify` runs the same loop fed
+// by the stream alone (ReplayTune, below) to check every line against the game the loop
+// asks for.
 //
 // The run writes games.jsonl in out_dir (every game in job order: the checkpoint) and
 // returns the texts of its other files, which the experiment runner writes

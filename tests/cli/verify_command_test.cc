@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -83,6 +84,18 @@ class VerifyCommand : public ::testing::Test {
   }
   testing::CliResult Verify(const std::string& args) const {
     return testing::RunPitchlab("verify " + args, /*merge_stderr=*/true);
+  }
+  // A small finished tuning run (CMA-ES over two parameters against two opponents, a
+  // generation after another, then its validation) in dir_/NAME; returns its folder.
+  std::string Tune(const std::string& name) const {
+    const std::string out = (dir_ / name).string();
+    const auto r = testing::RunPitchlab(
+        "tune --strategy chaser --tune keeper_line,keeper_reach --against 'idle;wall' "
+        "--minutes 0.01 --pairs-per-candidate 1 --budget-games 200 --validation-pairs 2 "
+        "--quiet --threads 1 --out " +
+        out);
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    return out;
   }
   fs::path dir_;
 };
@@ -320,7 +333,7 @@ TEST_F(VerifyCommand, ATuningRunsResumeRefusesGamesAfterItsLast) {
   ASSERT_EQ(testing::RunPitchlab(tune).exit_code, 0);
   auto r = Verify(out + " --games 1");
   EXPECT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_TRUE(Contains(r.out, "schedule: none to check")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "against the schedule the run's loop asks for")) << r.out;
   std::vector<std::string> lines = LinesOf(out + "/games.jsonl");
   const auto games = static_cast<std::int64_t>(lines.size()) - 1;
   std::string text = ReadTextFile(out + "/games.jsonl", "stream");
@@ -333,6 +346,102 @@ TEST_F(VerifyCommand, ATuningRunsResumeRefusesGamesAfterItsLast) {
       fmt::format("the stream holds {} games, but this run has {}", games + 1, games)))
       << r.out;
   EXPECT_EQ(ReadTextFile(out + "/games.jsonl", "stream"), text);  // untouched
+}
+
+// A tuning run's schedule depends on its games' results: verify runs its loop again,
+// fed the stream's own lines instead of playing (stream_replay.h), and checks every line
+// against the game the loop asks for there.
+TEST_F(VerifyCommand, ATuningRunIsCheckedAgainstTheScheduleItsLoopAsksFor) {
+  const std::string out = Tune("tune");
+  const std::vector<std::string> lines = LinesOf(out + "/games.jsonl");
+  const auto games = static_cast<std::int64_t>(lines.size()) - 1;
+  ASSERT_GT(games, 100);
+  const auto listing = [&] {
+    std::vector<std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(out))
+      files.push_back(e.path().string() + " " +
+                      std::to_string(e.is_regular_file() ? e.file_size() : 0));
+    std::sort(files.begin(), files.end());
+    return files;
+  };
+  const std::vector<std::string> before = listing();
+  const std::string stream = ReadTextFile(out + "/games.jsonl", "stream");
+  const auto r = Verify(out + " --games 1");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(Contains(r.out, fmt::format("checked against the schedule the run's loop "
+                                          "asks for, fed the stream's own results ({} "
+                                          "games)",
+                                          games)))
+      << r.out;
+  EXPECT_FALSE(Contains(r.out, "note:")) << r.out;
+  // Read only: not a file made, changed or removed (no lock, no scratch folder).
+  EXPECT_EQ(listing(), before);
+  EXPECT_EQ(ReadTextFile(out + "/games.jsonl", "stream"), stream);
+}
+
+TEST_F(VerifyCommand, EveryTuningLineOfAnotherSeedOrTeamsIsReported) {
+  const std::string out = Tune("tune");
+  std::vector<std::string> lines = LinesOf(out + "/games.jsonl");
+  nlohmann::ordered_json game;
+  ASSERT_EQ(OpenRecord(lines[40], &game), "");
+  const std::uint64_t seed = game["seed"].get<std::uint64_t>();
+  lines[40] = Changed(lines[40], "seed", seed + 1);  // game 39: another seed
+  ASSERT_EQ(OpenRecord(lines[120], &game), "");
+  const nlohmann::ordered_json home = game["home"], away = game["away"];
+  lines[120] = Changed(Changed(lines[120], "home", away), "away", home);  // swapped
+  std::string text;
+  for (const std::string& l : lines) text += l + "\n";
+  WriteFileAtomically(out + "/games.jsonl", text);
+  const auto r = Verify(out + " --games 0");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(Contains(r.out, fmt::format("games.jsonl:41: field 'seed' is {}, the run's "
+                                          "schedule has {} (game 39 is side",
+                                          seed + 1, seed)))
+      << r.out;
+  EXPECT_TRUE(Contains(r.out, fmt::format("games.jsonl:121: field 'home' is {}, the "
+                                          "run's schedule has {}",
+                                          away.dump(), home.dump())))
+      << r.out;
+  // The loop went on with the planted lines' results: the lines after them are checked
+  // too, and only the two planted ones are wrong.
+  EXPECT_TRUE(Contains(r.out, "FAILED: 2 problem(s)")) << r.out;
+}
+
+TEST_F(VerifyCommand, ATuningStreamCutShortOrWithALineBeyondItsScheduleIsReported) {
+  const std::string out = Tune("tune");
+  const std::vector<std::string> lines = LinesOf(out + "/games.jsonl");
+  const auto games = static_cast<std::int64_t>(lines.size()) - 1;
+  const auto write = [&](const std::vector<std::string>& ls) {
+    std::string text;
+    for (const std::string& l : ls) text += l + "\n";
+    WriteFileAtomically(out + "/games.jsonl", text);
+  };
+  // Cut before its last game: the loop asks for a game the stream does not hold.
+  write({lines.begin(), lines.end() - 1});
+  auto r = Verify(out + " --games 0");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(Contains(r.out, fmt::format("games.jsonl: the run's schedule goes on past "
+                                          "the stream's last game: its loop, fed the "
+                                          "stream's {} games, asks for game {}",
+                                          games - 1, games - 1)))
+      << r.out;
+  // The same stream without a manifest is a run still under way: a note, no problem.
+  fs::rename(out + "/manifest.json", out + "/manifest.json.away");
+  r = Verify(out + " --games 0");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(Contains(r.out, "an unfinished run (no manifest)")) << r.out;
+  fs::rename(out + "/manifest.json.away", out + "/manifest.json");
+  // A well-sealed line after the last game the loop asks for.
+  std::vector<std::string> longer = lines;
+  longer.push_back(Changed(lines.back(), "job", games));
+  write(longer);
+  r = Verify(out + " --games 0");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(Contains(r.out, fmt::format("games.jsonl:{}: game {} is not in the run's "
+                                          "schedule: fed the stream's games, the run's "
+                                          "loop asks for {} games",
+                                          games + 2, games, games)))
+      << r.out;
 }
 
 TEST_F(VerifyCommand, TournamentsAndSweepsAreCheckedAgainstTheirSchedules) {
