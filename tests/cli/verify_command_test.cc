@@ -431,6 +431,16 @@ TEST_F(VerifyCommand, ATuningStreamCutShortOrWithALineBeyondItsScheduleIsReporte
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_TRUE(Contains(r.out, "an unfinished run (no manifest)")) << r.out;
   fs::rename(out + "/manifest.json.away", out + "/manifest.json");
+  // A damaged line: the reading names it, and the loop cannot go on past it (the games
+  // after it depend on its result): a note says how far the schedule was followed.
+  std::vector<std::string> damaged = lines;
+  damaged[50][damaged[50].find("\"score\"") + 9] ^= 1;
+  write(damaged);
+  r = Verify(out + " --games 0");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(Contains(r.out, "games.jsonl:51: bad checksum")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "the run's schedule is followed up to game 48 only"))
+      << r.out;
   // A well-sealed line after the last game the loop asks for.
   std::vector<std::string> longer = lines;
   longer.push_back(Changed(lines.back(), "job", games));

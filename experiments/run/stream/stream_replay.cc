@@ -57,7 +57,6 @@ nlohmann::ordered_json StreamReplay::Take(const Job& job) {
 }
 
 StreamReplayReport StreamReplay::Finish() {
-  report_.complete = !ended_;
   nlohmann::ordered_json game;
   while (!ended_ && reader_->Next(&game)) {
     report_.problems.push_back(fmt::format(

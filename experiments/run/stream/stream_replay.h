@@ -29,7 +29,6 @@ class StreamReader;
 
 struct StreamReplayReport {
   std::int64_t games = 0;             // the jobs the run's loop asked for and got
-  bool complete = false;              // the loop ended on its own (not for want of lines)
   std::vector<std::string> problems;  // "FILE:LINE: ..."
   std::vector<std::string> notes;     // what is not counted (an unfinished run's end)
 };
