@@ -55,8 +55,8 @@ int RunVerify(const VerifyCommandOptions& o) {
                           report.schedule_may_end_early ? "up to " : "",
                           report.schedule_games,
                           report.schedule_may_end_early ? " (the run may end early)" : "")
-                    : std::string("schedule: none to check (the run's games depend on "
-                                  "its results, as a tuning run's)\n"));
+                    : std::string("schedule: none to check (the header defines none "
+                                  "that this build can follow)\n"));
   std::cout << fmt::format(
       "played again: {} game(s) chosen with seed {}{}\n", report.replayed.size(),
       report.seed, report.replayed.empty() ? "" : " (jobs " + [&] {

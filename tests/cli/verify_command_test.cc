@@ -454,6 +454,26 @@ TEST_F(VerifyCommand, ATuningStreamCutShortOrWithALineBeyondItsScheduleIsReporte
       << r.out;
 }
 
+// A tuned library strategy's spec (its lib= and explicit arguments name every
+// candidate) is not in the header: its schedule cannot be followed, and verify says so
+// rather than reporting every line.
+TEST_F(VerifyCommand, ATunedLibraryStrategysLinesAreCheckedAsLinesOnly) {
+  const std::string out = (dir_ / "tune").string();
+  const std::string lib =
+      std::string(PITCHLAB_BINARY_DIR) + "/test_teams/plugin_plain.so";
+  ASSERT_EQ(testing::RunPitchlab("tune --strategy 'plugin(lib=" + lib +
+                                 ")' --tune speed --against idle --minutes 0.01 "
+                                 "--pairs-per-candidate 1 --budget-games 40 "
+                                 "--validation-pairs 2 --quiet --threads 1 --out " +
+                                 out)
+                .exit_code,
+            0);
+  const auto r = Verify(out + " --games 1");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(Contains(r.out, "schedule: none to check")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "the tuned strategy is a library's")) << r.out;
+}
+
 TEST_F(VerifyCommand, TournamentsAndSweepsAreCheckedAgainstTheirSchedules) {
   const std::string gauntlet = (dir_ / "gauntlet").string();
   ASSERT_EQ(testing::RunPitchlab("tournament --entrants 'chaser;wall;idle' --pairs 1 "

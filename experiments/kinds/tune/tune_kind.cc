@@ -301,6 +301,21 @@ void ScaleBudgets(const SectionReading& r, TuneDef& d) {
   if (!r.Given("tune.race_round_pairs")) d.race_round_pairs = scaled(d.race_round_pairs);
 }
 
+// Whether a tuning stream's header tunes a library's strategy (plugin(lib=...),
+// simurosot(lib=...)): its "strategy" is the registry name alone, and the spec the run
+// named it by (its explicit arguments name every candidate) is not in the header.
+bool TunesALibrary(const nlohmann::ordered_json& run) {
+  if (!run.contains("strategy_defaults") || !run["strategy_defaults"].is_string())
+    return false;
+  try {
+    for (const Spec::Arg& a : ParseSpec(run["strategy_defaults"].get<std::string>()).args)
+      if (a.key == "lib") return true;
+  } catch (const std::invalid_argument&) {
+    // Not a spec: TuneRunFromJson says what is wrong with the header.
+  }
+  return false;
+}
+
 class TuneKind final : public KindOf<TuneDef> {
  public:
   std::string_view name() const override { return "tune"; }
@@ -314,6 +329,16 @@ class TuneKind final : public KindOf<TuneDef> {
       const nlohmann::ordered_json& run, const std::string& path,
       const StreamReplayOptions& options) const override {
     if (!run.is_object() || run.value("kind", "") != "tune") return std::nullopt;
+    if (TunesALibrary(run)) {
+      StreamReplayReport r;
+      r.followed = false;
+      r.notes.push_back(
+          path +
+          ":1: the tuned strategy is a library's (its 'run.strategy_defaults' names a "
+          "lib=): the header does not hold the spec the run named it by, so the "
+          "schedule cannot be followed; only the lines themselves are checked");
+      return r;
+    }
     const TuneRunDef t = TuneRunFromJson(run, options.specs_dir);
     StreamReplay replay(path, options.finished);
     StreamReplayReport report = ReplayTune(t.def, t.run, &replay);

@@ -28,6 +28,9 @@ namespace pitchlab {
 class StreamReader;
 
 struct StreamReplayReport {
+  // False: the run could not be followed (its notes say why), only its lines are
+  // checked.
+  bool followed = true;
   std::int64_t games = 0;             // the jobs the run's loop asked for and got
   std::vector<std::string> problems;  // "FILE:LINE: ..."
   std::vector<std::string> notes;     // what is not counted (an unfinished run's end)

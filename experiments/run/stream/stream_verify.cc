@@ -227,8 +227,8 @@ VerifyReport VerifyStream(const std::string& path, const VerifyOptions& options)
     try {
       if (std::optional<StreamReplayReport> r = options.replay_of(
               reader.header().at("run"), path, {options.specs_dir, options.finished})) {
-        report.schedule_checked = true;
-        report.schedule_replayed = true;
+        report.schedule_checked = r->followed;
+        report.schedule_replayed = r->followed;
         report.schedule_games = r->games;
         for (std::string& p : r->problems) report.problems.push_back(std::move(p));
         for (std::string& n : r->notes) report.notes.push_back(std::move(n));
