@@ -38,7 +38,8 @@ def match_settings(minutes=None, match=None, match_config=None):
 
 def _text(v):
     if isinstance(v, bool):
-        raise ValueError("match conditions are numbers or the field preset's name")
+        raise ValueError("match conditions are numbers or names (a preset's, such as "
+                         "physics='firasim', or a choice's)")
     return repr(float(v)) if isinstance(v, float) else str(v)
 
 

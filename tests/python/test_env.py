@@ -100,6 +100,21 @@ def test_same_hash_with_camera_noise_and_latency():
     assert got["hash"] == want["hash"]
 
 
+def test_same_hash_under_the_firasim_physics_preset():
+    # A preset by name, as --match physics=firasim: FIRASim's robots and ball, another
+    # game than the default physics', the same one through the Env and in C++.
+    match = {"physics": "firasim"}
+    got = drive("principle", "simurosot_default", 7, minutes=3 / 60, match=match)
+    want = pitchlab.play_match("principle", "simurosot_default", seed=7, minutes=3 / 60,
+                               match=match)
+    assert got["hash"] == want["hash"]
+    default = pitchlab.play_match("principle", "simurosot_default", seed=7,
+                                  minutes=3 / 60)
+    assert default["hash"] != want["hash"]
+    with pytest.raises(ValueError, match="simurosot_2005, firasim"):
+        pitchlab.Env(match={"physics": "firasm"})
+
+
 def test_reset_without_seed_continues_the_seeded_episodes():
     env = pitchlab.Env(opponent="chaser", minutes=1 / 60)
     env.reset(seed=9)
