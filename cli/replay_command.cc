@@ -35,8 +35,12 @@ void PrintSummary(const std::string& file, const Replay& replay) {
   }
   if (replay.version < 3) {
     std::cout << fmt::format(
-        "(a version {} replay: its calls carry no rule, restart or own-goal flag)\n",
+        "(a version {} replay: its calls carry no rule, restart or own-goal flag, its "
+        "ticks no velocities)\n",
         replay.version);
+  } else if (!replay.HasVelocities()) {
+    std::cout << fmt::format("(a version {} replay: its ticks carry no velocities)\n",
+                             replay.version);
   }
   for (const CallEntry& c : CallsOf(replay.ticks))
     std::cout << "  " << CallText(c) << "\n";

@@ -66,6 +66,20 @@ void PutRecord(std::string& out, const TickRecord& raw, const std::string& path)
   replay_codec::PutU8(out, t.own_goal ? kOwnGoalFlag : 0);
   PutPosition(out, t.spot.x);
   PutPosition(out, t.spot.y);
+  // Version 4: the ball's and every robot's velocity and turn rate (already quantised,
+  // so these cannot throw).
+  auto put_rate = [&out](std::int16_t units) {
+    replay_codec::PutU16(out, static_cast<std::uint16_t>(units));
+  };
+  put_rate(replay_codec::VelocityUnits(t.ball_vel.x));
+  put_rate(replay_codec::VelocityUnits(t.ball_vel.y));
+  for (int team = 0; team < kTeams; ++team) {
+    for (int r = 0; r < kRobotsPerTeam; ++r) {
+      put_rate(replay_codec::VelocityUnits(t.robot_vel[team][r].x));
+      put_rate(replay_codec::VelocityUnits(t.robot_vel[team][r].y));
+      put_rate(replay_codec::TurnRateUnits(t.robot_angular_vel[team][r]));
+    }
+  }
 }
 
 }  // namespace
@@ -108,11 +122,11 @@ std::string RecordRangeError(const TickRecord& t) {
 
 }  // namespace replay_codec
 
-json ReplayHeaderToJson(const ReplayHeader& h) {
+json ReplayHeaderToJson(const ReplayHeader& h, std::uint32_t version) {
   json j;
   j["format"] = "pitchlab-replay";
-  j["version"] = kReplayVersion;
-  j["record_bytes"] = kReplayRecordBytes;
+  j["version"] = version;
+  j["record_bytes"] = ReplayRecordBytes(version);
   j["home"] = LabelsToJson(h.home_name, h.labels[kHome]);
   j["away"] = LabelsToJson(h.away_name, h.labels[kAway]);
   j["field"] = {
@@ -138,6 +152,8 @@ TickRecord MakeTickRecord(const WorldState& world,
     for (int r = 0; r < kRobotsPerTeam; ++r) {
       t.robot_pos[team][r] = world.robots[team][r].pos;
       t.robot_heading[team][r] = world.robots[team][r].heading;
+      t.robot_vel[team][r] = world.robots[team][r].vel;
+      t.robot_angular_vel[team][r] = world.robots[team][r].angular_vel;
     }
   }
   if (call != nullptr && call->kind != CallKind::kNone) {
@@ -151,6 +167,7 @@ TickRecord MakeTickRecord(const WorldState& world,
     t.spot = call->spot;
   }
   t.ball = world.ball.pos;
+  t.ball_vel = world.ball.vel;
   return t;
 }
 
@@ -162,6 +179,11 @@ TickRecord QuantiseTick(const TickRecord& t) {
   };
   q.ball = {position(t.ball.x, "ball.x"), position(t.ball.y, "ball.y")};
   q.spot = {position(t.spot.x, "spot.x"), position(t.spot.y, "spot.y")};
+  auto velocity = [&](double v, const std::string& field) {
+    return replay_codec::VelocityFromUnits(replay_codec::VelocityUnits(v, where + field));
+  };
+  q.ball_vel = {velocity(t.ball_vel.x, "ball_vel.x"),
+                velocity(t.ball_vel.y, "ball_vel.y")};
   for (int team = 0; team < kTeams; ++team) {
     for (int r = 0; r < kRobotsPerTeam; ++r) {
       const std::string body =
@@ -172,7 +194,32 @@ TickRecord QuantiseTick(const TickRecord& t) {
           replay_codec::HeadingFromUnits(replay_codec::HeadingUnits(
               t.robot_heading[team][r], where + "robot_heading[" + std::to_string(team) +
                                             "][" + std::to_string(r) + "]"));
+      const std::string index =
+          "[" + std::to_string(team) + "][" + std::to_string(r) + "]";
+      q.robot_vel[team][r] = {
+          velocity(t.robot_vel[team][r].x, "robot_vel" + index + ".x"),
+          velocity(t.robot_vel[team][r].y, "robot_vel" + index + ".y")};
+      q.robot_angular_vel[team][r] =
+          replay_codec::TurnRateFromUnits(replay_codec::TurnRateUnits(
+              t.robot_angular_vel[team][r], where + "robot_angular_vel" + index));
     }
+  }
+  return q;
+}
+
+TickRecord StoredAs(const TickRecord& t, std::uint32_t version) {
+  TickRecord q = QuantiseTick(t);
+  if (version < 3) {
+    q.call_rule = CallRule::kNone;
+    q.restart = RestartKind::kNone;
+    q.restart_team = -1;
+    q.own_goal = false;
+    q.spot = {};
+  }
+  if (version < 4) {
+    q.ball_vel = {};
+    q.robot_vel = {};
+    q.robot_angular_vel = {};
   }
   return q;
 }
@@ -180,7 +227,7 @@ TickRecord QuantiseTick(const TickRecord& t) {
 void WriteReplay(const Replay& replay, const std::string& path, WriteTarget target) {
   std::string header;
   try {
-    header = ReplayHeaderToJson(replay.header).dump();
+    header = ReplayHeaderToJson(replay.header, kReplayVersion).dump();
   } catch (const json::exception& e) {
     throw std::invalid_argument("WriteReplay '" + path +
                                 "': the header cannot be written as JSON (" +

@@ -1,8 +1,9 @@
 // Internal to the replay files (engine/replay.cc, engine/replay_jsonl.cc): explicit
-// little-endian byte coding and the quantisation of positions and headings that the
-// layout in engine/replay.h documents. Not for strategies.
+// little-endian byte coding and the quantisation of positions, headings, velocities and
+// turn rates that the layout in engine/replay.h documents. Not for strategies.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -14,8 +15,9 @@
 
 namespace pitchlab {
 
-// The header object as stored in the file (keys listed in engine/replay.h).
-nlohmann::json ReplayHeaderToJson(const ReplayHeader& header);
+// The header object as a file of `version` stores it (keys listed in engine/replay.h;
+// "version" and "record_bytes" are the version's).
+nlohmann::json ReplayHeaderToJson(const ReplayHeader& header, std::uint32_t version);
 
 namespace replay_codec {
 
@@ -37,6 +39,9 @@ std::string RecordRangeError(const TickRecord& t);
 
 inline constexpr double kPositionUnitsPerMetre = 10000.0;  // 0.1 mm
 inline constexpr double kHeadingUnitsPerTurn = 65536.0;    // 2^-16 turns
+inline constexpr double kVelocityUnitsPerMps = 1000.0;     // 1 mm/s
+inline constexpr double kTurnRateUnitsPerRadps = 100.0;    // 0.01 rad/s
+inline constexpr double kRateUnitsMax = 32767.0;  // both saturate here (i16, symmetric)
 
 inline void PutU8(std::string& out, std::uint8_t v) {
   out.push_back(static_cast<char>(v));
@@ -95,6 +100,33 @@ inline double HeadingFromUnits(std::uint16_t units) {
   const int s =
       units >= 32768 ? static_cast<int>(units) - 65536 : static_cast<int>(units);
   return static_cast<double>(s) * (2.0 * kPi / kHeadingUnitsPerTurn);
+}
+
+// round(v * units_per), rounding halves away from zero, clamped to +-32767. `what` names
+// the value in errors, `unit` its unit.
+inline std::int16_t RateUnits(double v, double units_per, const std::string& what,
+                              const char* unit) {
+  if (!std::isfinite(v)) {
+    throw std::invalid_argument(what + " = " + std::to_string(v) + " " + unit +
+                                " cannot be stored; allowed: a finite number (beyond +-" +
+                                std::to_string(kRateUnitsMax / units_per) +
+                                " it is stored as that bound)");
+  }
+  const double units =
+      std::clamp(std::round(v * units_per), -kRateUnitsMax, kRateUnitsMax);
+  return static_cast<std::int16_t>(units);
+}
+inline std::int16_t VelocityUnits(double v, const std::string& what = "velocity") {
+  return RateUnits(v, kVelocityUnitsPerMps, what, "m/s");
+}
+inline std::int16_t TurnRateUnits(double w, const std::string& what = "turn rate") {
+  return RateUnits(w, kTurnRateUnitsPerRadps, what, "rad/s");
+}
+inline double VelocityFromUnits(std::int16_t units) {
+  return static_cast<double>(units) / kVelocityUnitsPerMps;
+}
+inline double TurnRateFromUnits(std::int16_t units) {
+  return static_cast<double>(units) / kTurnRateUnitsPerRadps;
 }
 
 }  // namespace replay_codec

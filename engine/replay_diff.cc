@@ -68,6 +68,8 @@ void CompareFields(const TickRecord& a, const TickRecord& b, FieldComparer& cmp)
   cmp("spot.y", a.spot.y, b.spot.y);
   cmp("ball.x", a.ball.x, b.ball.x);
   cmp("ball.y", a.ball.y, b.ball.y);
+  cmp("ball_vel.x", a.ball_vel.x, b.ball_vel.x);
+  cmp("ball_vel.y", a.ball_vel.y, b.ball_vel.y);
   for (int t = 0; t < kTeams; ++t) {
     for (int r = 0; r < kRobotsPerTeam; ++r) {
       const std::string robot =
@@ -75,6 +77,16 @@ void CompareFields(const TickRecord& a, const TickRecord& b, FieldComparer& cmp)
       cmp("robot_pos" + robot + ".x", a.robot_pos[t][r].x, b.robot_pos[t][r].x);
       cmp("robot_pos" + robot + ".y", a.robot_pos[t][r].y, b.robot_pos[t][r].y);
       cmp("robot_heading" + robot, a.robot_heading[t][r], b.robot_heading[t][r]);
+    }
+  }
+  for (int t = 0; t < kTeams; ++t) {
+    for (int r = 0; r < kRobotsPerTeam; ++r) {
+      const std::string robot =
+          std::string("[") + TeamName(t) + "][" + std::to_string(r) + "]";
+      cmp("robot_vel" + robot + ".x", a.robot_vel[t][r].x, b.robot_vel[t][r].x);
+      cmp("robot_vel" + robot + ".y", a.robot_vel[t][r].y, b.robot_vel[t][r].y);
+      cmp("robot_angular_vel" + robot, a.robot_angular_vel[t][r],
+          b.robot_angular_vel[t][r]);
     }
   }
   for (int t = 0; t < kTeams; ++t) {
@@ -109,10 +121,11 @@ std::string Describe(const TickDifference& d) {
          d.second;
 }
 
-std::vector<TickRecord> Quantised(const std::vector<TickRecord>& ticks) {
+std::vector<TickRecord> Quantised(const std::vector<TickRecord>& ticks,
+                                  std::uint32_t version) {
   std::vector<TickRecord> out;
   out.reserve(ticks.size());
-  for (const TickRecord& t : ticks) out.push_back(QuantiseTick(t));
+  for (const TickRecord& t : ticks) out.push_back(StoredAs(t, version));
   return out;
 }
 

@@ -33,7 +33,9 @@ std::optional<TickDifference> FirstTickDifference(const std::vector<TickRecord>&
 // "first difference at record 40 (tick 41), field robot_heading[away][3]: 0.1 vs 0.6"
 std::string Describe(const TickDifference& difference);
 
-// Every tick quantised as a replay file stores it (QuantiseTick).
-std::vector<TickRecord> Quantised(const std::vector<TickRecord>& ticks);
+// Every tick quantised as a replay file of `version` stores it (StoredAs: QuantiseTick,
+// and the fields an older version lacks at their defaults).
+std::vector<TickRecord> Quantised(const std::vector<TickRecord>& ticks,
+                                  std::uint32_t version = kReplayVersion);
 
 }  // namespace pitchlab

@@ -31,7 +31,15 @@ void AppendPoint(std::string& out, Vec2 p) {
 
 const char* TeamKey(int team) { return team == kHome ? "home" : "away"; }
 
-void AppendTick(std::string& out, const TickRecord& raw, const ReplayHeader& header) {
+// "vx,vy" in m/s with 3 decimals: a 1 mm/s unit exactly.
+void AppendVelocity(std::string& out, Vec2 v) {
+  AppendFixed(out, v.x, 3);
+  out += ',';
+  AppendFixed(out, v.y, 3);
+}
+
+void AppendTick(std::string& out, const TickRecord& raw, const ReplayHeader& header,
+                bool velocities) {
   const TickRecord t = QuantiseTick(raw);
   out += "{\"tick\":";
   out += std::to_string(t.tick);
@@ -64,6 +72,11 @@ void AppendTick(std::string& out, const TickRecord& raw, const ReplayHeader& hea
   }
   out += ",\"ball\":";
   AppendPoint(out, t.ball);
+  if (velocities) {
+    out += ",\"ball_vel\":[";
+    AppendVelocity(out, t.ball_vel);
+    out += ']';
+  }
   out += ",\"robots\":{";
   for (int team = 0; team < kTeams; ++team) {
     if (team > 0) out += ',';
@@ -81,6 +94,24 @@ void AppendTick(std::string& out, const TickRecord& raw, const ReplayHeader& hea
       out += ']';
     }
     out += ']';
+  }
+  if (velocities) {
+    out += "},\"robot_vel\":{";
+    for (int team = 0; team < kTeams; ++team) {
+      if (team > 0) out += ',';
+      out += '"';
+      out += TeamKey(team);
+      out += "\":[";
+      for (int r = 0; r < kRobotsPerTeam; ++r) {
+        if (r > 0) out += ',';
+        out += '[';
+        AppendVelocity(out, t.robot_vel[team][r]);
+        out += ',';
+        AppendFixed(out, t.robot_angular_vel[team][r], 2);  // a 0.01 rad/s unit
+        out += ']';
+      }
+      out += ']';
+    }
   }
   out += "},\"mode\":{";
   for (int team = 0; team < kTeams; ++team) {
@@ -108,7 +139,8 @@ void AppendTick(std::string& out, const TickRecord& raw, const ReplayHeader& hea
 }  // namespace
 
 void ExportReplayJsonl(const Replay& replay, std::ostream& out) {
-  nlohmann::json head = ReplayHeaderToJson(replay.header);
+  // The version of the file it came from: a reader can tell whether velocities are in.
+  nlohmann::json head = ReplayHeaderToJson(replay.header, replay.version);
   head["ticks"] = replay.ticks.size();
   char hash[17];
   std::snprintf(hash, sizeof hash, "%016llx",
@@ -124,7 +156,7 @@ void ExportReplayJsonl(const Replay& replay, std::ostream& out) {
   out << line;
   for (const TickRecord& t : replay.ticks) {
     line.clear();
-    AppendTick(line, t, replay.header);
+    AppendTick(line, t, replay.header, replay.HasVelocities());
     out << line;
   }
   out.flush();

@@ -71,6 +71,31 @@ TickRecord GetRecord(const unsigned char* p, const std::string& path, std::size_
           replay_codec::HeadingFromUnits(replay_codec::GetU16(body + 8));
     }
   }
+  if (version >= 4) {  // older records leave every velocity 0 (Replay::HasVelocities)
+    const unsigned char* q = p + 155;
+    // -32768 is never written (the writer clamps to +-32767): a file holding it was
+    // not written by WriteReplay.
+    auto rate = [&](const char* field) {
+      const auto units = static_cast<std::int16_t>(replay_codec::GetU16(q));
+      q += 2;
+      if (units == -32768) {
+        throw std::runtime_error(FileError(
+            path, "record " + std::to_string(index) + ": " + field +
+                      " = -32768 units is out of range; allowed: -32767..32767"));
+      }
+      return units;
+    };
+    t.ball_vel.x = replay_codec::VelocityFromUnits(rate("ball_vel.x"));
+    t.ball_vel.y = replay_codec::VelocityFromUnits(rate("ball_vel.y"));
+    for (int team = 0; team < kTeams; ++team) {
+      for (int r = 0; r < kRobotsPerTeam; ++r) {
+        t.robot_vel[team][r].x = replay_codec::VelocityFromUnits(rate("robot_vel.x"));
+        t.robot_vel[team][r].y = replay_codec::VelocityFromUnits(rate("robot_vel.y"));
+        t.robot_angular_vel[team][r] =
+            replay_codec::TurnRateFromUnits(rate("robot_angular_vel"));
+      }
+    }
+  }
   return t;
 }
 

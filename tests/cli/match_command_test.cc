@@ -1,6 +1,8 @@
 // End-to-end runs of `pitchlab match`, `pitchlab strategies` and `pitchlab replay`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -128,15 +130,45 @@ TEST(ReplayCommand, WritesAndExportsAReplay) {
   std::istringstream lines(e.out);
   std::string line;
   int n = 0;
+  double top_speed = 0.0;
   while (std::getline(lines, line)) {
-    EXPECT_TRUE(nlohmann::json::accept(line)) << line;
+    ASSERT_TRUE(nlohmann::json::accept(line)) << line;
+    if (n > 0) {  // a tick line: the velocities beside the positions
+      const auto j = nlohmann::json::parse(line);
+      ASSERT_EQ(j.at("ball_vel").size(), 2u) << line;
+      ASSERT_EQ(j.at("robot_vel").at("away").size(), 5u) << line;
+      for (const auto& v : j.at("robot_vel").at("home")) {
+        top_speed =
+            std::max(top_speed, std::hypot(v[0].get<double>(), v[1].get<double>()));
+      }
+    }
     ++n;
   }
   EXPECT_EQ(n, 721);
+  EXPECT_GT(top_speed, 0.5);  // the chasers ran
   // The hash printed by `match` is the replay's.
   const auto pos = m.out.find("match hash ");
   ASSERT_NE(pos, std::string::npos);
   EXPECT_NE(s.out.find(m.out.substr(pos + 11, 16)), std::string::npos);
+}
+
+// A file the version 3 writer made (tests/engine/replay_v3/) still reads and exports
+// (without velocities), and the summary says it has none. (Its re-simulation is
+// tests/experiments/run/replay_resimulate_test.cc's, on a match of this build: a
+// committed file replays only on the toolchain that made it.)
+TEST(ReplayCommand, AVersion3FileReadsAndSaysItHasNoVelocities) {
+  const std::string file =
+      std::string(PITCHLAB_SOURCE_DIR) + "/tests/engine/replay_v3/match.pitchreplay";
+  const auto s = RunPitchlab("replay " + file);
+  ASSERT_EQ(s.exit_code, 0) << s.out;
+  EXPECT_NE(s.out.find("(a version 3 replay: its ticks carry no velocities)"),
+            std::string::npos)
+      << s.out;
+  EXPECT_NE(s.out.find("36 ticks"), std::string::npos) << s.out;
+  const auto e = RunPitchlab("replay " + file + " --jsonl -");
+  ASSERT_EQ(e.exit_code, 0) << e.out;
+  EXPECT_EQ(e.out.find("_vel"), std::string::npos);
+  EXPECT_NE(e.out.find("\"version\":3"), std::string::npos);
 }
 
 TEST(ReplayCommand, CorruptFileIsAClearError) {

@@ -1,5 +1,6 @@
 // The JSON-lines export of replays (ExportReplayJsonl, engine/replay.h): a header line,
-// one line per tick of the quantised values, byte-stable output.
+// one line per tick of the quantised values (velocities too, from version 4 on),
+// byte-stable output.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -44,6 +45,8 @@ TEST(Replay, JsonlHasAHeaderLineAndOneParsableLinePerTick) {
   EXPECT_EQ(head.at("ticks"), 40);
   EXPECT_EQ(head.at("match_hash"), "0123456789abcdef");
   EXPECT_EQ(head.at("seed").get<std::uint64_t>(), r.header.seed);
+  EXPECT_EQ(head.at("version"), kReplayVersion);
+  EXPECT_EQ(head.at("record_bytes"), kReplayRecordBytes);
 
   for (std::size_t i = 0; i < r.ticks.size(); ++i) {
     SCOPED_TRACE("tick " + std::to_string(i));
@@ -89,6 +92,19 @@ TEST(Replay, JsonlHasAHeaderLineAndOneParsableLinePerTick) {
     EXPECT_DOUBLE_EQ(away[3][0].get<double>(), q.robot_pos[kAway][3].x);
     EXPECT_DOUBLE_EQ(away[3][1].get<double>(), q.robot_pos[kAway][3].y);
     EXPECT_NEAR(away[3][2].get<double>(), q.robot_heading[kAway][3], 1e-6);
+    // 3 decimals hold mm/s units exactly, 2 decimals 0.01 rad/s units.
+    EXPECT_DOUBLE_EQ(j.at("ball_vel")[0].get<double>(), q.ball_vel.x);
+    EXPECT_DOUBLE_EQ(j.at("ball_vel")[1].get<double>(), q.ball_vel.y);
+    for (int team = 0; team < kTeams; ++team) {
+      const auto& vel = j.at("robot_vel").at(team == kHome ? "home" : "away");
+      ASSERT_EQ(vel.size(), 5u);
+      for (int k = 0; k < kRobotsPerTeam; ++k) {
+        ASSERT_EQ(vel[k].size(), 3u);
+        EXPECT_DOUBLE_EQ(vel[k][0].get<double>(), q.robot_vel[team][k].x);
+        EXPECT_DOUBLE_EQ(vel[k][1].get<double>(), q.robot_vel[team][k].y);
+        EXPECT_DOUBLE_EQ(vel[k][2].get<double>(), q.robot_angular_vel[team][k]);
+      }
+    }
     const std::string home_mode =
         q.mode[kHome] == kNoLabel ? "" : r.header.labels[kHome].modes[q.mode[kHome]];
     EXPECT_EQ(j.at("mode").at("home"), home_mode);
@@ -112,6 +128,36 @@ TEST(Replay, JsonlIsByteStableAcrossExportsAndAReadBack) {
   ExportReplayJsonl(ReadReplay(path), c);
   fs::remove(path);
   EXPECT_EQ(a.str(), c.str());
+}
+
+TEST(Replay, JsonlOfAReplayWithoutVelocitiesLeavesThemOut) {
+  const Replay r = MakeReplay(30);
+  std::ostringstream now;
+  ExportReplayJsonl(r, now);
+  for (std::uint32_t version : {1u, 2u, 3u}) {
+    SCOPED_TRACE("version " + std::to_string(version));
+    const Replay old =
+        ParseReplay(testing::OldVersionBytes(r, version, TempPath("old.plr")), "old.plr");
+    std::ostringstream out;
+    ExportReplayJsonl(old, out);
+    const std::vector<std::string> lines = Lines(out.str());
+    const std::vector<std::string> new_lines = Lines(now.str());
+    ASSERT_EQ(lines.size(), new_lines.size());
+    const auto head = nlohmann::json::parse(lines[0]);
+    EXPECT_EQ(head.at("version"), version);  // the file's, not this build's
+    EXPECT_EQ(head.at("record_bytes"), ReplayRecordBytes(version));
+    for (std::size_t i = 1; i < lines.size(); ++i) {
+      auto j = nlohmann::json::parse(lines[i]);
+      EXPECT_FALSE(j.contains("ball_vel"));
+      EXPECT_FALSE(j.contains("robot_vel"));
+      if (version < 3) continue;  // the calls differ too
+      // Otherwise the line of the version 4 export without its velocities.
+      auto k = nlohmann::json::parse(new_lines[i]);
+      k.erase("ball_vel");
+      k.erase("robot_vel");
+      EXPECT_EQ(j, k) << i;
+    }
+  }
 }
 
 }  // namespace

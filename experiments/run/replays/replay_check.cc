@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
 
@@ -47,8 +48,11 @@ Replay Resimulate(const Replay& replay) {
 }
 
 std::optional<std::string> FirstDifference(const Replay& a, const Replay& b) {
+  // Only what both hold: an older file lacks some fields (a version 3 file the
+  // velocities, versions 1 and 2 the call's rule and restart too).
+  const std::uint32_t version = std::min(a.version, b.version);
   if (const std::optional<TickDifference> d =
-          FirstTickDifference(Quantised(a.ticks), Quantised(b.ticks))) {
+          FirstTickDifference(Quantised(a.ticks, version), Quantised(b.ticks, version))) {
     if (d->field == "tick count") {
       return fmt::format("tick count: {} vs {}", d->first, d->second);
     }

@@ -19,8 +19,9 @@ namespace pitchlab {
 Replay Resimulate(const Replay& replay);
 
 // The first difference between two replays of a match, comparing their quantised ticks
-// (so a fresh recording compares with one read from a file), then the tick count and
-// the match hash: "tick 301, robot_pos[home][2].x: 0.5194 vs 0.5198"; nothing when
+// (so a fresh recording compares with one read from a file) in the fields the older of
+// the two versions holds (StoredAs, engine/replay.h), then the tick count and the match
+// hash: "tick 301, robot_pos[home][2].x: 0.5194 vs 0.5198"; nothing when
 // they are the same.
 std::optional<std::string> FirstDifference(const Replay& a, const Replay& b);
 

@@ -1,7 +1,8 @@
 // Re-simulating replays from their header alone (experiments/run/replays/replay_check.h):
 // for every registered strategy (but simurosot, which needs a library) a recorded game
 // against chaser, written to disk and read back, plays again identically tick by tick;
-// a tampered replay is caught at the tick where it was changed.
+// a tampered replay is caught at the tick where it was changed (a velocity too); a file
+// of an older version compares in the fields it holds.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -15,6 +16,7 @@
 #include "experiments/run/play_game.h"
 #include "experiments/run/replays/replay_check.h"
 #include "strategies/core/registry.h"
+#include "tests/engine/replay_test_util.h"
 
 namespace pitchlab {
 namespace {
@@ -78,6 +80,55 @@ TEST(Resimulate, AChangedBallPositionIsCaughtAtItsTick) {
   const std::optional<std::string> d = FirstDifference(replay, Resimulate(replay));
   ASSERT_TRUE(d);
   EXPECT_EQ(d->rfind("tick " + std::to_string(t.tick) + ", ball.x: ", 0), 0u) << *d;
+}
+
+TEST(Resimulate, AChangedVelocityIsCaughtAtItsTick) {
+  Replay replay = ThroughDisk(Recorded("principle", "chaser", 5), "vel");
+  ASSERT_GT(replay.ticks.size(), 200u);
+  TickRecord& t = replay.ticks[120];
+  t.robot_vel[kAway][2].y += 0.002;  // (m/s) two units
+  const std::optional<std::string> d = FirstDifference(replay, Resimulate(replay));
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->rfind("tick " + std::to_string(t.tick) + ", robot_vel[away][2].y: ", 0),
+            0u)
+      << *d;
+  replay = ThroughDisk(Recorded("principle", "chaser", 5), "turn");
+  replay.ticks[90].robot_angular_vel[kHome][1] += 0.01;  // (rad/s) one unit
+  const std::optional<std::string> e = FirstDifference(replay, Resimulate(replay));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->rfind("tick " + std::to_string(replay.ticks[90].tick) +
+                         ", robot_angular_vel[home][1]: ",
+                     0),
+            0u)
+      << *e;
+}
+
+// A file of version 1 to 3 (the same match's bytes as that version's writer made them)
+// plays again identically in the fields it holds (`pitchlab replay --verify` of an old
+// file): its missing velocities (and for 1 and 2 the calls' rules) are no difference,
+// and a change to what it holds still is.
+TEST(Resimulate, AnOlderFileComparesInTheFieldsItsVersionHolds) {
+  const Replay recorded = Recorded("principle", "chaser", 9);
+  for (std::uint32_t version : {1u, 2u, 3u}) {
+    SCOPED_TRACE("version " + std::to_string(version));
+    Replay old = ParseReplay(
+        testing::OldVersionBytes(recorded, version, testing::TempPath("old.plr")),
+        "old.plr");
+    ASSERT_EQ(old.version, version);
+    const Replay again = Resimulate(old);
+    const std::optional<std::string> d = FirstDifference(old, again);
+    EXPECT_FALSE(d) << *d;
+    const std::optional<std::string> r = FirstDifference(again, old);
+    EXPECT_FALSE(r) << *r;
+    old.ticks[100].robot_pos[kHome][3].x += 0.001;  // (m)
+    const std::optional<std::string> e = FirstDifference(old, again);
+    ASSERT_TRUE(e);
+    EXPECT_EQ(e->rfind("tick " + std::to_string(old.ticks[100].tick) +
+                           ", robot_pos[home][3].x: ",
+                       0),
+              0u)
+        << *e;
+  }
 }
 
 TEST(Resimulate, AnotherSeedInTheHeaderIsCaughtWhereTheGamesPartWays) {
