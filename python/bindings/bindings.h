@@ -1,6 +1,6 @@
 // The compiled core of the Python package `pitchlab` (module pitchlab._pitchlab); the
-// package itself (python/pitchlab/) adds the gymnasium-style wrappers, the reward terms
-// and read_games. One Bind function per file.
+// package itself (python/pitchlab/) adds the gymnasium-style wrappers, the reward terms,
+// read_games and read_replay. One Bind function per file.
 #pragma once
 
 #include <pybind11/pybind11.h>
@@ -26,9 +26,10 @@ struct PyView {
 [[noreturn]] void RethrowPythonError(const std::string& where,
                                      pybind11::error_already_set& e);
 
-void BindView(pybind11::module_& m);   // view_bindings.cc
-void BindEnv(pybind11::module_& m);    // env_bindings.cc
-void BindTeams(pybind11::module_& m);  // py_team.cc
-void BindRuns(pybind11::module_& m);   // run_bindings.cc
+void BindView(pybind11::module_& m);    // view_bindings.cc
+void BindEnv(pybind11::module_& m);     // env_bindings.cc
+void BindTeams(pybind11::module_& m);   // py_team.cc
+void BindRuns(pybind11::module_& m);    // run_bindings.cc
+void BindReplay(pybind11::module_& m);  // replay_bindings.cc
 
 }  // namespace pitchlab::python

@@ -28,4 +28,5 @@ PYBIND11_MODULE(_pitchlab, m) {
   python::BindEnv(m);
   python::BindTeams(m);
   python::BindRuns(m);
+  python::BindReplay(m);
 }

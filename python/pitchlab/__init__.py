@@ -1,6 +1,6 @@
 """pitchlab from Python: a gymnasium-style environment (Env, VectorEnv), teams written
-in Python (Team, register_team), runs (run, tournament, tune) and their games as pandas
-DataFrames (read_games). The layouts and measured speeds are in python/README.md."""
+in Python (Team, register_team), runs (run, tournament, tune), their games as pandas
+DataFrames (read_games) and replay files as numpy arrays (read_replay). The layouts and measured speeds are in python/README.md."""
 
 import os as _os
 
@@ -22,8 +22,9 @@ def _find_team_host():
 _find_team_host()
 
 from . import _pitchlab as _core  # noqa: E402
-from ._pitchlab import Strategy, View, seed_for  # noqa: E402
+from ._pitchlab import Replay, Strategy, View, seed_for  # noqa: E402
 from .env import Env, VectorEnv
+from .replays import read_replay
 from .runs import RunResult, play_match, read_games, run, tournament, tune
 from .spaces import Box
 from .team import Team, register_team, registered_strategies
@@ -32,9 +33,9 @@ OBS_SIZE = _core.OBS_SIZE
 ACTION_SIZE = _core.ACTION_SIZE
 
 __all__ = [
-    "Box", "Env", "RunResult", "Strategy", "Team", "VectorEnv", "View", "OBS_SIZE",
-    "ACTION_SIZE", "play_match", "read_games", "register_team", "registered_strategies",
-    "run", "seed_for", "tournament", "tune",
+    "Box", "Env", "Replay", "RunResult", "Strategy", "Team", "VectorEnv", "View",
+    "OBS_SIZE", "ACTION_SIZE", "play_match", "read_games", "read_replay", "register_team",
+    "registered_strategies", "run", "seed_for", "tournament", "tune",
 ]
 
 # Registered with gymnasium only when it is installed (it is no Debian 12 package):
