@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/number_format.h"
 #include "engine/replay.h"
 #include "engine/vec2.h"
 
@@ -109,7 +110,7 @@ inline std::int16_t RateUnits(double v, double units_per, const std::string& wha
   if (!std::isfinite(v)) {
     throw std::invalid_argument(what + " = " + std::to_string(v) + " " + unit +
                                 " cannot be stored; allowed: a finite number (beyond +-" +
-                                std::to_string(kRateUnitsMax / units_per) +
+                                FormatDouble(kRateUnitsMax / units_per) + " " + unit +
                                 " it is stored as that bound)");
   }
   const double units =

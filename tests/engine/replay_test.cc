@@ -246,7 +246,7 @@ TEST(Replay, VelocitiesSaturateAtTheStoredRangeAndNonFiniteOnesAreRejected) {
     } catch (const std::invalid_argument& e) {
       EXPECT_TRUE(Contains(e.what(), "tick 8") &&
                   Contains(e.what(), "robot_vel[1][3].y") &&
-                  Contains(e.what(), "allowed: a finite number"))
+                  Contains(e.what(), "allowed: a finite number (beyond +-32.767 m/s"))
           << e.what();
     }
     n = TickRecord{};
