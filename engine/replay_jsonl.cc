@@ -31,6 +31,26 @@ void AppendPoint(std::string& out, Vec2 p) {
 
 const char* TeamKey(int team) { return team == kHome ? "home" : "away"; }
 
+// `opening` then "home":[[..],x5],"away":[[..],x5] (the closing brace is the caller's),
+// each robot's array filled by `robot(team, r)`.
+template <typename Robot>
+void AppendPerRobot(std::string& out, const char* opening, const Robot& robot) {
+  out += opening;
+  for (int team = 0; team < kTeams; ++team) {
+    if (team > 0) out += ',';
+    out += '"';
+    out += TeamKey(team);
+    out += "\":[";
+    for (int r = 0; r < kRobotsPerTeam; ++r) {
+      if (r > 0) out += ',';
+      out += '[';
+      robot(team, r);
+      out += ']';
+    }
+    out += ']';
+  }
+}
+
 // "vx,vy" in m/s with 3 decimals: a 1 mm/s unit exactly.
 void AppendVelocity(std::string& out, Vec2 v) {
   AppendFixed(out, v.x, 3);
@@ -77,41 +97,19 @@ void AppendTick(std::string& out, const TickRecord& raw, const ReplayHeader& hea
     AppendVelocity(out, t.ball_vel);
     out += ']';
   }
-  out += ",\"robots\":{";
-  for (int team = 0; team < kTeams; ++team) {
-    if (team > 0) out += ',';
-    out += '"';
-    out += TeamKey(team);
-    out += "\":[";
-    for (int r = 0; r < kRobotsPerTeam; ++r) {
-      if (r > 0) out += ',';
-      out += '[';
-      AppendFixed(out, t.robot_pos[team][r].x, 4);
-      out += ',';
-      AppendFixed(out, t.robot_pos[team][r].y, 4);
-      out += ',';
-      AppendFixed(out, t.robot_heading[team][r], 6);
-      out += ']';
-    }
-    out += ']';
-  }
+  AppendPerRobot(out, ",\"robots\":{", [&](int team, int r) {
+    AppendFixed(out, t.robot_pos[team][r].x, 4);
+    out += ',';
+    AppendFixed(out, t.robot_pos[team][r].y, 4);
+    out += ',';
+    AppendFixed(out, t.robot_heading[team][r], 6);
+  });
   if (velocities) {
-    out += "},\"robot_vel\":{";
-    for (int team = 0; team < kTeams; ++team) {
-      if (team > 0) out += ',';
-      out += '"';
-      out += TeamKey(team);
-      out += "\":[";
-      for (int r = 0; r < kRobotsPerTeam; ++r) {
-        if (r > 0) out += ',';
-        out += '[';
-        AppendVelocity(out, t.robot_vel[team][r]);
-        out += ',';
-        AppendFixed(out, t.robot_angular_vel[team][r], 2);  // a 0.01 rad/s unit
-        out += ']';
-      }
-      out += ']';
-    }
+    AppendPerRobot(out, "},\"robot_vel\":{", [&](int team, int r) {
+      AppendVelocity(out, t.robot_vel[team][r]);
+      out += ',';
+      AppendFixed(out, t.robot_angular_vel[team][r], 2);  // a 0.01 rad/s unit
+    });
   }
   out += "},\"mode\":{";
   for (int team = 0; team < kTeams; ++team) {
