@@ -1,12 +1,12 @@
 // `pitchlab simurosot build SRC_DIR -o team.so`: builds an old SimuroSot team's C/C++
 // sources, unchanged, into a library `simurosot(lib=team.so)` plays
-// (strategies/foreign/simurosot/build/team_build.h). Exit 0 when built; 1 with the
+// (strategies/foreign/simurosot/team_build/team_build.h). Exit 0 when built; 1 with the
 // reasons when not.
 #include <iostream>
 #include <memory>
 
 #include "cli/commands.h"
-#include "strategies/foreign/simurosot/build/team_build.h"
+#include "strategies/foreign/simurosot/team_build/team_build.h"
 
 namespace pitchlab {
 

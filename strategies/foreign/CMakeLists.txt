@@ -21,4 +21,4 @@ set_target_properties(pitchlab-team-host PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${P
 add_dependencies(pitchlab_foreign pitchlab-team-host)
 install(TARGETS pitchlab-team-host RUNTIME DESTINATION bin)
 
-add_subdirectory(simurosot/build)
+add_subdirectory(simurosot/team_build)

@@ -1,6 +1,6 @@
-# build: `pitchlab simurosot build`, the kit that compiles a SimuroSot team's sources
+# team_build: `pitchlab simurosot build`, the kit that compiles a SimuroSot team's sources
 # unchanged into a library (team_build.h). Knows the base only: it runs compilers.
-pitchlab_layer(pitchlab_team_build DIRS strategies/foreign/simurosot/build
+pitchlab_layer(pitchlab_team_build DIRS strategies/foreign/simurosot/team_build
                LAYERS pitchlab_base LIBS fmt::fmt)
 
 # The sources kit (../sdk/) embedded as the generated header pitchlab_sdk_assets.h.

@@ -1,4 +1,4 @@
-#include "strategies/foreign/simurosot/build/team_build.h"
+#include "strategies/foreign/simurosot/team_build/team_build.h"
 
 #include <fmt/format.h>
 #include <stdlib.h>
@@ -15,7 +15,7 @@
 
 #include "base/text_file.h"
 #include "pitchlab_sdk_assets.h"
-#include "strategies/foreign/simurosot/build/team_build_diagnostics.h"
+#include "strategies/foreign/simurosot/team_build/team_build_diagnostics.h"
 
 namespace pitchlab {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "strategies/foreign/simurosot/build/team_build_diagnostics.h"
+#include "strategies/foreign/simurosot/team_build/team_build_diagnostics.h"
 
 #include <fmt/format.h>
 

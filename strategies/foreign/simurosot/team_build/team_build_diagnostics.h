@@ -1,7 +1,7 @@
 // Plain-words explanations of why an old SimuroSot team's sources did not build with
-// g++/gcc on Linux (strategies/foreign/simurosot/build/team_build.h). Each known problem
-// of code written for Visual C++ 6 gets one sentence with FILE:LINE, what is wrong and
-// what to change:
+// g++/gcc on Linux (strategies/foreign/simurosot/team_build/team_build.h). Each known
+// problem of code written for Visual C++ 6 gets one sentence with FILE:LINE, what is
+// wrong and what to change:
 //   - a declaration without a type (`static record = 2;`: VC6 took it as int);
 //   - a for-loop variable used after its loop (VC6 kept it in scope);
 //   - a missing header: a Windows-only one (afx*.h, conio.h, mmsystem.h...), a path with
