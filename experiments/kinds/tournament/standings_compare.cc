@@ -199,8 +199,8 @@ StandingsComparison CompareStandings(const ordered_json& tournament,
   j["type"] = "pitchlab_standings_comparison";
   j["compared_with"] = other.label;
   j["conditions"] = {{"here", conditions}, {"there", other.conditions}};
-  j["rank_correlation"] = {{"spearman_rho", Spearman(rank_there, rank_here)},
-                           {"entrants", here.size()}};
+  const double rho = Spearman(rank_there, rank_here);
+  j["rank_correlation"] = {{"spearman_rho", rho}, {"entrants", here.size()}};
   ordered_json ratings = ordered_json::array();
   std::vector<std::vector<std::string>> rows;
   for (const ordered_json& h : here) {
@@ -273,7 +273,7 @@ StandingsComparison CompareStandings(const ordered_json& tournament,
       "95% intervals overlap; an encounter's decision is its score interval above 0.5 "
       "(a wins), below (b wins) or across it (open). Spearman's rank correlation of the "
       "two rankings: {}. comparison.json holds every row.\n\n",
-      other.conditions, conditions, Rounded(Spearman(rank_there, rank_here), 3));
+      other.conditions, conditions, Rounded(rho, 3));
   md += MarkdownTable({"entrant", "rank there", "Elo there", "rank here", "Elo here",
                        "change", "verdict"},
                       rows);

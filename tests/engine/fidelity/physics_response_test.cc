@@ -83,19 +83,12 @@ TEST(PhysicsResponse, EveryPresetHoldsEveryRowOfItsReference) {
     std::size_t n = 0;
     for (const ReferenceRow& r : rows) n += r.preset == preset ? 1 : 0;
     EXPECT_EQ(n, 9u) << preset << " has no full reference";
-    const std::vector<std::string> misses = Misses(rows, preset, Measured(preset));
+    const std::map<std::string, double> measured = Measured(preset);
+    // The figures docs/physics.md quotes, in the test's log (ctest -V).
+    for (const auto& [name, value] : measured)
+      std::printf("%s %s %.4g\n", preset.c_str(), name.c_str(), value);
+    const std::vector<std::string> misses = Misses(rows, preset, measured);
     for (const std::string& m : misses) ADD_FAILURE() << preset << ": " << m;
-  }
-}
-
-TEST(PhysicsResponse, PrintsTheMeasuredTable) {
-  // Not a check: the figures docs/physics.md quotes, in the test's log.
-  for (const std::string& preset : PhysicsPresetNames()) {
-    MatchConfig c;
-    SetMatchField(c, "physics", preset);
-    for (const PhysicsResponse& r : MeasurePhysicsResponses(c))
-      std::printf("%s %s %.4g %s\n", preset.c_str(), r.name.c_str(), r.value,
-                  r.unit.c_str());
   }
 }
 
