@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "engine/replay_codec.h"
 #include "experiments/run/replays/checked_replay.h"
 #include "python/bindings/bindings.h"
 
@@ -93,27 +94,10 @@ py::array_t<T> Column(const Ticks& ticks, py::ssize_t n, Get get) {
   return out;
 }
 
-py::dict Header(const ReplayHeader& h) {
-  py::dict d;
-  auto team = [](const std::string& name, const LabelSet& labels) {
-    py::dict t;
-    t["name"] = name;
-    t["modes"] = labels.modes;
-    t["roles"] = labels.roles;
-    return t;
-  };
-  d["home"] = team(h.home_name, h.labels[kHome]);
-  d["away"] = team(h.away_name, h.labels[kAway]);
-  py::dict field;
-  field["name"] = h.field_name;
-  field["length"] = h.field_length;
-  field["width"] = h.field_width;
-  d["field"] = field;
-  d["decision_hz"] = h.decision_hz;
-  d["half_duration"] = h.half_duration;
-  d["seed"] = h.seed;
-  d["config_json"] = h.config_json;
-  return d;
+// The header as the JSON-lines export's first line has it (ReplayHeaderToJson).
+py::object Header(const Replay& r) {
+  return py::module_::import("json").attr("loads")(
+      ReplayHeaderToJson(r.header, r.version).dump());
 }
 
 }  // namespace
@@ -128,8 +112,7 @@ void BindReplay(py::module_& m) {
       .def_property_readonly(
           "has_velocities", [](const PyReplay& r) { return r.replay.HasVelocities(); },
           "True from version 4 on; without velocities ball_vel and robot_vel are None")
-      .def_property_readonly("header",
-                             [](const PyReplay& r) { return Header(r.replay.header); })
+      .def_property_readonly("header", [](const PyReplay& r) { return Header(r.replay); })
       .def_property_readonly("match_hash",
                              [](const PyReplay& r) {
                                char hash[17];
