@@ -6,11 +6,14 @@
 // makes: tick, time, kind, team, the rule that made it, the restart and whose it is
 // (and a free ball's spot), the score after it, own-goal and disallowed flags. With
 // --json one object {"scenario", "seconds", "calls": [...], "score": [h, a], "stats":
-// {"home", "away"} (as `pitchlab match --json` has them), "ticks", "hash"}.
+// {"home", "away"} (as `pitchlab match --json` has them), "ticks", "hash"}. With
+// [[measure]] tables their figures follow: text "N measure(s)" then "NAME  VALUE UNIT"
+// lines, JSON "measures": [{"name", "value", "unit"}].
 // Deterministic: the same file prints the same bytes.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -64,6 +67,14 @@ void PrintText(const ScenarioFile& f, const ScenarioOutcome& out,
   }
   std::cout << fmt::format("final score {} - {}\nmatch hash {:016x}\n",
                            out.result.score[0], out.result.score[1], out.result.hash);
+  if (out.measures.empty()) return;
+  std::size_t width = 0;
+  for (const MeasuredFigure& m : out.measures) width = std::max(width, m.name.size());
+  std::cout << fmt::format("{} measure(s)\n", out.measures.size());
+  for (const MeasuredFigure& m : out.measures) {
+    std::cout << fmt::format("  {:<{}}  {:.4g}{}\n", m.name, width, m.value,
+                             m.unit.empty() ? "" : " " + m.unit);
+  }
 }
 
 void PrintJson(const ScenarioFile& f, const ScenarioOutcome& out,
@@ -85,6 +96,13 @@ void PrintJson(const ScenarioFile& f, const ScenarioOutcome& out,
   j["stats"] = {{"home", TeamStatsJson(out.result.stats.team[kHome])},
                 {"away", TeamStatsJson(out.result.stats.team[kAway])}};
   j["hash"] = fmt::format("{:016x}", out.result.hash);
+  // Only with [[measure]] tables: the output of other scenarios stays what it was.
+  if (!out.measures.empty()) {
+    nlohmann::ordered_json measures = nlohmann::ordered_json::array();
+    for (const MeasuredFigure& m : out.measures)
+      measures.push_back({{"name", m.name}, {"value", m.value}, {"unit", m.unit}});
+    j["measures"] = measures;
+  }
   if (out.result.forfeit) {
     j["forfeit"] = {{"team", out.result.forfeit->team},
                     {"tick", out.result.forfeit->tick},

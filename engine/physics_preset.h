@@ -7,7 +7,8 @@
 //                   measured by stepping its own world classes with one robot or the ball
 //                   alone (its default team configuration). Each value and the row it
 //                   matches is in PhysicsPreset (physics_preset.cc) and in
-//                   docs/physics.md; tests/engine/fidelity/ checks every row.
+//                   docs/physics.md; tests/experiments/scripted/fidelity/ checks every
+//                   row.
 //
 // A preset sets robot.* and ball.* only: the field stays the league's (`field` is its
 // own preset) and the decision rate, sub-steps and camera are match conditions of their

@@ -1,7 +1,10 @@
 #include "experiments/scripted/scenario_file.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -140,6 +143,132 @@ void CheckDrivers(const TomlSection& top, int team, const ScenarioTeam& t) {
   }
 }
 
+// The keys each stat needs besides name, of, stat and the optional per.
+std::vector<std::string> StatKeys(MeasureStat stat) {
+  switch (stat) {
+    case MeasureStat::kAt:
+      return {"t"};
+    case MeasureStat::kTimeToFraction:
+      return {"fraction", "t"};
+    case MeasureStat::kDeceleration:
+      return {"from", "to"};
+    case MeasureStat::kKeptAfterReversal:
+      return {"after"};
+    case MeasureStat::kMax:
+    case MeasureStat::kKeptAtReversal:
+      return {};
+  }
+  return {};
+}
+
+std::size_t IndexIn(const std::vector<std::string>& names, const std::string& name) {
+  return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) -
+                                  names.begin());
+}
+
+// "ball SIGNAL", "home N SIGNAL" or "away N SIGNAL" into `m`.
+void ReadSubject(const TomlSection& s, ScenarioMeasure& m) {
+  m.of = s.RequiredString("of",
+                          "\"ball SIGNAL\" or \"home N SIGNAL\" / \"away N "
+                          "SIGNAL\", N = 0..4");
+  std::vector<std::string> words;
+  std::string word;
+  for (const char c : m.of + " ") {
+    if (c != ' ') {
+      word += c;
+    } else if (!word.empty()) {
+      words.push_back(word);
+      word.clear();
+    }
+  }
+  const std::string signals = fmt::format("{}", fmt::join(MeasureSignalNames(), ", "));
+  const auto bad = [&](const std::string& what) {
+    return std::invalid_argument(s.At("of") + what + "; allowed: \"ball SIGNAL\" or " +
+                                 "\"home N SIGNAL\" / \"away N SIGNAL\" (N = 0.." +
+                                 std::to_string(kRobotsPerTeam - 1) + ", SIGNAL one of " +
+                                 signals + "); got '" + m.of + "'");
+  };
+  const bool ball = !words.empty() && words[0] == "ball";
+  if (words.size() != (ball ? 2u : 3u)) throw bad("not a subject and a signal");
+  if (!ball) {
+    if (words[0] != "home" && words[0] != "away") throw bad("unknown subject");
+    m.team = words[0] == "home" ? kHome : kAway;
+    if (words[1].size() != 1 || words[1][0] < '0' || words[1][0] >= '0' + kRobotsPerTeam)
+      throw bad("unknown robot '" + words[1] + "'");
+    m.robot = words[1][0] - '0';
+  }
+  const std::size_t signal = IndexIn(MeasureSignalNames(), words.back());
+  if (signal == MeasureSignalNames().size())
+    throw bad("unknown signal '" + words.back() + "'");
+  m.signal = static_cast<MeasureSignal>(signal);
+  if (ball && m.signal == MeasureSignal::kTurnRate)
+    throw bad("the ball's turn rate is not recorded");
+}
+
+std::vector<ScenarioMeasure> ReadMeasures(const TomlSection& top, double seconds) {
+  std::vector<ScenarioMeasure> out;
+  const std::vector<const toml::table*> tables = top.Tables("measure");
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    const TomlSection s(top.file(), *tables[i], fmt::format("measure[{}]", i));
+    ScenarioMeasure m;
+    m.name = s.RequiredString("name", "the figure's label");
+    for (const char c : m.name) {
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.' &&
+          c != '-') {
+        throw std::invalid_argument(s.At("name") +
+                                    "allowed: letters, digits, '_', '.' and '-'; got '" +
+                                    m.name + "'");
+      }
+    }
+    for (const ScenarioMeasure& before : out) {
+      if (before.name == m.name) {
+        throw std::invalid_argument(s.At("name") + "'" + m.name +
+                                    "' names an earlier measure too; names must be "
+                                    "unique");
+      }
+    }
+    ReadSubject(s, m);
+    if (!s.Has("stat")) {
+      throw std::invalid_argument(
+          s.Where("stat") + ": missing required key '" + s.Path("stat") + "' (one of " +
+          fmt::format("{}", fmt::join(MeasureStatNames(), ", ")) + ")");
+    }
+    m.stat = static_cast<MeasureStat>(
+        IndexIn(MeasureStatNames(), s.Choice("stat", "", MeasureStatNames())));
+    std::vector<std::string> allowed = {"name", "of", "stat", "per"};
+    const std::vector<std::string> needed = StatKeys(m.stat);
+    allowed.insert(allowed.end(), needed.begin(), needed.end());
+    s.CheckNoUnknownKeys(allowed);
+    for (const std::string& key : needed) {
+      if (!s.Has(key)) {
+        throw std::invalid_argument(
+            s.Where(key) + ": missing required key '" + s.Path(key) + "' (stat '" +
+            MeasureStatNames()[static_cast<int>(m.stat)] + "' needs " +
+            fmt::format("{}", fmt::join(needed, ", ")) + ")");
+      }
+    }
+    // Times within the scenario: a figure past its end would read its last tick.
+    m.t = s.Double("t", 0.0, 0.0, seconds);
+    m.from = s.Double("from", 0.0, 0.0, seconds);
+    m.to = s.Double("to", 0.0, 0.0, seconds);
+    m.after = s.Double("after", 0.0, 0.0, seconds);
+    m.fraction = s.Double("fraction", 0.0, 0.0, 1.0);
+    if (m.stat == MeasureStat::kDeceleration && !(m.to > m.from)) {
+      throw std::invalid_argument(s.At("to") + "must be later than 'from' (" +
+                                  FormatDouble(m.from) + " s); got " +
+                                  FormatDouble(m.to) + " s");
+    }
+    if (s.Has("per")) {
+      m.per = s.Double("per", 0.0, -1e9, 1e9);
+      if (m.per == 0.0)
+        throw std::invalid_argument(s.At("per") +
+                                    "must not be 0 (the figure is divided by it)");
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
 }  // namespace
 
 ScenarioFile ParseScenarioFile(const std::string& text, const std::string& path,
@@ -147,7 +276,7 @@ ScenarioFile ParseScenarioFile(const std::string& text, const std::string& path,
   const toml::table root = ParseTomlOrThrow(text, path);
   const TomlSection top(path, root, "");
   top.CheckNoUnknownKeys({"seconds", "kickoff", "seed", "half", "home_spec", "away_spec",
-                          "ball", "home", "away", "match"});
+                          "ball", "home", "away", "match", "measure"});
   ScenarioFile f;
   f.path = path;
   // The [match] table and the flags over it, as a run's (one half of the default match
@@ -214,6 +343,7 @@ ScenarioFile ParseScenarioFile(const std::string& text, const std::string& path,
     ReadRobots(top, t, poses_required, match.field, match.robot.max_wheel_speed, team);
     CheckDrivers(top, t, team);
   }
+  f.measures = ReadMeasures(top, f.seconds);
   return f;
 }
 

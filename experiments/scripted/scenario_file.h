@@ -21,6 +21,11 @@
 //   heading = 0.0          # (rad), 0 = +x, counter-clockwise
 //   vel = [0.0, 0.0]       # (m/s), optional
 //   wheels = [0.5, 0.5]    # optional: left, right (m/s), held the whole scenario
+//   [[measure]]            # optional, any number: a figure read from the trajectory
+//   name = "top_speed"     #   (experiments/scripted/scenario_measure.h)
+//   of = "home 1 speed"
+//   stat = "at"
+//   t = 3.0
 //
 // A robot with `wheels` is driven by them; the others by the team's spec; a team with
 // neither has idle robots. Errors: std::invalid_argument starting "FILE:LINE:COLUMN:"
@@ -36,6 +41,7 @@
 #include "engine/match_config.h"
 #include "engine/team.h"
 #include "engine/world_state.h"
+#include "experiments/scripted/scenario_measure.h"
 #include "strategies/core/registry.h"
 
 namespace pitchlab {
@@ -63,6 +69,7 @@ struct ScenarioFile {
   Vec2 ball_pos, ball_vel;          // (m), (m/s)
   std::array<ScenarioTeam, kTeams> teams;
   MatchConfig match;  // the conditions it plays under (half_duration: one half, 300 s)
+  std::vector<ScenarioMeasure> measures;  // in file order, names unique
 };
 
 // The most match time a scenario may play: one half of the default match (s).

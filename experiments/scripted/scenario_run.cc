@@ -35,6 +35,22 @@ ScriptedStart ScenarioStart(const ScenarioFile& f) {
   return s;
 }
 
+TickRecord ScenarioStartRecord(const ScenarioFile& f) {
+  TickRecord r;
+  r.half = static_cast<std::uint8_t>(f.half - 1);
+  if (f.kickoff_team) return r;  // the kick-off placement: everything at rest
+  r.ball = f.ball_pos;
+  r.ball_vel = f.ball_vel;
+  for (int t = 0; t < kTeams; ++t) {
+    for (int k = 0; k < kRobotsPerTeam; ++k) {
+      r.robot_pos[t][k] = f.teams[t].robots[k].pos;
+      r.robot_heading[t][k] = f.teams[t].robots[k].heading;
+      r.robot_vel[t][k] = f.teams[t].robots[k].vel;
+    }
+  }
+  return r;
+}
+
 Job ScenarioJob(const ScenarioFile& f) {
   const auto config = std::make_shared<const MatchConfig>(f.match);
   const Schedule schedule(
@@ -60,6 +76,8 @@ ScenarioOutcome RunScenario(const ScenarioFile& f) {
         out.replay = *game.replay;
         return true;
       });
+  out.measures =
+      MeasureScenario(f.measures, ScenarioStartRecord(f), out.replay, f.match.Dt());
   return out;
 }
 

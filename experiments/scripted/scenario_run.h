@@ -15,17 +15,23 @@
 #include "engine/replay.h"
 #include "experiments/run/job.h"
 #include "experiments/scripted/scenario_file.h"
+#include "experiments/scripted/scenario_measure.h"
 
 namespace pitchlab {
 
 struct ScenarioOutcome {
-  MatchResult result;  // score, statistics, hash, ticks played, forfeit
-  Replay replay;       // every tick, with its call
+  MatchResult result;                    // score, statistics, hash, ticks played, forfeit
+  Replay replay;                         // every tick, with its call
+  std::vector<MeasuredFigure> measures;  // the file's [[measure]] tables, in order
 };
 
 // The file's start: its poses and velocities (a team without [[home]]/[[away]] tables
 // keeps the match's placement), the half, the kick-off.
 ScriptedStart ScenarioStart(const ScenarioFile& f);
+// The file's start as a tick record (t = 0): its ball and robot poses and velocities,
+// turn rates 0 -- the first point of every measured series (a kick-off start: all at
+// rest, as its placement puts them).
+TickRecord ScenarioStartRecord(const ScenarioFile& f);
 // The scenario's one job, as described above.
 Job ScenarioJob(const ScenarioFile& f);
 

@@ -250,5 +250,29 @@ TEST(ScenarioCommand, PlaysUnderTheFilesMatchTableAndTheMatchFlags) {
   EXPECT_TRUE(Contains(r.out, "simurosot_2005, firasim")) << r.out;
 }
 
+TEST(ScenarioCommand, PrintsTheMeasuresOfTheFileUnderTheGivenPhysics) {
+  // experiments/scenarios/physics/step.toml: the step response of docs/physics.md.
+  const std::string step =
+      std::string(PITCHLAB_SOURCE_DIR) + "/experiments/scenarios/physics/step.toml";
+  const auto r = RunPitchlab("scenario " + step + " --match physics=firasim");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(Contains(r.out, "2 measure(s)")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "top_speed            2.9 m/s")) << r.out;
+  const auto j = nlohmann::json::parse(
+      RunPitchlab("scenario " + step + " --match physics=firasim --json").out);
+  ASSERT_EQ(j.at("measures").size(), 2u);
+  EXPECT_EQ(j["measures"][1]["name"], "time_to_63pct_speed");
+  EXPECT_EQ(j["measures"][1]["unit"], "s");
+  const double firasim = j["measures"][1]["value"].get<double>();
+  EXPECT_NEAR(firasim, 1.44, 0.144);  // FIRASim's ramp, within 10%
+  // The default physics: the first-order motor's 0.28 s.
+  const auto d = nlohmann::json::parse(RunPitchlab("scenario " + step + " --json").out);
+  EXPECT_NEAR(d["measures"][1]["value"].get<double>(), 0.28, 0.028);
+  // A scenario without measures has no "measures" field.
+  EXPECT_FALSE(nlohmann::json::parse(
+                   RunPitchlab("scenario " + Example("keeper_push") + " --json").out)
+                   .contains("measures"));
+}
+
 }  // namespace
 }  // namespace pitchlab

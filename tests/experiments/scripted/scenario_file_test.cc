@@ -152,7 +152,10 @@ TEST(ScenarioFile, ValuesOutOfRangeSayWhatIsAllowed) {
 }
 
 TEST(ScenarioFile, EveryCommittedExampleReads) {
-  for (const char* name : {"keeper_push", "wall_pin", "stalemate"}) {
+  for (const char* name :
+       {"keeper_push", "keeper_push_goal", "wall_pin", "stalemate", "physics/step",
+        "physics/turn", "physics/roll", "physics/head_on_2.9", "physics/head_on_1.0",
+        "physics/wall_bounce"}) {
     const std::string path =
         std::string(PITCHLAB_SOURCE_DIR) + "/experiments/scenarios/" + name + ".toml";
     EXPECT_NO_THROW(ReadScenarioFile(path)) << path;
