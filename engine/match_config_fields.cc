@@ -8,6 +8,7 @@
 #include "base/parse_number.h"
 #include "base/suggest.h"
 #include "engine/physics_preset.h"
+#include "engine/referee/referee_config.h"
 
 namespace pitchlab {
 namespace {
@@ -216,6 +217,10 @@ std::vector<MatchField> RefereeAndCameraEntries() {
   return {
       // referee: the rules' own checks (> 0, >= 0, >= 1) with sensible upper bounds;
       // tick counts up to 36000 (10 minutes at 60 Hz).
+      // The profile came later (omitted at its default, as the physics preset's keys).
+      Later(Choice(PITCHLAB_CHOICE(referee.profile), RefereeProfileNames(),
+                   "which referee: laws (the MiroSot laws as written) or fira (FIRA's "
+                   "automatic referee, engine/referee/RULES.md)")),
       Entry(PITCHLAB_MEMBER(referee.area_persistence_ticks), "[1, 36000]", "ticks",
             "an area violation must last this long before it is called"),
       Entry(PITCHLAB_MEMBER(referee.stalemate_ball_step), "[0, 0.1]", "m",

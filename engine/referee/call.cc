@@ -105,6 +105,10 @@ const char* CallRuleName(CallRule r) {
       return "half_time";
     case CallRule::kFullTime:
       return "full_time";
+    case CallRule::kPenaltyAreaAttackers:
+      return "penalty_area_attackers";
+    case CallRule::kGoalkeeperContact:
+      return "goalkeeper_contact";
     case CallRule::kCount:
       break;
   }

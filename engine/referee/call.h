@@ -58,6 +58,10 @@ enum class CallRule : std::uint8_t {
   kWallPin,
   kHalfTime,
   kFullTime,
+  // The official referee's (referee.profile = fira,
+  // engine/referee/fira_goal_kick_rule.h):
+  kPenaltyAreaAttackers,  // >= 4 attackers in the penalty area -> goal kick
+  kGoalkeeperContact,     // an attacker's square touching the goalkeeper's -> goal kick
   kCount
 };
 const char* CallRuleName(CallRule r);

@@ -13,6 +13,12 @@
 // last team to touch the ball (set_last_touch_team, from the Referee) is the team whose
 // goal it is; with no touch since the last restart it is an ordinary goal. The restart
 // is a kick-off for the conceding team.
+//
+// Under referee.profile = fira the test is the official referee's (FiraGoalEntered):
+// the ball's circle strictly inside the goal box, whose lower edge the official code
+// moves out by the radius instead of in (RULES.md, The fira profile: the asymmetric
+// goal box), so  length/2 + r < s * x < length/2 + goal_depth - r  and
+// -goal_width/2 - r < y < goal_width/2 - r.
 #pragma once
 
 #include "engine/referee/referee_config.h"
@@ -32,8 +38,11 @@ class GoalRule : public Rule {
 
   // Sign (+-1) of the goal the ball is wholly inside, 0 if none. Pure geometry.
   static int GoalEntered(const FieldGeometry& field, Vec2 ball, double ball_radius);
+  // The same by the official referee's box (above).
+  static int FiraGoalEntered(const FieldGeometry& field, Vec2 ball, double ball_radius);
 
  private:
+  bool fira_ = false;
   int last_touch_team_ = -1;
 };
 

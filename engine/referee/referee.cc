@@ -4,6 +4,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/referee/fira_goal_kick_rule.h"
+#include "engine/referee/fira_penalty_rule.h"
+#include "engine/referee/fira_stalemate_rule.h"
 #include "engine/referee/goal_area_attackers_rule.h"
 #include "engine/referee/goal_area_defenders_rule.h"
 #include "engine/referee/goal_rule.h"
@@ -19,11 +22,28 @@ namespace {
 constexpr double kNoViolation = -1e9;  // a time long before any match
 }  // namespace
 
+const std::vector<std::string>& RefereeProfileNames() {
+  static const std::vector<std::string> names = {"laws", "fira"};
+  return names;
+}
+
 Referee::Referee(const MatchConfig& config) : config_(config) {
   const RefereeConfig& rc = config_.referee;
+  if (!(rc.disallowed_goal_window >= 0.0)) {
+    throw std::invalid_argument("referee.disallowed_goal_window must be >= 0 (s), got " +
+                                std::to_string(rc.disallowed_goal_window));
+  }
   auto goal = std::make_unique<GoalRule>(rc);
   goal_rule_ = goal.get();
   rules_.push_back(std::move(goal));
+  if (rc.profile == RefereeProfile::kFira) {
+    // The official referee's order after the goal: penalty kick, goal kick, stalemate.
+    // Its rules record no violations, so no goal is ever disallowed.
+    rules_.push_back(std::make_unique<FiraPenaltyRule>());
+    rules_.push_back(std::make_unique<FiraGoalKickRule>());
+    rules_.push_back(std::make_unique<FiraStalemateRule>(rc));
+    return;
+  }
   rules_.push_back(std::make_unique<GoalAreaDefendersRule>(rc));
   rules_.push_back(std::make_unique<PenaltyAreaDefendersRule>(rc));
   rules_.push_back(std::make_unique<GoalAreaAttackersRule>(rc));
@@ -31,10 +51,6 @@ Referee::Referee(const MatchConfig& config) : config_(config) {
   rules_.push_back(std::make_unique<GoalkeeperHoldingRule>(rc));
   rules_.push_back(std::make_unique<StalemateRule>(rc));
   rules_.push_back(std::make_unique<WallPinRule>(rc));
-  if (!(rc.disallowed_goal_window >= 0.0)) {
-    throw std::invalid_argument("referee.disallowed_goal_window must be >= 0 (s), got " +
-                                std::to_string(rc.disallowed_goal_window));
-  }
 }
 
 void Referee::UpdateLastTouch(const TickFacts& facts) {

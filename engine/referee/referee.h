@@ -3,6 +3,11 @@
 // then stalemates. A goal scored by a team within RefereeConfig::disallowed_goal_window
 // of its own violation is disallowed and replaced by the restart for that foul.
 //
+// RefereeConfig::profile picks the rule list: `laws` (below) or `fira`, FIRA's
+// automatic referee: goal (its box test), fira_penalty, fira_goal_kick, fira_stalemate
+// (engine/referee/fira_*_rule.h). Its rules record no violations, so under it no goal
+// is disallowed; the clock, the last touch, the restart state and Reset work the same.
+//
 // Details fixed here (engine/referee/referee.cc):
 //  - Rules, in priority order: goal, goal_area_defenders, penalty_area_defenders,
 //    goal_area_attackers, goalkeeper_charge, goalkeeper_holding, stalemate, wall_pin.

@@ -3,9 +3,25 @@
 // numbers.
 #pragma once
 
+#include <cstdint>
+#include <string>
+#include <vector>
+
 namespace pitchlab {
 
+// Which referee judges the match (engine/referee/RULES.md, Referee profiles):
+//  laws  the MiroSot laws as written (the rules below, with their persistence windows,
+//        disallowed goals, wall pins and goalkeeper holding);
+//  fira  the automatic referee of FIRA's own platform (fira-simurosot/Referee), rule for
+//        rule: goals first (never disallowed), then penalty kicks, goal kicks and its
+//        10 s stalemate, each on a single tick; of the keys below only stalemate_time
+//        (its stalemate's span) and restart_state_time apply to it.
+enum class RefereeProfile : std::uint8_t { kLaws, kFira };
+// "laws", "fira": RefereeProfile's names in its order.
+const std::vector<std::string>& RefereeProfileNames();
+
 struct RefereeConfig {
+  RefereeProfile profile = RefereeProfile::kLaws;
   // An area violation (too many robots in an area) must persist this many decision
   // ticks before it is called; >= 2 defenders in their own goal area is called at once.
   int area_persistence_ticks = 20;
