@@ -45,6 +45,7 @@ add_subdirectory(experiments)
 add_subdirectory(viewer)
 add_subdirectory(cli)
 add_subdirectory(python)  # declares its layer even where the module is not built
+add_subdirectory(tools)  # nothing built: declares the tools' folders for the layer check
 
 if(PITCHLAB_BUILD_TESTS)
   enable_testing()
