@@ -60,8 +60,8 @@ RobotSettings ParsianSettings() {
   s.Wheel2Angle = 270;             // Geometery/Wheel2Angle
   s.BallRadius = 0.01;             // Geometery/BallRadius (the casters)
   s.BallMass = 0.001;              // Geometery/BallMass
-  // Physics/BodyMass and Physics/WheelMass: the .ini spells them Bodymass and Wheelmass,
-  // which Qt's case-sensitive keys miss on Linux: the code defaults, the same 2 and 0.2.
+  // Physics/BodyMass and Physics/WheelMass: the .ini spells them Bodymass and Wheelmass;
+  // whether Qt matches them or falls back to the code defaults, the values are 2 and 0.2.
   s.BodyMass = 2;
   s.WheelMass = 0.2;
   s.WheelTangentFriction = 0.8;        // Physics/WheelTangentFriction
