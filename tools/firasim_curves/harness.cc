@@ -289,7 +289,7 @@ constexpr const char* kHeader =
 #     mu 1; extra friction force %.2f m g against its velocity (g = %.1f) while faster
 #     than 0.01 m/s; robot-ball (dummy box and wheels): mu 0.5, no bounce
 #   wall: box %.2f m thick, %.1f m high centred at z = 0
-# Stages (the table's responses: tests/engine/fidelity/reference.csv):
+# Stages (the responses of the physics reference table, reference.csv):
 #   step         robot at rest heading +x, both wheels at the full command (%.1f rad/s,
 #                a rim speed of %.2f m/s): its speed (m/s), 3 s
 #   turn         wheels at -full / +full: its turn rate (rad/s), 1 s
