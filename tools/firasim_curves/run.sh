@@ -1,6 +1,6 @@
 #!/bin/bash
 # Builds the harness against FIRASim's sources and prints the curves (the committed
-# tests/engine/fidelity/firasim_curves.csv) on stdout, the table's figures on stderr.
+# tests/experiments/scripted/fidelity/firasim_curves.csv) on stdout, the table's figures on stderr.
 #   tools/firasim_curves/run.sh FIRASIM_GIT WORK [FULL [GAP]] > curves.csv
 # FIRASIM_GIT: a git directory of FIRASim holding commit 8933c09; WORK: a scratch folder
 # outside this repository, where its sources are extracted and everything is built. Needs

@@ -3,7 +3,9 @@
 // every scenario of experiments/scenarios/physics/ played under `--match physics=P`,
 // its [[measure]] figures read by name. Each row must hold within its tolerance; the
 // controls show the comparison can fail: the default physics misses most FIRASim rows,
-// and one key off the preset moves the figure it governs out of its tolerance.
+// and one key off the preset moves the figure it governs out of its tolerance. And the
+// firasim preset against FIRASim's own curves, frame by frame (firasim_curves.csv,
+// measured by tools/firasim_curves): every curve within 10% of its peak.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,9 +16,11 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/physics_preset.h"
+#include "experiments/scripted/scenario_measure.h"
 #include "experiments/scripted/scenario_run.h"
 
 namespace pitchlab {
@@ -136,6 +140,109 @@ TEST(PhysicsResponse, OneKeyOffThePresetMovesItsRowOutOfTolerance) {
   })) << misses.size();
   for (const std::string& s : misses) {
     EXPECT_TRUE(s.rfind("ball_", 0) != 0 && s.rfind("wall_", 0) != 0) << s;
+  }
+}
+
+// FIRASim's curves (firasim_curves.csv beside this file): stage -> (t, value) per frame.
+std::map<std::string, std::vector<std::pair<double, double>>> ReadCurves() {
+  const std::string path = std::string(PITCHLAB_SOURCE_DIR) +
+                           "/tests/experiments/scripted/fidelity/firasim_curves.csv";
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << path;
+  std::map<std::string, std::vector<std::pair<double, double>>> curves;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("stage,", 0) == 0) continue;
+    const std::size_t a = line.find(','), b = line.find(',', a + 1);
+    EXPECT_NE(b, std::string::npos) << path << ": " << line;
+    if (b == std::string::npos) continue;
+    curves[line.substr(0, a)].emplace_back(std::stod(line.substr(a + 1, b - a - 1)),
+                                           std::stod(line.substr(b + 1)));
+  }
+  return curves;
+}
+
+// A stage of the curves: its scenario and the signal it records.
+struct CurveStage {
+  std::string stage;     // its name in firasim_curves.csv and its scenario file's
+  int team;              // -1: the ball; else home robot 1
+  MeasureSignal signal;  // what the curve records
+};
+
+// Every curve within 10% of its peak at every frame, as the table's rows within 10%.
+// Where the curves differ most (measured: PhysicsResponse.TheFiraSimPresetFollows-
+// FiraSimsCurves prints it): the turn ramp (FIRASim's eases off near the top, the
+// preset's constant one does not: 4.5%) and the wall bounce (FIRASim's ball hops and
+// lands 80 ms later, a step down; pitchlab's slides back to rolling: 8%).
+constexpr double kCurveTolerance = 0.10;
+
+const std::vector<CurveStage>& CurveStages() {
+  static const std::vector<CurveStage> stages = {
+      {"step", kHome, MeasureSignal::kSpeed},
+      {"turn", kHome, MeasureSignal::kTurnRate},
+      {"roll", -1, MeasureSignal::kSpeed},
+      {"head_on_2.9", -1, MeasureSignal::kSpeed},
+      {"head_on_1.0", -1, MeasureSignal::kSpeed},
+      {"wall_bounce", -1, MeasureSignal::kVy},
+  };
+  return stages;
+}
+
+// FIRASim's frame (s): the slack in time each point of a curve is allowed, since the two
+// simulators step different frames (16 ms and 1/60 s) and an event (a hit, a bounce)
+// lands in a frame of each.
+constexpr double kFrameSlack = 0.016;
+
+// The largest difference between pitchlab's curve of `s` under `flags` and FIRASim's,
+// as a fraction of FIRASim's largest |value|: at each of FIRASim's frames, the nearest
+// pitchlab's curve comes to it within kFrameSlack either side (linear between ticks).
+double CurveMiss(const CurveStage& s, const std::vector<std::pair<double, double>>& ref,
+                 const std::vector<std::string>& flags) {
+  const ScenarioFile f = ReadScenarioFile(kFolder + "/" + s.stage + ".toml", flags);
+  ScenarioMeasure m;
+  m.team = s.team;
+  m.robot = 1;
+  m.signal = s.signal;
+  const std::vector<double> series =
+      MeasureSeries(m, ScenarioStartRecord(f), RunScenario(f).replay);
+  const double dt = f.match.Dt();
+  const auto ours = [&](double t) {
+    const double k = std::clamp(t / dt, 0.0, static_cast<double>(series.size() - 1));
+    const std::size_t i = std::min(series.size() - 2, static_cast<std::size_t>(k));
+    return series[i] + (series[i + 1] - series[i]) * (k - static_cast<double>(i));
+  };
+  double peak = 0.0, miss = 0.0;
+  for (const auto& [t, v] : ref) peak = std::max(peak, std::abs(v));
+  for (const auto& [t, v] : ref) {
+    if (t > f.seconds + 1e-9) break;
+    double nearest = std::abs(ours(t) - v);
+    for (int j = -8; j <= 8; ++j)
+      nearest = std::min(nearest, std::abs(ours(t + kFrameSlack * j / 8.0) - v));
+    miss = std::max(miss, nearest);
+  }
+  return miss / peak;
+}
+
+TEST(PhysicsResponse, TheFiraSimPresetFollowsFiraSimsCurves) {
+  const auto curves = ReadCurves();
+  for (const CurveStage& s : CurveStages()) {
+    ASSERT_TRUE(curves.count(s.stage)) << s.stage << " missing from firasim_curves.csv";
+    const double miss = CurveMiss(s, curves.at(s.stage), {"physics=firasim"});
+    std::printf("curve %s: largest difference %.3f of its peak (tolerance %.2f)\n",
+                s.stage.c_str(), miss, kCurveTolerance);
+    EXPECT_LE(miss, kCurveTolerance) << s.stage;
+  }
+}
+
+TEST(PhysicsResponse, TheDefaultPhysicsMissesEveryFiraSimCurve) {
+  // The control: the default physics misses every curve (first-order motors against
+  // FIRASim's ramps, a ball slowing at 0.9 m/s^2, a harder kick, a spinless bounce).
+  const auto curves = ReadCurves();
+  for (const CurveStage& s : CurveStages()) {
+    const double miss = CurveMiss(s, curves.at(s.stage), {});
+    std::printf("default physics, curve %s: largest difference %.3f of its peak\n",
+                s.stage.c_str(), miss);
+    EXPECT_GT(miss, kCurveTolerance) << s.stage;
   }
 }
 
