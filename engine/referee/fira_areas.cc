@@ -17,8 +17,8 @@ Rect AreaToGoalBack(const FieldGeometry& f, int goal_sign, double width, double 
 
 // The square's corners, in order around it (Square.cs: two diagonal corners at the
 // heading folded into [-45, 45] degrees plus 45, the other two a quarter turn away).
-std::array<Vec2, 4> Corners(const BodyState& b) {
-  const double r = 0.5 * kFiraRobotSquare * std::sqrt(2.0);
+std::array<Vec2, 4> Corners(const BodyState& b, double side) {
+  const double r = 0.5 * side * std::sqrt(2.0);
   const double a = b.heading + 0.25 * kPi;
   std::array<Vec2, 4> out;
   for (int k = 0; k < 4; ++k) {
@@ -63,8 +63,8 @@ int FiraCount(const WorldState& w, int team, const Rect& area) {
   return n;
 }
 
-bool FiraSquaresTouch(const BodyState& a, const BodyState& b) {
-  const std::array<Vec2, 4> p = Corners(a), q = Corners(b);
+bool FiraSquaresTouch(const BodyState& a, const BodyState& b, double side) {
+  const std::array<Vec2, 4> p = Corners(a, side), q = Corners(b, side);
   for (int i = 0; i < 4; ++i) {
     for (int j = 0; j < 4; ++j) {
       if (SegmentsMeet(p[i], p[(i + 1) % 4], q[j], q[(j + 1) % 4])) return true;

@@ -33,8 +33,9 @@ bool FiraInside(const Rect& r, Vec2 p);
 int FiraCount(const WorldState& w, int team, const Rect& area);
 
 // Whether two robots' official squares touch or cross (Square.IsCrossedBy: an edge of
-// one meets an edge of the other).
-bool FiraSquaresTouch(const BodyState& a, const BodyState& b);
+// one meets an edge of the other); `side` (m) other than the official one for tests.
+bool FiraSquaresTouch(const BodyState& a, const BodyState& b,
+                      double side = kFiraRobotSquare);
 
 // Each team's goalkeeper by the official rule, remembered from tick to tick (the
 // referee's lastGoalID: kept across restarts, as the official referee keeps it).

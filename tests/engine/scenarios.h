@@ -38,10 +38,15 @@ inline std::vector<Scenario> GoldenScenarios() {
   rates.decision_hz = 30.0;
   rates.substeps = 4;
 
-  return {{"mirosot_default", base},
-          {"camera_noise_latency", camera},
-          {"vsss_field", vsss},
-          {"30hz_4substeps", rates}};
+  // FIRA's automatic referee (referee.profile = fira), also at its own 66 Hz frame rate.
+  MatchConfig fira = base;
+  fira.referee.profile = RefereeProfile::kFira;
+  MatchConfig fira66 = fira;
+  fira66.decision_hz = 66.0;
+
+  return {{"mirosot_default", base}, {"camera_noise_latency", camera},
+          {"vsss_field", vsss},      {"30hz_4substeps", rates},
+          {"fira_referee", fira},    {"fira_referee_66hz", fira66}};
 }
 
 struct Played {
