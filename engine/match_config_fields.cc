@@ -418,7 +418,10 @@ std::vector<MatchConditionChange> ChangedMatchConditions(const MatchConfig& conf
 bool OmittedFromJson(const MatchConfig& config, const MatchField& field) {
   if (!field.omit_at_default) return false;
   static const MatchConfig defaults;
-  if (config.physics != defaults.physics) return false;  // the preset would set it
+  // Under another physics preset its robot.* and ball.* keys are written whatever they
+  // are (the preset would set them); the physics preset sets nothing else.
+  const bool preset_sets = field.group() == "robot" || field.group() == "ball";
+  if (preset_sets && config.physics != defaults.physics) return false;
   return GetMatchField(config, field) == GetMatchField(defaults, field);
 }
 

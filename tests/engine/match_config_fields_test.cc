@@ -309,5 +309,19 @@ TEST(MatchConfigFields, PhysicsPresetSetsTheBodiesAndExplicitKeysOverrideIt) {
   EXPECT_TRUE(MatchConfigFromJson(MatchConfigJson(spin)) == spin);
 }
 
+TEST(MatchConfigFields, TheRefereeProfileIsWrittenOnlyOffItsDefaultUnderEitherPhysics) {
+  // The physics preset sets robot.* and ball.* only: under it, referee.profile at its
+  // default stays out of the JSON (configs made before the profile keep their hashes).
+  for (const char* physics : {"simurosot_2005", "firasim"}) {
+    MatchConfig c;
+    SetMatchField(c, "physics", physics);
+    EXPECT_EQ(MatchConfigJson(c).find("\"profile\""), std::string::npos) << physics;
+    SetMatchField(c, "referee.profile", "fira");
+    const std::string j = MatchConfigJson(c);
+    EXPECT_NE(j.find("\"profile\":\"fira\""), std::string::npos) << j;
+    EXPECT_TRUE(MatchConfigFromJson(j) == c) << physics;
+  }
+}
+
 }  // namespace
 }  // namespace pitchlab

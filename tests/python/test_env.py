@@ -115,6 +115,20 @@ def test_same_hash_under_the_firasim_physics_preset():
         pitchlab.Env(match={"physics": "firasm"})
 
 
+def test_the_fira_referee_profile_through_python():
+    # referee.profile as any condition: FIRA's automatic referee calls other fouls than
+    # the laws in the same game, and the Env plays the game C++ plays.
+    match = {"referee.profile": "fira"}
+    got = drive("principle", "simurosot_default", 7, minutes=1, match=match)
+    want = pitchlab.play_match("principle", "simurosot_default", seed=7, minutes=1,
+                               match=match)
+    assert got["hash"] == want["hash"]
+    laws = pitchlab.play_match("principle", "simurosot_default", seed=7, minutes=1)
+    assert laws["hash"] != want["hash"]
+    with pytest.raises(ValueError, match="laws, fira"):
+        pitchlab.Env(match={"referee.profile": "official"})
+
+
 def test_reset_without_seed_continues_the_seeded_episodes():
     env = pitchlab.Env(opponent="chaser", minutes=1 / 60)
     env.reset(seed=9)

@@ -3,7 +3,8 @@
 // match must be finite and within the wheel-speed limit of the view it was given, with
 // valid labels; the same match played again with the same seed must end with the same
 // hash (a reset restores everything), and on the same seed it must not crash whatever
-// side it plays.
+// side it plays. Under both referee profiles (laws and fira: other restarts, other
+// game states the team must answer).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,27 +33,32 @@ class ConformanceMatchTest : public ::testing::TestWithParam<std::string> {};
 TEST_P(ConformanceMatchTest, WholeSeededMatchIsWithinLimitsAndReproducible) {
   const std::string spec = SpecFor(GetParam());
   if (spec.empty()) GTEST_SKIP() << testing::kNoSampleMessage;
-  MatchConfig config;
-  config.half_duration = 20.0;  // a whole match: kick-off, half time, both halves
-  for (const bool home : {true, false}) {
-    std::uint64_t first_hash = 0;
-    for (int run = 0; run < 2; ++run) {
-      AuditedTeam audited(MakeStrategy(spec));
-      std::unique_ptr<Strategy> opponent = MakeStrategy("chaser");
-      Team& h = home ? static_cast<Team&>(audited) : *opponent;
-      Team& a = home ? static_cast<Team&>(*opponent) : audited;
-      Match match(config, h, a, 77);
-      const MatchResult r = match.Run();
-      EXPECT_EQ(audited.violations(), 0)
-          << spec << (home ? " at home" : " away") << ": " << audited.first_violation();
-      // 2 x 20 s at 60 Hz, every tick answered (restarts included).
-      EXPECT_EQ(audited.ticks(), r.stats.ticks) << spec;
-      EXPECT_EQ(r.stats.ticks, 2 * 20 * 60) << spec;
-      if (run == 0) {
-        first_hash = r.hash;
-      } else {
-        EXPECT_EQ(r.hash, first_hash)
-            << spec << ": the same seed played a different match";
+  for (const RefereeProfile profile : {RefereeProfile::kLaws, RefereeProfile::kFira}) {
+    MatchConfig config;
+    config.half_duration = 20.0;  // a whole match: kick-off, half time, both halves
+    config.referee.profile = profile;
+    const std::string where = RefereeProfileNames()[static_cast<int>(profile)];
+    for (const bool home : {true, false}) {
+      std::uint64_t first_hash = 0;
+      for (int run = 0; run < 2; ++run) {
+        AuditedTeam audited(MakeStrategy(spec));
+        std::unique_ptr<Strategy> opponent = MakeStrategy("chaser");
+        Team& h = home ? static_cast<Team&>(audited) : *opponent;
+        Team& a = home ? static_cast<Team&>(*opponent) : audited;
+        Match match(config, h, a, 77);
+        const MatchResult r = match.Run();
+        EXPECT_EQ(audited.violations(), 0)
+            << spec << (home ? " at home" : " away") << " (" << where
+            << "): " << audited.first_violation();
+        // 2 x 20 s at 60 Hz, every tick answered (restarts included).
+        EXPECT_EQ(audited.ticks(), r.stats.ticks) << spec;
+        EXPECT_EQ(r.stats.ticks, 2 * 20 * 60) << spec;
+        if (run == 0) {
+          first_hash = r.hash;
+        } else {
+          EXPECT_EQ(r.hash, first_hash)
+              << spec << " (" << where << "): the same seed played a different match";
+        }
       }
     }
   }

@@ -3,12 +3,16 @@
 // holds, with the official call, and a control beside it that must not fire.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "engine/referee/fira_areas.h"
 #include "engine/referee/fira_goal_kick_rule.h"
 #include "engine/referee/fira_penalty_rule.h"
 #include "engine/referee/fira_stalemate_rule.h"
 #include "engine/referee/goal_rule.h"
 #include "engine/referee/referee.h"
+#include "engine/referee/restart_placement.h"
 #include "tests/engine/referee/referee_test_util.h"
 
 namespace pitchlab {
@@ -287,6 +291,44 @@ TEST(FiraReferee, TheFirstRuleInTheOfficialOrderMakesTheCallAndNoGoalIsDisallowe
   call = laws.Observe(l.Facts());
   ASSERT_TRUE(call.has_value());
   EXPECT_EQ(call->kind, CallKind::kDisallowedGoal);
+}
+
+TEST(FiraReferee, EveryRestartPlacementPassesTheOfficialChecksOnItsFirstTick) {
+  // pitchlab places for the teams under both profiles (RULES.md, The fira profile):
+  // no placement may hand the official referee a penalty or goal kick at once.
+  std::vector<Call> calls;
+  for (const int team : {kHome, kAway}) {
+    for (const RestartKind k :
+         {RestartKind::kKickOff, RestartKind::kPenaltyKick, RestartKind::kGoalKick}) {
+      Call c;
+      c.restart = k;
+      c.restart_team = team;
+      calls.push_back(c);
+    }
+  }
+  for (const Vec2 where :
+       {Vec2{0.5, 0.5}, Vec2{0.5, -0.5}, Vec2{-0.5, 0.5}, Vec2{-0.5, -0.5}}) {
+    Call c;
+    c.kind = CallKind::kFreeBall;
+    c.restart = RestartKind::kFreeBall;
+    c.spot = where;
+    calls.push_back(c);
+  }
+  for (const int half : {0, 1}) {
+    for (const Call& c : calls) {
+      Scene s(half);
+      s.config.referee.profile = RefereeProfile::kFira;
+      PlaceForRestart(c, s.config, s.world);
+      s.HoldBall();
+      FiraPenaltyRule penalty;
+      FiraGoalKickRule goal_kick;
+      const std::string what = std::string(RestartKindName(c.restart)) + " for " +
+                               std::to_string(c.restart_team) + ", half " +
+                               std::to_string(half);
+      EXPECT_FALSE(penalty.Observe(s.Facts()).has_value()) << what;
+      EXPECT_FALSE(goal_kick.Observe(s.Facts()).has_value()) << what;
+    }
+  }
 }
 
 }  // namespace
