@@ -42,8 +42,7 @@ void PrintSummary(const std::string& file, const Replay& replay) {
     std::cout << fmt::format("(a version {} replay: its ticks carry no velocities)\n",
                              replay.version);
   }
-  for (const CallEntry& c : CallsOf(replay.ticks))
-    std::cout << "  " << CallText(c) << "\n";
+  for (const CallEntry& c : CallsOf(replay)) std::cout << "  " << CallText(c) << "\n";
 }
 
 int RunReplay(const ReplayOptions& o) {

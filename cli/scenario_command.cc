@@ -114,7 +114,7 @@ void PrintJson(const ScenarioFile& f, const ScenarioOutcome& out,
 int RunScenarioCommand(const ScenarioOptions& o) {
   const ScenarioFile f = ReadScenarioFile(o.file, o.match);
   const ScenarioOutcome out = RunScenario(f);
-  const std::vector<CallEntry> calls = CallsOf(out.replay.ticks);
+  const std::vector<CallEntry> calls = CallsOf(out.replay.ticks, f.match.field);
   if (!o.replay.empty()) WriteReplay(out.replay, o.replay, WriteTarget::kAlsoDevice);
   if (o.json) {
     PrintJson(f, out, calls);

@@ -256,13 +256,24 @@ bool Match::Step() {
     time_call.restart = RestartKind::kKickOff;
     time_call.restart_team = kAway;
   }
+  // A referee's call on the tick the half (or the match) ends: the clock's call follows
+  // it and the clock's restart is the one that happens, so that is what is recorded
+  // and shown (TickRecord::clock_call); the call's own restart is still applied first,
+  // as it always was, and the clock's then replaces it.
+  const bool clock_too = call && (half_end || full_end);
+  std::optional<Call> shown = call;
+  if (clock_too) {
+    shown->restart = time_call.restart;
+    shown->restart_team = time_call.restart_team;
+  }
   if (record_replay_) {
     const Call* recorded =
-        call ? &*call : ((half_end || full_end) ? &time_call : nullptr);
+        shown ? &*shown : ((half_end || full_end) ? &time_call : nullptr);
     replay_.ticks.push_back(MakeTickRecord(world_, cmds, recorded));
+    replay_.ticks.back().clock_call = clock_too;
   }
-  if (call) {
-    last_call_ = call;
+  if (shown) {
+    last_call_ = shown;
   } else if (half_end || full_end) {
     last_call_ = time_call;
   }

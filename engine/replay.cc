@@ -63,7 +63,9 @@ void PutRecord(std::string& out, const TickRecord& raw, const std::string& path)
   replay_codec::PutU8(out, static_cast<std::uint8_t>(t.call_rule));
   replay_codec::PutU8(out, static_cast<std::uint8_t>(t.restart));
   replay_codec::PutU8(out, static_cast<std::uint8_t>(t.restart_team));
-  replay_codec::PutU8(out, t.own_goal ? kOwnGoalFlag : 0);
+  replay_codec::PutU8(out,
+                      static_cast<std::uint8_t>((t.own_goal ? kOwnGoalFlag : 0) |
+                                                (t.clock_call ? kClockCallFlag : 0)));
   PutPosition(out, t.spot.x);
   PutPosition(out, t.spot.y);
   // Version 4: the ball's and every robot's velocity and turn rate (already quantised,
@@ -217,6 +219,7 @@ TickRecord StoredAs(const TickRecord& t, std::uint32_t version) {
     q.spot = {};
   }
   if (version < 4) {
+    q.clock_call = false;
     q.ball_vel = {};
     q.robot_vel = {};
     q.robot_angular_vel = {};

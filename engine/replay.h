@@ -26,7 +26,8 @@
 //     off 143 u8      call_rule (CallRule: the rule that made the call)
 //     off 144 u8      restart (RestartKind: the restart that follows the call)
 //     off 145 i8      restart_team (-1: nobody's)
-//     off 146 u8      call flags: bit 0 own goal; the other bits are 0
+//     off 146 u8      call flags: bit 0 own goal; bit 1 (version 4 on) the clock's call
+//             falls on this tick too, after the call (clock_call); the other bits 0
 //     off 147 i32 x2  spot x, y in units of 0.1 mm (the free ball's call position;
 //             0 for other calls)
 //     off 155 i16 x2  ball velocity vx, vy in mm/s
@@ -103,9 +104,14 @@ struct TickRecord {
   RestartKind restart = RestartKind::kNone;  // version 3 on
   std::int8_t restart_team = -1;             // version 3 on
   bool own_goal = false;                     // version 3 on
-  Vec2 spot;                                 // (m) version 3 on; kFreeBall's position
-  Vec2 ball;                                 // (m)
-  Vec2 ball_vel;                             // (m/s) version 4 on
+  // Version 4 on: the half (or the match) ended on this tick as well: the clock's call
+  // (half_time when `half` is 0, full_time when it is 1) follows `call`, and `restart`
+  // is the clock's, the one that happens (a goal on the last tick of the first half is
+  // followed by away's kick-off, not the conceder's).
+  bool clock_call = false;
+  Vec2 spot;      // (m) version 3 on; kFreeBall's position
+  Vec2 ball;      // (m)
+  Vec2 ball_vel;  // (m/s) version 4 on
   std::array<std::array<Vec2, kRobotsPerTeam>, kTeams> robot_pos{};        // (m)
   std::array<std::array<double, kRobotsPerTeam>, kTeams> robot_heading{};  // (rad)
   // Version 4 on: each robot's velocity (m/s) and turn rate (rad/s), world frame.

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "engine/match_config_json.h"
+
 namespace pitchlab {
 namespace {
 
@@ -11,7 +13,8 @@ const char* TeamWord(int team) {
 
 }  // namespace
 
-std::vector<CallEntry> CallsOf(const std::vector<TickRecord>& ticks) {
+std::vector<CallEntry> CallsOf(const std::vector<TickRecord>& ticks,
+                               const FieldGeometry& field) {
   std::vector<CallEntry> out;
   for (const TickRecord& t : ticks) {
     if (t.call == CallKind::kNone) continue;
@@ -25,15 +28,38 @@ std::vector<CallEntry> CallsOf(const std::vector<TickRecord>& ticks) {
     c.restart = t.restart;
     c.restart_team = t.restart_team;
     c.own_goal = t.own_goal;
-    c.spot = t.spot;
+    if (t.call == CallKind::kFreeBall) {
+      c.called_at = t.spot;
+      c.spot = FreeBallSpot(field, t.spot);
+    }
     c.score_after = {t.score[kHome], t.score[kAway]};
     // The record's score is the one before its call; a goal counts from its own tick.
     if (t.call == CallKind::kGoal && (t.call_team == kHome || t.call_team == kAway)) {
       ++c.score_after[t.call_team];
     }
     out.push_back(c);
+    if (t.clock_call) {
+      // The clock's call on the same tick, after the referee's (replay.h, clock_call).
+      CallEntry clock = c;
+      const bool full = t.half == 1;
+      clock.kind = full ? CallKind::kFullTime : CallKind::kHalfTime;
+      clock.rule = full ? CallRule::kFullTime : CallRule::kHalfTime;
+      clock.team = -1;
+      clock.foul = FoulKind::kNone;
+      clock.own_goal = false;
+      clock.spot = {};
+      clock.called_at = {};
+      out.push_back(clock);  // restart and score as the record has them
+    }
   }
   return out;
+}
+
+std::vector<CallEntry> CallsOf(const Replay& replay) {
+  const FieldGeometry field = replay.header.config_json.empty()
+                                  ? FieldGeometry{}
+                                  : MatchConfigFromJson(replay.header.config_json).field;
+  return CallsOf(replay.ticks, field);
 }
 
 std::string CallText(const CallEntry& c) {
@@ -46,8 +72,10 @@ std::string CallText(const CallEntry& c) {
     s += c.restart_team < 0 ? std::string(" for nobody")
                             : std::string(" for ") + TeamWord(c.restart_team);
   }
-  if (c.kind == CallKind::kFreeBall)
-    s += fmt::format(" at ({:.4f}, {:.4f})", c.spot.x, c.spot.y);
+  if (c.kind == CallKind::kFreeBall) {
+    s += fmt::format(" at ({:.4f}, {:.4f}), called at ({:.4f}, {:.4f})", c.spot.x,
+                     c.spot.y, c.called_at.x, c.called_at.y);
+  }
   s += fmt::format("  score {}-{}", c.score_after[kHome], c.score_after[kAway]);
   if (c.own_goal) s += " own_goal";
   if (c.kind == CallKind::kDisallowedGoal) s += " disallowed";
@@ -66,8 +94,10 @@ nlohmann::ordered_json CallJson(const CallEntry& c) {
   j["restart_team"] = c.restart_team;
   if (c.kind == CallKind::kFreeBall) {
     j["spot"] = {c.spot.x, c.spot.y};
+    j["called_at"] = {c.called_at.x, c.called_at.y};
   } else {
     j["spot"] = nullptr;
+    j["called_at"] = nullptr;
   }
   j["score"] = {c.score_after[kHome], c.score_after[kAway]};
   j["own_goal"] = c.own_goal;

@@ -1,6 +1,8 @@
 // The referee's calls of a recorded match or scenario, as `pitchlab replay` and
 // `pitchlab scenario` list them: one entry per tick record with a call, with the
-// score after the call (records hold the score before their tick's call).
+// score after the call (records hold the score before their tick's call), and the
+// clock's call after it when the half or the match ended on that tick too
+// (TickRecord::clock_call).
 #pragma once
 
 #include <array>
@@ -9,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/field_geometry.h"
 #include "engine/replay.h"
 
 namespace pitchlab {
@@ -23,11 +26,17 @@ struct CallEntry {
   RestartKind restart = RestartKind::kNone;
   int restart_team = -1;  // -1: nobody's
   bool own_goal = false;
-  Vec2 spot;  // (m) free balls only: the ball's position when called
+  Vec2 spot;       // (m) free balls only: where the ball is placed for the restart
+  Vec2 called_at;  // (m) free balls only: the ball's position when called
   std::array<int, kTeams> score_after{0, 0};
 };
 
-std::vector<CallEntry> CallsOf(const std::vector<TickRecord>& ticks);
+// `field`: the match's, for a free ball's restart spot (the free-ball spot of the quarter
+// holding the ball when called, FreeBallSpot).
+std::vector<CallEntry> CallsOf(const std::vector<TickRecord>& ticks,
+                               const FieldGeometry& field);
+// The same for a whole replay, on the field of the match config its header records.
+std::vector<CallEntry> CallsOf(const Replay& replay);
 
 // One line, no newline, e.g.
 //   "tick 123  2.050 s  free_ball  team -  rule wall_pin  restart free_ball for nobody

@@ -26,6 +26,7 @@ inline constexpr char kMagic[8] = {'P', 'L', 'R', 'E', 'P', 'L', 'A', 'Y'};
 inline constexpr char kTrailerMagic[8] = {'P', 'L', 'R', 'E', 'P', 'E', 'N', 'D'};
 inline constexpr std::size_t kPreambleBytes = 16;  // magic, version, header length
 inline constexpr std::uint8_t kOwnGoalFlag = 1;    // bit 0 of a record's call flags
+inline constexpr std::uint8_t kClockCallFlag = 2;  // bit 1 (version 4 on)
 
 // magic, tick count, match hash; version 2 on adds the CRC-32 of every byte before it.
 inline std::size_t TrailerBytes(std::uint32_t version) { return version == 1 ? 24 : 28; }

@@ -64,6 +64,7 @@ void CompareFields(const TickRecord& a, const TickRecord& b, FieldComparer& cmp)
   cmp("restart", a.restart, b.restart);
   cmp("restart_team", a.restart_team, b.restart_team);
   cmp("own_goal", a.own_goal, b.own_goal);
+  cmp("clock_call", a.clock_call, b.clock_call);
   cmp("spot.x", a.spot.x, b.spot.x);
   cmp("spot.y", a.spot.y, b.spot.y);
   cmp("ball.x", a.ball.x, b.ball.x);

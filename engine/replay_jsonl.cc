@@ -85,6 +85,9 @@ void AppendTick(std::string& out, const TickRecord& raw, const ReplayHeader& hea
     AppendString(out, RestartKindName(t.restart));
     out += ",\"restart_team\":" + std::to_string(t.restart_team);
     out += t.own_goal ? ",\"own_goal\":true" : ",\"own_goal\":false";
+    // Only when it happens (a call on a half's last tick): other exports stay as they
+    // were.
+    if (t.clock_call) out += ",\"clock_call\":true";
     if (t.call == CallKind::kFreeBall) {
       out += ",\"spot\":";
       AppendPoint(out, t.spot);

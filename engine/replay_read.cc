@@ -41,13 +41,17 @@ TickRecord GetRecord(const unsigned char* p, const std::string& path, std::size_
     t.call_rule = static_cast<CallRule>(p[143]);
     t.restart = static_cast<RestartKind>(p[144]);
     t.restart_team = static_cast<std::int8_t>(p[145]);
-    if ((p[146] & ~kOwnGoalFlag) != 0) {
-      throw std::runtime_error(
-          FileError(path, "record " + std::to_string(index) +
-                              ": call flags = " + std::to_string(p[146]) +
-                              " is out of range; allowed: 0 or 1 (own goal)"));
+    const unsigned allowed =
+        version >= 4 ? (kOwnGoalFlag | kClockCallFlag) : kOwnGoalFlag;
+    if ((p[146] & ~allowed) != 0) {
+      throw std::runtime_error(FileError(
+          path, "record " + std::to_string(index) + ": call flags = " +
+                    std::to_string(p[146]) + " is out of range; allowed: " +
+                    (version >= 4 ? "0 to 3 (bit 0 own goal, bit 1 the clock's call)"
+                                  : "0 or 1 (own goal)")));
     }
     t.own_goal = (p[146] & kOwnGoalFlag) != 0;
+    t.clock_call = (p[146] & kClockCallFlag) != 0;
   }
   if (const std::string e = RecordRangeError(t); !e.empty()) {
     throw std::runtime_error(

@@ -1,15 +1,19 @@
 #include "experiments/run/scripted_start.h"
 
+#include <cmath>
+#include <cstdint>
+
 namespace pitchlab {
 
 WorldState StartState(const ScriptedStart& start, const MatchConfig& config,
                       const WorldState& base) {
   WorldState s = base;
   s.half = start.half;
-  // The second half's clock starts where the first half ends, so the match's half-time
-  // whistle (at tick TicksPerHalf) falls inside a scripted start only on its last tick,
-  // when it lasts the whole half: that game ends with the half_time (full_time) call.
-  s.tick = start.half == 1 ? config.TicksPerHalf() : 0;
+  // The second half's clock starts where the first half ends; a start late in a half
+  // (clock near half_duration) plays through the half-time (full-time) whistle at tick
+  // TicksPerHalf (2 TicksPerHalf).
+  s.tick = (start.half == 1 ? config.TicksPerHalf() : 0) +
+           static_cast<std::int64_t>(std::llround(start.clock / config.Dt()));
   s.time = static_cast<double>(s.tick) * config.Dt();
   s.score = {0, 0};
   s.ball = start.ball;

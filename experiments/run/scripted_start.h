@@ -13,8 +13,9 @@
 namespace pitchlab {
 
 struct ScriptedStart {
-  int half = 0;    // 0 or 1: the clock starts at the start of that half
-  BallState ball;  // (m), (m/s)
+  int half = 0;        // 0 or 1: the clock starts in that half...
+  double clock = 0.0;  // ...this long after its start (s; to the nearest tick)
+  BallState ball;      // (m), (m/s)
   // Each team's five robots (pose and velocity); none: where the match's own kick-off
   // placement put them.
   std::array<std::optional<std::array<BodyState, kRobotsPerTeam>>, kTeams> robots;
@@ -24,7 +25,7 @@ struct ScriptedStart {
 };
 
 // The world `start` begins from over `base`, the match's world before its first tick:
-// the clock at the start of its half, the score 0-0, the given ball and robots.
+// the clock `clock` into its half, the score 0-0, the given ball and robots.
 WorldState StartState(const ScriptedStart& start, const MatchConfig& config,
                       const WorldState& base);
 

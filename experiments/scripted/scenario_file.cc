@@ -275,8 +275,9 @@ ScenarioFile ParseScenarioFile(const std::string& text, const std::string& path,
                                const std::vector<std::string>& match_flags) {
   const toml::table root = ParseTomlOrThrow(text, path);
   const TomlSection top(path, root, "");
-  top.CheckNoUnknownKeys({"seconds", "kickoff", "seed", "half", "home_spec", "away_spec",
-                          "ball", "home", "away", "match", "measure"});
+  top.CheckNoUnknownKeys({"seconds", "kickoff", "seed", "half", "start_seconds",
+                          "home_spec", "away_spec", "ball", "home", "away", "match",
+                          "measure"});
   ScenarioFile f;
   f.path = path;
   // The [match] table and the flags over it, as a run's (one half of the default match
@@ -305,6 +306,13 @@ ScenarioFile ParseScenarioFile(const std::string& text, const std::string& path,
   f.seed = static_cast<std::uint64_t>(
       top.Int("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
   f.half = static_cast<int>(top.Int("half", 1, 1, 2));
+  f.start_seconds = top.Double("start_seconds", 0.0, 0.0, match.half_duration);
+  if (f.start_seconds >= match.half_duration) {
+    throw std::invalid_argument(top.At("start_seconds") +
+                                "must be less than the half's " +
+                                FormatDouble(match.half_duration) + " s; got " +
+                                FormatDouble(f.start_seconds) + " s");
+  }
 
   const bool poses_required = !f.kickoff_team;
   const toml::table* ball = top.Table("ball");

@@ -8,6 +8,9 @@
 //   seed = 1               # optional: the run seed of the scenario's one game (its
 //                          #   match seed follows the seed contract: scenario_run.h)
 //   half = 1               # optional, 1 or 2 (sides change: home attacks -x in half 2)
+//   start_seconds = 0.0    # optional: the clock starts this long into the half (s, to
+//                          #   the nearest tick; [0, the half's length)): a scenario
+//                          #   late in a half plays through its whistle
 //   home_spec = "chaser"   # optional: a strategy spec for home robots without wheels
 //   away_spec = "idle"     # optional: the same for away
 //   [match]                # optional: match conditions, as a run config's [match]
@@ -66,6 +69,7 @@ struct ScenarioFile {
   std::optional<int> kickoff_team;  // none: start in play
   std::uint64_t seed = 1;           // the run seed (scenario_run.h)
   int half = 1;                     // 1 or 2
+  double start_seconds = 0.0;       // (s) into the half
   Vec2 ball_pos, ball_vel;          // (m), (m/s)
   std::array<ScenarioTeam, kTeams> teams;
   MatchConfig match;  // the conditions it plays under (half_duration: one half, 300 s)

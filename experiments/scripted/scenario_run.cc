@@ -21,6 +21,7 @@ EntrantPtr ScenarioEntrant(const ScenarioTeam& t) {
 ScriptedStart ScenarioStart(const ScenarioFile& f) {
   ScriptedStart s;
   s.half = f.half - 1;
+  s.clock = f.start_seconds;
   s.ball = BallState{f.ball_pos, f.ball_vel};
   for (int t = 0; t < kTeams; ++t) {
     if (!f.teams[t].robots_given) continue;

@@ -66,7 +66,7 @@ heading = 3.1416
 
 TEST(Scenario, ABallIntoAnEmptyGoalIsOneGoalAndAKickOffForTheConceder) {
   const ScenarioOutcome out = RunScenario(ParseScenarioFile(kEmptyGoal, "goal.toml"));
-  const std::vector<CallEntry> calls = CallsOf(out.replay.ticks);
+  const std::vector<CallEntry> calls = CallsOf(out.replay);
   ASSERT_EQ(calls.size(), 1u) << (calls.empty() ? "" : CallText(calls[1]));
   const CallEntry& c = calls[0];
   EXPECT_EQ(c.kind, CallKind::kGoal);
@@ -83,25 +83,35 @@ TEST(Scenario, ABallIntoAnEmptyGoalIsOneGoalAndAKickOffForTheConceder) {
 
 TEST(Scenario, ABallPinnedByHeldWheelsIsAWallPinFreeBallNotAStalemate) {
   const ScenarioOutcome out = RunScenario(ReadScenarioFile(Example("wall_pin")));
-  const std::vector<CallEntry> calls = CallsOf(out.replay.ticks);
+  const std::vector<CallEntry> calls = CallsOf(out.replay);
   ASSERT_GE(calls.size(), 1u);
   const CallEntry& c = calls[0];
   EXPECT_EQ(c.kind, CallKind::kFreeBall) << CallText(c);
   EXPECT_EQ(c.rule, CallRule::kWallPin) << CallText(c);
   EXPECT_EQ(c.restart, RestartKind::kFreeBall);
   EXPECT_EQ(c.restart_team, -1);
-  EXPECT_GT(c.spot.y, 0.8);  // against the top wall
+  EXPECT_GT(c.called_at.y, 0.8);  // called against the top wall...
+  // ...and restarted on that quarter's free-ball spot, 0.3 m off the side wall.
+  EXPECT_EQ(c.spot, FreeBallSpot(FieldGeometry{}, c.called_at));
+  EXPECT_NEAR(c.spot.y, 0.6, 1e-12);
   EXPECT_TRUE(Contains(CallText(c), "rule wall_pin")) << CallText(c);
 }
 
 TEST(Scenario, AStillBallIsAStalemateFreeBall) {
   const ScenarioOutcome out = RunScenario(ReadScenarioFile(Example("stalemate")));
-  const std::vector<CallEntry> calls = CallsOf(out.replay.ticks);
+  const std::vector<CallEntry> calls = CallsOf(out.replay);
   ASSERT_EQ(calls.size(), 1u);
   EXPECT_EQ(calls[0].kind, CallKind::kFreeBall);
   EXPECT_EQ(calls[0].rule, CallRule::kStalemate);
-  EXPECT_NEAR(calls[0].spot.x, -0.3, 1e-9);
-  EXPECT_NEAR(calls[0].spot.y, 0.4, 1e-9);
+  EXPECT_NEAR(calls[0].called_at.x, -0.3, 1e-9);
+  EXPECT_NEAR(calls[0].called_at.y, 0.4, 1e-9);
+  // The restart's spot is where the ball is placed: the quarter's free-ball spot...
+  EXPECT_NEAR(calls[0].spot.x, -0.55, 1e-12);
+  EXPECT_NEAR(calls[0].spot.y, 0.6, 1e-12);
+  // ...which the replay's next tick shows the ball at (placed at rest, untouched).
+  const TickRecord& next = out.replay.ticks.at(static_cast<std::size_t>(calls[0].tick));
+  EXPECT_NEAR(next.ball.x, -0.55, 1e-4);
+  EXPECT_NEAR(next.ball.y, 0.6, 1e-4);
 }
 
 TEST(Scenario, AKickOffForTheTeamTheFileNames) {
@@ -148,8 +158,9 @@ TEST(ScenarioCommand, JsonHasTheCallsScoreAndStats) {
   ASSERT_TRUE(j.at("calls").is_array());
   ASSERT_GE(j["calls"].size(), 1u);
   const auto& c = j["calls"][0];
-  for (const char* key : {"tick", "time", "kind", "team", "foul", "rule", "restart",
-                          "restart_team", "spot", "score", "own_goal", "disallowed"}) {
+  for (const char* key :
+       {"tick", "time", "kind", "team", "foul", "rule", "restart", "restart_team", "spot",
+        "called_at", "score", "own_goal", "disallowed"}) {
     EXPECT_TRUE(c.contains(key)) << key;
   }
   EXPECT_EQ(c["kind"], "free_ball");
@@ -157,6 +168,9 @@ TEST(ScenarioCommand, JsonHasTheCallsScoreAndStats) {
   EXPECT_EQ(c["restart"], "free_ball");
   EXPECT_EQ(c["restart_team"], -1);
   EXPECT_EQ(c["spot"].size(), 2u);
+  EXPECT_EQ(c["called_at"].size(), 2u);
+  EXPECT_NEAR(c["spot"][1].get<double>(), 0.6, 1e-12);  // the placement, not the call
+  EXPECT_GT(c["called_at"][1].get<double>(), 0.8);
   EXPECT_EQ(j.at("score").size(), 2u);
   for (const char* side : {"home", "away"}) {
     for (const char* key :

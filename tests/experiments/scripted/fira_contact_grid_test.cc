@@ -74,7 +74,7 @@ Contact Play(const std::string& text) {
     attacker.heading = t.robot_heading[kHome][1];
     if (FiraSquaresTouch(keeper, attacker, near)) c.bodies_met = true;
   }
-  for (const CallEntry& e : CallsOf(out.replay.ticks)) {
+  for (const CallEntry& e : CallsOf(out.replay)) {
     if (e.rule != CallRule::kGoalkeeperContact) continue;
     c.called = true;
     const TickRecord& t = out.replay.ticks[static_cast<std::size_t>(e.tick - 1)];

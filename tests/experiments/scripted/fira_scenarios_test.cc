@@ -71,7 +71,7 @@ std::string Path(const std::string& name) {
 
 std::vector<CallEntry> Calls(const std::string& text, const std::string& path,
                              const std::vector<std::string>& flags) {
-  return CallsOf(RunScenario(ParseScenarioFile(text, path, flags)).replay.ticks);
+  return CallsOf(RunScenario(ParseScenarioFile(text, path, flags)).replay);
 }
 
 void Check(const std::vector<CallEntry>& calls, const Expected& e,
