@@ -129,9 +129,10 @@ endforeach()
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/strategies/foreign/libs/not_a_library.so.txt
                ${PITCHLAB_TEST_TEAMS_DIR}/team_not_a_library.so COPYONLY)
 if(TARGET isolation_bench)
-  add_dependencies(isolation_bench simurosot_sample_team)
+  add_dependencies(isolation_bench simurosot_sample_team example_keeper_striker)
   target_compile_definitions(isolation_bench PRIVATE
-    PITCHLAB_SAMPLE_TEAM_SO="$<TARGET_FILE:simurosot_sample_team>")
+    PITCHLAB_SAMPLE_TEAM_SO="$<TARGET_FILE:simurosot_sample_team>"
+    PITCHLAB_EXAMPLE_PLUGIN_SO="$<TARGET_FILE:example_keeper_striker>")
 endif()
 foreach(module strategies experiments cli viewer)
   if(TARGET ${module}_tests)

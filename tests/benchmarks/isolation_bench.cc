@@ -1,15 +1,21 @@
-// The per-tick cost of isolation: the sample SimuroSot team
-// (strategies/examples/sample_team/ sample_team.c) against `idle` in 1-minute matches,
-// its library loaded in-process (isolate=none) and in a pitchlab-team-host child
-// (isolate=process, the default). Printed at the end: both in µs per tick and the
-// difference, which is what running one team's library in its own process costs per tick
-// (two messages over a socket pair and two process switches), plus the start and stop of
-// the child per game. Run: ./build/release/isolation_bench  [--benchmark_min_time=...]
-#include <benchmark/benchmark.h>
-
+// The cost of isolation, per call and per tick: a foreign team against `idle` in
+// 1-minute matches, each of its libraries played in-process (isolate=none) and in a
+// pitchlab-team-host child (isolate=process, the default):
+//   simurosot  the sample SimuroSot team (strategies/examples/sample_team/ sample_team.c)
+//   plugin     the example C++ plugin (strategies/examples/keeper_striker/)
+// The four are played interleaved (one game of each per round, --rounds rounds, the
+// same seed for the four in a round) because the machine is shared and its speed moves;
+// each figure is the median over rounds of µs per tick (wall clock, the start and stop
+// of the child included). A team makes one call per tick (Strategy or decide), so µs
+// per tick per team is µs per call; the overhead of isolation is the median over
+// rounds of (isolate=process - isolate=none) within the round.
+// Run: ./build/release/isolation_bench [--rounds N] [--minutes M]
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
-#include <map>
+#include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "engine/match.h"
 #include "strategies/core/registry.h"
@@ -17,73 +23,111 @@
 namespace pitchlab {
 namespace {
 
-constexpr double kMinutes = 1.0;
+struct Config {
+  const char* kind;  // simurosot, plugin
+  const char* isolate;
+  std::string spec;
+  std::vector<double> us_per_tick;  // one per round
+};
 
-void PlaySample(benchmark::State& state, const char* isolate) {
-  MatchConfig config;
-  config.half_duration = kMinutes * 30.0;
-  const StrategyDefPtr sample =
-      DefineStrategy(std::string("simurosot(lib=\"") + PITCHLAB_SAMPLE_TEAM_SO +
-                     "\",isolate=" + isolate + ")");
-  const StrategyDefPtr idle = DefineStrategy("idle");
-  std::int64_t ticks = 0;
-  std::uint64_t seed = 1;
-  for (auto _ : state) {
-    const std::unique_ptr<Strategy> home = sample->Make();
-    const std::unique_ptr<Strategy> away = idle->Make();
-    Match match(config, *home, *away, seed++);
-    const MatchResult r = match.Run();
-    if (r.forfeit) state.SkipWithError(r.forfeit->reason.c_str());
-    ticks += r.ticks;
-    benchmark::DoNotOptimize(r.hash);
-  }
-  state.counters["us_per_tick"] =
-      benchmark::Counter(static_cast<double>(ticks) * 1e-6,
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-void BM_SampleInProcess(benchmark::State& state) { PlaySample(state, "none"); }
-void BM_SampleInChild(benchmark::State& state) { PlaySample(state, "process"); }
-BENCHMARK(BM_SampleInProcess)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
-BENCHMARK(BM_SampleInChild)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+// One game of `spec` against idle; µs per tick, or a negative number on a forfeit.
+double Play(const StrategyDefPtr& def, const StrategyDefPtr& idle, double minutes,
+            std::uint64_t seed, std::string* forfeit) {
+  MatchConfig config;
+  config.half_duration = minutes * 30.0;
+  const auto start = std::chrono::steady_clock::now();
+  const std::unique_ptr<Strategy> home = def->Make();
+  const std::unique_ptr<Strategy> away = idle->Make();
+  Match match(config, *home, *away, seed);
+  const MatchResult r = match.Run();
+  const double s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (r.forfeit) {
+    *forfeit = r.forfeit->reason;
+    return -1.0;
+  }
+  return r.ticks > 0 ? s * 1e6 / static_cast<double>(r.ticks) : 0.0;
+}
 
-class CostReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& r : runs) {
-      if (r.run_type != Run::RT_Iteration) continue;
-      for (const auto& [k, c] : r.counters)
-        figures_[r.run_name.function_name + ":" + k] = c.value;
+int Main(int argc, char** argv) {
+  int rounds = 15;
+  double minutes = 1.0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if ((a == "--rounds" || a == "--minutes") && i + 1 < argc) {
+      char* end = nullptr;
+      const double v = std::strtod(argv[++i], &end);
+      if (end == nullptr || *end != '\0' || !(v > 0)) {
+        std::fprintf(stderr, "isolation_bench: %s wants a positive number, not '%s'\n",
+                     a.c_str(), argv[i]);
+        return 2;
+      }
+      if (a == "--rounds") {
+        rounds = static_cast<int>(v);
+      } else {
+        minutes = v;
+      }
+    } else {
+      std::fprintf(stderr, "usage: isolation_bench [--rounds N] [--minutes M]\n");
+      return 2;
     }
   }
-  void Print() const {
-    const double in_process = Get("BM_SampleInProcess:us_per_tick");
-    const double child = Get("BM_SampleInChild:us_per_tick");
-    std::printf("\nsample vs idle, %.0f-minute matches (wall clock):\n", kMinutes);
-    std::printf("  isolate=none    %.2f us/tick\n", in_process);
-    std::printf("  isolate=process %.2f us/tick\n", child);
-    std::printf("  cost of isolation: %.2f us per tick per isolated team (%.2fx)\n",
-                child - in_process, in_process > 0 ? child / in_process : 0.0);
+  const std::string sample = std::string("lib=\"") + PITCHLAB_SAMPLE_TEAM_SO + "\"";
+  const std::string plugin = std::string("lib=\"") + PITCHLAB_EXAMPLE_PLUGIN_SO + "\"";
+  std::vector<Config> configs{
+      {"simurosot", "none", "simurosot(" + sample + ",isolate=none)", {}},
+      {"simurosot", "process", "simurosot(" + sample + ",isolate=process)", {}},
+      {"plugin", "none", "plugin(" + plugin + ",isolate=none)", {}},
+      {"plugin", "process", "plugin(" + plugin + ",isolate=process)", {}},
+  };
+  std::vector<StrategyDefPtr> defs;
+  for (const Config& c : configs) defs.push_back(DefineStrategy(c.spec));
+  const StrategyDefPtr idle = DefineStrategy("idle");
+  for (int r = 0; r < rounds; ++r) {
+    for (std::size_t c = 0; c < configs.size(); ++c) {
+      std::string forfeit;
+      const double us =
+          Play(defs[c], idle, minutes, static_cast<std::uint64_t>(r + 1), &forfeit);
+      if (us < 0) {
+        std::fprintf(stderr, "isolation_bench: %s isolate=%s forfeited: %s\n",
+                     configs[c].kind, configs[c].isolate, forfeit.c_str());
+        return 1;
+      }
+      configs[c].us_per_tick.push_back(us);
+    }
+    std::fprintf(stderr, "\rround %d/%d", r + 1, rounds);
   }
-
- private:
-  double Get(const std::string& k) const {
-    const auto it = figures_.find(k);
-    return it == figures_.end() ? 0.0 : it->second;
+  std::fprintf(stderr, "\n");
+  std::printf(
+      "a foreign team vs idle, %g-minute matches, %d rounds interleaved; "
+      "medians (wall clock, one call per tick per team):\n",
+      minutes, rounds);
+  for (const Config& c : configs) {
+    std::printf("  %-9s isolate=%-7s %7.2f us per tick\n", c.kind, c.isolate,
+                Median(c.us_per_tick));
   }
-  std::map<std::string, double> figures_;
-};
+  for (std::size_t c = 0; c + 1 < configs.size(); c += 2) {
+    std::vector<double> diff;
+    for (int r = 0; r < rounds; ++r)
+      diff.push_back(configs[c + 1].us_per_tick[r] - configs[c].us_per_tick[r]);
+    const double none = Median(configs[c].us_per_tick);
+    const double process = Median(configs[c + 1].us_per_tick);
+    std::printf(
+        "  overhead of isolation, %-9s %6.2f us per tick = per call, per isolated team "
+        "(%.2fx)\n",
+        configs[c].kind, Median(diff), none > 0 ? process / none : 0.0);
+  }
+  return 0;
+}
 
 }  // namespace
 }  // namespace pitchlab
 
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  pitchlab::CostReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  reporter.Print();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return pitchlab::Main(argc, argv); }
