@@ -4,33 +4,33 @@
 // Why these mechanisms:
 //   posix_spawn, never fork(): pitchlab is multi-threaded (TBB), and a forked copy of it
 //     could deadlock on a lock some other thread held; posix_spawn execs at once.
-//   a SOCK_SEQPACKET socket pair for "call now" / "done": when the child dies its end
-//     closes, which wakes the waiting parent at once (a futex or semaphore could not
-//     tell), and a receive timeout gives the time limit; MSG_NOSIGNAL spares pitchlab a
-//     SIGPIPE.
-//   a memfd block for the Environment: the 560 bytes are written in place, not copied
-//     through the kernel twice a tick.
+//   a memfd block for the call and its handoff (handoff.h): the Environment is written
+//     in place, and "call now" / "done" are sequence numbers in the same memory, a
+//     spin and then a futex, with no system call while both sides are awake.
+//   a SOCK_SEQPACKET socket pair as the liveness channel only: when the child dies its
+//     end closes, which a futex could not tell; the parent looks at it between the
+//     slices of its futex wait (host_protocol.h).
 //   its own process group, killed whole: a library that forks leaves nothing behind.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/mman.h>
 #include <sys/socket.h>
-#include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "strategies/foreign/handoff.h"
 #include "strategies/foreign/host_protocol.h"
 #include "strategies/foreign/scratch_dir.h"
 #include "strategies/foreign/team_library.h"
@@ -115,8 +115,6 @@ class ChildLibrary : public TeamLibrary {
   void MapBlock();
   void Spawn();
   void Call(host::Command command, const char* what, double limit_s, const char* note);
-  // Waits for the answer; false when the time limit passed.
-  bool Await(double limit_s, unsigned char* status, bool* closed);
   // Collects the dead (or killed) child and returns how it ended.
   std::string Reap(bool kill_first);
   [[noreturn]] void Fail(const std::string& why);
@@ -124,11 +122,13 @@ class ChildLibrary : public TeamLibrary {
   LibraryOptions options_;
   std::filesystem::path work_dir_;
   int block_fd_ = -1;
-  host::Block* block_ = nullptr;
-  int socket_ = -1;  // our end
+  host::Shared* shared_ = nullptr;
+  host::Block* block_ = nullptr;  // &shared_->block
+  int socket_ = -1;               // our end
   int child_socket_ = -1;
   pid_t pid_ = -1;
-  std::int64_t timeout_us_ = -1;  // the socket's receive timeout as last set
+  std::uint32_t calls_ = 0;  // the last call's sequence number
+  host::Spinner spinner_;    // for the answers
 };
 
 ChildLibrary::ChildLibrary(const LibraryOptions& options) : options_(options) {
@@ -137,7 +137,7 @@ ChildLibrary::ChildLibrary(const LibraryOptions& options) : options_(options) {
     MapBlock();
     Spawn();
   } catch (...) {
-    if (block_ != nullptr) munmap(block_, sizeof(host::Block));
+    if (shared_ != nullptr) munmap(shared_, sizeof(host::Shared));
     for (int fd : {block_fd_, socket_, child_socket_}) {
       if (fd >= 0) close(fd);
     }
@@ -154,16 +154,16 @@ void ChildLibrary::MapBlock() {
   // always makes a fresh descriptor without FD_CLOEXEC.
   block_fd_ = fcntl(fd, F_DUPFD_CLOEXEC, 10);
   close(fd);
-  if (block_fd_ < 0 || ftruncate(block_fd_, sizeof(host::Block)) != 0) {
+  if (block_fd_ < 0 || ftruncate(block_fd_, sizeof(host::Shared)) != 0) {
     throw std::runtime_error(std::string("shared memory for a team: ") +
                              std::strerror(errno));
   }
-  void* p = mmap(nullptr, sizeof(host::Block), PROT_READ | PROT_WRITE, MAP_SHARED,
+  void* p = mmap(nullptr, sizeof(host::Shared), PROT_READ | PROT_WRITE, MAP_SHARED,
                  block_fd_, 0);
   if (p == MAP_FAILED)
     throw std::runtime_error(std::string("mmap: ") + std::strerror(errno));
-  block_ = static_cast<host::Block*>(p);
-  *block_ = host::Block{};
+  shared_ = new (p) host::Shared{};
+  block_ = &shared_->block;
   block_->magic = host::kMagic;
 }
 
@@ -226,13 +226,15 @@ void ChildLibrary::Spawn() {
 
 ChildLibrary::~ChildLibrary() {
   if (pid_ > 0) {
-    // Closing our end tells the host to return; one that does not (a library that
-    // ignores it, or hangs in a destructor) is killed after a short grace.
+    // kQuit (and closing our end) tells the host to return; one that does not (a
+    // library that hangs in a destructor) is killed after a short grace.
+    shared_->handoff.command = host::kQuit;
+    host::Publish(shared_->handoff.call, shared_->handoff.host_sleeping, ++calls_);
     shutdown(socket_, SHUT_RDWR);
     Reap(false);
   }
   if (socket_ >= 0) close(socket_);
-  if (block_ != nullptr) munmap(block_, sizeof(host::Block));
+  if (shared_ != nullptr) munmap(shared_, sizeof(host::Shared));
   if (block_fd_ >= 0) close(block_fd_);
   RemoveScratchDir(work_dir_);
 }
@@ -241,17 +243,26 @@ void ChildLibrary::Call(host::Command command, const char* what, double limit_s,
                         const char* note) {
   if (pid_ <= 0)
     throw TeamFailure(std::string(what) + ": the library's process has ended");
-  const unsigned char byte = command;
-  unsigned char status = 0;
-  bool closed = false;
-  if (send(socket_, &byte, 1, MSG_NOSIGNAL) != 1) {
-    closed = true;
-  } else if (!Await(limit_s, &status, &closed)) {
-    Reap(true);
-    Fail(std::string(what) + ": no answer within " + Seconds(limit_s) + note +
-         " (time limit call_timeout; the library was stopped)");
+  host::Handoff& h = shared_->handoff;
+  h.command = command;
+  const std::uint32_t n = ++calls_;
+  host::Publish(h.call, h.host_sleeping, n);
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point deadline =
+      Clock::now() +
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit_s));
+  switch (host::WaitFor(h.answer, h.parent_sleeping, n, deadline, host::kParentSlice,
+                        socket_, spinner_)) {
+    case host::WaitResult::kTimedOut:
+      Reap(true);
+      Fail(std::string(what) + ": no answer within " + Seconds(limit_s) + note +
+           " (time limit call_timeout; the library was stopped)");
+    case host::WaitResult::kHungUp:
+      Fail(std::string(what) + ": " + Reap(false));
+    case host::WaitResult::kReady:
+      break;
   }
-  if (closed) Fail(std::string(what) + ": " + Reap(false));
+  const unsigned char status = h.status;
   if (status == host::kOk) return;
   block_->message[host::kMessageSize - 1] = '\0';
   const std::string message = block_->message;
@@ -260,32 +271,6 @@ void ChildLibrary::Call(host::Command command, const char* what, double limit_s,
   Fail(std::string(what) +
        ": the library's process answered nonsense (its memory is "
        "corrupt)");
-}
-
-bool ChildLibrary::Await(double limit_s, unsigned char* status, bool* closed) {
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point deadline =
-      Clock::now() +
-      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit_s));
-  // A blocking recv with a receive timeout: one system call per answer (a poll and a
-  // recv would be two; this is paid every tick).
-  for (;;) {
-    const auto left = deadline - Clock::now();
-    if (left <= Clock::duration::zero()) return false;
-    const auto us = std::max<std::int64_t>(
-        1, std::chrono::duration_cast<std::chrono::microseconds>(left).count());
-    if (us != timeout_us_) {
-      const timeval tv{static_cast<time_t>(us / 1000000),
-                       static_cast<suseconds_t>(us % 1000000)};
-      setsockopt(socket_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-      timeout_us_ = us;
-    }
-    const ssize_t n = recv(socket_, status, 1, 0);
-    if (n == 1) return true;
-    if (n < 0 && (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK)) continue;
-    *closed = true;  // the child's end closed (or the socket broke): it is gone
-    return true;
-  }
 }
 
 std::string ChildLibrary::Reap(bool kill_first) {

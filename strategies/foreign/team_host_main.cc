@@ -3,12 +3,11 @@
 // and so that each team has its own copy of the library's globals. pitchlab starts it;
 // what it is told and answers is strategies/foreign/host_protocol.h.
 //
-// Built as its own small executable beside `pitchlab` (strategies/CMakeLists.txt),
-// linked with nothing of pitchlab but that header, so its memory limit is spent on the
-// library, not on pitchlab.
+// Built as its own small executable beside `pitchlab` (strategies/foreign/CMakeLists.txt),
+// linked with nothing of pitchlab but library_entry.cc and the headers (handoff.h is
+// header-only), so its memory limit is spent on the library, not on pitchlab.
 #include <sys/mman.h>
 #include <sys/resource.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -18,6 +17,7 @@
 #include <string>
 #include <thread>
 
+#include "strategies/foreign/handoff.h"
 #include "strategies/foreign/host_protocol.h"
 #include "strategies/foreign/library_entry.h"
 
@@ -61,10 +61,13 @@ int main(int argc, char** argv) {
     _exit(1);
   }).detach();
 
-  void* mapped = mmap(nullptr, sizeof(host::Block), PROT_READ | PROT_WRITE, MAP_SHARED,
+  void* mapped = mmap(nullptr, sizeof(host::Shared), PROT_READ | PROT_WRITE, MAP_SHARED,
                       host::kBlockFd, 0);
   if (mapped == MAP_FAILED) return 3;
-  auto* block = static_cast<host::Block*>(mapped);
+  // The parent constructed it (child_library.cc) before starting this process.
+  auto* shared = static_cast<host::Shared*>(mapped);
+  host::Handoff& handoff = shared->handoff;
+  host::Block* block = &shared->block;
   if (block->magic != host::kMagic) return 4;
 
   pitchlab::simurosot::LibraryEntry lib;
@@ -75,10 +78,17 @@ int main(int argc, char** argv) {
   } else {
     load_error = pitchlab::simurosot::OpenLibrary(library, library, &lib);
   }
-  for (;;) {
-    unsigned char command = 0;
-    const ssize_t n = recv(host::kSocketFd, &command, 1, 0);
-    if (n <= 0) break;  // the parent is done (or gone)
+  host::Spinner spinner;  // for the calls
+  for (std::uint32_t served = 0;; ++served) {
+    // No deadline: the parent's time between calls is its own. Ends when the parent
+    // closes its end of the socket (or dies).
+    if (host::WaitFor(handoff.call, handoff.host_sleeping, served + 1,
+                      std::chrono::steady_clock::time_point::max(), host::kHostSlice,
+                      host::kSocketFd, spinner) != host::WaitResult::kReady) {
+      break;
+    }
+    const unsigned char command = handoff.command;
+    if (command == host::kQuit) break;
     unsigned char status = host::kOk;
     if (!load_error.empty()) {
       SetMessage(block, load_error);
@@ -86,7 +96,8 @@ int main(int argc, char** argv) {
     } else {
       status = pitchlab::simurosot::ServeCommand(command, lib, block);
     }
-    if (send(host::kSocketFd, &status, 1, MSG_NOSIGNAL) != 1) break;
+    handoff.status = status;
+    host::Publish(handoff.answer, handoff.parent_sleeping, served + 1);
   }
   return 0;
 }

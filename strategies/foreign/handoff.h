@@ -1,0 +1,135 @@
+// The handoff of a call between pitchlab and pitchlab-team-host through shared memory:
+// publish a sequence number, wait for one -- spin briefly, then sleep on a futex in
+// slices, looking at the liveness socket between slices. What it means and the memory
+// ordering: host_protocol.h. Header-only and Linux-only: both sides (child_library.cc,
+// team_host_main.cc) compile it, and the host links nothing of pitchlab.
+#pragma once
+
+#include <linux/futex.h>
+#include <poll.h>
+#include <sys/syscall.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cstdint>
+
+namespace pitchlab::simurosot::host {
+
+inline void CpuPause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
+// The futex word is the atomic's own 32 bits (std::atomic<std::uint32_t> is lock-free
+// and address-free: host_protocol.h asserts it). Not FUTEX_*_PRIVATE: two processes.
+inline std::uint32_t* FutexWord(std::atomic<std::uint32_t>* word) {
+  return reinterpret_cast<std::uint32_t*>(word);
+}
+
+// Sleeps while *word == value, at most `timeout`; returns early on a wake, a signal or
+// a spurious wake-up (the caller looks again).
+inline void FutexWait(std::atomic<std::uint32_t>* word, std::uint32_t value,
+                      std::chrono::nanoseconds timeout) {
+  const std::int64_t ns = std::max<std::int64_t>(1, timeout.count());
+  const timespec ts{static_cast<time_t>(ns / 1000000000),
+                    static_cast<long>(ns % 1000000000)};
+  syscall(SYS_futex, FutexWord(word), FUTEX_WAIT, value, &ts, nullptr, 0);
+}
+
+inline void FutexWake(std::atomic<std::uint32_t>* word) {
+  syscall(SYS_futex, FutexWord(word), FUTEX_WAKE, 1, nullptr, nullptr, 0);
+}
+
+// True when the other end of the socket `fd` has closed (its process is gone or ended
+// the game): the socket carries no data, so readable means end of file.
+inline bool HungUp(int fd) {
+  pollfd p{fd, POLLIN, 0};
+  int rc;
+  do {
+    rc = poll(&p, 1, 0);
+  } while (rc < 0 && errno == EINTR);
+  return rc < 0 ||
+         (rc == 1 && (p.revents & (POLLIN | POLLHUP | POLLERR | POLLNVAL)) != 0);
+}
+
+// Stores `value` into `word` (seq_cst: a release of everything written before) and
+// wakes the waiter if it said it may sleep.
+inline void Publish(std::atomic<std::uint32_t>& word,
+                    std::atomic<std::uint32_t>& sleeping, std::uint32_t value) {
+  word.store(value, std::memory_order_seq_cst);
+  if (sleeping.load(std::memory_order_seq_cst) != 0) FutexWake(&word);
+}
+
+// How long a waiter spins before it sleeps: `limit` iterations of CpuPause (about 18 ns
+// each on the AMD EPYC this was measured on, 10 to 40 ns on others), adapted to the
+// peer: when the awaited value came soon after the waiter went to sleep (within
+// kSoon), spinning longer would have saved the sleep, and the limit doubles (up to
+// kMax, about 40 µs here); when it came later, the peer is slow (a library that thinks,
+// a descheduled process on a busy machine) and the limit halves (down to kMin, about a
+// microsecond), so that a waiting side does not burn a core. A wait that ends while
+// spinning leaves it as it is. The figures: docs/performance.md.
+class Spinner {
+ public:
+  static constexpr int kMin = 64;
+  static constexpr int kMax = 2048;
+  static constexpr std::chrono::microseconds kSoon{50};
+
+  int limit() const { return limit_; }
+  // After a wait that slept for `slept` (from the end of the spin to the value).
+  void Learn(std::chrono::steady_clock::duration slept) {
+    limit_ = slept < kSoon ? std::min(kMax, 2 * limit_) : std::max(kMin, limit_ / 2);
+  }
+
+ private:
+  int limit_ = kMax / 4;
+};
+
+enum class WaitResult { kReady, kTimedOut, kHungUp };
+
+// Waits until `word` holds `target` (then everything its publisher wrote before it is
+// visible here: acquire). Spins (spinner), then sets `sleeping`, looks again and sleeps
+// on the futex in slices of at most `slice`; between slices polls `socket`. kTimedOut
+// when `deadline` (steady clock) passes first, kHungUp when the socket hangs up first.
+inline WaitResult WaitFor(std::atomic<std::uint32_t>& word,
+                          std::atomic<std::uint32_t>& sleeping, std::uint32_t target,
+                          std::chrono::steady_clock::time_point deadline,
+                          std::chrono::nanoseconds slice, int socket, Spinner& spinner) {
+  using Clock = std::chrono::steady_clock;
+  for (int i = spinner.limit(); i > 0; --i) {
+    if (word.load(std::memory_order_acquire) == target) return WaitResult::kReady;
+    CpuPause();
+  }
+  const Clock::time_point slept = Clock::now();
+  WaitResult result = WaitResult::kReady;
+  for (;;) {
+    // seq_cst store then seq_cst load, against the publisher's store then load.
+    sleeping.store(1, std::memory_order_seq_cst);
+    const std::uint32_t seen = word.load(std::memory_order_seq_cst);
+    if (seen == target) break;
+    const Clock::time_point now = Clock::now();
+    if (now >= deadline) {
+      result = WaitResult::kTimedOut;
+      break;
+    }
+    FutexWait(&word, seen,
+              std::min<Clock::duration>(
+                  std::chrono::duration_cast<Clock::duration>(slice), deadline - now));
+    if (word.load(std::memory_order_acquire) == target) break;
+    if (HungUp(socket)) {
+      result = WaitResult::kHungUp;
+      break;
+    }
+  }
+  sleeping.store(0, std::memory_order_relaxed);
+  spinner.Learn(Clock::now() - slept);
+  return result;
+}
+
+}  // namespace pitchlab::simurosot::host
