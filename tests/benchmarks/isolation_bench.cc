@@ -8,8 +8,12 @@
 // each figure is the median over rounds of µs per tick (wall clock, the start and stop
 // of the child included). A team makes one call per tick (Strategy or decide), so µs
 // per tick per team is µs per call; the overhead of isolation is the median over
-// rounds of (isolate=process - isolate=none) within the round.
+// rounds of (isolate=process - isolate=none) within the round. Beside each: the CPU
+// time per tick of pitchlab and its hosts together (getrusage of this process and of its
+// collected children), which shows what the spinning of both sides costs.
 // Run: ./build/release/isolation_bench [--rounds N] [--minutes M]
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -27,8 +31,21 @@ struct Config {
   const char* kind;  // simurosot, plugin
   const char* isolate;
   std::string spec;
-  std::vector<double> us_per_tick;  // one per round
+  std::vector<double> us_per_tick;      // one per round
+  std::vector<double> cpu_us_per_tick;  // one per round
 };
+
+// CPU time (user + system) of this process and of its collected children, in s.
+double CpuSeconds() {
+  double s = 0.0;
+  for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+    rusage u{};
+    getrusage(who, &u);
+    s += static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  }
+  return s;
+}
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -37,23 +54,31 @@ double Median(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// One game of `spec` against idle; µs per tick, or a negative number on a forfeit.
+// One game of `spec` against idle; µs per tick (and CPU µs per tick in `cpu_us`), or a
+// negative number on a forfeit.
 double Play(const StrategyDefPtr& def, const StrategyDefPtr& idle, double minutes,
-            std::uint64_t seed, std::string* forfeit) {
+            std::uint64_t seed, double* cpu_us, std::string* forfeit) {
   MatchConfig config;
   config.half_duration = minutes * 30.0;
+  const double cpu_start = CpuSeconds();
   const auto start = std::chrono::steady_clock::now();
-  const std::unique_ptr<Strategy> home = def->Make();
-  const std::unique_ptr<Strategy> away = idle->Make();
-  Match match(config, *home, *away, seed);
-  const MatchResult r = match.Run();
+  MatchResult r;
+  {
+    const std::unique_ptr<Strategy> home = def->Make();
+    const std::unique_ptr<Strategy> away = idle->Make();
+    Match match(config, *home, *away, seed);
+    r = match.Run();
+  }  // the host, if any, collected: its CPU time is counted
   const double s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu = CpuSeconds() - cpu_start;
   if (r.forfeit) {
     *forfeit = r.forfeit->reason;
     return -1.0;
   }
-  return r.ticks > 0 ? s * 1e6 / static_cast<double>(r.ticks) : 0.0;
+  const double ticks = static_cast<double>(std::max<std::int64_t>(1, r.ticks));
+  *cpu_us = cpu * 1e6 / ticks;
+  return s * 1e6 / ticks;
 }
 
 int Main(int argc, char** argv) {
@@ -93,14 +118,16 @@ int Main(int argc, char** argv) {
   for (int r = 0; r < rounds; ++r) {
     for (std::size_t c = 0; c < configs.size(); ++c) {
       std::string forfeit;
+      double cpu = 0.0;
       const double us =
-          Play(defs[c], idle, minutes, static_cast<std::uint64_t>(r + 1), &forfeit);
+          Play(defs[c], idle, minutes, static_cast<std::uint64_t>(r + 1), &cpu, &forfeit);
       if (us < 0) {
         std::fprintf(stderr, "isolation_bench: %s isolate=%s forfeited: %s\n",
                      configs[c].kind, configs[c].isolate, forfeit.c_str());
         return 1;
       }
       configs[c].us_per_tick.push_back(us);
+      configs[c].cpu_us_per_tick.push_back(cpu);
     }
     std::fprintf(stderr, "\rround %d/%d", r + 1, rounds);
   }
@@ -110,8 +137,8 @@ int Main(int argc, char** argv) {
       "medians (wall clock, one call per tick per team):\n",
       minutes, rounds);
   for (const Config& c : configs) {
-    std::printf("  %-9s isolate=%-7s %7.2f us per tick\n", c.kind, c.isolate,
-                Median(c.us_per_tick));
+    std::printf("  %-9s isolate=%-7s %7.2f us per tick   CPU %7.2f us per tick\n", c.kind,
+                c.isolate, Median(c.us_per_tick), Median(c.cpu_us_per_tick));
   }
   for (std::size_t c = 0; c + 1 < configs.size(); c += 2) {
     std::vector<double> diff;
