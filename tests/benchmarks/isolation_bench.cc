@@ -107,10 +107,10 @@ int Main(int argc, char** argv) {
   const std::string sample = std::string("lib=\"") + PITCHLAB_SAMPLE_TEAM_SO + "\"";
   const std::string plugin = std::string("lib=\"") + PITCHLAB_EXAMPLE_PLUGIN_SO + "\"";
   std::vector<Config> configs{
-      {"simurosot", "none", "simurosot(" + sample + ",isolate=none)", {}},
-      {"simurosot", "process", "simurosot(" + sample + ",isolate=process)", {}},
-      {"plugin", "none", "plugin(" + plugin + ",isolate=none)", {}},
-      {"plugin", "process", "plugin(" + plugin + ",isolate=process)", {}},
+      {"simurosot", "none", "simurosot(" + sample + ",isolate=none)", {}, {}},
+      {"simurosot", "process", "simurosot(" + sample + ",isolate=process)", {}, {}},
+      {"plugin", "none", "plugin(" + plugin + ",isolate=none)", {}, {}},
+      {"plugin", "process", "plugin(" + plugin + ",isolate=process)", {}, {}},
   };
   std::vector<StrategyDefPtr> defs;
   for (const Config& c : configs) defs.push_back(DefineStrategy(c.spec));
