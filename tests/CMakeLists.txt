@@ -82,6 +82,7 @@ set(PITCHLAB_TEST_TEAMS_DIR ${PROJECT_BINARY_DIR}/test_teams)
 set(test_team_behaviours
     plain NONE global TEAM_GLOBAL segfault TEAM_SEGFAULT segfault_create TEAM_SEGFAULT_CREATE
     abort TEAM_ABORT exit TEAM_EXIT stack TEAM_STACK loop TEAM_LOOP slow TEAM_SLOW
+    slow_segfault TEAM_SLOW_SEGFAULT
     nan TEAM_NAN no_strategy TEAM_NO_STRATEGY destroy_fclose_null TEAM_DESTROY_FCLOSE_NULL
     hog TEAM_HOG files TEAM_FILES)
 set(test_team_targets "")

@@ -67,28 +67,38 @@ inline void Publish(std::atomic<std::uint32_t>& word,
   if (sleeping.load(std::memory_order_seq_cst) != 0) FutexWake(&word);
 }
 
-// How long a waiter spins before it sleeps: `limit` iterations of CpuPause (about 18 ns
-// each on the AMD EPYC this was measured on, 10 to 40 ns on others), adapted to the
-// peer: when the awaited value came soon after the waiter went to sleep (within
-// kSoon), spinning longer would have saved the sleep, and the limit doubles (up to
-// kMax, about 40 µs here); when it came later, the peer is slow (a library that thinks,
-// a descheduled process on a busy machine) and the limit halves (down to kMin, about a
-// microsecond), so that a waiting side does not burn a core. A wait that ends while
-// spinning leaves it as it is. The figures: docs/performance.md.
+// How long a waiter spins before it sleeps, in iterations of CpuPause (about 18 ns each
+// on the AMD EPYC this was measured on, 10 to 40 ns on others), learnt from the waits
+// that went before. Spinning pays only while the peer runs on another core; when it
+// does not (a library that thinks, a busy machine: in a tournament on 2 threads, two
+// games and four hosts share 2 cores), a spinning waiter takes the core the peer or
+// another game would use. So: a wait that ends while spinning after n iterations sets
+// the limit to 2n if that is more, else lets it drift down towards 2n (by an eighth of
+// the gap, rounded up); a wait that has to sleep halves it (down to kMin, under a
+// microsecond). Every kProbeEvery-th wait spins up to kMax (about 40 µs here) whatever
+// the limit, so that a peer that has become fast is noticed again: on a machine where
+// spinning never pays it costs kMax / kProbeEvery iterations per wait. The figures:
+// docs/performance.md.
 class Spinner {
  public:
-  static constexpr int kMin = 64;
+  static constexpr int kMin = 32;
   static constexpr int kMax = 2048;
-  static constexpr std::chrono::microseconds kSoon{50};
+  static constexpr int kProbeEvery = 64;
 
   int limit() const { return limit_; }
-  // After a wait that slept for `slept` (from the end of the spin to the value).
-  void Learn(std::chrono::steady_clock::duration slept) {
-    limit_ = slept < kSoon ? std::min(kMax, 2 * limit_) : std::max(kMin, limit_ / 2);
+  // How many iterations the next wait may spin.
+  int Budget() { return ++waits_ % kProbeEvery == 0 ? kMax : limit_; }
+  // The wait ended while spinning, after `spun` iterations.
+  void Caught(int spun) {
+    const int want = std::clamp(2 * spun, kMin, kMax);
+    limit_ = want > limit_ ? want : limit_ - (limit_ - want + 7) / 8;
   }
+  // The wait had to sleep.
+  void Missed() { limit_ = std::max(kMin, limit_ / 2); }
 
  private:
-  int limit_ = kMax / 4;
+  int limit_ = kMin;
+  std::uint32_t waits_ = 0;
 };
 
 enum class WaitResult { kReady, kTimedOut, kHungUp };
@@ -102,11 +112,15 @@ inline WaitResult WaitFor(std::atomic<std::uint32_t>& word,
                           std::chrono::steady_clock::time_point deadline,
                           std::chrono::nanoseconds slice, int socket, Spinner& spinner) {
   using Clock = std::chrono::steady_clock;
-  for (int i = spinner.limit(); i > 0; --i) {
-    if (word.load(std::memory_order_acquire) == target) return WaitResult::kReady;
+  const int budget = spinner.Budget();
+  for (int i = 0; i < budget; ++i) {
+    if (word.load(std::memory_order_acquire) == target) {
+      spinner.Caught(i);
+      return WaitResult::kReady;
+    }
     CpuPause();
   }
-  const Clock::time_point slept = Clock::now();
+  spinner.Missed();
   WaitResult result = WaitResult::kReady;
   for (;;) {
     // seq_cst store then seq_cst load, against the publisher's store then load.
@@ -128,7 +142,6 @@ inline WaitResult WaitFor(std::atomic<std::uint32_t>& word,
     }
   }
   sleeping.store(0, std::memory_order_relaxed);
-  spinner.Learn(Clock::now() - slept);
   return result;
 }
 

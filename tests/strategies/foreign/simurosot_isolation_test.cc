@@ -63,6 +63,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         FailureCase{"segfault", "", 29, "Strategy: killed by signal SIGSEGV"},
         FailureCase{"segfault_create", "", 0, "Create: killed by signal SIGSEGV"},
+        // The crash comes while pitchlab sleeps on the futex: the socket's hang-up
+        // ends the wait (a futex cannot tell), long before the time limit.
+        FailureCase{"slow_segfault", ",call_timeout=20", 29,
+                    "Strategy: killed by signal SIGSEGV"},
         FailureCase{"abort", "", 29, "Strategy: killed by signal SIGABRT"},
         FailureCase{"exit", "", 29,
                     "Strategy: the library ended its process (exit code 3)"},

@@ -12,6 +12,8 @@
  *   TEAM_STACK         recurses until the stack overflows      (SIGSEGV)
  *   TEAM_LOOP          loops for ever
  *   TEAM_SLOW          sleeps 1 s in that call (over a short call_timeout)
+ *   TEAM_SLOW_SEGFAULT sleeps 0.1 s in that call, then writes through a null pointer
+ *                      (pitchlab is asleep on the futex by then: host_protocol.h)
  *   TEAM_NAN           writes a NaN wheel command
  *   TEAM_NO_STRATEGY   exports Create and Destroy only
  *   TEAM_DESTROY_FCLOSE_NULL  calls fclose(NULL) in Destroy, after the game
@@ -127,6 +129,9 @@ TEAM_API void Strategy(Environment* env) {
     return;
   }
 #if defined(TEAM_SEGFAULT)
+  Crash();
+#elif defined(TEAM_SLOW_SEGFAULT)
+  usleep(100000);
   Crash();
 #elif defined(TEAM_ABORT)
   abort();
