@@ -9,6 +9,7 @@
 
 #include "base/fnv1a.h"
 #include "engine/floor_scene.h"
+#include "engine/match_config.h"
 #include "experiments/run/batch_runner.h"
 #include "experiments/run/job.h"
 #include "strategies/core/registry.h"
@@ -34,15 +35,17 @@ std::vector<std::string> BuiltInTeams() {
   return names;
 }
 
-// Every pairing i <= j of the built-in teams, `pairs` pairs each.
+// Every pairing i <= j of the built-in teams, `pairs` pairs each, under `conditions`
+// (default ones when null) `minutes` long.
 Schedule BenchSchedule(const std::vector<std::string>& specs, double minutes,
-                       std::int64_t pairs) {
+                       std::int64_t pairs, const MatchConfig* conditions = nullptr) {
   std::vector<EncounterDef> encounters;
   const int n = static_cast<int>(specs.size());
   for (int i = 0; i < n; ++i) {
     for (int j = i; j < n; ++j) encounters.push_back(EncounterDef{i, j, nullptr});
   }
-  auto match = std::make_shared<MatchConfig>();
+  auto match = conditions != nullptr ? std::make_shared<MatchConfig>(*conditions)
+                                     : std::make_shared<MatchConfig>();
   match->half_duration = minutes * 30.0;
   return Schedule(MakeEntrants(specs), std::move(encounters), pairs, kBenchSeed,
                   std::move(match));
@@ -52,6 +55,13 @@ std::uint64_t FoldHash(std::uint64_t signature, std::uint64_t hash) {
   std::string bytes(8, '\0');
   for (int b = 0; b < 8; ++b) bytes[b] = static_cast<char>((hash >> (8 * b)) & 0xffu);
   return Fnv1a64(bytes, signature);
+}
+
+// The games' hashes in schedule order, folded.
+std::uint64_t Signature(const std::vector<std::uint64_t>& hashes) {
+  std::uint64_t signature = kFnv1a64Offset;
+  for (const std::uint64_t h : hashes) signature = FoldHash(signature, h);
+  return signature;
 }
 
 // Jobs [first, first + count) of `schedule` on the runner at `threads`; their hashes
@@ -125,10 +135,16 @@ BenchRun RunBenchSuite(const BenchOptions& o) {
       }
     }
   }
-  run.signature = kFnv1a64Offset;
-  for (const std::uint64_t h : hashes) run.signature = FoldHash(run.signature, h);
+  run.signature = Signature(hashes);
   if (o.scaling) run.speedups = Speedups(teams, o);
   return run;
+}
+
+std::uint64_t BenchSignature(double minutes, const MatchConfig& match, int threads) {
+  const Schedule schedule = BenchSchedule(BuiltInTeams(), minutes, 1, &match);
+  std::vector<std::uint64_t> hashes(schedule.size(), 0);
+  PlayJobs(schedule, 0, schedule.size(), threads, &hashes);
+  return Signature(hashes);
 }
 
 }  // namespace pitchlab

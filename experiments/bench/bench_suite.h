@@ -20,6 +20,8 @@
 
 namespace pitchlab {
 
+struct MatchConfig;
+
 struct BenchOptions {
   int reps = 3;
   double minutes = 5.0;  // per game; the signature and the reference floor are for 5
@@ -53,6 +55,12 @@ class BenchNotDeterministic : public std::runtime_error {
 
 // Plays the suite. Throws BenchNotDeterministic.
 BenchRun RunBenchSuite(const BenchOptions& options);
+
+// The signature alone, the number RunBenchSuite prints for games of `minutes` under
+// `match`'s conditions (its half_duration is replaced): the suite's games played once
+// on `threads` threads (0: all cores; the games are the same on any number), with no
+// floor and no timing. What tests/experiments/bench/signature_test.cc pins.
+std::uint64_t BenchSignature(double minutes, const MatchConfig& match, int threads);
 
 double Median(std::vector<double> v);
 
