@@ -72,13 +72,15 @@ inline void Publish(std::atomic<std::uint32_t>& word,
 // that went before. Spinning pays only while the peer runs on another core; when it
 // does not (a library that thinks, a busy machine: in a tournament on 2 threads, two
 // games and four hosts share 2 cores), a spinning waiter takes the core the peer or
-// another game would use. So: a wait that ends while spinning after n iterations sets
-// the limit to 2n if that is more, else lets it drift down towards 2n (by an eighth of
-// the gap, rounded up); a wait that has to sleep halves it (down to kMin, under a
-// microsecond). Every kProbeEvery-th wait spins up to kMax (about 40 µs here) whatever
-// the limit, so that a peer that has become fast is noticed again: on a machine where
-// spinning never pays it costs kMax / kProbeEvery iterations per wait. The figures:
-// docs/performance.md.
+// another game would use (always spinning kMax made such a tournament 3.4 times slower
+// than the socket round trip did). So: a wait that ends while spinning after n
+// iterations sets the limit to 2n if that is more, else lets it drift down towards 2n
+// (by an eighth of the gap, rounded up); a wait that has to sleep takes a quarter off
+// (down to kMin, under a microsecond; halving gave up too fast on a fast peer's odd
+// slow tick: about 5 against 4 µs per call in isolation_bench). Every kProbeEvery-th
+// wait spins up to kMax (about 40 µs here) whatever the limit, so that a peer that has
+// become fast is noticed again: where spinning never pays, that costs kMax /
+// kProbeEvery iterations per wait. The figures: docs/performance.md.
 class Spinner {
  public:
   static constexpr int kMin = 32;
@@ -94,7 +96,7 @@ class Spinner {
     limit_ = want > limit_ ? want : limit_ - (limit_ - want + 7) / 8;
   }
   // The wait had to sleep.
-  void Missed() { limit_ = std::max(kMin, limit_ / 2); }
+  void Missed() { limit_ = std::max(kMin, limit_ - limit_ / 4); }
 
  private:
   int limit_ = kMin;
