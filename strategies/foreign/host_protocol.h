@@ -46,6 +46,13 @@
 // word within kHostSlice (and a watchdog thread ends it when its parent dies, even
 // while the library loops). pitchlab ends a host by sending it kQuit (a call with no
 // answer) and closing the socket; a host that does not end is killed.
+// Why slices: no futex is woken when a process dies (a robust futex is, but only a word
+// holding the dying thread's id, and glibc owns the robust list), and nothing waits on
+// a futex and a descriptor at once. The slices cost nothing while the peer answers
+// (its publish wakes the waiter), and a library that thinks for long costs the waiting
+// pitchlab one wake-up and one poll per slice. The library's own process can scribble
+// over the block: pitchlab takes only the answer numbered n for call n, and a Status
+// other than the three below as nonsense (a forfeit).
 //
 // A library that crashes, exits or hangs takes only its host down; the parent sees the
 // socket close (or its time limit pass) and reports the forfeit.
