@@ -3,9 +3,10 @@
 // and so that each team has its own copy of the library's globals. pitchlab starts it;
 // what it is told and answers is strategies/foreign/host_protocol.h.
 //
-// Built as its own small executable beside `pitchlab` (strategies/foreign/CMakeLists.txt),
-// linked with nothing of pitchlab but library_entry.cc and the headers (handoff.h is
-// header-only), so its memory limit is spent on the library, not on pitchlab.
+// Built as its own small executable beside `pitchlab`
+// (strategies/foreign/CMakeLists.txt), linked with nothing of pitchlab but
+// library_entry.cc and the headers (handoff.h is header-only), so its memory limit is
+// spent on the library, not on pitchlab.
 #include <sys/mman.h>
 #include <sys/resource.h>
 #include <unistd.h>
