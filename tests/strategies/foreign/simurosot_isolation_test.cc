@@ -3,18 +3,31 @@
 // missing entry point, a file that is no library, too much memory -- ends the match
 // as a forfeit of that team with its reason and tick, and nothing else; a library with
 // global state plays the same game whoever else uses its file, in both isolation
-// modes; each team works in a scratch folder of its own. The test teams are
+// modes; each team works in a scratch folder of its own; a host whose pitchlab is
+// killed ends. The test teams are
 // tests/strategies/foreign/libs/test_team.c (tests/CMakeLists.txt builds them).
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <thread>
+#include <vector>
 
 #include "engine/match.h"
 #include "strategies/core/registry.h"
 #include "strategies/foreign/scratch_dir.h"
 #include "tests/strategies/foreign/simurosot_test_util.h"
 #include "tests/strategies/foreign/test_team_libs.h"
+
+extern char** environ;
 
 namespace pitchlab {
 namespace {
@@ -104,6 +117,78 @@ TEST(SimuroSotIsolationTest, OverItsMemoryLimitALibraryCrashesAlone) {
   EXPECT_NE(r.forfeit->reason.find("SIGSEGV"), std::string::npos) << r.forfeit->reason;
   // With room enough it plays the whole match.
   EXPECT_FALSE(Play(Spec(TeamLib("hog"), ",memory_limit=2048"), "idle").forfeit);
+}
+
+// The host's pid: the pitchlab-team-host whose parent is `parent` (-1 while none).
+pid_t HostOf(pid_t parent) {
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    std::ifstream in(entry.path() / "stat");
+    std::string stat;
+    std::getline(in, stat);
+    // "PID (COMM) STATE PPID ...": COMM may hold spaces and parentheses.
+    const std::size_t open = stat.find('('), close = stat.rfind(')');
+    if (open == std::string::npos || close == std::string::npos) continue;
+    const std::string comm = stat.substr(open + 1, close - open - 1);
+    std::istringstream rest(stat.substr(close + 1));
+    char state = 0;
+    pid_t ppid = 0;
+    rest >> state >> ppid;
+    if (ppid == parent && comm.rfind("pitchlab-team", 0) == 0) return std::stoi(name);
+  }
+  return -1;
+}
+
+// pitchlab killed (SIGKILL: no destructor closes anything) while its team's library
+// loops inside a call: the host sees its parent gone and ends, leaving nothing behind.
+TEST(SimuroSotIsolationTest, AHostEndsWhenPitchlabIsKilled) {
+  // Orphans come to this process, so that the host can be collected here.
+  ASSERT_EQ(prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
+  std::vector<std::string> args{PITCHLAB_BINARY_DIR "/pitchlab",
+                                "match",
+                                "--home",
+                                Spec(TeamLib("loop"), ",call_timeout=600"),
+                                "--away",
+                                "idle",
+                                "--minutes",
+                                "1",
+                                "--quiet"};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pitchlab = -1;
+  ASSERT_EQ(posix_spawn(&pitchlab, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  // The game's host, once the one that described the library (when the spec was
+  // resolved) is gone; soon past call 30 its library loops.
+  pid_t host = -1;
+  for (int i = 0; i < 2000; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    const pid_t now = HostOf(pitchlab);
+    if (now > 0 && now == host && i >= 50) break;
+    host = now;
+  }
+  kill(pitchlab, SIGKILL);
+  int status = 0;
+  waitpid(pitchlab, &status, 0);
+  ASSERT_GT(host, 0) << "no pitchlab-team-host appeared";
+  bool ended = false;
+  for (int i = 0; i < 1000 && !ended; ++i) {
+    ended = waitpid(host, &status, WNOHANG) == host;
+    if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (!ended) {
+    kill(-host, SIGKILL);
+    waitpid(host, &status, 0);
+  }
+  prctl(PR_SET_CHILD_SUBREAPER, 0);
+  EXPECT_TRUE(ended) << "the host still ran 10 s after pitchlab was killed";
 }
 
 TEST(SimuroSotIsolationTest, ACrashInDestroyAfterTheGameChangesNothing) {
