@@ -82,6 +82,7 @@ set(PITCHLAB_TEST_TEAMS_DIR ${PROJECT_BINARY_DIR}/test_teams)
 set(test_team_behaviours
     plain NONE global TEAM_GLOBAL segfault TEAM_SEGFAULT segfault_create TEAM_SEGFAULT_CREATE
     abort TEAM_ABORT exit TEAM_EXIT stack TEAM_STACK loop TEAM_LOOP slow TEAM_SLOW
+    slow_segfault TEAM_SLOW_SEGFAULT
     nan TEAM_NAN no_strategy TEAM_NO_STRATEGY destroy_fclose_null TEAM_DESTROY_FCLOSE_NULL
     hog TEAM_HOG files TEAM_FILES)
 set(test_team_targets "")
@@ -129,9 +130,10 @@ endforeach()
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/strategies/foreign/libs/not_a_library.so.txt
                ${PITCHLAB_TEST_TEAMS_DIR}/team_not_a_library.so COPYONLY)
 if(TARGET isolation_bench)
-  add_dependencies(isolation_bench simurosot_sample_team)
+  add_dependencies(isolation_bench simurosot_sample_team example_keeper_striker)
   target_compile_definitions(isolation_bench PRIVATE
-    PITCHLAB_SAMPLE_TEAM_SO="$<TARGET_FILE:simurosot_sample_team>")
+    PITCHLAB_SAMPLE_TEAM_SO="$<TARGET_FILE:simurosot_sample_team>"
+    PITCHLAB_EXAMPLE_PLUGIN_SO="$<TARGET_FILE:example_keeper_striker>")
 endif()
 foreach(module strategies experiments cli viewer)
   if(TARGET ${module}_tests)
