@@ -86,7 +86,9 @@ void Check(const std::vector<CallEntry>& calls, const Expected& e,
   EXPECT_EQ(CallRuleName(c.rule), std::string(CallRuleName(e.rule))) << what;
   EXPECT_EQ(c.restart, e.restart) << what;
   EXPECT_EQ(c.restart_team, e.restart_team) << what;
-  if (e.tick != 0) EXPECT_EQ(c.tick, e.tick) << what;
+  if (e.tick != 0) {
+    EXPECT_EQ(c.tick, e.tick) << what;
+  }
 }
 
 TEST(FiraScenarios, EachOfficialRuleGivesTheOfficialCallAndItsControlNone) {
